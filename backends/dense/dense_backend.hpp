@@ -1,0 +1,97 @@
+// What every dense backend does around its own factorization, so that each
+// backend file holds only its decomposition: refuse a non-finite J, keep the
+// rank, report a rank-0 J as Singular (dx = 0), check sizes in solve.
+#pragma once
+
+#include "tvsolve/pseudo_inverse.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace tvsolve::detail {
+
+// Factories throw, like the steppers' factories, rather than build a backend
+// that would misbehave later.
+inline const PseudoInverseOptions& validated(const PseudoInverseOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument(why);
+  return options;
+}
+
+class DenseBackend : public PseudoInverse {
+ public:
+  using PseudoInverse::factorize;  // keep the sparse overload (Unsupported) visible
+
+  FactorStatus factorize(const Eigen::MatrixXd& J) final {
+    rows_ = J.rows();
+    cols_ = J.cols();
+    rank_ = 0;
+    message_.clear();
+    if (!J.allFinite()) {
+      status_ = FactorStatus::NonFinite;
+      message_ = name() + ": J has a non-finite entry, " + first_non_finite(J);
+      return status_;
+    }
+    // An empty J has rank 0; no decomposition needs to see it.
+    status_ = J.size() == 0 ? FactorStatus::Singular : factorize_finite(J);
+    if (status_ == FactorStatus::Ok && rank_ == 0) status_ = FactorStatus::Singular;
+    return status_;
+  }
+
+  void solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> dx) final {
+    if (status_ != FactorStatus::Ok && status_ != FactorStatus::Singular) {
+      // No J to solve with: say so in dx rather than return a plausible zero.
+      dx.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    if (r.size() != rows_ || dx.size() != cols_)
+      throw std::invalid_argument(name() + ": solve needs r of size " + std::to_string(rows_) +
+                                  " and dx of size " + std::to_string(cols_) + ", got " +
+                                  std::to_string(r.size()) + " and " + std::to_string(dx.size()));
+    if (status_ == FactorStatus::Singular)
+      dx.setZero();
+    else
+      solve_factorized(r, dx);
+  }
+
+  int rank() const final {
+    return status_ == FactorStatus::Ok || status_ == FactorStatus::Singular ? rank_ : 0;
+  }
+
+ protected:
+  explicit DenseBackend(const PseudoInverseOptions& options) : options_(validated(options)) {}
+
+  // Called with a finite J; sets rank_ (and message_ when there is something
+  // to say). Returns Ok, or Singular when no solve is possible.
+  virtual FactorStatus factorize_finite(const Eigen::MatrixXd& J) = 0;
+  // dx = J⁺ r with sizes already checked and status Ok.
+  virtual void solve_factorized(const Eigen::Ref<const Eigen::VectorXd>& r,
+                                Eigen::Ref<Eigen::VectorXd> dx) = 0;
+
+  // Singular values below this times σ_max count as zero.
+  double relative_rank_threshold() const {
+    if (options_.rank_tolerance >= 0.0) return options_.rank_tolerance;
+    return static_cast<double>(std::max(rows_, cols_)) * std::numeric_limits<double>::epsilon();
+  }
+
+  const PseudoInverseOptions options_;
+  int rank_ = 0;
+
+ private:
+  static std::string first_non_finite(const Eigen::MatrixXd& J) {
+    for (Eigen::Index j = 0; j < J.cols(); ++j)
+      for (Eigen::Index i = 0; i < J.rows(); ++i)
+        if (!std::isfinite(J(i, j)))
+          return "J(" + std::to_string(i) + ", " + std::to_string(j) + ") = " +
+                 (std::isnan(J(i, j)) ? "nan" : J(i, j) > 0 ? "inf" : "-inf");
+    return "";
+  }
+
+  Eigen::Index rows_ = 0;
+  Eigen::Index cols_ = 0;
+};
+
+}  // namespace tvsolve::detail

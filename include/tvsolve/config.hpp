@@ -1,0 +1,37 @@
+// Named settings handed to plugin factories, so that the command line and
+// config files reach every plugin without a switch on its name.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tvsolve {
+
+// key -> value text. Typed getters parse on use and throw std::invalid_argument
+// with a one-line message naming the key and the bad value.
+class Config {
+ public:
+  Config() = default;
+  Config& set(const std::string& key, const std::string& value);
+  Config& set(const std::string& key, double value);
+  bool has(const std::string& key) const;
+
+  std::string get_string(const std::string& key, const std::string& fallback) const;
+  double get_double(const std::string& key, double fallback) const;
+  int get_int(const std::string& key, int fallback) const;
+  // A comma-separated list of numbers, e.g. "0,1.5,-2".
+  std::vector<double> get_doubles(const std::string& key) const;
+
+  const std::map<std::string, std::string>& entries() const { return entries_; }
+
+ private:
+  std::map<std::string, std::string> entries_;
+};
+
+// Parses a comma-separated list of numbers; `what` names it in the error.
+std::vector<double> parse_doubles(const std::string& text, const std::string& what);
+// Parses one finite number; `what` names it in the error.
+double parse_double(const std::string& text, const std::string& what);
+
+}  // namespace tvsolve

@@ -1,0 +1,68 @@
+// The equation f(x, t) = 0 that a stepper drives to zero, sample by sample.
+#pragma once
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <string>
+
+namespace tvsolve {
+
+// How a problem stores its Jacobian J_f_x = ∂f/∂x.
+enum class JacobianStorage { Dense, Sparse };
+
+// What a stepper asks of one evaluation. The residual f is always filled.
+struct EvalRequest {
+  bool jacobian = false;         // J_f_x
+  bool time_derivative = false;  // f_t = ∂f/∂t
+};
+
+// Scratch space a problem may need per run (Pinocchio's Model/Data split: the
+// problem is immutable and shared by many runs, each run owns its workspace).
+struct ProblemWorkspace {
+  virtual ~ProblemWorkspace() = default;
+};
+
+// The outputs of one evaluation, reused from sample to sample so that the hot
+// path does not allocate once the sizes are set.
+struct Evaluation {
+  Eigen::VectorXd f;                          // residual f(x, t), size m
+  Eigen::MatrixXd J_f_x;                      // dense Jacobian, m x n
+  Eigen::SparseMatrix<double> J_f_x_sparse;   // sparse Jacobian, fixed pattern
+  Eigen::VectorXd f_t;                        // time derivative ∂f/∂t, size m
+  std::unique_ptr<ProblemWorkspace> workspace;  // made by Problem::make_workspace
+};
+
+class Problem {
+ public:
+  virtual ~Problem() = default;
+
+  virtual std::string name() const = 0;
+  virtual int rows() const = 0;  // m, the number of equations
+  virtual int cols() const = 0;  // n, the number of unknowns
+
+  virtual JacobianStorage storage() const { return JacobianStorage::Dense; }
+  // The fixed sparsity pattern of J_f_x, announced once (sparse problems only).
+  virtual Eigen::SparseMatrix<double> jacobian_pattern() const;
+
+  // Per-run scratch space; nullptr when the problem needs none.
+  virtual std::unique_ptr<ProblemWorkspace> make_workspace() const { return nullptr; }
+
+  // Fills out.f and, when asked, out.J_f_x (or out.J_f_x_sparse) and out.f_t at (x, t).
+  // Must be safe to call concurrently on one Problem with distinct Evaluations.
+  virtual void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
+                        const EvalRequest& request, Evaluation& out) const = 0;
+
+  // A starting point when the user gives none (default: the zero vector).
+  virtual Eigen::VectorXd default_initial_state() const;
+
+  // The exact solution x*(t), for tests; only when has_exact_solution().
+  virtual bool has_exact_solution() const { return false; }
+  virtual Eigen::VectorXd exact_solution(double t) const;
+};
+
+// Makes an Evaluation ready for `problem`: sizes its buffers and its workspace.
+void prepare_evaluation(const Problem& problem, Evaluation& eval);
+
+}  // namespace tvsolve

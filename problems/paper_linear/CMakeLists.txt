@@ -1,0 +1,1 @@
+target_sources(tvsolve PRIVATE paper_linear.cpp)

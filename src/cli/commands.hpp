@@ -1,0 +1,19 @@
+// The subcommands of the `tvsolve` tool. Each adds itself to the app and
+// sets `exit_code` when it runs.
+#pragma once
+
+#include "tvsolve/simulate.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace tvsolve::cli {
+
+// Exit codes: 0 completed, 2 bad input, 3 diverged, 4 non-finite, 5 singular.
+constexpr int kExitBadInput = 2;
+int exit_code_for(RunStatus status);
+
+void add_run_command(CLI::App& app, int& exit_code);
+void add_list_command(CLI::App& app, int& exit_code);
+void add_table1_command(CLI::App& reproduce, int& exit_code);
+
+}  // namespace tvsolve::cli

@@ -1,0 +1,267 @@
+// `tvsolve reproduce table1`: seed 000 Table I and Figs. 3–6 — MNI, ZNN and NRI
+// on the 10×11 paper system at Δ = 0.01 and 0.001 under four noise conditions.
+#include "commands.hpp"
+#include "files.hpp"
+#include "gnuplot.hpp"
+
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/csv_trace.hpp"
+#include "tvsolve/problems/paper_linear.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace tvsolve::cli {
+namespace {
+
+struct NoiseCase {
+  const char* key;     // file-name friendly
+  const char* label;   // as the paper writes it
+  const char* spec;    // our spec
+  const char* figure;  // the paper's figure
+};
+const NoiseCase kNoises[] = {
+    {"zero", "zero ω = 0", "zero", "Fig. 3"},
+    {"constant", "constant ω = 200", "constant:200", "Fig. 4"},
+    {"linear", "linear ω = 200(t + 1)", "linear:200,200", "Fig. 5"},
+    {"random", "random ω ∈ 2·[−1, 1] + 200", "uniform:200,2", "Fig. 6"},
+};
+const double kSteps[] = {0.01, 0.001};
+const char* const kSteppers[] = {"mni", "znn", "nri"};
+
+// Seed 000 Table I: MSSRE and ACTPU [dt][stepper][noise].
+const double kPaperMssre[2][3][4] = {
+    {{1.054e-3, 1.046e-3, 2.536e-1, 5.716e-2},
+     {1.676e-4, 6.324e0, 6.944e1, 6.352e0},
+     {2.487e-2, 6.337e0, 6.957e1, 6.356e0}},
+    {{1.159e-5, 1.472e-5, 2.536e-2, 5.212e-3},
+     {1.648e-6, 6.324e-1, 6.955e0, 6.361e-1},
+     {2.490e-3, 6.346e-1, 6.957e0, 6.381e-1}}};
+const double kPaperActpu[2][3][4] = {
+    {{4.690e-5, 4.439e-5, 4.318e-5, 4.895e-5},
+     {3.321e-5, 3.371e-5, 3.315e-5, 3.330e-5},
+     {1.433e-5, 1.441e-5, 1.439e-5, 1.435e-5}},
+    {{4.276e-5, 4.362e-5, 4.529e-5, 4.126e-5},
+     {3.626e-5, 3.401e-5, 3.876e-5, 3.387e-5},
+     {1.537e-5, 1.456e-5, 1.448e-5, 1.443e-5}}};
+
+struct Table1Args {
+  std::string out = "out/table1";
+  double gain = 0.25;  // ϑ = η
+  std::uint64_t seed = 1;
+  std::string backend = "cod";
+  bool plots = true;
+};
+
+// The paper states t in [0, 10) and a "steady state"; it gives no window. We
+// report the whole steady state and the part before P(t) nears singularity.
+const Window kSteadyState{1.0, 10.0};
+const Window kWellConditioned{1.0, 4.0};
+
+struct Cell {
+  Summary summary;
+  std::vector<Sample> trace;
+  std::string csv;
+};
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string dt_key(double dt) { return dt == 0.01 ? "0.01" : "0.001"; }
+
+Cell run_cell(const Table1Args& a, const Problem& problem, const char* stepper_name, double gain,
+              double dt, const NoiseCase& noise, const std::string& data_dir,
+              const std::string& tag) {
+  Config config;
+  config.set("backend", a.backend).set("theta", gain).set("eta", gain);
+  auto stepper = builtin_steppers().create(stepper_name, config);
+  auto disturbance = parse_disturbance(noise.spec, a.seed);
+  SimulateOptions options;
+  options.t0 = 0.0;
+  options.tf = 10.0;
+  options.dt = dt;
+  options.window_set = true;
+  options.window = kSteadyState;
+  Cell cell;
+  cell.csv = data_dir + "/" + dt_key(dt) + "_" + noise.key + "_" + stepper_name + tag + ".csv";
+  CsvTraceWriter writer(cell.csv);
+  Result result = simulate(problem, *stepper, *disturbance, Eigen::VectorXd::Zero(problem.cols()),
+                           options, {&writer});
+  cell.summary = result.summary;
+  cell.trace = std::move(result.trace);
+  return cell;
+}
+
+// σ_min and σ_max of P(t) over the run, as k,t,sigma_min,sigma_max.
+std::string write_singular_values(const PaperLinearSystem& problem, const std::string& data_dir) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "k,t,sigma_min,sigma_max\n";
+  Eigen::MatrixXd P(problem.rows(), problem.cols());
+  for (int k = 0; k < 1000; ++k) {
+    const double t = 0.01 * k;
+    problem.P(t, P);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(P);
+    csv << k << ',' << t << ',' << svd.singularValues().minCoeff() << ','
+        << svd.singularValues().maxCoeff() << '\n';
+  }
+  const std::string path = data_dir + "/sigma.csv";
+  write_file_atomically(path, csv.str());
+  return path;
+}
+
+std::string table(const Cell (&cells)[2][3][4], const Window& window, bool with_actpu) {
+  std::ostringstream md;
+  md << "| Δ (s) | algorithm |";
+  for (const auto& n : kNoises) md << ' ' << n.label << " |";
+  md << "\n|---|---|---|---|---|---|\n";
+  for (int d = 0; d < 2; ++d)
+    for (int s = 0; s < 3; ++s) {
+      md << "| " << kSteps[d] << " | " << upper(kSteppers[s]) << " |";
+      for (int w = 0; w < 4; ++w) {
+        const Cell& c = cells[d][s][w];
+        md << " **" << sci(mssre(c.trace, window)) << "**";
+        if (with_actpu) md << " (" << sci(c.summary.actpu, 2) << ")";
+        md << " <br> paper " << sci(kPaperMssre[d][s][w]);
+        if (with_actpu) md << " (" << sci(kPaperActpu[d][s][w], 2) << ")";
+        md << " |";
+      }
+      md << "\n";
+    }
+  return md.str();
+}
+
+std::string window_text(const Window& w) {
+  std::ostringstream s;
+  s << "t ∈ [" << w.t_begin << ", " << w.t_end << ")";
+  return s.str();
+}
+
+void run_table1(const Table1Args& a, int& exit_code) {
+  if (a.plots && !gnuplot_available())
+    throw std::runtime_error("gnuplot is not installed (apt-get install gnuplot-nox), or pass --no-plots");
+  const std::string data_dir = a.out + "/table1-data";
+  make_directories(data_dir);
+  const PaperLinearSystem problem(10, 11);
+
+  Cell cells[2][3][4];
+  Cell znn_unit_gain[2][4];  // diagnostic: ZNN with η = 1
+  for (int d = 0; d < 2; ++d)
+    for (int w = 0; w < 4; ++w) {
+      for (int s = 0; s < 3; ++s)
+        cells[d][s][w] = run_cell(a, problem, kSteppers[s], a.gain, kSteps[d], kNoises[w], data_dir, "");
+      znn_unit_gain[d][w] = run_cell(a, problem, "znn", 1.0, kSteps[d], kNoises[w], data_dir, "-eta1");
+    }
+  for (const auto& by_dt : cells)
+    for (const auto& by_stepper : by_dt)
+      for (const Cell& c : by_stepper)
+        if (c.summary.status != RunStatus::Completed) exit_code = exit_code_for(c.summary.status);
+
+  std::ostringstream csv, console;
+  csv << "dt,stepper,noise,mssre_steady,mssre_well_conditioned,paper_mssre,actpu_s,paper_actpu_s,"
+         "status\n";
+  csv.precision(10);
+  for (int d = 0; d < 2; ++d)
+    for (int s = 0; s < 3; ++s)
+      for (int w = 0; w < 4; ++w) {
+        const Cell& c = cells[d][s][w];
+        csv << kSteps[d] << ',' << kSteppers[s] << ',' << kNoises[w].key << ','
+            << mssre(c.trace, kSteadyState) << ',' << mssre(c.trace, kWellConditioned) << ','
+            << kPaperMssre[d][s][w] << ',' << c.summary.actpu << ',' << kPaperActpu[d][s][w] << ','
+            << to_string(c.summary.status) << '\n';
+      }
+
+  console << "Seed 000 Table I, theta = eta = " << a.gain << ": MSSRE over "
+          << window_text(kSteadyState) << " | over " << window_text(kWellConditioned)
+          << " | paper\n";
+  for (int d = 0; d < 2; ++d)
+    for (int s = 0; s < 3; ++s) {
+      console << "dt=" << std::setw(5) << kSteps[d] << " " << std::setw(3) << upper(kSteppers[s]);
+      for (int w = 0; w < 4; ++w) {
+        const Cell& c = cells[d][s][w];
+        console << " | " << sci(mssre(c.trace, kSteadyState)) << " " << sci(mssre(c.trace, kWellConditioned))
+                << " " << sci(kPaperMssre[d][s][w]);
+      }
+      console << "\n";
+    }
+  std::cout << console.str();
+
+  // Closed-form steady-state offsets of the noise under Δ·ω injection (docs/noise.md).
+  const double sqrt_m = std::sqrt(10.0);
+  std::ostringstream md;
+  md << "<!-- generated by `tvsolve reproduce table1`; edit src/cli/table1_command.cpp, not this file -->\n"
+     << "# Seed 000 Table I and Figs. 3–6, reproduced\n\n"
+     << "Problem: the 10×11 system of seed 000 Section IV (`paper-linear`), x₀ = 0, t ∈ [0, 10), "
+     << "ϑ = η = " << a.gain << ", backend `" << a.backend << "`, noise injected as Δ·ω inside the "
+     << "update's bracket (docs/noise.md), random noise seed " << a.seed << ". "
+     << "Regenerate with `tvsolve reproduce table1 --out docs/results`.\n\n"
+     << "## MSSRE over the whole steady state, " << window_text(kSteadyState) << ", with ACTPU (s)\n\n"
+     << table(cells, kSteadyState, true) << "\n"
+     << "## MSSRE before P(t) nears singularity, " << window_text(kWellConditioned) << "\n\n"
+     << table(cells, kWellConditioned, false) << "\n"
+     << "## Diagnostic: ZNN with η = 1, " << window_text(kWellConditioned) << "\n\n"
+     << "| Δ (s) |";
+  for (const auto& n : kNoises) md << ' ' << n.label << " |";
+  md << "\n|---|---|---|---|---|\n";
+  for (int d = 0; d < 2; ++d) {
+    md << "| " << kSteps[d] << " |";
+    for (int w = 0; w < 4; ++w)
+      md << " **" << sci(mssre(znn_unit_gain[d][w].trace, kWellConditioned)) << "** <br> paper (η = 0.25) "
+         << sci(kPaperMssre[d][1][w]) << " |";
+    md << "\n";
+  }
+  md << "\n## Closed-form noise offsets for the implemented rules (Δ·ω injection, m = 10)\n\n"
+     << "| Δ (s) | NRI, ω = 200: Δ·200·√m | ZNN, ω = 200: Δ·200·√m/η | MNI, ω = 200(t+1): "
+        "200·Δ²·√m/ϑ |\n|---|---|---|---|\n";
+  for (double dt : kSteps)
+    md << "| " << dt << " | " << sci(dt * 200 * sqrt_m) << " | " << sci(dt * 200 * sqrt_m / a.gain)
+       << " | " << sci(200 * dt * dt * sqrt_m / a.gain) << " |\n";
+  md << "\n## Figures\n\n"
+     << "Smallest and largest singular value of P(t) — read the residual curves against it:\n\n"
+     << "![singular values](table1-sigma.png)\n\n";
+  for (const auto& n : kNoises)
+    md << "![" << n.figure << "](table1-" << n.key << ".png)\n\n";
+
+  write_file_atomically(a.out + "/table1.csv", csv.str());
+  write_file_atomically(a.out + "/table1-generated.md", md.str());
+  if (a.plots) {
+    for (int w = 0; w < 4; ++w) {
+      std::vector<Panel> panels;
+      for (int d = 0; d < 2; ++d) {
+        Panel p;
+        p.title = std::string("Δ = ") + dt_key(kSteps[d]) + " s";
+        for (int s = 0; s < 3; ++s) p.curves.push_back({cells[d][s][w].csv, upper(kSteppers[s])});
+        panels.push_back(p);
+      }
+      plot_residual_panels(a.out + "/table1-" + kNoises[w].key + ".png",
+                           std::string(kNoises[w].figure) + ": " + kNoises[w].label, panels);
+    }
+    const std::string sigma = write_singular_values(problem, data_dir);
+    Panel p;
+    p.title = "P(t) of seed 000 Section IV, m = 10, n = 11";
+    p.curves.push_back({sigma, "σ_{min}(P(t))", 3});
+    p.curves.push_back({sigma, "σ_{max}(P(t))", 4});
+    plot_residual_panels(a.out + "/table1-sigma.png", "singular values of P(t)", {p}, "σ");
+  }
+  std::cout << "wrote " << a.out << "/table1-generated.md, table1.csv"
+            << (a.plots ? " and the figures" : "") << "\n";
+}
+
+}  // namespace
+
+void add_table1_command(CLI::App& reproduce, int& exit_code) {
+  auto args = std::make_shared<Table1Args>();
+  CLI::App* cmd = reproduce.add_subcommand("table1", "seed 000 Table I and Figs. 3-6");
+  cmd->add_option("--out", args->out, "output folder")->capture_default_str();
+  cmd->add_option("--gain", args->gain, "theta = eta")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the random noise")->capture_default_str();
+  cmd->add_option("--backend", args->backend, "pseudo-inverse backend")->capture_default_str();
+  cmd->add_flag("!--no-plots", args->plots, "skip the gnuplot figures");
+  cmd->callback([args, &exit_code] { run_table1(*args, exit_code); });
+}
+
+}  // namespace tvsolve::cli

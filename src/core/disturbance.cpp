@@ -1,0 +1,227 @@
+#include "tvsolve/disturbance.hpp"
+
+#include "tvsolve/config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace tvsolve {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t counter_bits(std::uint64_t seed, std::uint64_t k, std::uint64_t i) {
+  return splitmix64(splitmix64(splitmix64(seed) ^ k) ^ i);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+class Zero final : public Disturbance {
+ public:
+  void accumulate(long, double, Eigen::Ref<Eigen::VectorXd>) const override {}
+  std::string describe() const override { return "zero"; }
+  bool is_zero() const override { return true; }
+};
+
+class Constant final : public Disturbance {
+ public:
+  explicit Constant(double c) : c_(c) {}
+  void accumulate(long, double, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    omega.array() += c_;
+  }
+  std::string describe() const override { return "constant:" + number(c_); }
+  bool is_zero() const override { return c_ == 0.0; }
+
+ private:
+  double c_;
+};
+
+class Linear final : public Disturbance {
+ public:
+  Linear(double lambda, double v) : lambda_(lambda), v_(v) {}
+  void accumulate(long, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    omega.array() += lambda_ * t + v_;
+  }
+  std::string describe() const override { return "linear:" + number(lambda_) + "," + number(v_); }
+  bool is_zero() const override { return lambda_ == 0.0 && v_ == 0.0; }
+
+ private:
+  double lambda_, v_;
+};
+
+class Uniform final : public Disturbance {
+ public:
+  Uniform(double center, double half_width, std::uint64_t seed)
+      : center_(center), half_width_(half_width), seed_(seed) {}
+  void accumulate(long k, double, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    for (Eigen::Index i = 0; i < omega.size(); ++i)
+      omega[i] += center_ + half_width_ * (2.0 * counter_uniform(seed_, k, i) - 1.0);
+  }
+  std::string describe() const override {
+    return "uniform:" + number(center_) + "," + number(half_width_);
+  }
+
+ private:
+  double center_, half_width_;
+  std::uint64_t seed_;
+};
+
+class Gaussian final : public Disturbance {
+ public:
+  Gaussian(double mean, double sigma, std::uint64_t seed) : mean_(mean), sigma_(sigma), seed_(seed) {}
+  void accumulate(long k, double, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    for (Eigen::Index i = 0; i < omega.size(); ++i)
+      omega[i] += mean_ + sigma_ * counter_normal(seed_, k, i);
+  }
+  std::string describe() const override {
+    return "gaussian:" + number(mean_) + "," + number(sigma_);
+  }
+
+ private:
+  double mean_, sigma_;
+  std::uint64_t seed_;
+};
+
+class Harmonic final : public Disturbance {
+ public:
+  Harmonic(double amplitude, double frequency) : amplitude_(amplitude), frequency_(frequency) {}
+  void accumulate(long, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    omega.array() += amplitude_ * std::sin(2.0 * kPi * frequency_ * t);
+  }
+  std::string describe() const override {
+    return "harmonic:" + number(amplitude_) + "," + number(frequency_);
+  }
+  bool is_zero() const override { return amplitude_ == 0.0; }
+
+ private:
+  double amplitude_, frequency_;
+};
+
+class Sum final : public Disturbance {
+ public:
+  explicit Sum(std::vector<std::unique_ptr<Disturbance>> terms) : terms_(std::move(terms)) {}
+  void accumulate(long k, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    for (const auto& term : terms_) term->accumulate(k, t, omega);
+  }
+  std::string describe() const override {
+    if (terms_.empty()) return "zero";
+    std::string out;
+    for (const auto& term : terms_) out += (out.empty() ? "" : " + ") + term->describe();
+    return out;
+  }
+  bool is_zero() const override {
+    for (const auto& term : terms_)
+      if (!term->is_zero()) return false;
+    return true;
+  }
+
+ private:
+  std::vector<std::unique_ptr<Disturbance>> terms_;
+};
+
+std::vector<double> arguments(const std::string& spec, const std::string& kind, std::size_t count) {
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos)
+    throw std::invalid_argument("noise '" + spec + "': " + kind + " needs " + std::to_string(count) +
+                                " value(s) after ':'");
+  const auto values = parse_doubles(spec.substr(colon + 1), "noise '" + spec + "'");
+  if (values.size() != count)
+    throw std::invalid_argument("noise '" + spec + "': " + kind + " takes " + std::to_string(count) +
+                                " value(s), got " + std::to_string(values.size()));
+  return values;
+}
+
+}  // namespace
+
+double counter_uniform(std::uint64_t seed, std::uint64_t k, std::uint64_t i) {
+  // The top 53 bits give a double in [0, 1) with every value equally likely.
+  return static_cast<double>(counter_bits(seed, k, i) >> 11) * 0x1.0p-53;
+}
+
+double counter_normal(std::uint64_t seed, std::uint64_t k, std::uint64_t i) {
+  // Box–Muller on two independent counter draws; 1 − u keeps the log finite.
+  const double u1 = 1.0 - counter_uniform(seed, 2 * k, i);
+  const double u2 = counter_uniform(seed, 2 * k + 1, i);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+}
+
+std::unique_ptr<Disturbance> make_zero_disturbance() { return std::make_unique<Zero>(); }
+std::unique_ptr<Disturbance> make_constant_disturbance(double c) {
+  return std::make_unique<Constant>(c);
+}
+std::unique_ptr<Disturbance> make_linear_disturbance(double lambda, double v) {
+  return std::make_unique<Linear>(lambda, v);
+}
+std::unique_ptr<Disturbance> make_uniform_disturbance(double center, double half_width,
+                                                      std::uint64_t seed) {
+  if (!(half_width >= 0.0)) throw std::invalid_argument("uniform noise: half-width must be >= 0");
+  return std::make_unique<Uniform>(center, half_width, seed);
+}
+std::unique_ptr<Disturbance> make_gaussian_disturbance(double mean, double sigma,
+                                                       std::uint64_t seed) {
+  if (!(sigma >= 0.0)) throw std::invalid_argument("gaussian noise: sigma must be >= 0");
+  return std::make_unique<Gaussian>(mean, sigma, seed);
+}
+std::unique_ptr<Disturbance> make_harmonic_disturbance(double amplitude, double frequency) {
+  return std::make_unique<Harmonic>(amplitude, frequency);
+}
+std::unique_ptr<Disturbance> make_sum_disturbance(std::vector<std::unique_ptr<Disturbance>> terms) {
+  return std::make_unique<Sum>(std::move(terms));
+}
+
+std::unique_ptr<Disturbance> parse_disturbance(const std::string& spec, std::uint64_t seed,
+                                               int index) {
+  const std::string kind = spec.substr(0, spec.find(':'));
+  // Each random term of a sum gets its own stream.
+  const std::uint64_t term_seed = seed + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(index);
+  if (kind == "zero") {
+    if (spec != "zero") throw std::invalid_argument("noise '" + spec + "': zero takes no values");
+    return make_zero_disturbance();
+  }
+  if (kind == "constant") return make_constant_disturbance(arguments(spec, kind, 1)[0]);
+  if (kind == "linear") {
+    const auto a = arguments(spec, kind, 2);
+    return make_linear_disturbance(a[0], a[1]);
+  }
+  if (kind == "uniform") {
+    const auto a = arguments(spec, kind, 2);
+    if (a[1] < 0) throw std::invalid_argument("noise '" + spec + "': half-width must be >= 0");
+    return make_uniform_disturbance(a[0], a[1], term_seed);
+  }
+  if (kind == "gaussian") {
+    const auto a = arguments(spec, kind, 2);
+    if (a[1] < 0) throw std::invalid_argument("noise '" + spec + "': sigma must be >= 0");
+    return make_gaussian_disturbance(a[0], a[1], term_seed);
+  }
+  if (kind == "harmonic") {
+    const auto a = arguments(spec, kind, 2);
+    return make_harmonic_disturbance(a[0], a[1]);
+  }
+  throw std::invalid_argument("noise '" + spec +
+                              "': unknown kind (known: zero, constant, linear, uniform, gaussian, "
+                              "harmonic)");
+}
+
+std::unique_ptr<Disturbance> parse_disturbances(const std::vector<std::string>& specs,
+                                                std::uint64_t seed) {
+  if (specs.size() == 1) return parse_disturbance(specs[0], seed, 0);
+  std::vector<std::unique_ptr<Disturbance>> terms;
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    terms.push_back(parse_disturbance(specs[i], seed, static_cast<int>(i)));
+  return make_sum_disturbance(std::move(terms));
+}
+
+}  // namespace tvsolve

@@ -1,0 +1,29 @@
+#include "tvsolve/problem.hpp"
+
+#include <stdexcept>
+
+namespace tvsolve {
+
+Eigen::SparseMatrix<double> Problem::jacobian_pattern() const {
+  throw std::logic_error("problem '" + name() + "' has a dense Jacobian: it announces no pattern");
+}
+
+Eigen::VectorXd Problem::default_initial_state() const { return Eigen::VectorXd::Zero(cols()); }
+
+Eigen::VectorXd Problem::exact_solution(double /*t*/) const {
+  throw std::logic_error("problem '" + name() + "' does not know its exact solution");
+}
+
+void prepare_evaluation(const Problem& problem, Evaluation& eval) {
+  const int m = problem.rows(), n = problem.cols();
+  eval.f.setZero(m);
+  eval.f_t.setZero(m);
+  if (problem.storage() == JacobianStorage::Dense) {
+    eval.J_f_x.setZero(m, n);
+  } else {
+    eval.J_f_x_sparse = problem.jacobian_pattern();
+  }
+  eval.workspace = problem.make_workspace();
+}
+
+}  // namespace tvsolve

@@ -1,0 +1,50 @@
+#include "tvsolve/pseudo_inverse.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace tvsolve {
+
+namespace {
+
+bool explain(std::string* why, const std::string& field, const std::string& rule, double value) {
+  if (why) {
+    std::ostringstream text;
+    text << "PseudoInverseOptions::" << field << " must be " << rule << ", got " << value;
+    *why = text.str();
+  }
+  return false;
+}
+
+}  // namespace
+
+bool PseudoInverseOptions::IsValid(std::string* why) const {
+  // Written so that NaN fails every test.
+  if (!(rank_tolerance < 1.0))
+    return explain(why, "rank_tolerance", "negative (the default) or in [0, 1)", rank_tolerance);
+  if (!(damping >= 0.0 && std::isfinite(damping)))
+    return explain(why, "damping", "finite and >= 0", damping);
+  if (!(max_condition > 1.0)) return explain(why, "max_condition", "> 1", max_condition);
+  return true;
+}
+
+const char* to_string(FactorStatus status) {
+  switch (status) {
+    case FactorStatus::Ok: return "ok";
+    case FactorStatus::NotFactorized: return "not factorized";
+    case FactorStatus::Singular: return "singular";
+    case FactorStatus::NonFinite: return "non-finite";
+    case FactorStatus::Unsupported: return "unsupported";
+  }
+  return "unknown";
+}
+
+void PseudoInverse::analyze(const Eigen::SparseMatrix<double>& /*pattern*/) {}
+
+FactorStatus PseudoInverse::factorize(const Eigen::SparseMatrix<double>& /*J*/) {
+  status_ = FactorStatus::Unsupported;
+  message_ = name() + " is a dense backend: it cannot factorize a sparse Jacobian";
+  return status_;
+}
+
+}  // namespace tvsolve

@@ -1,0 +1,13 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# One executable; each test_*.cpp adds its cases. Tests that need an optional
+# oracle (KDL) add their own sources below.
+file(GLOB TVSOLVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(tvsolve_tests main.cpp ${TVSOLVE_TEST_SOURCES})
+target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tvsolve_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
+target_compile_definitions(tvsolve_tests PRIVATE
+  TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>")
+add_dependencies(tvsolve_tests tvsolve_cli)
+catch_discover_tests(tvsolve_tests)

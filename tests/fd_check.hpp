@@ -1,0 +1,76 @@
+// Finite-difference checks of a Problem's J_f_x and f_t, and the one macro
+// that instantiates them for a plugin (manif's lesson: one macro, every plugin).
+#pragma once
+
+#include "tvsolve/problem.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <functional>
+#include <memory>
+#include <random>
+
+namespace tvsolve_test {
+
+// Largest |analytic − central difference| of J_f_x and f_t at (x, t), each
+// relative to max(1, |analytic entries|).
+struct DerivativeErrors {
+  double jacobian = 0.0;
+  double time_derivative = 0.0;
+};
+
+inline DerivativeErrors derivative_errors(const tvsolve::Problem& problem, const Eigen::VectorXd& x,
+                                          double t, double h = 1e-6) {
+  using namespace tvsolve;
+  Evaluation eval, probe;
+  prepare_evaluation(problem, eval);
+  prepare_evaluation(problem, probe);
+  EvalRequest all;
+  all.jacobian = true;
+  all.time_derivative = true;
+  problem.evaluate(x, t, all, eval);
+  Eigen::MatrixXd J = problem.storage() == JacobianStorage::Dense
+                          ? eval.J_f_x
+                          : Eigen::MatrixXd(eval.J_f_x_sparse);
+  const EvalRequest f_only;
+  Eigen::MatrixXd J_fd(problem.rows(), problem.cols());
+  for (int j = 0; j < problem.cols(); ++j) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    problem.evaluate(xp, t, f_only, probe);
+    Eigen::VectorXd fp = probe.f;
+    problem.evaluate(xm, t, f_only, probe);
+    J_fd.col(j) = (fp - probe.f) / (2 * h);
+  }
+  problem.evaluate(x, t + h, f_only, probe);
+  Eigen::VectorXd fp = probe.f;
+  problem.evaluate(x, t - h, f_only, probe);
+  Eigen::VectorXd ft_fd = (fp - probe.f) / (2 * h);
+  DerivativeErrors out;
+  out.jacobian = (J - J_fd).cwiseAbs().maxCoeff() / std::max(1.0, J.cwiseAbs().maxCoeff());
+  out.time_derivative =
+      (eval.f_t - ft_fd).cwiseAbs().maxCoeff() / std::max(1.0, eval.f_t.cwiseAbs().maxCoeff());
+  return out;
+}
+
+}  // namespace tvsolve_test
+
+// TVSOLVE_FD_CHECK(name, make_problem, make_state): checks J_f_x and f_t of the
+// problem made by `make_problem()` (a std::unique_ptr<tvsolve::Problem>) against
+// central differences at 50 points (x, t), x from `make_state(rng, problem)`
+// and t uniform in [0, 10).
+#define TVSOLVE_FD_CHECK(NAME, MAKE_PROBLEM, MAKE_STATE)                                   \
+  TEST_CASE("finite-difference J_f_x and f_t: " NAME, "[fd][problem]") {                 \
+    std::unique_ptr<tvsolve::Problem> problem = (MAKE_PROBLEM)();                         \
+    std::mt19937_64 rng(12345);                                                           \
+    std::uniform_real_distribution<double> time(0.0, 10.0);                               \
+    for (int trial = 0; trial < 50; ++trial) {                                            \
+      const Eigen::VectorXd x = (MAKE_STATE)(rng, *problem);                              \
+      const double t = time(rng);                                                         \
+      const auto err = tvsolve_test::derivative_errors(*problem, x, t);                   \
+      INFO("trial " << trial << " at t = " << t);                                         \
+      CHECK(err.jacobian < 1e-6);                                                         \
+      CHECK(err.time_derivative < 1e-6);                                                  \
+    }                                                                                     \
+  }
