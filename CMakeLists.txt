@@ -32,6 +32,9 @@ add_executable(tvsolve_cli)
 set_target_properties(tvsolve_cli PROPERTIES OUTPUT_NAME tvsolve)
 add_subdirectory(src/cli)
 target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" TVSOLVE_BUILD_TYPE_UPPER)
+target_compile_definitions(tvsolve_cli PRIVATE
+  TVSOLVE_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${TVSOLVE_BUILD_TYPE_UPPER}}")
 
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()

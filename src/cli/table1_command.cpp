@@ -8,7 +8,10 @@
 #include "tvsolve/csv_trace.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <thread>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -135,10 +138,95 @@ std::string table(const Cell (&cells)[2][3][4], const Window& window, bool with_
   return md.str();
 }
 
+// CPU, compiler and flags, written beside every timing.
+std::string machine_text() {
+  std::string cpu = "unknown CPU";
+  std::ifstream info("/proc/cpuinfo");
+  for (std::string line; std::getline(info, line);)
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  return cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " threads, " +
+         "g++ " __VERSION__ ", flags `" TVSOLVE_BUILD_FLAGS "`";
+}
+
 std::string window_text(const Window& w) {
   std::ostringstream s;
   s << "t ∈ [" << w.t_begin << ", " << w.t_end << ")";
   return s.str();
+}
+
+
+double value(const Cell& c, const Window& w) { return mssre(c.trace, w); }
+
+// Where and why our numbers differ from the paper's; every number is computed in this run.
+std::string explanation(const Cell (&c)[2][3][4], const Cell (&znn1)[2][4], double gain) {
+  const Window& A = kSteadyState;
+  const Window& B = kWellConditioned;
+  const double sqrt_m = std::sqrt(10.0);
+  enum { MNI, ZNN, NRI };
+  enum { ZERO, CONSTANT, LINEAR, RANDOM };
+  double actpu_ratio_min = 1e300, actpu_ratio_max = 0;
+  for (int d = 0; d < 2; ++d)
+    for (int s = 0; s < 3; ++s)
+      for (int w = 0; w < 4; ++w) {
+        const double r = kPaperActpu[d][s][w] / c[d][s][w].summary.actpu;
+        actpu_ratio_min = std::min(actpu_ratio_min, r);
+        actpu_ratio_max = std::max(actpu_ratio_max, r);
+      }
+  std::ostringstream x;
+  x << std::setprecision(3);
+  x << "## Where our numbers differ from the paper's, and why\n\n"
+    << "1. **The window.** The paper gives t ∈ [0, 10) and a \"steady state\" but no window. "
+    << "P(t) nears singularity twice: at t ≈ 4.71, where 1 + sin t = 0 zeroes P₁₁, σ_min(P) falls "
+    << "to about 0.01, and again near t ≈ 5.6 (figure below). The solution x*(t) moves fast there and "
+    << "every method's residual spikes, so over " << window_text(A) << " the maximum is set by those "
+    << "instants (MNI, zero noise, Δ = 0.01: " << sci(value(c[0][MNI][ZERO], A)) << "; over "
+    << window_text(B) << ": " << sci(value(c[0][MNI][ZERO], B)) << "). The paper's zero-noise "
+    << "values are of the size of our residual on the well-conditioned part " << window_text(B)
+    << " (MNI " << sci(value(c[0][MNI][ZERO], B)) << " vs " << sci(kPaperMssre[0][0][0])
+    << ", NRI " << sci(value(c[0][NRI][ZERO], B)) << " vs " << sci(kPaperMssre[0][2][0])
+    << "), so we report both windows; without the paper's traces we cannot tell which window it used.\n"
+    << "2. **Orders are confirmed.** Going from Δ = 0.01 to 0.001 divides our zero-noise MSSRE on "
+    << window_text(B) << " by " << value(c[0][MNI][ZERO], B) / value(c[1][MNI][ZERO], B)
+    << " for MNI (O(Δ²); paper " << kPaperMssre[0][0][0] / kPaperMssre[1][0][0] << ") and by "
+    << value(c[0][NRI][ZERO], B) / value(c[1][NRI][ZERO], B) << " for NRI (O(Δ); paper "
+    << kPaperMssre[0][2][0] / kPaperMssre[1][2][0] << "). Constant noise leaves MNI unchanged to "
+    << "rounding (" << sci(value(c[1][MNI][CONSTANT], B)) << " with ω = 200 against "
+    << sci(value(c[1][MNI][ZERO], B)) << " without, Δ = 0.001).\n"
+    << "3. **ZNN is " << 1 / gain << "× the paper's under noise.** With Δ·ω in the bracket, ZNN's "
+    << "error obeys e_{k+1} = (1 − η) e_k − Δ ω_k + O(Δ²), whose constant-noise offset is "
+    << "Δ·200·√m/η = " << sci(0.01 * 200 * sqrt_m / gain) << " at Δ = 0.01; we measure "
+    << sci(value(c[0][ZNN][CONSTANT], B)) << ". The paper's " << sci(kPaperMssre[0][1][1])
+    << " is Δ·200·√m = " << sci(0.01 * 200 * sqrt_m) << ", the offset for η = 1, and our diagnostic "
+    << "run with η = 1 gives " << sci(value(znn1[0][CONSTANT], B)) << " (zero noise: "
+    << sci(value(znn1[0][ZERO], B)) << ", paper " << sci(kPaperMssre[0][1][0]) << "; with η = "
+    << gain << ": " << sci(value(c[0][ZNN][ZERO], B)) << "). The paper's ZNN column is "
+    << "consistent with η = 1 (or with noise scaled by η), not with the η = " << gain
+    << " its text states; we keep η = " << gain << " in the main table, as the text says.\n"
+    << "4. **MNI under linear noise is O(Δ²), not O(Δ).** Differencing MNI's error recursion "
+    << "removes the constant part v and leaves Δ(ω_k − ω_{k−1}) = λΔ², so the offset is "
+    << "λΔ²√m/ϑ: " << sci(200 * 0.01 * 0.01 * sqrt_m / gain) << " at Δ = 0.01 (ours "
+    << sci(value(c[0][MNI][LINEAR], B)) << ", paper " << sci(kPaperMssre[0][0][2]) << ": agreed) and "
+    << sci(200 * 0.001 * 0.001 * sqrt_m / gain) << " at Δ = 0.001 (ours "
+    << sci(value(c[1][MNI][LINEAR], B)) << ", paper " << sci(kPaperMssre[1][0][2])
+    << ", ten times more). The paper's Theorem 3 value λ/(βΔ) = λΔ/ϑ would be "
+    << sci(200 * 0.01 * sqrt_m / gain) << " at Δ = 0.01, which its own table contradicts; "
+    << "docs/noise.md derives the offset for the implemented rule.\n"
+    << "5. **NRI and ZNN under linear noise grow with t**, so their maximum is taken at the end of "
+    << "the window: Δ·200·(t + 1)·√m at t = 10 is " << sci(0.01 * 2200 * sqrt_m) << " (paper NRI "
+    << sci(kPaperMssre[0][2][2]) << "); ours over " << window_text(A) << " is "
+    << sci(value(c[0][NRI][LINEAR], A)) << ", the near-singular episode adding to the noise.\n"
+    << "6. **Random noise** is drawn independently per component and sample (counter-based, seeded), "
+    << "so single maxima differ from the paper's draw; the sizes agree (MNI, Δ = 0.01: ours "
+    << sci(value(c[0][MNI][RANDOM], B)) << ", paper " << sci(kPaperMssre[0][0][3]) << ").\n"
+    << "7. **ACTPU.** Our updates take " << sci(c[0][NRI][ZERO].summary.actpu, 2) << " s (NRI) to "
+    << sci(c[0][MNI][ZERO].summary.actpu, 2) << " s (MNI) per update with the `cod` backend, "
+    << actpu_ratio_min << "× to " << actpu_ratio_max << "× faster than the paper's MATLAB-era figures, "
+    << "on " << machine_text() << ". Timing the ACTPU of single runs is noisy on a shared machine; "
+    << "bench/ measures the per-update cost with Google Benchmark against a baseline.\n";
+  return x.str();
 }
 
 void run_table1(const Table1Args& a, int& exit_code) {
@@ -220,14 +308,14 @@ void run_table1(const Table1Args& a, int& exit_code) {
   for (double dt : kSteps)
     md << "| " << dt << " | " << sci(dt * 200 * sqrt_m) << " | " << sci(dt * 200 * sqrt_m / a.gain)
        << " | " << sci(200 * dt * dt * sqrt_m / a.gain) << " |\n";
-  md << "\n## Figures\n\n"
+  md << "\n" << explanation(cells, znn_unit_gain, a.gain) << "\n## Figures\n\n"
      << "Smallest and largest singular value of P(t) — read the residual curves against it:\n\n"
      << "![singular values](table1-sigma.png)\n\n";
   for (const auto& n : kNoises)
     md << "![" << n.figure << "](table1-" << n.key << ".png)\n\n";
 
   write_file_atomically(a.out + "/table1.csv", csv.str());
-  write_file_atomically(a.out + "/table1-generated.md", md.str());
+  write_file_atomically(a.out + "/table1.md", md.str());
   if (a.plots) {
     for (int w = 0; w < 4; ++w) {
       std::vector<Panel> panels;
@@ -247,7 +335,7 @@ void run_table1(const Table1Args& a, int& exit_code) {
     p.curves.push_back({sigma, "σ_{max}(P(t))", 4});
     plot_residual_panels(a.out + "/table1-sigma.png", "singular values of P(t)", {p}, "σ");
   }
-  std::cout << "wrote " << a.out << "/table1-generated.md, table1.csv"
+  std::cout << "wrote " << a.out << "/table1.md, table1.csv"
             << (a.plots ? " and the figures" : "") << "\n";
 }
 

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian packages tvsolve needs. Idempotent; run as root (or with sudo).
+set -euo pipefail
+packages=(
+  cmake g++ make
+  libeigen3-dev libsuitesparse-dev libceres-dev libnlopt-cxx-dev libomp-dev
+  libbenchmark-dev catch2 libcli11-dev gnuplot-nox liborocos-kdl-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -q
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
