@@ -1,1 +1,6 @@
 add_subdirectory(paper_linear)
+add_subdirectory(serial_chain)
+add_subdirectory(paths)
+add_subdirectory(tracking)
+add_subdirectory(stewart)
+target_sources(tvsolve PRIVATE register_robots.cpp)

@@ -7,6 +7,10 @@ file(GLOB TVSOLVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 add_executable(tvsolve_tests main.cpp ${TVSOLVE_TEST_SOURCES})
 target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvsolve_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
+# Orocos KDL is the oracle of test_kdl_oracle.cpp, and a test-only dependency.
+find_package(orocos_kdl REQUIRED)
+target_include_directories(tvsolve_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(tvsolve_tests PRIVATE ${orocos_kdl_LIBRARIES})
 target_compile_definitions(tvsolve_tests PRIVATE
   TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>")
 add_dependencies(tvsolve_tests tvsolve_cli)

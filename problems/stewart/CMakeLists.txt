@@ -1,0 +1,5 @@
+target_sources(tvsolve PRIVATE
+  platform.cpp
+  forward_kinematics.cpp
+  held_orientation.cpp
+  tracking.cpp)

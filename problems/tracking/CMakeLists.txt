@@ -1,0 +1,1 @@
+target_sources(tvsolve PRIVATE position_tracking.cpp)
