@@ -1,7 +1,7 @@
 // The default backend: Eigen's complete orthogonal decomposition
 //   J P = Q [T 0; 0 0] Z,  T upper triangular rank × rank,
-// so J⁺ r = P Zᵀ [T⁻¹ (Qᵀ r)_top; 0]. Rank-revealing (column-pivoted QR),
-// backward stable, about twice the cost of a QR.
+// so J⁺ r = P Zᵀ [T⁻¹ (Qᵀ r)_top; 0]. Rank-revealing (column-pivoted QR) and
+// backward stable; Z adds little to the QR unless J is wide or rank-deficient.
 #include "tvsolve/backends/dense.hpp"
 
 #include "dense_backend.hpp"
@@ -25,46 +25,51 @@ class CodPseudoInverse final : public detail::DenseBackend {
     return FactorStatus::Ok;
   }
 
-  // Eigen's cod.solve() allocates four temporaries per call; the same steps
-  // on member buffers keep a real-time step loop free of heap allocation.
+  // Eigen's cod.solve() allocates temporaries on every call (its Householder
+  // products allocate per reflector for a vector); the same steps on member
+  // buffers keep a real-time step loop free of heap allocation.
   void solve_factorized(const Eigen::Ref<const Eigen::VectorXd>& r,
                         Eigen::Ref<Eigen::VectorXd> dx) override {
     const Eigen::Index rank = rank_;
+    const Eigen::Index rows = r.size();
     const Eigen::Index cols = dx.size();
+    const Eigen::MatrixXd& qtz = cod_.matrixQTZ();
 
+    // Qᵀ r: Q = H₀ ⋯ H_{rank−1}, reflector k stored below the diagonal of
+    // column k. The later reflectors do not touch the top `rank` entries.
     q_transpose_r_ = r;
-    cod_.householderQ().setLength(rank).transpose().applyThisOnTheLeft(q_transpose_r_, workspace_);
+    for (Eigen::Index k = 0; k < rank; ++k)
+      reflect(q_transpose_r_(k), q_transpose_r_.tail(rows - k - 1), qtz.col(k).tail(rows - k - 1),
+              cod_.hCoeffs()(k));
 
     permuted_dx_.resize(cols);
     permuted_dx_.head(rank) = q_transpose_r_.head(rank);
     cod_.matrixT().topLeftCorner(rank, rank).triangularView<Eigen::Upper>().solveInPlace(
         permuted_dx_.head(rank));
     permuted_dx_.tail(cols - rank).setZero();
-    if (rank < cols) apply_z_transpose(permuted_dx_);
+
+    // Zᵀ: Z = Z₀ ⋯ Z_{rank−1}; Z_k acts on entry k and the trailing
+    // cols − rank entries, its essential part stored in row k right of
+    // column rank (Eigen's applyZAdjointOnTheLeftInPlace, for one vector).
+    if (rank < cols)
+      for (Eigen::Index k = 0; k < rank; ++k)
+        reflect(permuted_dx_(k), permuted_dx_.tail(cols - rank),
+                qtz.row(k).tail(cols - rank).transpose(), cod_.zCoeffs()(k));
 
     dx.noalias() = cod_.colsPermutation() * permuted_dx_;
   }
 
-  // y ← Zᵀ y. Z is the product of `rank` Householder reflectors; reflector k
-  // acts on entry k and the trailing cols − rank entries, its essential part
-  // stored in row k of matrixQTZ() right of column rank (Eigen's layout,
-  // CompleteOrthogonalDecomposition::applyZAdjointOnTheLeftInPlace).
-  void apply_z_transpose(Eigen::VectorXd& y) const {
-    const Eigen::Index rank = rank_;
-    const Eigen::Index tail = y.size() - rank;
-    for (Eigen::Index k = 0; k < rank; ++k) {
-      const auto essential = cod_.matrixQTZ().row(k).tail(tail).transpose();
-      const double tau = cod_.zCoeffs()(k);
-      const double w = y(k) + essential.dot(y.tail(tail));
-      y(k) -= tau * w;
-      y.tail(tail) -= (tau * w) * essential;
-    }
+  // [head; tail] ← (I − τ v vᵀ) [head; tail] with v = [1; essential].
+  template <class Tail, class Essential>
+  static void reflect(double& head, Tail tail, const Essential& essential, double tau) {
+    const double w = head + essential.dot(tail);
+    head -= tau * w;
+    tail -= (tau * w) * essential;
   }
 
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_;
   Eigen::VectorXd q_transpose_r_;
   Eigen::VectorXd permuted_dx_;
-  Eigen::VectorXd workspace_;
 };
 
 }  // namespace

@@ -2,13 +2,15 @@
 //   dx = Jᵀ (J Jᵀ + λ² I)⁻¹ r  (m ≤ n),   dx = (Jᵀ J + λ² I)⁻¹ Jᵀ r  (m > n),
 // the same vector, minimizing ‖J dx − r‖² + λ² ‖dx‖². Not J⁺ r: directions with
 // σ ≲ λ are damped instead of amplified, which keeps steps bounded near
-// singular configurations. One Cholesky of the shifted normal matrix.
+// singular configurations. A Cholesky of the shifted normal matrix gives the
+// step (normal_equations.hpp); one of the unshifted matrix, the rank.
 #include "tvsolve/backends/dense.hpp"
 
 #include "dense_backend.hpp"
 #include "normal_equations.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -38,22 +40,33 @@ class DampedPseudoInverse final : public detail::DenseBackend {
     return FactorStatus::Ok;
   }
 
-  // The damping hides the rank, so it is read from the undamped normal matrix
-  // G = J Jᵀ (or Jᵀ J) with a pivoted Cholesky (Eigen's LDLT pivots on the
-  // largest remaining diagonal, which reveals the rank of a semidefinite G):
-  // pivots dᵢ ≈ σᵢ², counted when above max(τ², max(m,n)·eps) · max dᵢ. The
-  // floor is LAPACK dpstrf's rule; it means G resolves singular values only
-  // down to about √(max(m,n)·eps) · σ_max (≈ 5e-8 σ_max for 10 × 11).
+  // The damping hides the rank, so it is read from the undamped G = J Jᵀ (or
+  // Jᵀ J), whose eigenvalues are σᵢ²: σᵢ counts when
+  // σᵢ² > max(τ², (m + n)·eps) · σ_max². The floor is the rounding error of
+  // forming G and of the eigensolver, so G resolves singular values only down
+  // to about √((m + n)·eps) · σ_max (7e-8 σ_max for 10 × 11). A pivoted
+  // Cholesky of G does not reveal the rank reliably (on exactly rank-deficient
+  // J its first "zero" pivot reached 1e6 times that floor).
+  //
+  // The eigenvalues cost about as much as a cod, so a Cholesky of G and its
+  // condition estimate go first: when the estimate of cond(J) is 100 times
+  // below 1 / √threshold, J has full rank beyond doubt and no eigenvalue is
+  // needed.
   int rank_of_normal_matrix(const Eigen::MatrixXd& J) {
-    pivoted_.compute(normal_equations_.normal());
-    const auto pivots = pivoted_.vectorD();
-    const double largest = pivots.maxCoeff();
-    if (!(largest > 0.0)) return 0;
     const double tau = relative_rank_threshold();
-    const double floor = static_cast<double>(std::max(J.rows(), J.cols())) *
-                         std::numeric_limits<double>::epsilon();
-    const double threshold = std::max(tau * tau, floor) * largest;
-    return static_cast<int>((pivots.array() > threshold).count());
+    const double rounding_floor =
+        static_cast<double>(J.rows() + J.cols()) * std::numeric_limits<double>::epsilon();
+    const double squared_threshold = std::max(tau * tau, rounding_floor);
+    const auto size = static_cast<int>(normal_equations_.normal().rows());
+    if (normal_equations_.factor(0.0) &&
+        100.0 * normal_equations_.condition_estimate() < 1.0 / std::sqrt(squared_threshold))
+      return size;
+
+    eigensolver_.compute(normal_equations_.normal(), Eigen::EigenvaluesOnly);
+    const Eigen::VectorXd& eigenvalues = eigensolver_.eigenvalues();  // ascending
+    const double largest = eigenvalues(size - 1);
+    if (!(largest > 0.0)) return 0;
+    return static_cast<int>((eigenvalues.array() > squared_threshold * largest).count());
   }
 
   void solve_factorized(const Eigen::Ref<const Eigen::VectorXd>& r,
@@ -62,7 +75,7 @@ class DampedPseudoInverse final : public detail::DenseBackend {
   }
 
   detail::NormalEquations normal_equations_;
-  Eigen::LDLT<Eigen::MatrixXd> pivoted_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigensolver_;
 };
 
 }  // namespace

@@ -24,16 +24,12 @@ class NormalCholeskyPseudoInverse final : public detail::DenseBackend {
   FactorStatus factorize_finite(const Eigen::MatrixXd& J) override {
     normal_equations_.form(J);
     if (normal_equations_.factor(0.0)) {
-      // L Lᵀ = J Jᵀ (or Jᵀ J) gives σ(L) = σ(J); the diagonal of a triangular
-      // L holds its eigenvalues, which lie in [σ_min(L), σ_max(L)]. So
-      // max|Lᵢᵢ| / min|Lᵢᵢ| is a lower bound on cond(J), free to compute.
-      const auto diagonal = normal_equations_.llt().matrixLLT().diagonal().cwiseAbs();
-      const double estimate = diagonal.maxCoeff() / diagonal.minCoeff();
+      const double estimate = normal_equations_.condition_estimate();
       // Above 1 / rank threshold J would not have full numerical rank.
       const double limit = std::min(options_.max_condition, 1.0 / relative_rank_threshold());
       if (estimate <= limit) {
         use_fallback_ = false;
-        rank_ = static_cast<int>(diagonal.size());
+        rank_ = static_cast<int>(normal_equations_.normal().rows());
         return FactorStatus::Ok;
       }
       char text[160];
