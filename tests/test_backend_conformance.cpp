@@ -270,12 +270,12 @@ TEST_CASE("backends: cholesky keeps its fast path only while J is well condition
   CHECK(backend->message().empty());
 
   // cond 1e7: J Jᵀ (cond 1e14) still factors, and its diagonal gives the
-  // estimate that exceeds max_condition = 1e6.
+  // estimate that exceeds max_condition = 1e4.
   const VectorXd spread = (VectorXd(3) << 1.0, 1e-3, 1e-7).finished();
   check_solve(*backend, with_singular_values(3, 6, spread, rng), 3, rng, 1e-6);
   INFO(backend->message());
   CHECK(backend->message().find("ill-conditioned (estimated cond") != std::string::npos);
-  CHECK(backend->message().find("> 1e+06), used cod") != std::string::npos);
+  CHECK(backend->message().find("> 1e+04), used cod") != std::string::npos);
 
   // Rank-deficient: the factorization fails or reveals a huge condition.
   check_solve(*backend, rank_deficient(8, 10, 5, rng), 5, rng);

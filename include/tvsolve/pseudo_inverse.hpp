@@ -21,7 +21,7 @@ struct PseudoInverseOptions {
   double damping = 1e-3;
   // Normal-equations Cholesky only: above this estimated condition number of
   // J (not of J Jᵀ) the fast path hands over to the default backend.
-  double max_condition = 1e6;
+  double max_condition = 1e4;
   bool IsValid(std::string* why) const;
 };
 
