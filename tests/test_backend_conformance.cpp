@@ -275,7 +275,7 @@ TEST_CASE("backends: cholesky keeps its fast path only while J is well condition
   check_solve(*backend, with_singular_values(3, 6, spread, rng), 3, rng, 1e-6);
   INFO(backend->message());
   CHECK(backend->message().find("ill-conditioned (estimated cond") != std::string::npos);
-  CHECK(backend->message().find("> 1e+04), used cod") != std::string::npos);
+  CHECK(backend->message().find("> 10000), used cod") != std::string::npos);
 
   // Rank-deficient: the factorization fails or reveals a huge condition.
   check_solve(*backend, rank_deficient(8, 10, 5, rng), 5, rng);
