@@ -1,4 +1,6 @@
 add_subdirectory(paper_linear)
+add_subdirectory(random_smooth)
+add_subdirectory(rotation2x2)
 add_subdirectory(serial_chain)
 add_subdirectory(paths)
 add_subdirectory(tracking)

@@ -1,28 +1,14 @@
 // The command-line tool as a script would use it.
-#include <catch2/catch.hpp>
+#include "cli_runner.hpp"
 
-#include <array>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 namespace {
 
-struct Output {
-  int code;
-  std::string text;
-};
-
-Output tvsolve(const std::string& args) {
-  const std::string command = std::string(TVSOLVE_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string text;
-  std::array<char, 512> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) text += buffer.data();
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), text};
-}
+using tvsolve_test::run_cli;
 
 std::size_t count_lines(const std::string& path) {
   std::ifstream in(path);
@@ -35,7 +21,7 @@ std::size_t count_lines(const std::string& path) {
 
 TEST_CASE("tvsolve run prints a summary and writes the trace", "[cli]") {
   const std::string trace = "cli_trace.csv";
-  const Output out = tvsolve("run --problem paper-linear --m 10 --n 11 --stepper mni --theta 0.25 "
+  const auto out = run_cli("run --problem paper-linear --m 10 --n 11 --stepper mni --theta 0.25 "
                              "--dt 0.01 --tf 2 --noise constant:200 --noise uniform:0,1 --seed 3 "
                              "--window 1,2 --trace " + trace);
   CHECK(out.code == 0);
@@ -59,7 +45,7 @@ TEST_CASE("bad input gives one clear line and exit code 2", "[cli][bad-input]") 
            {"run --problem paper-linear --m 0", "m = 0"},
            {"run --window 3,1", "is empty"}}) {
     INFO(args);
-    const Output out = tvsolve(args);
+    const auto out = run_cli(args);
     CHECK(out.code == 2);
     CHECK_THAT(out.text, Catch::Contains(message));
     CHECK(std::count(out.text.begin(), out.text.end(), '\n') == 1);
@@ -68,7 +54,7 @@ TEST_CASE("bad input gives one clear line and exit code 2", "[cli][bad-input]") 
 
 TEST_CASE("a diverging run exits with its status and keeps a complete trace", "[cli]") {
   const std::string trace = "cli_diverged.csv";
-  const Output out = tvsolve("run --stepper nri --injection raw --noise linear:1e12,0 --trace " + trace);
+  const auto out = run_cli("run --stepper nri --injection raw --noise linear:1e12,0 --trace " + trace);
   CHECK(out.code == 3);
   CHECK_THAT(out.text, Catch::Contains("diverged"));
   CHECK(count_lines(trace) >= 2);

@@ -23,6 +23,7 @@ PseudoInverseOptions pseudo_inverse_options_from(const Config& config);
 void register_dense_backends(Registry<PseudoInverse>& registry);
 void register_builtin_steppers(Registry<Stepper>& registry);
 void register_paper_linear(Registry<Problem>& registry);
+void register_property_problems(Registry<Problem>& registry);  // problems/random_smooth, rotation2x2
 void register_robot_problems(Registry<Problem>& registry);  // problems/serial_chain, stewart, tracking
 
 }  // namespace tvsolve

@@ -1,1 +1,1 @@
-target_sources(tvsolve PRIVATE position_tracking.cpp)
+target_sources(tvsolve PRIVATE position_tracking.cpp velocity_tracking.cpp)

@@ -3,5 +3,14 @@ target_sources(tvsolve_cli PRIVATE
   files.cpp
   gnuplot.cpp
   list_command.cpp
+  machine.cpp
+  panda_clover_command.cpp
+  puma560_command.cpp
+  reproduce_tracking.cpp
   run_command.cpp
+  serial_butterfly_command.cpp
+  stewart_command.cpp
+  study_noise.cpp
+  study_order.cpp
+  study_report.cpp
   table1_command.cpp)

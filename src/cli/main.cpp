@@ -13,6 +13,14 @@ int main(int argc, char** argv) {
   CLI::App* reproduce = app.add_subcommand("reproduce", "reproduce an experiment of the seed papers");
   reproduce->require_subcommand(1);
   add_table1_command(*reproduce, exit_code);
+  add_puma560_command(*reproduce);
+  add_panda_clover_command(*reproduce);
+  add_serial_butterfly_command(*reproduce);
+  add_stewart_command(*reproduce);
+  CLI::App* study = app.add_subcommand("study", "measure a property of the steppers: order, noise");
+  study->require_subcommand(1);
+  add_study_order_command(*study, exit_code);
+  add_study_noise_command(*study, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

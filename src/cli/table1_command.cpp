@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "files.hpp"
 #include "gnuplot.hpp"
+#include "machine.hpp"
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/csv_trace.hpp"
@@ -10,8 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <thread>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -136,19 +135,6 @@ std::string table(const Cell (&cells)[2][3][4], const Window& window, bool with_
       md << "\n";
     }
   return md.str();
-}
-
-// CPU, compiler and flags, written beside every timing.
-std::string machine_text() {
-  std::string cpu = "unknown CPU";
-  std::ifstream info("/proc/cpuinfo");
-  for (std::string line; std::getline(info, line);)
-    if (line.rfind("model name", 0) == 0) {
-      cpu = line.substr(line.find(':') + 2);
-      break;
-    }
-  return cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " threads, " +
-         "g++ " __VERSION__ ", flags `" TVSOLVE_BUILD_FLAGS "`";
 }
 
 std::string window_text(const Window& w) {

@@ -7,6 +7,7 @@ target_sources(tvsolve PRIVATE
   problem.cpp
   pseudo_inverse.cpp
   simulate.cpp
+  study.cpp
   stepper.cpp
   steppers/nri.cpp
   steppers/znn.cpp

@@ -36,6 +36,7 @@ const Registry<Problem>& builtin_problems() {
   static const Registry<Problem> registry = [] {
     Registry<Problem> r("problem");
     register_paper_linear(r);
+    register_property_problems(r);
     register_robot_problems(r);
     return r;
   }();

@@ -12,7 +12,8 @@ namespace tvsolve {
 bool ZdtOptions::IsValid(std::string* why) const {
   return gain_in_open_interval(
       "eta", eta, 0.0, 1.0,
-      "the 3-step error recursion has a root outside the unit circle (docs/theory.md)", why);
+      "the 3-step error recursion then has a root on or outside the unit circle (docs/theory.md)",
+      why);
 }
 
 namespace {

@@ -1,0 +1,1 @@
+target_sources(tvsolve PRIVATE random_smooth.cpp register.cpp)

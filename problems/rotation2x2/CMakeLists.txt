@@ -1,0 +1,1 @@
+target_sources(tvsolve PRIVATE rotation2x2.cpp)
