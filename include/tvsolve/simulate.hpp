@@ -5,6 +5,7 @@
 #include "tvsolve/problem.hpp"
 #include "tvsolve/stepper.hpp"
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,35 @@ struct Result {
 Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
                 const Eigen::VectorXd& x0, const SimulateOptions& options,
                 const std::vector<Observer*>& observers = {});
+
+// The bookkeeping every driver of a run shares (simulate(), and drivers such as
+// simulate_velocity_level that step a stepper their own way): the trace, the
+// observers, the window's maximum, the stop conditions and the closing summary.
+// Fill the names in result.summary, then record each sample, check each update,
+// and finish once.
+class RunRecorder {
+ public:
+  using Clock = std::chrono::steady_clock;
+  RunRecorder(Result& result, const Problem& problem, const SimulateOptions& options,
+              const std::vector<Observer*>& observers);
+  // Records sample k with its measured residual and state; false when the run
+  // must stop there (non-finite residual or state, or divergence).
+  bool record(long k, double t, double residual, const Eigen::VectorXd& state);
+  // False when the update made at sample k failed (its status is then set).
+  bool check_update(long k, double t, const StepInfo& info, const PseudoInverse& backend);
+  void add_update_time(double seconds) { update_seconds_ += seconds; }
+  // Closes the summary (MSSRE, ACTPU over `steps` updates, wall time, message) and tells the observers.
+  void finish(long steps);
+
+ private:
+  Result& result_;
+  const SimulateOptions& options_;
+  const std::vector<Observer*>& observers_;
+  Clock::time_point wall_start_;
+  double update_seconds_ = 0.0;
+  double worst_ = -1.0;
+  std::string stop_;
+};
 
 // MSSRE of a trace over a window (NaN when no sample falls inside).
 double mssre(const std::vector<Sample>& trace, const Window& window);

@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace tvsolve {
@@ -65,9 +63,6 @@ Result simulate_velocity_level(const PositionTrackingProblem& problem, Stepper& 
     throw std::invalid_argument("theta0 has " + std::to_string(theta0.size()) + " entries, " +
                                 problem.name() + " has " + std::to_string(problem.cols()) +
                                 " joints");
-  using Clock = std::chrono::steady_clock;
-  const auto wall_start = Clock::now();
-
   VelocitySnapshot snapshot(problem, difference_step);
   stepper.reset(snapshot, Eigen::VectorXd::Zero(problem.cols()));
   Result result;
@@ -76,20 +71,15 @@ Result simulate_velocity_level(const PositionTrackingProblem& problem, Stepper& 
   s.stepper = stepper.name();
   s.backend = stepper.backend().name();
   s.disturbance = disturbance.describe();
-  s.dt = options.dt;
-  s.window = options.effective_window();
-  for (Observer* o : observers) o->on_start(problem, options);
+  RunRecorder recorder(result, problem, options, observers);
+  using Clock = RunRecorder::Clock;
 
   const long count = options.sample_count();
-  if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(count));
   const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
   const bool noisy = !disturbance.is_zero();
   const bool with_rates = stepper.needs_time_derivative();
   Eigen::VectorXd term = Eigen::VectorXd::Zero(3);
   Eigen::VectorXd theta = theta0;
-  double step_seconds = 0.0;
-  double worst = -1.0;
-  std::ostringstream stop;
 
   for (long k = 0; k < count; ++k) {
     const double t = options.t0 + static_cast<double>(k) * options.dt;
@@ -100,28 +90,7 @@ Result simulate_velocity_level(const PositionTrackingProblem& problem, Stepper& 
     snapshot.update(theta, stepper.x(), t, with_rates && !last);
     double update_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     const double residual = (snapshot.position() - problem.path().position(t)).norm();
-    const Sample sample{k, t, residual};
-    if (options.keep_trace) result.trace.push_back(sample);
-    for (Observer* o : observers) o->on_sample(sample, theta);
-    ++s.samples;
-    result.x_final = theta;
-    if (std::isfinite(residual) && t >= s.window.t_begin && t < s.window.t_end) {
-      worst = std::max(worst, residual);
-      ++s.window_samples;
-    }
-    if (!std::isfinite(residual) || !theta.allFinite()) {
-      s.status = RunStatus::NonFinite;
-      stop << "position error or joint angles not finite at k = " << k << ", t = " << t;
-      break;
-    }
-    if (residual > options.divergence_threshold) {
-      s.status = RunStatus::Diverged;
-      stop << "position error " << residual << " exceeds " << options.divergence_threshold
-           << " at k = " << k << ", t = " << t;
-      break;
-    }
-    if (last) break;
-
+    if (!recorder.record(k, t, residual, theta) || last) break;
     if (noisy) {
       disturbance.evaluate(k, t, term);
       term *= scale;
@@ -130,29 +99,10 @@ Result simulate_velocity_level(const PositionTrackingProblem& problem, Stepper& 
     const StepInfo info = stepper.step(snapshot, t, options.dt, term);
     if (info.updated) theta += options.dt * stepper.x();
     update_seconds += std::chrono::duration<double>(Clock::now() - start).count();
-    step_seconds += update_seconds;
-    if (!info.updated) {
-      s.status = info.factor_status == FactorStatus::NonFinite ? RunStatus::NonFinite
-                                                               : RunStatus::Singular;
-      stop << "backend " << s.backend << " could not factorize J at k = " << k << ", t = " << t
-           << " (" << to_string(info.factor_status) << ")";
-      break;
-    }
+    recorder.add_update_time(update_seconds);
+    if (!recorder.check_update(k, t, info, stepper.backend())) break;
   }
-
-  s.steps = stepper.steps();
-  s.mssre = worst < 0 ? std::numeric_limits<double>::quiet_NaN() : worst;
-  s.actpu = s.steps > 0 ? step_seconds / static_cast<double>(s.steps) : 0.0;
-  s.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  if (s.status == RunStatus::Completed) {
-    std::ostringstream done;
-    done << "all " << s.samples << " samples of t in [" << options.t0 << ", " << options.tf
-         << ") computed";
-    s.message = done.str();
-  } else {
-    s.message = stop.str() + "; kept the " + std::to_string(s.samples) + " samples computed so far";
-  }
-  for (Observer* o : observers) o->on_finish(s);
+  recorder.finish(stepper.steps());
   return result;
 }
 

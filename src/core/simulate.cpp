@@ -90,14 +90,74 @@ std::string Summary::brief_report() const {
   return out.str();
 }
 
+RunRecorder::RunRecorder(Result& result, const Problem& problem, const SimulateOptions& options,
+                         const std::vector<Observer*>& observers)
+    : result_(result), options_(options), observers_(observers), wall_start_(Clock::now()) {
+  result_.summary.status = RunStatus::Completed;
+  result_.summary.dt = options.dt;
+  result_.summary.window = options.effective_window();
+  if (options.keep_trace) result_.trace.reserve(static_cast<std::size_t>(options.sample_count()));
+  for (Observer* o : observers_) o->on_start(problem, options);
+}
+
+bool RunRecorder::record(long k, double t, double residual, const Eigen::VectorXd& state) {
+  Summary& s = result_.summary;
+  const Sample sample{k, t, residual};
+  if (options_.keep_trace) result_.trace.push_back(sample);
+  for (Observer* o : observers_) o->on_sample(sample, state);
+  ++s.samples;
+  result_.x_final = state;
+  if (std::isfinite(residual) && t >= s.window.t_begin && t < s.window.t_end) {
+    worst_ = std::max(worst_, residual);
+    ++s.window_samples;
+  }
+  std::ostringstream stop;
+  if (!std::isfinite(residual) || !state.allFinite()) {
+    s.status = RunStatus::NonFinite;
+    stop << "residual or state is not finite at k = " << k << ", t = " << t;
+  } else if (residual > options_.divergence_threshold) {
+    s.status = RunStatus::Diverged;
+    stop << "residual " << residual << " exceeds " << options_.divergence_threshold << " at k = " << k
+         << ", t = " << t;
+  }
+  stop_ = stop.str();
+  return stop_.empty();
+}
+
+bool RunRecorder::check_update(long k, double t, const StepInfo& info, const PseudoInverse& backend) {
+  if (info.updated) return true;
+  Summary& s = result_.summary;
+  s.status = info.factor_status == FactorStatus::NonFinite ? RunStatus::NonFinite : RunStatus::Singular;
+  std::ostringstream stop;
+  stop << "backend " << backend.name() << " could not factorize J at k = " << k << ", t = " << t
+       << " (" << to_string(info.factor_status) << ")";
+  if (!backend.message().empty()) stop << ": " << backend.message();
+  stop_ = stop.str();
+  return false;
+}
+
+void RunRecorder::finish(long steps) {
+  Summary& s = result_.summary;
+  s.steps = steps;
+  s.mssre = worst_ < 0 ? std::numeric_limits<double>::quiet_NaN() : worst_;
+  s.actpu = steps > 0 ? update_seconds_ / static_cast<double>(steps) : 0.0;
+  s.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  if (s.status == RunStatus::Completed) {
+    std::ostringstream done;
+    done << "all " << s.samples << " samples of t in [" << options_.t0 << ", " << options_.tf
+         << ") computed";
+    s.message = done.str();
+  } else {
+    s.message = stop_ + "; kept the " + std::to_string(s.samples) + " samples computed so far";
+  }
+  for (Observer* o : observers_) o->on_finish(s);
+}
+
 Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
                 const Eigen::VectorXd& x0, const SimulateOptions& options,
                 const std::vector<Observer*>& observers) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("simulate: " + why);
-  using Clock = std::chrono::steady_clock;
-  const auto wall_start = Clock::now();
-
   stepper.reset(problem, x0);
   Result result;
   Summary& s = result.summary;
@@ -105,84 +165,34 @@ Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& dis
   s.stepper = stepper.name();
   s.backend = stepper.backend().name();
   s.disturbance = disturbance.describe();
-  s.dt = options.dt;
-  s.window = options.effective_window();
-  s.status = RunStatus::Completed;
-  for (Observer* o : observers) o->on_start(problem, options);
+  RunRecorder recorder(result, problem, options, observers);
 
   const long count = options.sample_count();
-  if (options.keep_trace) result.trace.reserve(static_cast<std::size_t>(count));
   const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
   const bool noisy = !disturbance.is_zero();
   Eigen::VectorXd term = Eigen::VectorXd::Zero(problem.rows());
-  double step_seconds = 0.0;
-  double worst = -1.0;
   Eigen::VectorXd x_k(problem.cols());  // preallocated: no allocation per sample
-  std::ostringstream stop;
 
   for (long k = 0; k < count; ++k) {
     const double t = options.t0 + static_cast<double>(k) * options.dt;
-    const bool last = k + 1 == count;
     x_k = stepper.x();
-    double residual;
-    StepInfo info;
-    if (last) {
-      residual = stepper.residual_norm(problem, t);
-    } else {
-      if (noisy) {
-        disturbance.evaluate(k, t, term);
-        term *= scale;
-      }
-      const auto start = Clock::now();
-      info = stepper.step(problem, t, options.dt, term);
-      step_seconds += std::chrono::duration<double>(Clock::now() - start).count();
-      residual = info.residual_norm;
-    }
-
-    const Sample sample{k, t, residual};
-    if (options.keep_trace) result.trace.push_back(sample);
-    for (Observer* o : observers) o->on_sample(sample, x_k);
-    ++s.samples;
-    result.x_final = x_k;
-    if (std::isfinite(residual) && t >= s.window.t_begin && t < s.window.t_end) {
-      worst = std::max(worst, residual);
-      ++s.window_samples;
-    }
-
-    if (!std::isfinite(residual) || !x_k.allFinite()) {
-      s.status = RunStatus::NonFinite;
-      stop << "residual or iterate is not finite at k = " << k << ", t = " << t;
+    if (k + 1 == count) {  // the last sample is measured, not followed by an update
+      recorder.record(k, t, stepper.residual_norm(problem, t), x_k);
       break;
     }
-    if (residual > options.divergence_threshold) {
-      s.status = RunStatus::Diverged;
-      stop << "residual " << residual << " exceeds " << options.divergence_threshold << " at k = " << k
-           << ", t = " << t;
-      break;
+    if (noisy) {
+      disturbance.evaluate(k, t, term);
+      term *= scale;
     }
-    if (!last && !info.updated) {
-      s.status = info.factor_status == FactorStatus::NonFinite ? RunStatus::NonFinite
-                                                               : RunStatus::Singular;
-      stop << "backend " << s.backend << " could not factorize J at k = " << k << ", t = " << t
-           << " (" << to_string(info.factor_status) << ")";
-      if (!stepper.backend().message().empty()) stop << ": " << stepper.backend().message();
-      break;
-    }
+    const auto start = RunRecorder::Clock::now();
+    const StepInfo info = stepper.step(problem, t, options.dt, term);
+    recorder.add_update_time(
+        std::chrono::duration<double>(RunRecorder::Clock::now() - start).count());
+    // e_k was measured inside the step, before the update.
+    if (!recorder.record(k, t, info.residual_norm, x_k)) break;
+    if (!recorder.check_update(k, t, info, stepper.backend())) break;
   }
-
-  s.steps = stepper.steps();
-  s.mssre = worst < 0 ? std::numeric_limits<double>::quiet_NaN() : worst;
-  s.actpu = s.steps > 0 ? step_seconds / static_cast<double>(s.steps) : 0.0;
-  s.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  if (s.status == RunStatus::Completed) {
-    std::ostringstream done;
-    done << "all " << s.samples << " samples of t in [" << options.t0 << ", " << options.tf
-         << ") computed";
-    s.message = done.str();
-  } else {
-    s.message = stop.str() + "; kept the " + std::to_string(s.samples) + " samples computed so far";
-  }
-  for (Observer* o : observers) o->on_finish(s);
+  recorder.finish(stepper.steps());
   return result;
 }
 
