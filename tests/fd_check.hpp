@@ -12,6 +12,14 @@
 
 namespace tvsolve_test {
 
+// A standard-normal state, the sampler for problems defined on all of R^n.
+inline Eigen::VectorXd normal_state(std::mt19937_64& rng, const tvsolve::Problem& problem) {
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd x(problem.cols());
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = normal(rng);
+  return x;
+}
+
 // Largest |analytic − central difference| of J_f_x and f_t at (x, t), each
 // relative to max(1, |analytic entries|).
 struct DerivativeErrors {

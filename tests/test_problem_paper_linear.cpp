@@ -7,21 +7,12 @@
 
 #include <cmath>
 
-namespace {
-
-Eigen::VectorXd random_state(std::mt19937_64& rng, const tvsolve::Problem& problem) {
-  std::normal_distribution<double> normal;
-  Eigen::VectorXd x(problem.cols());
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = normal(rng);
-  return x;
-}
-
-}  // namespace
+using tvsolve_test::normal_state;
 
 TVSOLVE_FD_CHECK("paper-linear 10x11",
-                 [] { return tvsolve::builtin_problems().create("paper-linear"); }, random_state)
+                 [] { return tvsolve::builtin_problems().create("paper-linear"); }, normal_state)
 TVSOLVE_FD_CHECK("paper-linear 7x4",
-                 [] { return std::make_unique<tvsolve::PaperLinearSystem>(7, 4); }, random_state)
+                 [] { return std::make_unique<tvsolve::PaperLinearSystem>(7, 4); }, normal_state)
 
 TEST_CASE("paper-linear entries follow seed 000 eq. (28)", "[problem]") {
   tvsolve::PaperLinearSystem p(10, 11);

@@ -10,12 +10,7 @@
 
 namespace {
 
-Eigen::VectorXd random_state(std::mt19937_64& rng, const tvsolve::Problem& problem) {
-  std::normal_distribution<double> normal;
-  Eigen::VectorXd x(problem.cols());
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = normal(rng);
-  return x;
-}
+using tvsolve_test::normal_state;
 
 double residual_of_exact_solution(const tvsolve::Problem& problem, double t) {
   tvsolve::Evaluation eval;
@@ -27,15 +22,15 @@ double residual_of_exact_solution(const tvsolve::Problem& problem, double t) {
 }  // namespace
 
 TVSOLVE_FD_CHECK("rotation2x2", [] { return tvsolve::builtin_problems().create("rotation2x2"); },
-                 random_state)
+                 normal_state)
 TVSOLVE_FD_CHECK("random-smooth 3x5",
                  [] {
                    return tvsolve::builtin_problems().create(
                        "random-smooth", tvsolve::Config().set("m", 3).set("n", 5).set("seed", 7));
                  },
-                 random_state)
+                 normal_state)
 TVSOLVE_FD_CHECK("random-smooth 4x4",
-                 [] { return std::make_unique<tvsolve::RandomSmoothSystem>(4, 4, 11); }, random_state)
+                 [] { return std::make_unique<tvsolve::RandomSmoothSystem>(4, 4, 11); }, normal_state)
 
 TEST_CASE("rotation2x2 is the classic benchmark with x*(t) = [-cos 3t; sin 3t]", "[problem]") {
   tvsolve::Rotation2x2 p;
