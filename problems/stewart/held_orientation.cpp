@@ -1,9 +1,9 @@
 // The platform position with the orientation held fixed: the least-squares
 // fit of a pure translation to six leg lengths, and its derivative. This is
 // the kinematics behind seed 001's L(b, E), whose rows are the leg directions.
+#include "leg_length_solver.hpp"
 #include "tvsolve/problems/stewart.hpp"
 
-#include <limits>
 #include <stdexcept>
 
 namespace tvsolve {
@@ -53,29 +53,14 @@ ForwardKinematicsReport held_orientation_position(const StewartPlatform& platfor
                                                   const Eigen::Matrix3d& rotation,
                                                   Eigen::Vector3d& position,
                                                   const ForwardKinematicsOptions& options) {
-  check_size(b);
-  ForwardKinematicsReport report;
-  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix3d> decomposition;
-  double last_step = std::numeric_limits<double>::infinity();
-  for (;;) {
-    const Fit fit = fit_at(platform, b, rotation, position);
-    if (!fit.r.allFinite() || !fit.A.allFinite()) {
-      report.residual = std::numeric_limits<double>::quiet_NaN();
-      return report;
-    }
-    report.residual = fit.r.cwiseAbs().maxCoeff();
-    // The residual need not vanish (b may not be a pure translation), so
-    // convergence is judged by the step.
-    report.converged = last_step <= options.tolerance;
-    if (report.converged || report.iterations >= options.max_iterations) return report;
-    // Gauss–Newton: AᵀA is positive definite where the Hessian need not be,
-    // far from the solution, and the two agree as the residuals vanish.
-    decomposition.compute(fit.A.transpose() * fit.A);
-    const Eigen::Vector3d step = decomposition.solve(-(fit.A.transpose() * fit.r));
-    position += step;
-    last_step = step.cwiseAbs().maxCoeff();
-    ++report.iterations;
-  }
+  // NRI's minimum-norm least-squares step on the 6 x 3 system is Gauss–Newton.
+  detail::LegLengthSolver solver(platform, detail::LegLengthUnknowns::Position);
+  PlatformPose pose;
+  pose.position = position;
+  pose.rotation = rotation;
+  const ForwardKinematicsReport report = solver.solve(b, pose, options);
+  position = pose.position;
+  return report;
 }
 
 Eigen::Matrix<double, 3, 6> held_orientation_jacobian(const StewartPlatform& platform,

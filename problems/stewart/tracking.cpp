@@ -1,4 +1,5 @@
 // Position tracking by the Gough–Stewart platform over its leg lengths.
+#include "leg_length_solver.hpp"
 #include "tvsolve/problems/stewart.hpp"
 
 #include <limits>
@@ -7,9 +8,12 @@
 namespace tvsolve {
 namespace {
 
-// The warm start of the Newton iteration: it belongs to the run, not the model.
+// The warm start and the forward-kinematics solver belong to the run, not the model.
 struct StewartWorkspace final : ProblemWorkspace {
+  StewartWorkspace(const StewartPlatform& platform, detail::LegLengthUnknowns unknowns)
+      : solver(platform, unknowns) {}
   PlatformPose last_pose;
+  detail::LegLengthSolver solver;
   Eigen::CompleteOrthogonalDecomposition<Matrix6d> decomposition;
 };
 
@@ -33,7 +37,10 @@ StewartTrackingProblem::StewartTrackingProblem(std::string name,
 }
 
 std::unique_ptr<ProblemWorkspace> StewartTrackingProblem::make_workspace() const {
-  auto ws = std::make_unique<StewartWorkspace>();
+  auto ws = std::make_unique<StewartWorkspace>(
+      *platform_, options_.orientation == PlatformOrientation::HeldAtHome
+                      ? detail::LegLengthUnknowns::Position
+                      : detail::LegLengthUnknowns::Pose);
   ws->last_pose = platform_->home();
   return ws;
 }
@@ -49,9 +56,7 @@ void StewartTrackingProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x
   if (request.time_derivative) out.f_t = -path_->velocity(t);
   const bool held = options_.orientation == PlatformOrientation::HeldAtHome;
   PlatformPose pose = ws->last_pose;
-  const ForwardKinematicsReport report =
-      held ? held_orientation_position(*platform_, x, pose.rotation, pose.position, options_.solver)
-           : forward_kinematics(*platform_, x, pose, options_.solver);
+  const ForwardKinematicsReport report = ws->solver.solve(x, pose, options_.solver);
   if (!report.converged) {
     out.f.setConstant(std::numeric_limits<double>::quiet_NaN());
     if (request.jacobian) out.J_f_x.setConstant(std::numeric_limits<double>::quiet_NaN());

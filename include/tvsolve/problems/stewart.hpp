@@ -76,23 +76,23 @@ struct ForwardKinematicsOptions {
 struct ForwardKinematicsReport {
   bool converged = false;
   int iterations = 0;
-  double residual = 0.0;  // max_i |‖l_i‖ − b_i| at the returned pose (NaN if not finite)
+  double residual = 0.0;  // ‖(‖l_i‖ − b_i)_i‖₂ at the returned pose (NaN if not finite)
 };
 
-// The full pose from the leg lengths: Newton's method on IK(pose) = b from the
-// given pose, which it updates in place. Each step solves M [δc; δω] =
-// b − IK(pose) by a complete orthogonal decomposition, then c += δc and
-// R ← exp(δω) R. On failure the pose is the last iterate. Throws
-// std::invalid_argument when b.size() != 6.
+// The full pose from the leg lengths: the library's NRI stepper (backend cod)
+// on IK(pose) = b over x = [c; φ], R = exp(φ) R_start, from the given pose,
+// which it updates in place (problems/stewart/leg_length_solver.hpp). On
+// failure the pose is the last iterate. Throws std::invalid_argument when
+// b.size() != 6.
 ForwardKinematicsReport forward_kinematics(const StewartPlatform& platform,
                                            const Eigen::Ref<const Eigen::VectorXd>& b,
                                            PlatformPose& pose,
                                            const ForwardKinematicsOptions& options = {});
 
 // The position with the orientation held at `rotation`: the c that best fits
-// the six lengths, argmin_c ½ Σ (‖c + R p_i − a_i‖ − b_i)², by Gauss–Newton
-// from `position` (updated in place), solved by a complete orthogonal
-// decomposition; converged when the step is below the tolerance. When b is reachable by a pure
+// the six lengths, argmin_c ½ Σ (‖c + R p_i − a_i‖ − b_i)², by the NRI stepper
+// on the 6 x 3 system (its minimum-norm least-squares step is Gauss–Newton)
+// from `position` (updated in place); converged when the step is below the tolerance. When b is reachable by a pure
 // translation this is the forward kinematics' position, and the residual is 0.
 ForwardKinematicsReport held_orientation_position(const StewartPlatform& platform,
                                                   const Eigen::Ref<const Eigen::VectorXd>& b,
