@@ -13,28 +13,40 @@ option(TVSOLVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(CLI11 REQUIRED)
 
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)
 target_compile_options(tvsolve_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<BOOL:${TVSOLVE_WERROR}>:-Werror>)
 
-add_library(tvsolve)
-target_include_directories(tvsolve PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tvsolve PUBLIC Eigen3::Eigen PRIVATE tvsolve_warnings)
+# One library per layer (docs/architecture.md), each usable as tvsolve::NAME;
+# a layer links only the layers below it.
+function(tvsolve_layer target alias)
+  add_library(${target})
+  add_library(tvsolve::${alias} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(${target} PRIVATE tvsolve_warnings)
+endfunction()
 
-add_subdirectory(src/core)
-add_subdirectory(backends)
-add_subdirectory(problems)
+add_subdirectory(src/core)         # tvsolve::core — Problem, Stepper, the rules, simulate, plugin sets
+add_subdirectory(backends)         # tvsolve::dense — the dense PseudoInverse backends
+add_subdirectory(problems)         # tvsolve::problems, tvsolve::robots
+add_subdirectory(src/builtin)      # tvsolve::builtin — builtin_plugins()
+add_subdirectory(src/report)       # tvsolve::report — files, CSV traces, figures
+add_subdirectory(experiments)      # tvsolve::experiments — reproductions and studies
 
+# Everything a library user needs, as one target.
+add_library(tvsolve INTERFACE)
+add_library(tvsolve::tvsolve ALIAS tvsolve)
+target_link_libraries(tvsolve INTERFACE tvsolve_builtin tvsolve_report tvsolve_experiments)
+
+find_package(CLI11 REQUIRED)
 add_executable(tvsolve_cli)
 set_target_properties(tvsolve_cli PROPERTIES OUTPUT_NAME tvsolve)
 add_subdirectory(src/cli)
 target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
-string(TOUPPER "${CMAKE_BUILD_TYPE}" TVSOLVE_BUILD_TYPE_UPPER)
-target_compile_definitions(tvsolve_cli PRIVATE
-  TVSOLVE_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${TVSOLVE_BUILD_TYPE_UPPER}}")
 
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()

@@ -39,7 +39,7 @@ MatrixXd random_matrix(int rows, int cols, unsigned seed) {
 }
 
 void bench_backend(benchmark::State& state, const std::string& name, Shape shape) {
-  const auto backend = tvsolve::builtin_backends().create(name);
+  const auto backend = tvsolve::builtin_plugins().backends.create(name, {});
   const MatrixXd J = random_matrix(shape.rows, shape.cols, 1);
   const VectorXd r = random_matrix(shape.rows, 1, 2);
   VectorXd dx(shape.cols);
@@ -76,7 +76,7 @@ void register_benchmarks() {
   for (const Shape shape : kShapes) {
     benchmark::RegisterBenchmark(("pinv_baseline/" + label(shape)).c_str(), bench_pinv_baseline,
                                  shape);
-    for (const std::string& name : tvsolve::builtin_backends().names())
+    for (const std::string& name : tvsolve::builtin_plugins().backends.names())
       benchmark::RegisterBenchmark((name + "/" + label(shape)).c_str(), bench_backend, name,
                                    shape);
   }

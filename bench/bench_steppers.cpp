@@ -14,7 +14,7 @@ using namespace tvsolve;
 void update(benchmark::State& state, const char* stepper_name, const char* backend) {
   const int m = static_cast<int>(state.range(0));
   const PaperLinearSystem problem(m, m + 1);
-  auto stepper = builtin_steppers().create(stepper_name, Config().set("backend", backend));
+  auto stepper = builtin_plugins().stepper(stepper_name, Config(), backend);
   stepper->reset(problem, Eigen::VectorXd::Zero(m + 1));
   const Eigen::VectorXd noise = Eigen::VectorXd::Constant(m, 2.0);
   long k = 0;

@@ -1,8 +1,13 @@
+# Problem plugins. tvsolve_problems: the linear systems of the seeds and the
+# property tests; tvsolve_robots: serial arms, paths and the Stewart platform.
+tvsolve_layer(tvsolve_problems problems)
+target_link_libraries(tvsolve_problems PUBLIC tvsolve_core)
 add_subdirectory(paper_linear)
 add_subdirectory(random_smooth)
 add_subdirectory(rotation2x2)
-add_subdirectory(serial_chain)
-add_subdirectory(paths)
-add_subdirectory(tracking)
-add_subdirectory(stewart)
-target_sources(tvsolve PRIVATE register_robots.cpp)
+target_sources(tvsolve_problems PRIVATE register.cpp)
+
+tvsolve_layer(tvsolve_robots robots)
+# The dense COD is the default backend of the platform's inner solve.
+target_link_libraries(tvsolve_robots PUBLIC tvsolve_core PRIVATE tvsolve_dense)
+add_subdirectory(robots)

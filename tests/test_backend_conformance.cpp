@@ -35,10 +35,12 @@ struct Shape {
   int cols;
 };
 
-std::vector<std::string> backend_names() { return tvsolve::builtin_backends().names(); }
+std::vector<std::string> backend_names() { return tvsolve::builtin_plugins().backends.names(); }
 
 std::unique_ptr<PseudoInverse> make_backend(const std::string& name, Config config = {}) {
-  return tvsolve::builtin_backends().create(name, config.set("damping", kDamping));
+  // Every backend whose schema has a damping gets the same one.
+  if (tvsolve::builtin_plugins().backends.schema(name).find("damping")) config.set("damping", kDamping);
+  return tvsolve::builtin_plugins().backends.create(name, config);
 }
 
 MatrixXd gaussian(int rows, int cols, std::mt19937_64& rng) {
@@ -141,7 +143,7 @@ TEST_CASE("backends: each registered name makes a backend of that name") {
   REQUIRE_FALSE(names.empty());
   for (const std::string& name : names) {
     INFO(name);
-    CHECK_FALSE(tvsolve::builtin_backends().description(name).empty());
+    CHECK_FALSE(tvsolve::builtin_plugins().backends.description(name).empty());
     const auto backend = make_backend(name);
     CHECK(backend->name() == name);
     CHECK(backend->status() == FactorStatus::NotFactorized);

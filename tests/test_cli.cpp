@@ -38,8 +38,8 @@ TEST_CASE("bad input gives one clear line and exit code 2", "[cli][bad-input]") 
   for (const auto& [args, message] : std::initializer_list<std::pair<const char*, const char*>>{
            {"run --stepper mni --theta 1.5", "theta = 1.5 is outside (0, 1)"},
            {"run --dt 0", "dt = 0 must be > 0"},
-           {"run --noise constant:x", "not a finite number"},
-           {"run --x0 1,2", "--x0 has 2 values"},
+           {"run --noise constant:x", "is not a number"},
+           {"run --x0 1,2", "x0 has 2 values"},
            {"run --stepper foo", "unknown stepper 'foo'"},
            {"run --backend foo", "unknown backend 'foo'"},
            {"run --problem paper-linear --m 0", "m = 0"},

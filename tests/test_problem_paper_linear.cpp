@@ -10,7 +10,7 @@
 using tvsolve_test::normal_state;
 
 TVSOLVE_FD_CHECK("paper-linear 10x11",
-                 [] { return tvsolve::builtin_problems().create("paper-linear"); }, normal_state)
+                 [] { return tvsolve::builtin_plugins().problem("paper-linear"); }, normal_state)
 TVSOLVE_FD_CHECK("paper-linear 7x4",
                  [] { return std::make_unique<tvsolve::PaperLinearSystem>(7, 4); }, normal_state)
 
@@ -41,9 +41,9 @@ TEST_CASE("the exact solution zeroes the residual", "[problem]") {
 
 TEST_CASE("bad sizes and dimensions are refused with a message", "[problem][bad-input]") {
   CHECK_THROWS_WITH(tvsolve::PaperLinearSystem(0, 3), Catch::Contains("m = 0"));
-  CHECK_THROWS_WITH(tvsolve::builtin_problems().create("paper-linear", tvsolve::Config().set("n", "x")),
-                    Catch::Contains("'x' is not a finite number"));
-  CHECK_THROWS_WITH(tvsolve::builtin_problems().create("nope"),
+  CHECK_THROWS_WITH(tvsolve::builtin_plugins().problem("paper-linear", tvsolve::Config().set("n", "x")),
+                    Catch::Contains("'x' is not a number"));
+  CHECK_THROWS_WITH(tvsolve::builtin_plugins().problem("nope"),
                     Catch::Contains("unknown problem 'nope'"));
 
   using tvsolve::FunctionLinearProblem;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "tvsolve/builtin.hpp"
-#include "tvsolve/study.hpp"
+#include "tvsolve/experiments/study.hpp"
 
 #include <cmath>
 #include <memory>
@@ -15,14 +15,14 @@ namespace tvsolve_properties {
 // random-smooth number `seed`, with a size that cycles through 1 <= m <= 4, m <= n <= m + 3.
 inline std::unique_ptr<tvsolve::Problem> random_system(int seed) {
   const int m = 1 + seed % 4, n = m + (seed / 4) % 4;
-  return tvsolve::builtin_problems().create(
+  return tvsolve::builtin_plugins().problem(
       "random-smooth", tvsolve::Config().set("m", m).set("n", n).set("seed", seed));
 }
 
 // rotation2x2, then random systems 1 … count.
 inline std::vector<std::unique_ptr<tvsolve::Problem>> property_problems(int count) {
   std::vector<std::unique_ptr<tvsolve::Problem>> out;
-  out.push_back(tvsolve::builtin_problems().create("rotation2x2"));
+  out.push_back(tvsolve::builtin_plugins().problem("rotation2x2"));
   for (int seed = 1; seed <= count; ++seed) out.push_back(random_system(seed));
   return out;
 }
@@ -50,7 +50,7 @@ inline Rule nsn(double a1, double a2) {
 inline tvsolve::StudyCase study(const Rule& rule, double dt, double tf) {
   tvsolve::StudyCase c;
   c.stepper = rule.stepper;
-  c.stepper_config = rule.gains;
+  c.gains = rule.gains;
   c.options.dt = dt;
   c.options.tf = tf;
   return c;
@@ -58,8 +58,8 @@ inline tvsolve::StudyCase study(const Rule& rule, double dt, double tf) {
 
 // e = f(x, t) at the last sample of a run, as a vector.
 inline Eigen::VectorXd final_residual(const tvsolve::Problem& problem, const tvsolve::StudyCase& c) {
-  auto stepper = tvsolve::builtin_steppers().create(c.stepper, c.stepper_config);
-  const auto noise = tvsolve::parse_disturbances(c.noise, c.seed);
+  auto stepper = tvsolve::builtin_plugins().stepper(c.stepper, c.gains);
+  const auto noise = tvsolve::builtin_plugins().disturbance_sum(c.noise, c.seed);
   tvsolve::SimulateOptions options = c.options;
   options.keep_trace = false;
   const tvsolve::Result r =

@@ -20,7 +20,7 @@ double mssre(const tvsolve::Problem& problem, const Rule& rule, const std::strin
              double dt = kDt) {
   tvsolve::StudyCase c = study(rule, dt, dt < kDt ? 2.0 : 10.0);
   c.noise = {noise};
-  const tvsolve::Summary s = tvsolve::run_steady_state(problem, c);
+  const tvsolve::Summary s = tvsolve::run_steady_state(tvsolve::builtin_plugins(), problem, c);
   REQUIRE(s.status == tvsolve::RunStatus::Completed);
   return s.mssre;
 }
@@ -70,17 +70,17 @@ TEST_CASE("NRI, ZNN and ZDT: the MSSRE grows in proportion to c", "[property][no
 TEST_CASE("MNI: any constant is rejected exactly when m = n, up to O(c dt^4) when m < n",
           "[property][noise]") {
   const Rule rule = mni(0.25);
-  const auto square = tvsolve::builtin_problems().create(
+  const auto square = tvsolve::builtin_plugins().problem(
       "random-smooth", tvsolve::Config().set("m", 4).set("n", 4).set("seed", 5));
-  const auto wide = tvsolve::builtin_problems().create(
+  const auto wide = tvsolve::builtin_plugins().problem(
       "random-smooth", tvsolve::Config().set("m", 2).set("n", 3).set("seed", 5));
   auto final_state = [&](const tvsolve::Problem& problem, const std::string& noise, double dt) {
-    auto stepper = tvsolve::builtin_steppers().create(rule.stepper, rule.gains);
+    auto stepper = tvsolve::builtin_plugins().stepper(rule.stepper, rule.gains);
     tvsolve::SimulateOptions o;
     o.dt = dt;
     o.tf = 10.0;
     o.keep_trace = false;
-    return tvsolve::simulate(problem, *stepper, *tvsolve::parse_disturbance(noise, 1),
+    return tvsolve::simulate(problem, *stepper, *tvsolve::builtin_plugins().disturbance(noise, 1),
                              problem.default_initial_state(), o)
         .x_final;
   };

@@ -41,7 +41,7 @@ TEST_CASE("MNI and NSN under lambda*t + v: offset -lambda*dt^2/a2 (scaled), -lam
           const Eigen::VectorXd response = final_residual(*problem, with(rule, injection, noise)) - quiet;
           CHECK((response - Eigen::VectorXd::Constant(response.size(), offset)).cwiseAbs().maxCoeff() <=
                 0.01 * std::abs(offset));
-          const tvsolve::Summary s = tvsolve::run_steady_state(*problem, with(rule, injection, noise));
+          const tvsolve::Summary s = tvsolve::run_steady_state(tvsolve::builtin_plugins(), *problem, with(rule, injection, noise));
           CHECK(s.mssre == Approx(norm).epsilon(0.05));
         }
       }
@@ -49,13 +49,13 @@ TEST_CASE("MNI and NSN under lambda*t + v: offset -lambda*dt^2/a2 (scaled), -lam
 
 TEST_CASE("NRI and ZNN under lambda*t + v: the residual grows with t", "[property][noise]") {
   // NRI: e_{k+1} = −Δω_k + O(Δ), so the window's maximum sits at its end: Δ(λt + v)√m.
-  const auto problem = tvsolve::builtin_problems().create("rotation2x2");
+  const auto problem = tvsolve::builtin_plugins().problem("rotation2x2");
   for (const Rule& rule : {nri(), znn(0.25)}) {
     tvsolve::StudyCase c = study(rule, kDt, kTf);
     c.noise = {"linear:200,200"};
     const double t_end = kTf - kDt;
     const double predicted = kDt * (kLambda * t_end + 200.0) * std::sqrt(2.0) / rule.divisor;
     INFO(rule.label);
-    CHECK(tvsolve::run_steady_state(*problem, c).mssre == Approx(predicted).epsilon(0.02));
+    CHECK(tvsolve::run_steady_state(tvsolve::builtin_plugins(), *problem, c).mssre == Approx(predicted).epsilon(0.02));
   }
 }

@@ -29,7 +29,7 @@ TEST_CASE("noise-free MSSRE is O(dt) for NRI, O(dt^2) for ZNN, MNI, NSN and O(dt
   const auto problems = property_problems(30);
   for (const auto& problem : problems)
     for (const Expected& e : cases) {
-      const auto points = tvsolve::sweep_sampling_period(*problem, study(e.rule, 0.01, 6.0), ladder());
+      const auto points = tvsolve::sweep_sampling_period(tvsolve::builtin_plugins(), *problem, study(e.rule, 0.01, 6.0), ladder());
       const tvsolve::LogLogFit fit = tvsolve::fit_points(points);
       INFO(problem->name() << " " << problem->rows() << "x" << problem->cols() << ", " << e.rule.label
                            << ": slope " << fit.slope << ", residual " << fit.residual);
@@ -42,7 +42,7 @@ TEST_CASE("noise-free MSSRE is O(dt) for NRI, O(dt^2) for ZNN, MNI, NSN and O(dt
 // with x* = [−cos 3t; sin 3t], ‖ẋ*‖ = 3, ‖Pẍ*‖ = 9, ‖Px⃛*‖ = 27, ‖Ṗẋ* + Pẍ*‖ = 6.
 TEST_CASE("rotation2x2: the leading constants of the error match their closed forms",
           "[property][order]") {
-  const auto problem = tvsolve::builtin_problems().create("rotation2x2");
+  const auto problem = tvsolve::builtin_plugins().problem("rotation2x2");
   const double dt = 0.0025;
   struct Case {
     Rule rule;
@@ -55,7 +55,7 @@ TEST_CASE("rotation2x2: the leading constants of the error match their closed fo
       {nsn(0.7, 0.3), 6 * dt * dt / 0.3},              // Δ²‖Ṗẋ* + Pẍ*‖ / a2, whatever a1
   };
   for (const Case& c : cases) {
-    const tvsolve::Summary s = tvsolve::run_steady_state(*problem, study(c.rule, dt, 6.0));
+    const tvsolve::Summary s = tvsolve::run_steady_state(tvsolve::builtin_plugins(), *problem, study(c.rule, dt, 6.0));
     INFO(c.rule.label << ": MSSRE " << s.mssre << ", closed form " << c.predicted);
     CHECK(s.mssre == Approx(c.predicted).epsilon(0.02));
   }

@@ -21,11 +21,11 @@ double residual_of_exact_solution(const tvsolve::Problem& problem, double t) {
 
 }  // namespace
 
-TVSOLVE_FD_CHECK("rotation2x2", [] { return tvsolve::builtin_problems().create("rotation2x2"); },
+TVSOLVE_FD_CHECK("rotation2x2", [] { return tvsolve::builtin_plugins().problem("rotation2x2"); },
                  normal_state)
 TVSOLVE_FD_CHECK("random-smooth 3x5",
                  [] {
-                   return tvsolve::builtin_problems().create(
+                   return tvsolve::builtin_plugins().problem(
                        "random-smooth", tvsolve::Config().set("m", 3).set("n", 5).set("seed", 7));
                  },
                  normal_state)
@@ -76,9 +76,9 @@ TEST_CASE("random-smooth is a pure function of its seed", "[problem]") {
 
 TEST_CASE("random-smooth refuses sizes without full row rank", "[problem][bad-input]") {
   CHECK_THROWS_WITH(tvsolve::RandomSmoothSystem(4, 3, 1), Catch::Contains("1 <= m <= n"));
-  CHECK_THROWS_WITH(tvsolve::builtin_problems().create("random-smooth", tvsolve::Config().set("m", 0)),
+  CHECK_THROWS_WITH(tvsolve::builtin_plugins().problem("random-smooth", tvsolve::Config().set("m", 0)),
                     Catch::Contains("m = 0"));
   CHECK_THROWS_WITH(
-      tvsolve::builtin_problems().create("random-smooth", tvsolve::Config().set("seed", -1)),
-      Catch::Contains("seed must be >= 0"));
+      tvsolve::builtin_plugins().problem("random-smooth", tvsolve::Config().set("seed", -1)),
+      Catch::Contains("seed = -1 is outside [0, inf)"));
 }

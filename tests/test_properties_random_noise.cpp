@@ -55,10 +55,10 @@ Measured over_seeds(const Rule& rule, double center, double half_width, Bound bo
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const auto problem = random_system(seed);
     tvsolve::StudyCase c = study(rule, kDt, kTf);
-    const double quiet = tvsolve::run_steady_state(*problem, c).mssre;
+    const double quiet = tvsolve::run_steady_state(tvsolve::builtin_plugins(), *problem, c).mssre;
     c.seed = static_cast<std::uint64_t>(seed);
     c.noise = {"uniform:" + std::to_string(center) + "," + std::to_string(half_width)};
-    const tvsolve::Summary s = tvsolve::run_steady_state(*problem, c);
+    const tvsolve::Summary s = tvsolve::run_steady_state(tvsolve::builtin_plugins(), *problem, c);
     const double b = bound(problem->rows(), std::abs(center) + half_width);
     out.all_hold = out.all_hold && s.status == tvsolve::RunStatus::Completed && s.mssre <= quiet + b;
     out.worst_ratio = std::max(out.worst_ratio, (s.mssre - quiet) / b);

@@ -5,8 +5,9 @@
 // stability from the eigenvalues of G = [a1/(a1 + a2), 0; 1, 0], inside the unit
 // circle for every a1, a2 > 0 — which is wrong past the edge 2a1 + a2 = 4
 // (docs/theory.md §6). Validation rejects what lies outside the triangle, so the
-// runs outside are made with an unchecked copy of the rule.
+// runs outside are made with the rule constructed with GainCheck::Unchecked.
 #include "test_properties_common.hpp"
+#include "tvsolve/steppers/rules.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -14,55 +15,16 @@ using namespace tvsolve_properties;
 
 namespace {
 
-// src/core/steppers/integral.cpp without the gain check: u_k = a1 e_k + a2 Σ_{j≤k} e_j.
-class UncheckedIntegralRule final : public tvsolve::Stepper {
- public:
-  UncheckedIntegralRule(double a1, double a2)
-      : Stepper(tvsolve::builtin_backends().create("cod")), a1_(a1), a2_(a2) {}
-  std::string name() const override { return "nsn"; }
+std::unique_ptr<tvsolve::PseudoInverse> cod() { return tvsolve::builtin_plugins().backends.create("cod", {}); }
 
- protected:
-  void observe_residual(const Eigen::VectorXd& e_k) override { sum_ += e_k; }
-  void form_bracket(const tvsolve::Evaluation& eval, double, Eigen::VectorXd& u) override {
-    u = a1_ * eval.f + a2_ * sum_;
-  }
-  void reset_state(int m, int) override { sum_.setZero(m); }
-
- private:
-  double a1_, a2_;
-  Eigen::VectorXd sum_;
-};
-
-// znn.cpp and zdt.cpp without the gain check: u_k = Δ f_t + η e_k, with the
-// Taylor 3-step base 3/2 x_k − x_{k−1} + 1/2 x_{k−2} when `three_step`.
-class UncheckedZeroingRule final : public tvsolve::Stepper {
- public:
-  UncheckedZeroingRule(double eta, bool three_step)
-      : Stepper(tvsolve::builtin_backends().create("cod")), eta_(eta), three_step_(three_step) {}
-  std::string name() const override { return three_step_ ? "zdt" : "znn"; }
-  bool needs_time_derivative() const override { return true; }
-
- protected:
-  void form_base(Eigen::VectorXd& base) const override {
-    base = three_step_ ? Eigen::VectorXd(1.5 * x_ - x_km1_ + 0.5 * x_km2_) : x_;
-  }
-  void form_bracket(const tvsolve::Evaluation& eval, double dt, Eigen::VectorXd& u) override {
-    u = dt * eval.f_t + eta_ * eval.f;
-  }
-  void remember(const Eigen::VectorXd& x_k) override {
-    x_km2_.swap(x_km1_);
-    x_km1_ = x_k;
-  }
-  void reset_state(int, int) override {
-    x_km1_ = x_;
-    x_km2_ = x_;
-  }
-
- private:
-  double eta_;
-  bool three_step_;
-  Eigen::VectorXd x_km1_, x_km2_;
-};
+// The built-in rules, constructed without the gain check, for runs outside the region.
+tvsolve::Nsn unchecked_integral(double a1, double a2) {
+  return tvsolve::Nsn(cod(), tvsolve::NsnOptions{a1, a2}, tvsolve::GainCheck::Unchecked);
+}
+std::unique_ptr<tvsolve::Stepper> unchecked_zeroing(double eta, bool three_step) {
+  if (three_step) return std::make_unique<tvsolve::Zdt>(cod(), tvsolve::ZdtOptions{eta}, tvsolve::GainCheck::Unchecked);
+  return std::make_unique<tvsolve::Znn>(cod(), tvsolve::ZnnOptions{eta}, tvsolve::GainCheck::Unchecked);
+}
 
 struct Gains {
   double a1, a2;
@@ -87,15 +49,15 @@ bool validated(const Gains& g) {
 
 }  // namespace
 
-TEST_CASE("the unchecked copies are the built-in rules", "[property][stability]") {
+TEST_CASE("an unchecked rule computes what the checked one does", "[property][stability]") {
   const auto problem = random_system(5);
-  UncheckedIntegralRule nsn(0.7, 0.3);
-  auto builtin = tvsolve::builtin_steppers().create("nsn", tvsolve::Config().set("a1", 0.7).set("a2", 0.3));
+  tvsolve::Nsn nsn = unchecked_integral(0.7, 0.3);
+  auto builtin = tvsolve::builtin_plugins().stepper("nsn", tvsolve::Config().set("a1", 0.7).set("a2", 0.3));
   CHECK(run(nsn, *problem).x_final == run(*builtin, *problem).x_final);
   for (bool three_step : {false, true}) {
-    UncheckedZeroingRule copy(0.4, three_step);
-    auto rule = tvsolve::builtin_steppers().create(three_step ? "zdt" : "znn", tvsolve::Config().set("eta", 0.4));
-    CHECK(run(copy, *problem).x_final == run(*rule, *problem).x_final);
+    auto copy = unchecked_zeroing(0.4, three_step);
+    auto rule = tvsolve::builtin_plugins().stepper(three_step ? "zdt" : "znn", tvsolve::Config().set("eta", 0.4));
+    CHECK(run(*copy, *problem).x_final == run(*rule, *problem).x_final);
   }
 }
 
@@ -117,12 +79,12 @@ TEST_CASE("NSN converges just inside each edge of the Jury triangle and diverges
       INFO(e.edge << ", " << problem->rows() << "x" << problem->cols());
       CHECK(validated(e.inside));
       CHECK_FALSE(validated(e.outside));
-      auto inside = tvsolve::builtin_steppers().create(
+      auto inside = tvsolve::builtin_plugins().stepper(
           "nsn", tvsolve::Config().set("a1", e.inside.a1).set("a2", e.inside.a2));
       const tvsolve::Result in = run(*inside, *problem);
       CHECK(in.summary.status == tvsolve::RunStatus::Completed);
       CHECK(in.summary.mssre < 1e-3);
-      UncheckedIntegralRule outside(e.outside.a1, e.outside.a2);
+      tvsolve::Nsn outside = unchecked_integral(e.outside.a1, e.outside.a2);
       const tvsolve::Result out = run(outside, *problem);
       CHECK(out.summary.status == tvsolve::RunStatus::Diverged);
     }
@@ -133,22 +95,22 @@ TEST_CASE("seed 001's G calls a divergent gain stable", "[property][stability]")
   const double paper_eigenvalue = g.a1 / (g.a1 + g.a2);  // G's nonzero eigenvalue
   CHECK(paper_eigenvalue < 1.0);
   // The true recursion has the root z = 1 − a2 = −1.05 (a1 = 1).
-  UncheckedIntegralRule rule(g.a1, g.a2);
-  CHECK(run(rule, *tvsolve::builtin_problems().create("rotation2x2")).summary.status ==
+  tvsolve::Nsn rule = unchecked_integral(g.a1, g.a2);
+  CHECK(run(rule, *tvsolve::builtin_plugins().problem("rotation2x2")).summary.status ==
         tvsolve::RunStatus::Diverged);
 }
 
 TEST_CASE("MNI: validation keeps the paper's 0 < theta < 1; the rule is stable up to 2",
           "[property][stability]") {
-  const auto problem = tvsolve::builtin_problems().create("rotation2x2");
-  CHECK_THROWS_WITH(tvsolve::builtin_steppers().create("mni", tvsolve::Config().set("theta", 1.5)),
+  const auto problem = tvsolve::builtin_plugins().problem("rotation2x2");
+  CHECK_THROWS_WITH(tvsolve::builtin_plugins().stepper("mni", tvsolve::Config().set("theta", 1.5)),
                     Catch::Contains("outside (0, 1)"));
   // MNI is NSN with a1 = 1, which validation admits for 0 < a2 < 2.
-  auto theta_195 = tvsolve::builtin_steppers().create("nsn", tvsolve::Config().set("a1", 1.0).set("a2", 1.95));
+  auto theta_195 = tvsolve::builtin_plugins().stepper("nsn", tvsolve::Config().set("a1", 1.0).set("a2", 1.95));
   const tvsolve::Result in = run(*theta_195, *problem);
   CHECK(in.summary.status == tvsolve::RunStatus::Completed);
   CHECK(in.summary.mssre < 1e-3);
-  UncheckedIntegralRule theta_205(1.0, 2.05);
+  tvsolve::Nsn theta_205 = unchecked_integral(1.0, 2.05);
   CHECK(run(theta_205, *problem).summary.status == tvsolve::RunStatus::Diverged);
 }
 
@@ -166,14 +128,14 @@ TEST_CASE("ZNN and ZDT converge just inside their gain ranges and diverge just o
       const bool three_step = std::string(e.stepper) == "zdt";
       INFO(e.stepper << " eta " << e.inside << " / " << e.outside << ", " << problem->rows() << "x"
                      << problem->cols());
-      auto inside = tvsolve::builtin_steppers().create(e.stepper, tvsolve::Config().set("eta", e.inside));
+      auto inside = tvsolve::builtin_plugins().stepper(e.stepper, tvsolve::Config().set("eta", e.inside));
       const tvsolve::Result in = run(*inside, *problem);
       CHECK(in.summary.status == tvsolve::RunStatus::Completed);
       CHECK(in.summary.mssre < 1e-3);
-      CHECK_THROWS_WITH(tvsolve::builtin_steppers().create(e.stepper, tvsolve::Config().set("eta", e.outside)),
+      CHECK_THROWS_WITH(tvsolve::builtin_plugins().stepper(e.stepper, tvsolve::Config().set("eta", e.outside)),
                         Catch::Contains("is outside"));
-      UncheckedZeroingRule outside(e.outside, three_step);
-      const tvsolve::Result out = run(outside, *problem);
+      auto outside = unchecked_zeroing(e.outside, three_step);
+      const tvsolve::Result out = run(*outside, *problem);
       CHECK(out.summary.status == tvsolve::RunStatus::Diverged);
     }
 }

@@ -2,7 +2,7 @@
 // commands that report them.
 #include "cli_runner.hpp"
 #include "tvsolve/builtin.hpp"
-#include "tvsolve/study.hpp"
+#include "tvsolve/experiments/study.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -63,11 +63,11 @@ TEST_CASE("noise templates take the magnitude at every {}", "[study]") {
 }
 
 TEST_CASE("a dt sweep measures every dt over the same interval of time", "[study]") {
-  const auto problem = tvsolve::builtin_problems().create("rotation2x2");
+  const auto problem = tvsolve::builtin_plugins().problem("rotation2x2");
   tvsolve::StudyCase c;
   c.stepper = "nri";
   c.options.tf = 3.0;
-  const auto points = tvsolve::sweep_sampling_period(*problem, c, {0.02, 0.01, 0.005});
+  const auto points = tvsolve::sweep_sampling_period(tvsolve::builtin_plugins(), *problem, c, {0.02, 0.01, 0.005});
   REQUIRE(points.size() == 3);
   for (const auto& p : points) {
     CHECK(p.summary.dt == p.parameter);

@@ -1,6 +1,8 @@
 // The robot problem plugins: derivatives against finite differences, the
 // paths' start and velocity, the Stewart platform's kinematics, and the
 // registry's settings.
+#include "tvsolve/problems/registration.hpp"
+#include "tvsolve/constants.hpp"
 #include "fd_check.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/path.hpp"
@@ -16,19 +18,22 @@ using namespace tvsolve;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
-const Registry<Problem>& robot_problems() {
-  static const Registry<Problem> registry = [] {
-    Registry<Problem> r("problem");
+// The robots layer on its own.
+const ProblemRegistry& robot_problems() {
+  static const ProblemRegistry registry = [] {
+    ProblemRegistry r("problem");
     register_robot_problems(r);
     return r;
   }();
   return registry;
 }
 
+std::unique_ptr<Problem> create(const std::string& name, const Config& config = {}) {
+  return robot_problems().create(name, config, BackendMaker{});
+}
+
 auto make(const std::string& name, Config config = {}) {
-  return [=] { return robot_problems().create(name, config); };
+  return [=] { return create(name, config); };
 }
 
 // Arms: within ±0.3 rad of the initial configuration.
@@ -81,28 +86,28 @@ TEST_CASE("robot problems: the registry knows each task and its settings", "[rob
                            "stewart-cylinder"}) {
     INFO(name);
     REQUIRE(registry.contains(name));
-    const auto problem = registry.create(name);
+    const auto problem = create(name);
     CHECK(problem->name() == name);
     CHECK(problem->rows() == 3);
     CHECK(problem->default_initial_state().size() == problem->cols());
   }
-  CHECK(registry.create("puma560-tricuspid")->cols() == 6);
-  CHECK(registry.create("panda-clover")->cols() == 7);
-  CHECK(registry.create("serial-butterfly")->cols() == 5);
-  CHECK(registry.create("stewart-cylinder")->cols() == 6);
+  CHECK(create("puma560-tricuspid")->cols() == 6);
+  CHECK(create("panda-clover")->cols() == 7);
+  CHECK(create("serial-butterfly")->cols() == 5);
+  CHECK(create("stewart-cylinder")->cols() == 6);
 
-  CHECK_THROWS_AS(registry.create("panda-clover", with("timing", "jerky")), std::invalid_argument);
-  CHECK_THROWS_AS(registry.create("stewart-cylinder", with("orientation", "tilted")),
+  CHECK_THROWS_AS(create("panda-clover", with("timing", "jerky")), std::invalid_argument);
+  CHECK_THROWS_AS(create("stewart-cylinder", with("orientation", "tilted")),
                   std::invalid_argument);
-  CHECK_THROWS_AS(registry.create("puma560-tricuspid", with("T", "0")), std::invalid_argument);
-  CHECK_THROWS_AS(registry.create("puma560-tricuspid", with("scale", "-1")), std::invalid_argument);
-  CHECK_THROWS_AS(registry.create("serial-butterfly", with("q0", "0,0,0")), std::invalid_argument);
+  CHECK_THROWS_AS(create("puma560-tricuspid", with("T", "0")), std::invalid_argument);
+  CHECK_THROWS_AS(create("puma560-tricuspid", with("scale", "-1")), std::invalid_argument);
+  CHECK_THROWS_AS(create("serial-butterfly", with("q0", "0,0,0")), std::invalid_argument);
 }
 
 TEST_CASE("robot problems: every task starts on its path and at rest", "[robot]") {
   for (const std::string& name : robot_problems().names()) {
     INFO(name);
-    const auto problem = robot_problems().create(name);
+    const auto problem = create(name);
     Evaluation eval;
     prepare_evaluation(*problem, eval);
     EvalRequest all;
@@ -117,7 +122,7 @@ TEST_CASE("robot problems: every task starts on its path and at rest", "[robot]"
 
 TEST_CASE("robot problems: q0 overrides the initial configuration and the path follows",
           "[robot]") {
-  const auto problem = robot_problems().create("puma560-tricuspid", with("q0", "0.1,0.7,-3,0,0.5,0"));
+  const auto problem = create("puma560-tricuspid", with("q0", "0.1,0.7,-3,0,0.5,0"));
   Eigen::VectorXd q0(6);
   q0 << 0.1, 0.7, -3, 0, 0.5, 0;
   CHECK(problem->default_initial_state() == q0);
@@ -128,7 +133,7 @@ TEST_CASE("robot problems: q0 overrides the initial configuration and the path f
 }
 
 TEST_CASE("robot problems: an unprepared evaluation is refused", "[robot]") {
-  const auto problem = robot_problems().create("panda-clover");
+  const auto problem = create("panda-clover");
   Evaluation eval;
   eval.f.resize(3);
   CHECK_THROWS_AS(problem->evaluate(problem->default_initial_state(), 0.0, EvalRequest{}, eval),
@@ -166,7 +171,7 @@ TEST_CASE("robot problems: a chain refuses an inconsistent table", "[robot]") {
 
 TEST_CASE("robot problems: two evaluations of one problem do not share state", "[robot]") {
   // The Stewart warm start lives in each Evaluation's workspace.
-  const auto problem = robot_problems().create("stewart-cylinder", with("orientation", "free"));
+  const auto problem = create("stewart-cylinder", with("orientation", "free"));
   std::mt19937_64 rng(7);
   const Eigen::VectorXd b1 = near_home_legs(rng, *problem), b2 = near_home_legs(rng, *problem);
   EvalRequest all;
@@ -209,9 +214,9 @@ std::vector<NamedPath> sample_paths() {
   tilted.scale = 0.07;
   std::vector<NamedPath> out;
   const std::vector<std::pair<std::shared_ptr<const Curve>, double>> curves = {
-      {tricuspid_curve(), 2 * pi},
-      {four_leaf_clover_curve(), 2 * pi},
-      {butterfly_curve(), 12 * pi},
+      {tricuspid_curve(), 2 * kPi},
+      {four_leaf_clover_curve(), 2 * kPi},
+      {butterfly_curve(), 12 * kPi},
       {cylindrical_curve(), 6.0}};
   for (const auto& [curve, phi_max] : curves) {
     for (auto profile : {Timing::Profile::Smooth, Timing::Profile::Linear}) {
@@ -262,11 +267,11 @@ TEST_CASE("path: starts at its origin and the smooth timing starts and ends at r
 TEST_CASE("path: the smooth timing sweeps 0 to phi_max and the linear one is seed 001 v = 0.6 t",
           "[path]") {
   Timing smooth;
-  smooth.phi_max = 12 * pi;
+  smooth.phi_max = 12 * kPi;
   smooth.duration = 10.0;
   CHECK(smooth.phi(0.0) == 0.0);
-  CHECK(smooth.phi(5.0) == Approx(6 * pi));
-  CHECK(smooth.phi(10.0) == Approx(12 * pi));
+  CHECK(smooth.phi(5.0) == Approx(6 * kPi));
+  CHECK(smooth.phi(10.0) == Approx(12 * kPi));
   Timing linear;
   linear.profile = Timing::Profile::Linear;
   linear.phi_max = 6.0;
@@ -314,7 +319,7 @@ TEST_CASE("stewart: the symmetric geometry", "[stewart]") {
   const StewartPlatform platform = symmetric_stewart();
   const Vector6d home_lengths = platform.leg_lengths(platform.home());
   // All legs equally long at home, each spanning a 36° chord of the 0.2 m circles.
-  const double chord = 2 * 0.2 * std::sin(18.0 * pi / 180.0);
+  const double chord = 2 * 0.2 * std::sin(18.0 * kPi / 180.0);
   for (int i = 0; i < 6; ++i) {
     CHECK(platform.base_anchor(i).norm() == Approx(0.2));
     CHECK(platform.platform_anchor(i).norm() == Approx(0.2));
@@ -424,7 +429,7 @@ TEST_CASE("stewart: orientation held keeps the platform level and free lets it t
   // Follow the path exactly with minimum-norm Newton corrections (what every
   // stepper does at convergence) and watch the platform's true orientation.
   auto max_rotation = [](const std::string& orientation) {
-    const auto problem = robot_problems().create("stewart-cylinder", with("orientation", orientation));
+    const auto problem = create("stewart-cylinder", with("orientation", orientation));
     const auto& stewart = dynamic_cast<const StewartTrackingProblem&>(*problem);
     Evaluation eval;
     prepare_evaluation(*problem, eval);
@@ -451,16 +456,18 @@ TEST_CASE("stewart: orientation held keeps the platform level and free lets it t
   CHECK(max_rotation("free") > 1e-3);
 }
 
-TEST_CASE("stewart: unreachable leg lengths give a NaN residual instead of a throw", "[stewart]") {
-  const auto problem = robot_problems().create("stewart-cylinder", with("orientation", "free"));
+TEST_CASE("stewart: unreachable leg lengths fail the evaluation, with a reason, not a throw",
+          "[stewart]") {
+  const auto problem = create("stewart-cylinder", with("orientation", "free"));
   Evaluation eval;
   prepare_evaluation(*problem, eval);
   Vector6d b = Vector6d::Constant(0.01);  // far shorter than the anchors allow
   EvalRequest request;
   request.jacobian = true;
   problem->evaluate(b, 1.0, request, eval);
-  CHECK(eval.f.hasNaN());
-  CHECK(eval.J_f_x.hasNaN());
+  CHECK(eval.failed);
+  CHECK_THAT(eval.failure, Catch::Contains("forward kinematics did not converge at t = 1"));
+  eval.failed = false;
   // The warm start survived: a regular point evaluates normally afterwards.
   problem->evaluate(problem->default_initial_state(), 0.0, request, eval);
   CHECK(eval.f.norm() < 1e-12);

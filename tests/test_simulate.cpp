@@ -1,6 +1,6 @@
 // simulate(): sampling, statuses, reproducibility, the CSV trace.
 #include "tvsolve/builtin.hpp"
-#include "tvsolve/csv_trace.hpp"
+#include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/linear_problem.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 #include "tvsolve/simulate.hpp"
@@ -22,8 +22,8 @@ const PaperLinearSystem kProblem(10, 11);
 Result run(const std::string& stepper, const std::string& noise, std::uint64_t seed,
            SimulateOptions options = {}, const Problem& problem = kProblem,
            std::vector<Observer*> observers = {}) {
-  auto s = builtin_steppers().create(stepper);
-  auto d = parse_disturbance(noise, seed);
+  auto s = builtin_plugins().stepper(stepper);
+  auto d = builtin_plugins().disturbance(noise, seed);
   return simulate(problem, *s, *d, Eigen::VectorXd::Zero(problem.cols()), options, observers);
 }
 

@@ -28,7 +28,7 @@ Snapshot snapshot(const Eigen::VectorXd& x, double t) {
 }
 
 std::unique_ptr<Stepper> make(const std::string& name, Config config = {}) {
-  return builtin_steppers().create(name, config);
+  return builtin_plugins().stepper(name, config);
 }
 
 Eigen::VectorXd some_state() { return Eigen::VectorXd::LinSpaced(11, -1.0, 1.0); }
@@ -63,15 +63,17 @@ TEST_CASE("ZDT takes base 3/2 x_k - x_{k-1} + 1/2 x_{k-2}", "[stepper]") {
   const double dt = 0.01;
   for (int k = 0; k < 2; ++k) zdt->step(kProblem, k * dt, dt, Eigen::VectorXd::Zero(10));
   const StepperState before = zdt->save();
-  REQUIRE(before.history.size() == 2);
+  REQUIRE(before.parts.size() == 2);
+  const Eigen::VectorXd& x_km1 = before.parts.at("x_km1");
+  const Eigen::VectorXd& x_km2 = before.parts.at("x_km2");
   const double t = 2 * dt;
   zdt->step(kProblem, t, dt, Eigen::VectorXd::Zero(10));
-  const Eigen::VectorXd base = 1.5 * before.x - before.history[0] + 0.5 * before.history[1];
+  const Eigen::VectorXd base = 1.5 * before.x - x_km1 + 0.5 * x_km2;
   const Snapshot s = snapshot(before.x, t);
   CHECK((s.P * (zdt->x() - base) + dt * s.f_t + 0.3 * s.e).norm() < 1e-12);
   // The history moved on by one sample.
-  CHECK(zdt->save().history[0] == before.x);
-  CHECK(zdt->save().history[1] == before.history[0]);
+  CHECK(zdt->save().parts.at("x_km1") == before.x);
+  CHECK(zdt->save().parts.at("x_km2") == x_km1);
 }
 
 TEST_CASE("MNI's accumulator is the sum of the residuals it saw", "[stepper]") {
@@ -88,7 +90,7 @@ TEST_CASE("MNI's accumulator is the sum of the residuals it saw", "[stepper]") {
     // and the update uses it: P_k (x_{k+1} - x_k) = -(e_k + theta * sum)
     CHECK((s.P * (mni->x() - x_k) + s.e + 0.25 * sum).norm() < 1e-11);
   }
-  CHECK((mni->save().accumulator - sum).norm() < 1e-12);
+  CHECK((mni->save().parts.at("accumulator") - sum).norm() < 1e-12);
 }
 
 TEST_CASE("NSN with a1 = 1, a2 = theta is MNI, bit for bit", "[stepper]") {
@@ -141,7 +143,7 @@ TEST_CASE("invalid gains are refused with a one-line reason", "[stepper][bad-inp
   CHECK_THROWS_WITH(make("zdt", Config().set("eta", 1.2)), Catch::Contains("eta = 1.2"));
   CHECK_THROWS_WITH(make("nsn", Config().set("a1", 1.9).set("a2", 0.5)),
                     Catch::Contains("2*a1 + a2 < 4"));
-  CHECK_THROWS_WITH(make("nri", Config().set("backend", "qr?")), Catch::Contains("unknown backend 'qr?'"));
+  CHECK_THROWS_WITH(builtin_plugins().stepper("nri", Config(), "qr?"), Catch::Contains("unknown backend 'qr?'"));
   CHECK_THROWS_WITH(make("mni", Config().set("theta", "nan")), Catch::Contains("not a finite number"));
   CHECK_NOTHROW(make("nsn", Config().set("a1", 0.5).set("a2", 2.5)));
 }

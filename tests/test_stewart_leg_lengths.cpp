@@ -1,6 +1,6 @@
 // The leg-length equation behind the platform's forward kinematics: its
 // Jacobian (with the SO(3) left Jacobian) against finite differences.
-#include "../problems/stewart/leg_length_solver.hpp"
+#include "../problems/robots/stewart/leg_length_solver.hpp"
 #include "fd_check.hpp"
 
 namespace {
@@ -13,11 +13,31 @@ const tvsolve::StewartPlatform& platform() {
   return p;
 }
 
+// The equation with one target, aimed in every workspace it makes: the target
+// is a per-run parameter, and the finite-difference check makes its own runs.
+class Aimed final : public tvsolve::Problem {
+ public:
+  explicit Aimed(LegLengthUnknowns unknowns) : equation_(platform(), unknowns) {}
+  std::string name() const override { return equation_.name(); }
+  int rows() const override { return equation_.rows(); }
+  int cols() const override { return equation_.cols(); }
+  std::unique_ptr<tvsolve::ProblemWorkspace> make_workspace() const override {
+    auto ws = equation_.make_workspace();
+    equation_.aim(*ws, platform().leg_lengths(platform().home()),
+                  Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix());
+    return ws;
+  }
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
+                const tvsolve::EvalRequest& request, tvsolve::Evaluation& out) const override {
+    equation_.evaluate(x, t, request, out);
+  }
+
+ private:
+  LegLengthEquation equation_;
+};
+
 std::unique_ptr<tvsolve::Problem> equation(LegLengthUnknowns unknowns) {
-  auto eq = std::make_unique<LegLengthEquation>(platform(), unknowns);
-  eq->aim(platform().leg_lengths(platform().home()),
-          Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix());
-  return eq;
+  return std::make_unique<Aimed>(unknowns);
 }
 
 // Near home, with rotation vectors up to 0.3 rad (well away from φ = 0's series branch).

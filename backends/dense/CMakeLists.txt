@@ -1,4 +1,4 @@
-target_sources(tvsolve PRIVATE
+target_sources(tvsolve_dense PRIVATE
   cod.cpp
   svd.cpp
   normal_cholesky.cpp

@@ -41,11 +41,17 @@ class DenseBackend : public PseudoInverse {
     return status_;
   }
 
-  void solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> dx) final {
+  bool accepts(JacobianStorage storage, Eigen::Index, Eigen::Index, std::string* why) const override {
+    if (storage == JacobianStorage::Dense) return true;
+    if (why) *why = name() + " is a dense backend: it cannot factorize a sparse Jacobian";
+    return false;
+  }
+
+  SolveReport solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> dx) final {
     if (status_ != FactorStatus::Ok && status_ != FactorStatus::Singular) {
       // No J to solve with: say so in dx rather than return a plausible zero.
       dx.setConstant(std::numeric_limits<double>::quiet_NaN());
-      return;
+      return SolveReport{0, std::numeric_limits<double>::quiet_NaN(), false};
     }
     if (r.size() != rows_ || dx.size() != cols_)
       throw std::invalid_argument(name() + ": solve needs r of size " + std::to_string(rows_) +
@@ -55,6 +61,7 @@ class DenseBackend : public PseudoInverse {
       dx.setZero();
     else
       solve_factorized(r, dx);
+    return SolveReport{};
   }
 
   int rank() const final {

@@ -19,7 +19,7 @@ class Config {
 
   std::string get_string(const std::string& key, const std::string& fallback) const;
   double get_double(const std::string& key, double fallback) const;
-  int get_int(const std::string& key, int fallback) const;
+  long get_int(const std::string& key, long fallback) const;
   // A comma-separated list of numbers, e.g. "0,1.5,-2".
   std::vector<double> get_doubles(const std::string& key) const;
 
@@ -29,9 +29,16 @@ class Config {
   std::map<std::string, std::string> entries_;
 };
 
-// Parses a comma-separated list of numbers; `what` names it in the error.
+// The shortest text that reads back as exactly v ("0.1", not "0.10000000000000001").
+std::string format_number(double v);
+// Parses a comma-separated list of numbers, every field non-blank (a trailing
+// comma is an error); `what` names it in the error.
 std::vector<double> parse_doubles(const std::string& text, const std::string& what);
-// Parses one finite number; `what` names it in the error.
+// Parses one finite number (surrounding blanks allowed, nothing else); `what`
+// names it in the error.
 double parse_double(const std::string& text, const std::string& what);
+// Parses one integer in [−2⁶³, 2⁶³); a number out of that range, or with a
+// fraction, is refused with a message saying which.
+long parse_integer(const std::string& text, const std::string& what);
 
 }  // namespace tvsolve

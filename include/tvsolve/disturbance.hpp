@@ -47,14 +47,9 @@ std::unique_ptr<Disturbance> make_harmonic_disturbance(double amplitude, double 
 // The sum of its terms (an empty sum is zero).
 std::unique_ptr<Disturbance> make_sum_disturbance(std::vector<std::unique_ptr<Disturbance>> terms);
 
-// Parses one spec: zero | constant:C | linear:LAMBDA,V | uniform:CENTER,HALFWIDTH |
-// gaussian:MEAN,SIGMA | harmonic:AMP,FREQ. Random terms take `seed`, offset by
-// `index` so that two random terms of one sum are independent.
-std::unique_ptr<Disturbance> parse_disturbance(const std::string& spec, std::uint64_t seed,
-                                               int index = 0);
-// The sum of several specs (none: zero).
-std::unique_ptr<Disturbance> parse_disturbances(const std::vector<std::string>& specs,
-                                                std::uint64_t seed);
+// Specs by name (zero | constant:C | linear:LAMBDA,V | uniform:CENTER,HALFWIDTH |
+// gaussian:MEAN,SIGMA | harmonic:AMP,FREQ) are read by Plugins::disturbance
+// (plugins.hpp), so that a model a user registers is a spec like the others.
 
 // Counter-based random numbers (splitmix64 finalizer): uniform in [0, 1) and
 // standard normal, each a pure function of its arguments.

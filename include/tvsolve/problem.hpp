@@ -32,6 +32,17 @@ struct Evaluation {
   Eigen::SparseMatrix<double> J_f_x_sparse;   // sparse Jacobian, fixed pattern
   Eigen::VectorXd f_t;                        // time derivative ∂f/∂t, size m
   std::unique_ptr<ProblemWorkspace> workspace;  // made by Problem::make_workspace
+
+  // A problem that cannot evaluate at (x, t) — an inner solve that did not
+  // converge, a configuration it cannot reach — says so here instead of
+  // returning made-up numbers; the stepper then makes no update and the run
+  // stops with that message. Callers clear it before each evaluation.
+  bool failed = false;
+  std::string failure;
+  void fail(std::string why) {
+    failed = true;
+    failure = std::move(why);
+  }
 };
 
 class Problem {

@@ -8,6 +8,8 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
+#include "tvsolve/problem.hpp"
+
 #include <memory>
 #include <string>
 
@@ -25,8 +27,15 @@ struct PseudoInverseOptions {
   bool IsValid(std::string* why) const;
 };
 
-enum class FactorStatus { Ok, NotFactorized, Singular, NonFinite, Unsupported };
+enum class FactorStatus { Ok, NotFactorized, Singular, NonFinite, Unsupported, NotConverged };
 const char* to_string(FactorStatus status);
+
+// What one solve did. Direct backends report no iterations and converged.
+struct SolveReport {
+  int iterations = 0;              // iterations of an iterative solver
+  double relative_residual = 0.0;  // achieved ‖r − J dx‖/‖r‖ where the solver measures it
+  bool converged = true;           // false: the iteration stopped before its tolerance
+};
 
 class PseudoInverse {
  public:
@@ -37,16 +46,24 @@ class PseudoInverse {
   // regularized backends such as damped least squares.
   virtual bool exact() const { return true; }
 
+  // Whether this backend can serve a Jacobian stored this way at this size;
+  // asked once, when a run starts, so that a bad pair is an error before the
+  // first sample. `why` gets one line when not.
+  virtual bool accepts(JacobianStorage storage, Eigen::Index rows, Eigen::Index cols,
+                       std::string* why) const;
+
   // Sparse backends analyze the fixed pattern once; dense ones ignore it.
   virtual void analyze(const Eigen::SparseMatrix<double>& pattern);
-  virtual FactorStatus factorize(const Eigen::MatrixXd& J) = 0;
-  // Dense backends refuse a sparse J (Unsupported) unless they override this.
+  // Each storage's factorization; the default refuses it (Unsupported).
+  virtual FactorStatus factorize(const Eigen::MatrixXd& J);
   virtual FactorStatus factorize(const Eigen::SparseMatrix<double>& J);
   // dx = J⁺ r for the last factorized J. dx must have size cols(J).
-  virtual void solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> dx) = 0;
+  virtual SolveReport solve(const Eigen::Ref<const Eigen::VectorXd>& r,
+                            Eigen::Ref<Eigen::VectorXd> dx) = 0;
 
-  // Numerical rank of the last factorized J.
-  virtual int rank() const = 0;
+  // Numerical rank of the last factorized J; -1 where the backend does not
+  // know it (iterative solvers).
+  virtual int rank() const { return -1; }
   FactorStatus status() const { return status_; }
   // One line saying what happened in the last factorize (empty when nothing to say).
   const std::string& message() const { return message_; }

@@ -1,9 +1,14 @@
-// Plugins found by name. A Registry is an ordinary value: the built-in ones
-// are made once, read-only, by the functions in builtin.hpp; a user who adds a
-// plugin copies one and adds to the copy (no hidden mutable global state).
+// Plugins found by name. A Registry is an ordinary value: builtin_plugins()
+// makes the default set once, read-only; a user who adds a plugin copies a
+// set and adds to the copy (no hidden mutable global state), then hands that
+// set to whatever runs: run, batch, studies, reproductions, tuning.
+//
+// Each entry declares its settings (a Schema); create() checks the Config
+// against it before the factory sees typed Settings, so an unknown key or a
+// bad value is an error naming the plugin, the key and what is allowed.
 #pragma once
 
-#include "tvsolve/config.hpp"
+#include "tvsolve/schema.hpp"
 
 #include <functional>
 #include <map>
@@ -14,30 +19,30 @@
 
 namespace tvsolve {
 
-template <class T>
+// `Args` are what a kind of plugin needs besides its settings (a stepper: a
+// way to make its backend).
+template <class T, class... Args>
 class Registry {
  public:
-  using Factory = std::function<std::unique_ptr<T>(const Config&)>;
+  using Factory = std::function<std::unique_ptr<T>(const Settings&, Args...)>;
 
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
 
-  Registry& add(const std::string& name, const std::string& description, Factory factory) {
+  Registry& add(const std::string& name, const std::string& description, Schema schema,
+                Factory factory) {
     if (entries_.count(name)) throw std::logic_error(kind_ + " '" + name + "' registered twice");
-    entries_[name] = Entry{description, std::move(factory)};
+    entries_[name] = Entry{description, std::move(schema), std::move(factory)};
     return *this;
   }
 
   bool contains(const std::string& name) const { return entries_.count(name) != 0; }
 
-  // Throws std::invalid_argument naming the unknown plugin and the known ones.
-  std::unique_ptr<T> create(const std::string& name, const Config& config = {}) const {
-    auto it = entries_.find(name);
-    if (it == entries_.end()) {
-      std::string known;
-      for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.first;
-      throw std::invalid_argument("unknown " + kind_ + " '" + name + "' (known: " + known + ")");
-    }
-    return it->second.factory(config);
+  // Throws std::invalid_argument naming an unknown plugin (and the nearest
+  // known one) or the first bad setting.
+  std::unique_ptr<T> create(const std::string& name, const Config& config, Args... args) const {
+    const Entry& e = entry(name);
+    e.schema.check(config, kind_ + " '" + name + "'");
+    return e.factory(Settings(e.schema, config), args...);
   }
 
   std::vector<std::string> names() const {
@@ -45,16 +50,26 @@ class Registry {
     for (const auto& e : entries_) out.push_back(e.first);
     return out;
   }
-  const std::string& description(const std::string& name) const {
-    return entries_.at(name).description;
-  }
+  const std::string& description(const std::string& name) const { return entry(name).description; }
+  const Schema& schema(const std::string& name) const { return entry(name).schema; }
   const std::string& kind() const { return kind_; }
 
  private:
   struct Entry {
     std::string description;
+    Schema schema;
     Factory factory;
   };
+  const Entry& entry(const std::string& name) const {
+    auto it = entries_.find(name);
+    if (it == entries_.end()) {
+      std::string known;
+      for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.first;
+      throw std::invalid_argument("unknown " + kind_ + " '" + name + "'" +
+                                  did_you_mean(name, names()) + " (known: " + known + ")");
+    }
+    return it->second;
+  }
   std::string kind_;
   std::map<std::string, Entry> entries_;
 };

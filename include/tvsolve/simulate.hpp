@@ -5,7 +5,7 @@
 #include "tvsolve/problem.hpp"
 #include "tvsolve/stepper.hpp"
 
-#include <chrono>
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -36,19 +36,31 @@ struct SimulateOptions {
   // A residual above this (or non-finite) stops the run as diverged.
   double divergence_threshold = 1e10;
   bool keep_trace = true;  // keep every sample in Result::trace
+  // When set and raised (by a signal handler, another thread), the run stops
+  // before its next sample with RunStatus::Interrupted, keeping what it computed.
+  const std::atomic<bool>* interrupt = nullptr;
   bool IsValid(std::string* why) const;
   Window effective_window() const;
   // Number of samples: the k with t0 + kΔ < tf.
   long sample_count() const;
 };
 
-enum class RunStatus { Completed, Diverged, NonFinite, Singular };
+enum class RunStatus {
+  Completed,
+  Diverged,          // a residual above the threshold
+  NonFinite,         // a residual or state that is not finite
+  Singular,          // the backend could not factorize J
+  EvaluationFailed,  // the problem could not be evaluated (Evaluation::fail)
+  NotConverged,      // an iterative backend stopped before its tolerance
+  Interrupted,       // SimulateOptions::interrupt was raised
+};
 const char* to_string(RunStatus status);
 
 struct Sample {
   long k;
   double t;
-  double residual;  // ‖f(x_k, t_k)‖₂, noise-free
+  double residual;     // ‖f(x_k, t_k)‖₂, noise-free
+  int iterations = 0;  // of the linear solve of this sample's update (iterative backends)
 };
 
 // A summary that explains itself (Ceres' Summary::BriefReport).
@@ -62,8 +74,9 @@ struct Summary {
   Window window;
   long window_samples = 0; // samples inside the window (0: MSSRE undefined, NaN)
   double mssre = 0.0;      // max ‖e_k‖₂ over the window
-  double actpu = 0.0;      // average seconds per update (the stepper's step only)
+  double actpu = 0.0;      // average seconds per update (the update only, no observers)
   double wall_seconds = 0.0;
+  long solver_iterations = 0;  // Σ over the updates of the linear solver's iterations
   std::string brief_report() const;
 };
 
@@ -79,42 +92,60 @@ class Observer {
 struct Result {
   Summary summary;
   std::vector<Sample> trace;   // when keep_trace
-  Eigen::VectorXd x_final;     // the last iterate whose residual was measured
+  Eigen::VectorXd x_final;     // the state of the last sample whose residual was measured
 };
 
-// Throws std::invalid_argument on invalid options or x0 of the wrong size.
+// How a run turns its samples into stepper calls: the driver's policy. The
+// position level hands the stepper f(x, t) itself; the velocity level of
+// serial arms (problems/tracking, velocity_tracking.hpp) hands it the
+// velocity equation of each sample and integrates the joints.
+class Formulation {
+ public:
+  virtual ~Formulation() = default;
+  // The problem whose state and residual the run reports (the observers see it).
+  virtual const Problem& problem() const = 0;
+  // For the summary: "paper-linear", "puma560-tricuspid (velocity level)".
+  virtual std::string describe() const = 0;
+  // Rows of the equation the stepper solves: the size of the disturbance term.
+  virtual int equation_rows() const = 0;
+  // Resets the stepper for a run from the state x0 (throws std::invalid_argument on a bad x0).
+  virtual void start(Stepper& stepper, const Eigen::VectorXd& x0) = 0;
+  // Measures sample k — its residual into the report's residual_norm and the
+  // run's state x_k into state() — and, unless `last`, makes its update with
+  // the disturbance term d_k.
+  virtual StepReport advance(Stepper& stepper, long k, double t, double dt,
+                             const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) = 0;
+  // x_k of the sample last measured.
+  virtual const Eigen::VectorXd& state() const = 0;
+};
+
+// The stepper solves f(x, t) = 0 of the problem itself.
+class PositionLevel final : public Formulation {
+ public:
+  explicit PositionLevel(const Problem& problem) : problem_(problem) {}
+  const Problem& problem() const override { return problem_; }
+  std::string describe() const override { return problem_.name(); }
+  int equation_rows() const override { return problem_.rows(); }
+  void start(Stepper& stepper, const Eigen::VectorXd& x0) override;
+  StepReport advance(Stepper& stepper, long k, double t, double dt,
+                     const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) override;
+  const Eigen::VectorXd& state() const override { return x_k_; }
+
+ private:
+  const Problem& problem_;
+  Eigen::VectorXd x_k_;
+};
+
+// The one driver loop. Throws std::invalid_argument on invalid options or an
+// x0 of the wrong size; a run that stops early (diverged, non-finite,
+// singular, …) returns normally with that status and keeps what it computed.
+Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& disturbance,
+                const Eigen::VectorXd& x0, const SimulateOptions& options,
+                const std::vector<Observer*>& observers = {});
+// At position level.
 Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
                 const Eigen::VectorXd& x0, const SimulateOptions& options,
                 const std::vector<Observer*>& observers = {});
-
-// The bookkeeping every driver of a run shares (simulate(), and drivers such as
-// simulate_velocity_level that step a stepper their own way): the trace, the
-// observers, the window's maximum, the stop conditions and the closing summary.
-// Fill the names in result.summary, then record each sample, check each update,
-// and finish once.
-class RunRecorder {
- public:
-  using Clock = std::chrono::steady_clock;
-  RunRecorder(Result& result, const Problem& problem, const SimulateOptions& options,
-              const std::vector<Observer*>& observers);
-  // Records sample k with its measured residual and state; false when the run
-  // must stop there (non-finite residual or state, or divergence).
-  bool record(long k, double t, double residual, const Eigen::VectorXd& state);
-  // False when the update made at sample k failed (its status is then set).
-  bool check_update(long k, double t, const StepInfo& info, const PseudoInverse& backend);
-  void add_update_time(double seconds) { update_seconds_ += seconds; }
-  // Closes the summary (MSSRE, ACTPU over `steps` updates, wall time, message) and tells the observers.
-  void finish(long steps);
-
- private:
-  Result& result_;
-  const SimulateOptions& options_;
-  const std::vector<Observer*>& observers_;
-  Clock::time_point wall_start_;
-  double update_seconds_ = 0.0;
-  double worst_ = -1.0;
-  std::string stop_;
-};
 
 // MSSRE of a trace over a window (NaN when no sample falls inside).
 double mssre(const std::vector<Sample>& trace, const Window& window);

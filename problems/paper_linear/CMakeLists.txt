@@ -1,1 +1,1 @@
-target_sources(tvsolve PRIVATE paper_linear.cpp)
+target_sources(tvsolve_problems PRIVATE paper_linear.cpp)

@@ -1,6 +1,5 @@
 #include "tvsolve/problems/paper_linear.hpp"
 
-#include "tvsolve/builtin.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -54,13 +53,6 @@ Eigen::VectorXd PaperLinearSystem::exact_solution(double t) const {
   P(t, Pt);
   q(t, qt);
   return Pt.completeOrthogonalDecomposition().solve(qt);
-}
-
-void register_paper_linear(Registry<Problem>& registry) {
-  registry.add("paper-linear", "the m x n time-varying system of seed 000 Section IV; m, n",
-               [](const Config& c) {
-                 return std::make_unique<PaperLinearSystem>(c.get_int("m", 10), c.get_int("n", 11));
-               });
 }
 
 }  // namespace tvsolve

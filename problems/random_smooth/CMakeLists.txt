@@ -1,1 +1,1 @@
-target_sources(tvsolve PRIVATE random_smooth.cpp register.cpp)
+target_sources(tvsolve_problems PRIVATE random_smooth.cpp)

@@ -1,1 +1,1 @@
-target_sources(tvsolve PRIVATE rotation2x2.cpp)
+target_sources(tvsolve_problems PRIVATE rotation2x2.cpp)

@@ -1,12 +1,10 @@
 target_sources(tvsolve_cli PRIVATE
   main.cpp
-  files.cpp
-  gnuplot.cpp
   list_command.cpp
-  machine.cpp
   panda_clover_command.cpp
   puma560_command.cpp
   reproduce_tracking.cpp
+  plugin_flags.cpp
   run_command.cpp
   serial_butterfly_command.cpp
   stewart_command.cpp

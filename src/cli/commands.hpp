@@ -2,11 +2,14 @@
 // sets `exit_code` when it runs.
 #pragma once
 
+#include "tvsolve/report/files.hpp"
 #include "tvsolve/simulate.hpp"
 
 #include <CLI/CLI.hpp>
 
 namespace tvsolve::cli {
+
+using namespace ::tvsolve::report;
 
 // Exit codes: 0 completed, 2 bad input, 3 diverged, 4 non-finite, 5 singular.
 constexpr int kExitBadInput = 2;

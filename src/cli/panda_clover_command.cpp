@@ -3,8 +3,8 @@
 // ω = kΔ/T, driven by MNI and by NRI, at position and at velocity level, with
 // the joint limits watched.
 #include "commands.hpp"
-#include "files.hpp"
-#include "gnuplot.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
 #include "reproduce_tracking.hpp"
 
 #include "tvsolve/builtin.hpp"
@@ -209,7 +209,7 @@ void plot(const Results& r, const ReproduceArgs& a, const SerialChain& chain) {
 
 void run_panda_clover(const ReproduceArgs& a) {
   prepare_output(a, "panda-clover-data");
-  const auto problem = builtin_problems().create("panda-clover");
+  const auto problem = builtin_plugins().problem("panda-clover");
   const auto& arm = dynamic_cast<const PositionTrackingProblem&>(*problem);
   Results r;
   for (int f = 0; f < 2; ++f)

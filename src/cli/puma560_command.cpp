@@ -3,9 +3,9 @@
 // ZNN and NRI under four noises, at position level and at the seed's velocity
 // level (30); and the noise at which each form's MNI keeps the error below 3 mm.
 #include "commands.hpp"
-#include "files.hpp"
-#include "gnuplot.hpp"
-#include "machine.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/report/machine.hpp"
 #include "reproduce_tracking.hpp"
 
 #include "tvsolve/builtin.hpp"
@@ -468,7 +468,7 @@ void plot(const Results& r, const ReproduceArgs& a) {
 
 void run_puma560(const ReproduceArgs& a) {
   prepare_output(a, "puma560-data");
-  const auto problem = builtin_problems().create("puma560-tricuspid");
+  const auto problem = builtin_plugins().problem("puma560-tricuspid");
   const Path& path = dynamic_cast<const PositionTrackingProblem&>(*problem).path();
   Results r;
   for (int k = 0; k < static_cast<int>(kT / kDt); ++k)

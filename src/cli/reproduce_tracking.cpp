@@ -1,7 +1,7 @@
 #include "reproduce_tracking.hpp"
 
-#include "files.hpp"
-#include "gnuplot.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/tracking.hpp"
@@ -131,10 +131,12 @@ class TrajectoryRecorder final : public Observer {
 TrackingRun run_tracking_case(const Problem& problem, const Path& path, const TrackingCase& c,
                               const std::string& backend, std::uint64_t seed,
                               const std::string& csv) {
-  Config config = c.gains;
-  config.set("backend", backend);
-  const auto stepper = builtin_steppers().create(c.stepper, config);
-  const auto disturbance = parse_disturbance(c.noise, seed);
+  const Plugins& plugins = builtin_plugins();
+  Config gains;  // the case's gains that this stepper has
+  for (const auto& [key, value] : c.gains.entries())
+    if (plugins.steppers.schema(c.stepper).find(key)) gains.set(key, value);
+  const auto stepper = plugins.stepper(c.stepper, gains, backend);
+  const auto disturbance = plugins.disturbance(c.noise, seed);
   SimulateOptions options;
   options.t0 = 0.0;
   options.tf = c.tf;
@@ -153,7 +155,8 @@ TrackingRun run_tracking_case(const Problem& problem, const Path& path, const Tr
     const auto* arm = dynamic_cast<const PositionTrackingProblem*>(&problem);
     if (arm == nullptr)
       throw std::invalid_argument(problem.name() + ": the velocity level needs a serial arm");
-    result = simulate_velocity_level(*arm, *stepper, *disturbance, x0, options, {&recorder});
+    VelocityLevel formulation(*arm);
+    result = simulate(formulation, *stepper, *disturbance, x0, options, {&recorder});
   } else {
     result = simulate(problem, *stepper, *disturbance, x0, options, {&recorder});
   }

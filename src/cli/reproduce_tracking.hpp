@@ -4,6 +4,8 @@
 // of their reports (claims with verdicts, cells, timings).
 #pragma once
 
+#include "tvsolve/report/files.hpp"
+
 #include "tvsolve/config.hpp"
 #include "tvsolve/problem.hpp"
 #include "tvsolve/problems/path.hpp"
@@ -16,6 +18,8 @@
 #include <vector>
 
 namespace tvsolve::cli {
+
+using namespace ::tvsolve::report;
 
 struct ReproduceArgs {
   std::string out = "out/results";

@@ -3,8 +3,8 @@
 // constant bias Ξ = 2, with DTNSNS against NRIS, ZDES and ZDTS (its Table I),
 // at position level; the raw injection of Ξ as a diagnostic.
 #include "commands.hpp"
-#include "files.hpp"
-#include "gnuplot.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
 #include "reproduce_tracking.hpp"
 
 #include "tvsolve/builtin.hpp"
@@ -228,7 +228,7 @@ void plot(const Results& results, const ReproduceArgs& a) {
 
 void run_serial_butterfly(const ReproduceArgs& a) {
   prepare_output(a, "serial-butterfly-data");
-  const auto problem = builtin_problems().create("serial-butterfly");
+  const auto problem = builtin_plugins().problem("serial-butterfly");
   const Path& path = dynamic_cast<const PositionTrackingProblem&>(*problem).path();
   Results results;
   auto& r = results.runs;

@@ -4,8 +4,8 @@
 // the bounded random noise in [499.7, 500.3] (l = 0.01, 0.001, 0.0001); the raw
 // injection of the noise as a diagnostic.
 #include "commands.hpp"
-#include "files.hpp"
-#include "gnuplot.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
 #include "reproduce_tracking.hpp"
 
 #include "tvsolve/builtin.hpp"
@@ -316,7 +316,7 @@ void run_stewart(const ReproduceArgs& a) {
   prepare_output(a, "stewart-data");
   Config settings;
   settings.set("timing", "linear");  // seed 001's v = 0.6 t
-  const auto problem = builtin_problems().create("stewart-cylinder", settings);
+  const auto problem = builtin_plugins().problem("stewart-cylinder", settings);
   const auto& platform = dynamic_cast<const StewartTrackingProblem&>(*problem);
   Results r;
   r.leg = problem->default_initial_state()[0];

@@ -5,7 +5,8 @@
 // the disturbance, 1 when its residual grows in proportion to it. Random
 // disturbances can be drawn for several seeds; the worst MSSRE is fitted.
 #include "commands.hpp"
-#include "files.hpp"
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/report/files.hpp"
 #include "study_report.hpp"
 
 #include <algorithm>
@@ -78,7 +79,7 @@ void run_noise(const NoiseArgs& a, int& exit_code) {
     s.status.assign(magnitudes.size(), RunStatus::Completed);
     for (int k = 0; k < a.seeds; ++k) {
       c.seed = a.common.seed + static_cast<std::uint64_t>(k);
-      const auto points = sweep_noise_magnitude(*problem, c, a.noise_template, magnitudes);
+      const auto points = sweep_noise_magnitude(builtin_plugins(), *problem, c, a.noise_template, magnitudes);
       for (std::size_t i = 0; i < points.size(); ++i) {
         const Summary& run = points[i].summary;
         if (run.status != RunStatus::Completed) s.status[i] = run.status;

@@ -2,6 +2,7 @@
 // ladder, runs each stepper to steady state at every Δ (the MSSRE window is the
 // same interval of time for all), and fits the slope of log MSSRE against log Δ.
 #include "commands.hpp"
+#include "tvsolve/builtin.hpp"
 #include "study_report.hpp"
 
 #include <cmath>
@@ -56,7 +57,7 @@ void run_order(const OrderArgs& a, int& exit_code) {
   for (const auto& stepper : a.common.steppers) {
     StudySeries s;
     s.stepper = stepper;
-    for (const StudyPoint& p : sweep_sampling_period(*problem, study_case(a.common, stepper), dts)) {
+    for (const StudyPoint& p : sweep_sampling_period(builtin_plugins(), *problem, study_case(a.common, stepper), dts)) {
       const bool done = p.summary.status == RunStatus::Completed;
       s.parameter.push_back(p.parameter);
       s.mssre.push_back(done ? p.summary.mssre : NAN);

@@ -1,8 +1,8 @@
 #include "study_report.hpp"
 
 #include "commands.hpp"
-#include "files.hpp"
-#include "gnuplot.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
 
 #include "tvsolve/builtin.hpp"
 
@@ -113,21 +113,18 @@ std::unique_ptr<Problem> make_study_problem(const StudyArgs& a) {
     const auto [key, value] = key_value(s);
     config.set(key, value);
   }
-  return builtin_problems().create(a.problem, config);
+  return builtin_plugins().problem(a.problem, config);
 }
 
 StudyCase study_case(const StudyArgs& a, const std::string& stepper) {
   StudyCase c;
   c.stepper = stepper;
-  c.stepper_config.set("backend", a.backend)
-      .set("theta", a.theta)
-      .set("eta", a.eta)
-      .set("a1", a.a1)
-      .set("a2", a.a2);
-  for (const auto& s : a.settings) {
-    const auto [key, value] = key_value(s);
-    c.stepper_config.set(key, value);
-  }
+  c.backend = a.backend;
+  const Schema& schema = builtin_plugins().steppers.schema(stepper);
+  const std::pair<const char*, double> gains[] = {
+      {"theta", a.theta}, {"eta", a.eta}, {"a1", a.a1}, {"a2", a.a2}};
+  for (const auto& [key, value] : gains)
+    if (schema.find(key)) c.gains.set(key, value);
   c.noise = a.noise;
   c.seed = a.seed;
   c.options.t0 = a.t0;

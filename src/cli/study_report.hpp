@@ -3,7 +3,9 @@
 // slope per stepper, a log-log plot — written as CSV, Markdown and PNG.
 #pragma once
 
-#include "tvsolve/study.hpp"
+#include "tvsolve/report/files.hpp"
+
+#include "tvsolve/experiments/study.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +15,8 @@
 #include <vector>
 
 namespace tvsolve::cli {
+
+using namespace ::tvsolve::report;
 
 struct StudyArgs {
   std::string problem = "rotation2x2";

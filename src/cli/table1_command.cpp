@@ -1,12 +1,12 @@
 // `tvsolve reproduce table1`: seed 000 Table I and Figs. 3–6 — MNI, ZNN and NRI
 // on the 10×11 paper system at Δ = 0.01 and 0.001 under four noise conditions.
 #include "commands.hpp"
-#include "files.hpp"
-#include "gnuplot.hpp"
-#include "machine.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/report/machine.hpp"
 
 #include "tvsolve/builtin.hpp"
-#include "tvsolve/csv_trace.hpp"
+#include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 
 #include <algorithm>
@@ -78,10 +78,12 @@ std::string dt_key(double dt) { return dt == 0.01 ? "0.01" : "0.001"; }
 Cell run_cell(const Table1Args& a, const Problem& problem, const char* stepper_name, double gain,
               double dt, const NoiseCase& noise, const std::string& data_dir,
               const std::string& tag) {
-  Config config;
-  config.set("backend", a.backend).set("theta", gain).set("eta", gain);
-  auto stepper = builtin_steppers().create(stepper_name, config);
-  auto disturbance = parse_disturbance(noise.spec, a.seed);
+  const Plugins& plugins = builtin_plugins();
+  Config gains;
+  for (const char* key : {"theta", "eta"})
+    if (plugins.steppers.schema(stepper_name).find(key)) gains.set(key, gain);
+  auto stepper = plugins.stepper(stepper_name, gains, a.backend);
+  auto disturbance = plugins.disturbance(noise.spec, a.seed);
   SimulateOptions options;
   options.t0 = 0.0;
   options.tf = 10.0;

@@ -8,23 +8,72 @@
 
 namespace tvsolve {
 
+namespace {
+
+bool blank(char c) { return c == ' ' || c == '\t'; }
+
+// The text without surrounding blanks; throws when nothing is left.
+std::string trimmed(const std::string& text, const std::string& what, const char* expected) {
+  std::size_t b = 0, e = text.size();
+  while (b < e && blank(text[b])) ++b;
+  while (e > b && blank(text[e - 1])) --e;
+  if (b == e) throw std::invalid_argument(what + ": expected " + expected + ", got nothing");
+  return text.substr(b, e - b);
+}
+
+}  // namespace
+
+std::string format_number(double v) {
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream out;
+    out.precision(digits);
+    out << v;
+    if (std::strtod(out.str().c_str(), nullptr) == v || digits == 17) return out.str();
+  }
+  return "";
+}
+
 double parse_double(const std::string& text, const std::string& what) {
-  const char* begin = text.c_str();
+  const std::string t = trimmed(text, what, "a number");
   char* end = nullptr;
   errno = 0;
-  const double value = std::strtod(begin, &end);
-  while (end && *end == ' ') ++end;
-  if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+  const double value = std::strtod(t.c_str(), &end);
+  if (end == t.c_str() || *end != '\0')
+    throw std::invalid_argument(what + ": '" + text + "' is not a number");
+  if (errno == ERANGE && std::fabs(value) > 1.0)
+    throw std::invalid_argument(what + ": '" + text + "' is too large for a double");
+  if (!std::isfinite(value))
     throw std::invalid_argument(what + ": '" + text + "' is not a finite number");
   return value;
 }
 
+long parse_integer(const std::string& text, const std::string& what) {
+  const std::string t = trimmed(text, what, "an integer");
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(t.c_str(), &end, 10);
+  if (end != t.c_str() && *end == '\0') {
+    if (errno == ERANGE)
+      throw std::invalid_argument(what + ": '" + text + "' is out of the range of a 64-bit integer");
+    return static_cast<long>(value);
+  }
+  // Not an integer literal: a number with a fraction, an exponent, or not a number at all.
+  const double real = parse_double(text, what);
+  if (real == std::floor(real) && std::fabs(real) < 9.2e18) return static_cast<long>(real);
+  throw std::invalid_argument(what + ": '" + text + "' is not an integer");
+}
+
 std::vector<double> parse_doubles(const std::string& text, const std::string& what) {
   std::vector<double> out;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) out.push_back(parse_double(item, what));
-  if (out.empty()) throw std::invalid_argument(what + ": expected a comma-separated list of numbers");
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos
+                                                                           : comma - start);
+    out.push_back(parse_double(item, what + " (entry " + std::to_string(out.size() + 1) + ")"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
   return out;
 }
 
@@ -33,12 +82,7 @@ Config& Config::set(const std::string& key, const std::string& value) {
   return *this;
 }
 
-Config& Config::set(const std::string& key, double value) {
-  std::ostringstream text;
-  text.precision(17);
-  text << value;
-  return set(key, text.str());
-}
+Config& Config::set(const std::string& key, double value) { return set(key, format_number(value)); }
 
 bool Config::has(const std::string& key) const { return entries_.count(key) != 0; }
 
@@ -52,13 +96,9 @@ double Config::get_double(const std::string& key, double fallback) const {
   return it == entries_.end() ? fallback : parse_double(it->second, key);
 }
 
-int Config::get_int(const std::string& key, int fallback) const {
+long Config::get_int(const std::string& key, long fallback) const {
   auto it = entries_.find(key);
-  if (it == entries_.end()) return fallback;
-  const double value = parse_double(it->second, key);
-  if (value != std::floor(value) || std::fabs(value) > 1e9)
-    throw std::invalid_argument(key + ": '" + it->second + "' is not an integer");
-  return static_cast<int>(value);
+  return it == entries_.end() ? fallback : parse_integer(it->second, key);
 }
 
 std::vector<double> Config::get_doubles(const std::string& key) const {

@@ -1,6 +1,7 @@
+#include "tvsolve/constants.hpp"
 #include "tvsolve/disturbance.hpp"
 
-#include "tvsolve/config.hpp"
+#include "tvsolve/plugins.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -8,8 +9,6 @@
 
 namespace tvsolve {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 std::uint64_t splitmix64(std::uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;
@@ -132,18 +131,6 @@ class Sum final : public Disturbance {
   std::vector<std::unique_ptr<Disturbance>> terms_;
 };
 
-std::vector<double> arguments(const std::string& spec, const std::string& kind, std::size_t count) {
-  const auto colon = spec.find(':');
-  if (colon == std::string::npos)
-    throw std::invalid_argument("noise '" + spec + "': " + kind + " needs " + std::to_string(count) +
-                                " value(s) after ':'");
-  const auto values = parse_doubles(spec.substr(colon + 1), "noise '" + spec + "'");
-  if (values.size() != count)
-    throw std::invalid_argument("noise '" + spec + "': " + kind + " takes " + std::to_string(count) +
-                                " value(s), got " + std::to_string(values.size()));
-  return values;
-}
-
 }  // namespace
 
 double counter_uniform(std::uint64_t seed, std::uint64_t k, std::uint64_t i) {
@@ -182,46 +169,35 @@ std::unique_ptr<Disturbance> make_sum_disturbance(std::vector<std::unique_ptr<Di
   return std::make_unique<Sum>(std::move(terms));
 }
 
-std::unique_ptr<Disturbance> parse_disturbance(const std::string& spec, std::uint64_t seed,
-                                               int index) {
-  const std::string kind = spec.substr(0, spec.find(':'));
-  // Each random term of a sum gets its own stream.
-  const std::uint64_t term_seed = seed + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(index);
-  if (kind == "zero") {
-    if (spec != "zero") throw std::invalid_argument("noise '" + spec + "': zero takes no values");
-    return make_zero_disturbance();
-  }
-  if (kind == "constant") return make_constant_disturbance(arguments(spec, kind, 1)[0]);
-  if (kind == "linear") {
-    const auto a = arguments(spec, kind, 2);
-    return make_linear_disturbance(a[0], a[1]);
-  }
-  if (kind == "uniform") {
-    const auto a = arguments(spec, kind, 2);
-    if (a[1] < 0) throw std::invalid_argument("noise '" + spec + "': half-width must be >= 0");
-    return make_uniform_disturbance(a[0], a[1], term_seed);
-  }
-  if (kind == "gaussian") {
-    const auto a = arguments(spec, kind, 2);
-    if (a[1] < 0) throw std::invalid_argument("noise '" + spec + "': sigma must be >= 0");
-    return make_gaussian_disturbance(a[0], a[1], term_seed);
-  }
-  if (kind == "harmonic") {
-    const auto a = arguments(spec, kind, 2);
-    return make_harmonic_disturbance(a[0], a[1]);
-  }
-  throw std::invalid_argument("noise '" + spec +
-                              "': unknown kind (known: zero, constant, linear, uniform, gaussian, "
-                              "harmonic)");
-}
-
-std::unique_ptr<Disturbance> parse_disturbances(const std::vector<std::string>& specs,
-                                                std::uint64_t seed) {
-  if (specs.size() == 1) return parse_disturbance(specs[0], seed, 0);
-  std::vector<std::unique_ptr<Disturbance>> terms;
-  for (std::size_t i = 0; i < specs.size(); ++i)
-    terms.push_back(parse_disturbance(specs[i], seed, static_cast<int>(i)));
-  return make_sum_disturbance(std::move(terms));
+void register_core_disturbances(DisturbanceRegistry& registry) {
+  using S = const Settings&;
+  registry
+      .add("zero", "no disturbance", Schema(), [](S, std::uint64_t) { return make_zero_disturbance(); })
+      .add("constant", "omega = C in every component", Schema().real("c", 0.0, "the constant C"),
+           [](S s, std::uint64_t) { return make_constant_disturbance(s.real("c")); })
+      .add("linear", "omega = LAMBDA t + V in every component",
+           Schema().real("lambda", 0.0, "slope LAMBDA").real("v", 0.0, "offset V"),
+           [](S s, std::uint64_t) { return make_linear_disturbance(s.real("lambda"), s.real("v")); })
+      .add("uniform",
+           "omega uniform in CENTER +- HALFWIDTH, independent per component and sample (seeded)",
+           Schema()
+               .real("center", 0.0, "centre of the interval")
+               .real("half_width", 0.0, "half its width", Range::at_least(0.0)),
+           [](S s, std::uint64_t seed) {
+             return make_uniform_disturbance(s.real("center"), s.real("half_width"), seed);
+           })
+      .add("gaussian", "omega ~ N(MEAN, SIGMA^2), independent per component and sample (seeded)",
+           Schema()
+               .real("mean", 0.0, "mean")
+               .real("sigma", 0.0, "standard deviation", Range::at_least(0.0)),
+           [](S s, std::uint64_t seed) {
+             return make_gaussian_disturbance(s.real("mean"), s.real("sigma"), seed);
+           })
+      .add("harmonic", "omega = AMP sin(2 pi FREQ t) in every component",
+           Schema().real("amplitude", 0.0, "amplitude AMP").real("frequency", 0.0, "frequency FREQ (Hz)"),
+           [](S s, std::uint64_t) {
+             return make_harmonic_disturbance(s.real("amplitude"), s.real("frequency"));
+           });
 }
 
 }  // namespace tvsolve

@@ -35,15 +35,28 @@ const char* to_string(FactorStatus status) {
     case FactorStatus::Singular: return "singular";
     case FactorStatus::NonFinite: return "non-finite";
     case FactorStatus::Unsupported: return "unsupported";
+    case FactorStatus::NotConverged: return "not converged";
   }
   return "unknown";
 }
 
+// The default accepts everything; a backend that serves one storage, or sizes
+// up to a limit, says so by overriding this.
+bool PseudoInverse::accepts(JacobianStorage, Eigen::Index, Eigen::Index, std::string*) const {
+  return true;
+}
+
 void PseudoInverse::analyze(const Eigen::SparseMatrix<double>& /*pattern*/) {}
+
+FactorStatus PseudoInverse::factorize(const Eigen::MatrixXd& /*J*/) {
+  status_ = FactorStatus::Unsupported;
+  message_ = name() + " cannot factorize a dense Jacobian";
+  return status_;
+}
 
 FactorStatus PseudoInverse::factorize(const Eigen::SparseMatrix<double>& /*J*/) {
   status_ = FactorStatus::Unsupported;
-  message_ = name() + " is a dense backend: it cannot factorize a sparse Jacobian";
+  message_ = name() + " cannot factorize a sparse Jacobian";
   return status_;
 }
 

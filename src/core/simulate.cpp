@@ -1,5 +1,7 @@
 #include "tvsolve/simulate.hpp"
 
+#include "tvsolve/config.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -29,31 +31,48 @@ const char* to_string(RunStatus status) {
     case RunStatus::Diverged: return "diverged";
     case RunStatus::NonFinite: return "non-finite";
     case RunStatus::Singular: return "singular";
+    case RunStatus::EvaluationFailed: return "evaluation-failed";
+    case RunStatus::NotConverged: return "not-converged";
+    case RunStatus::Interrupted: return "interrupted";
   }
   return "?";
 }
 
 bool SimulateOptions::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = text;
+  std::ostringstream text;
+  const auto n = [](double v) { return format_number(v); };
+  auto fail = [why, &text]() {
+    if (why) *why = text.str();
     return false;
   };
-  std::ostringstream text;
-  if (!(std::isfinite(dt) && dt > 0)) {
-    text << "dt = " << dt << " must be > 0";
-    return fail(text.str());
+  if (!(std::isfinite(dt) && dt > 0)) return text << "dt = " << n(dt) << " must be > 0", fail();
+  if (!std::isfinite(t0) || !std::isfinite(tf))
+    return text << "t0 = " << n(t0) << " and tf = " << n(tf) << " must be finite", fail();
+  if (!(tf > t0)) return text << "tf = " << n(tf) << " must be greater than t0 = " << n(t0), fail();
+  if (t0 + dt == t0 || tf - dt == tf)
+    return text << "dt = " << n(dt) << " is below the spacing of doubles at t0 = " << n(t0)
+                << " or tf = " << n(tf) << ": time would not advance", fail();
+  if ((tf - t0) / dt > 1e9)
+    return text << "(tf - t0) / dt = " << n((tf - t0) / dt) << " samples exceeds the limit of 1e9", fail();
+  if (window_set) {
+    if (!std::isfinite(window.t_begin) || !std::isfinite(window.t_end) ||
+        !(window.t_end > window.t_begin))
+      return text << "window [" << n(window.t_begin) << ", " << n(window.t_end) << ") is empty", fail();
   }
-  if (!std::isfinite(t0) || !std::isfinite(tf)) return fail("t0 and tf must be finite");
-  if (!(tf > t0)) {
-    text << "tf = " << tf << " must be greater than t0 = " << t0;
-    return fail(text.str());
+  // The window must hold a sample, or MSSRE would be undefined.
+  const Window w = effective_window();
+  const long count = sample_count();
+  const double first = std::max(0.0, std::ceil((w.t_begin - t0) / dt));
+  bool holds = false;
+  for (double k = std::max(0.0, first - 1); k <= first + 1 && k < static_cast<double>(count); ++k) {
+    const double t = t0 + k * dt;
+    holds = holds || (t >= w.t_begin && t < w.t_end);
   }
-  if ((tf - t0) / dt > 1e9) return fail("(tf - t0) / dt exceeds 1e9 samples");
-  if (window_set && !(window.t_end > window.t_begin)) {
-    text << "window [" << window.t_begin << ", " << window.t_end << ") is empty";
-    return fail(text.str());
-  }
-  if (!(divergence_threshold > 0)) return fail("divergence_threshold must be > 0");
+  if (!holds)
+    return text << "window [" << n(w.t_begin) << ", " << n(w.t_end) << ") holds no sample of t in ["
+                << n(t0) << ", " << n(tf) << ") with dt = " << n(dt), fail();
+  if (!(divergence_threshold > 0))
+    return text << "divergence_threshold = " << n(divergence_threshold) << " must be > 0", fail();
   return true;
 }
 
@@ -90,110 +109,159 @@ std::string Summary::brief_report() const {
   return out.str();
 }
 
-RunRecorder::RunRecorder(Result& result, const Problem& problem, const SimulateOptions& options,
-                         const std::vector<Observer*>& observers)
-    : result_(result), options_(options), observers_(observers), wall_start_(Clock::now()) {
-  result_.summary.status = RunStatus::Completed;
-  result_.summary.dt = options.dt;
-  result_.summary.window = options.effective_window();
-  if (options.keep_trace) result_.trace.reserve(static_cast<std::size_t>(options.sample_count()));
-  for (Observer* o : observers_) o->on_start(problem, options);
+void PositionLevel::start(Stepper& stepper, const Eigen::VectorXd& x0) {
+  stepper.reset(problem_, x0);
+  x_k_ = x0;
 }
 
-bool RunRecorder::record(long k, double t, double residual, const Eigen::VectorXd& state) {
-  Summary& s = result_.summary;
-  const Sample sample{k, t, residual};
-  if (options_.keep_trace) result_.trace.push_back(sample);
-  for (Observer* o : observers_) o->on_sample(sample, state);
-  ++s.samples;
-  result_.x_final = state;
-  if (std::isfinite(residual) && t >= s.window.t_begin && t < s.window.t_end) {
-    worst_ = std::max(worst_, residual);
-    ++s.window_samples;
+StepReport PositionLevel::advance(Stepper& stepper, long, double t, double dt,
+                                  const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) {
+  x_k_ = stepper.x();
+  if (last) {  // the last sample is measured, not followed by an update
+    StepReport report;
+    report.residual_norm = stepper.residual_norm(problem_, t);
+    return report;
   }
-  std::ostringstream stop;
-  if (!std::isfinite(residual) || !state.allFinite()) {
-    s.status = RunStatus::NonFinite;
-    stop << "residual or state is not finite at k = " << k << ", t = " << t;
-  } else if (residual > options_.divergence_threshold) {
-    s.status = RunStatus::Diverged;
-    stop << "residual " << residual << " exceeds " << options_.divergence_threshold << " at k = " << k
-         << ", t = " << t;
-  }
-  stop_ = stop.str();
-  return stop_.empty();
+  return stepper.step(problem_, t, dt, d_k);  // e_k is measured inside the step, before the update
 }
 
-bool RunRecorder::check_update(long k, double t, const StepInfo& info, const PseudoInverse& backend) {
-  if (info.updated) return true;
-  Summary& s = result_.summary;
-  s.status = info.factor_status == FactorStatus::NonFinite ? RunStatus::NonFinite : RunStatus::Singular;
-  std::ostringstream stop;
-  stop << "backend " << backend.name() << " could not factorize J at k = " << k << ", t = " << t
-       << " (" << to_string(info.factor_status) << ")";
-  if (!backend.message().empty()) stop << ": " << backend.message();
-  stop_ = stop.str();
-  return false;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+RunStatus status_of_failed_step(const StepReport& report) {
+  if (report.evaluation_failed) return RunStatus::EvaluationFailed;
+  switch (report.status) {
+    case FactorStatus::NonFinite: return RunStatus::NonFinite;
+    case FactorStatus::NotConverged: return RunStatus::NotConverged;
+    default: return RunStatus::Singular;
+  }
 }
 
-void RunRecorder::finish(long steps) {
-  Summary& s = result_.summary;
-  s.steps = steps;
-  s.mssre = worst_ < 0 ? std::numeric_limits<double>::quiet_NaN() : worst_;
-  s.actpu = steps > 0 ? update_seconds_ / static_cast<double>(steps) : 0.0;
-  s.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start_).count();
-  if (s.status == RunStatus::Completed) {
-    std::ostringstream done;
-    done << "all " << s.samples << " samples of t in [" << options_.t0 << ", " << options_.tf
-         << ") computed";
-    s.message = done.str();
-  } else {
-    s.message = stop_ + "; kept the " + std::to_string(s.samples) + " samples computed so far";
+// The bookkeeping of one run: trace, observers, window maximum, stop reason.
+// Nothing here allocates per sample once the trace is reserved, and text is
+// made only when the run stops.
+class Recorder {
+ public:
+  Recorder(Result& result, const SimulateOptions& options, const std::vector<Observer*>& observers)
+      : result_(result), options_(options), observers_(observers), window_(options.effective_window()) {
+    if (options.keep_trace) result_.trace.reserve(static_cast<std::size_t>(options.sample_count()));
   }
-  for (Observer* o : observers_) o->on_finish(s);
+
+  // False when the run must stop at this sample (its status and reason are then set).
+  bool record(const Sample& sample, const Eigen::VectorXd& state) {
+    Summary& s = result_.summary;
+    if (options_.keep_trace) result_.trace.push_back(sample);
+    for (Observer* o : observers_) o->on_sample(sample, state);
+    ++s.samples;
+    result_.x_final = state;
+    const double r = sample.residual;
+    if (std::isfinite(r) && sample.t >= window_.t_begin && sample.t < window_.t_end) {
+      worst_ = std::max(worst_, r);
+      ++s.window_samples;
+    }
+    if (!std::isfinite(r) || !state.allFinite())
+      return stop(RunStatus::NonFinite, "residual or state is not finite", sample);
+    if (r > options_.divergence_threshold) {
+      std::ostringstream why;
+      why << std::setprecision(17) << "residual " << r << " exceeds " << options_.divergence_threshold;
+      return stop(RunStatus::Diverged, why.str(), sample);
+    }
+    return true;
+  }
+
+  bool stop(RunStatus status, const std::string& why, const Sample& at) {
+    std::ostringstream text;
+    text << why << " at k = " << at.k << ", t = " << at.t;
+    result_.summary.status = status;
+    reason_ = text.str();
+    return false;
+  }
+
+  void finish(long steps, double update_seconds, const Clock::time_point& wall_start) {
+    Summary& s = result_.summary;
+    s.steps = steps;
+    s.mssre = worst_ < 0 ? std::numeric_limits<double>::quiet_NaN() : worst_;
+    s.actpu = steps > 0 ? update_seconds / static_cast<double>(steps) : 0.0;
+    s.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    if (s.status == RunStatus::Completed) {
+      std::ostringstream done;
+      done << "all " << s.samples << " samples of t in [" << options_.t0 << ", " << options_.tf
+           << ") computed";
+      s.message = done.str();
+    } else {
+      s.message = reason_ + "; kept the " + std::to_string(s.samples) + " samples computed so far";
+    }
+    for (Observer* o : observers_) o->on_finish(s);
+  }
+
+ private:
+  Result& result_;
+  const SimulateOptions& options_;
+  const std::vector<Observer*>& observers_;
+  const Window window_;
+  double worst_ = -1.0;
+  std::string reason_;
+};
+
+}  // namespace
+
+Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& disturbance,
+                const Eigen::VectorXd& x0, const SimulateOptions& options,
+                const std::vector<Observer*>& observers) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("simulate: " + why);
+  const auto wall_start = Clock::now();
+  formulation.start(stepper, x0);
+  Result result;
+  Summary& s = result.summary;
+  s.problem = formulation.describe();
+  s.stepper = stepper.name();
+  s.backend = stepper.backend_name();
+  s.disturbance = disturbance.describe();
+  s.status = RunStatus::Completed;
+  s.dt = options.dt;
+  s.window = options.effective_window();
+  for (Observer* o : observers) o->on_start(formulation.problem(), options);
+  Recorder recorder(result, options, observers);
+
+  const long count = options.sample_count();
+  const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
+  const bool noisy = !disturbance.is_zero();
+  Eigen::VectorXd term = Eigen::VectorXd::Zero(formulation.equation_rows());
+  double update_seconds = 0.0;
+
+  for (long k = 0; k < count; ++k) {
+    const double t = options.t0 + static_cast<double>(k) * options.dt;  // from k: no drift
+    const bool last = k + 1 == count;
+    if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
+      recorder.stop(RunStatus::Interrupted, "interrupted before the sample", Sample{k, t, 0.0});
+      break;
+    }
+    if (noisy && !last) {
+      disturbance.evaluate(k, t, term);
+      term *= scale;
+    }
+    const auto start = Clock::now();
+    const StepReport report = formulation.advance(stepper, k, t, options.dt, term, last);
+    if (!last) update_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    s.solver_iterations += report.solve.iterations;
+    const Sample sample{k, t, report.residual_norm, report.solve.iterations};
+    if (!recorder.record(sample, formulation.state()) || last) break;
+    if (!report.updated) {
+      recorder.stop(status_of_failed_step(report), report.message, sample);
+      break;
+    }
+  }
+  recorder.finish(stepper.steps(), update_seconds, wall_start);
+  return result;
 }
 
 Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
                 const Eigen::VectorXd& x0, const SimulateOptions& options,
                 const std::vector<Observer*>& observers) {
-  std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("simulate: " + why);
-  stepper.reset(problem, x0);
-  Result result;
-  Summary& s = result.summary;
-  s.problem = problem.name();
-  s.stepper = stepper.name();
-  s.backend = stepper.backend().name();
-  s.disturbance = disturbance.describe();
-  RunRecorder recorder(result, problem, options, observers);
-
-  const long count = options.sample_count();
-  const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
-  const bool noisy = !disturbance.is_zero();
-  Eigen::VectorXd term = Eigen::VectorXd::Zero(problem.rows());
-  Eigen::VectorXd x_k(problem.cols());  // preallocated: no allocation per sample
-
-  for (long k = 0; k < count; ++k) {
-    const double t = options.t0 + static_cast<double>(k) * options.dt;
-    x_k = stepper.x();
-    if (k + 1 == count) {  // the last sample is measured, not followed by an update
-      recorder.record(k, t, stepper.residual_norm(problem, t), x_k);
-      break;
-    }
-    if (noisy) {
-      disturbance.evaluate(k, t, term);
-      term *= scale;
-    }
-    const auto start = RunRecorder::Clock::now();
-    const StepInfo info = stepper.step(problem, t, options.dt, term);
-    recorder.add_update_time(
-        std::chrono::duration<double>(RunRecorder::Clock::now() - start).count());
-    // e_k was measured inside the step, before the update.
-    if (!recorder.record(k, t, info.residual_norm, x_k)) break;
-    if (!recorder.check_update(k, t, info, stepper.backend())) break;
-  }
-  recorder.finish(stepper.steps());
-  return result;
+  PositionLevel formulation(problem);
+  return simulate(formulation, stepper, disturbance, x0, options, observers);
 }
 
 }  // namespace tvsolve

@@ -1,6 +1,7 @@
 // Dense PseudoInverse backends (backends/dense/).
 #pragma once
 
+#include "tvsolve/plugins.hpp"
 #include "tvsolve/pseudo_inverse.hpp"
 
 namespace tvsolve {
@@ -16,5 +17,8 @@ std::unique_ptr<PseudoInverse> make_normal_cholesky_pseudo_inverse(
     const PseudoInverseOptions& options = {});
 // Damped least squares dx = Jᵀ (J Jᵀ + λ² I)⁻¹ r with λ = options.damping.
 std::unique_ptr<PseudoInverse> make_damped_pseudo_inverse(const PseudoInverseOptions& options = {});
+
+// Registers cod, svd, cholesky and dls.
+void register_dense_backends(BackendRegistry& registry);
 
 }  // namespace tvsolve

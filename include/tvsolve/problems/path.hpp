@@ -2,6 +2,7 @@
 // curve c(φ), a timing φ(t) and a placement in the world.
 #pragma once
 
+#include "tvsolve/constants.hpp"
 #include <Eigen/Dense>
 
 #include <memory>
@@ -28,7 +29,7 @@ struct Timing {
     Linear,
   };
   Profile profile = Profile::Smooth;
-  double phi_max = 2.0 * 3.14159265358979323846;
+  double phi_max = 2.0 * kPi;
   double duration = 5.0;  // T, seconds
 
   double phi(double t) const;

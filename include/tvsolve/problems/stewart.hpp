@@ -7,12 +7,15 @@
 // from the six lengths) is a Newton iteration, warm-started from a pose.
 #pragma once
 
+#include "tvsolve/constants.hpp"
 #include "tvsolve/problem.hpp"
 #include "tvsolve/problems/path.hpp"
+#include "tvsolve/pseudo_inverse.hpp"
 
 #include <Eigen/Dense>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -61,7 +64,7 @@ class StewartPlatform {
 struct SymmetricStewartGeometry {
   double base_radius = 0.2;                                        // m
   double platform_radius = 0.2;                                    // m
-  double pair_half_angle = 12.0 * 3.14159265358979323846 / 180.0;  // rad
+  double pair_half_angle = 12.0 * kPi / 180.0;  // rad
   double home_height = 0.26;                                       // m
 };
 // Throws std::invalid_argument unless the radii and height are positive and
@@ -123,6 +126,9 @@ PlatformOrientation parse_platform_orientation(const std::string& text);
 struct StewartTrackingOptions {
   PlatformOrientation orientation = PlatformOrientation::HeldAtHome;
   ForwardKinematicsOptions solver;
+  // The backend of the forward kinematics' Newton steps, one per run (the
+  // run's own --backend reaches it through the registry); empty: COD.
+  std::function<std::unique_ptr<PseudoInverse>()> inner_backend;
 };
 
 // Tracking a path with the platform's position by its six leg lengths b:
@@ -131,8 +137,8 @@ struct StewartTrackingOptions {
 //
 // with c(b) as the orientation option says. Each evaluation warm-starts its
 // Newton iteration from the pose of the last one made with the same
-// Evaluation; if it fails to converge, f and J_f_x are NaN (simulate() then
-// stops with a non-finite status) and the warm start is kept.
+// Evaluation; if it fails to converge, the evaluation fails (Evaluation::fail:
+// the run stops with RunStatus::EvaluationFailed) and the warm start is kept.
 class StewartTrackingProblem final : public Problem {
  public:
   // Throws std::invalid_argument on a null platform or path.

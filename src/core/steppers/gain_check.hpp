@@ -1,8 +1,13 @@
-// One-line messages for gains outside their valid range.
+// One-line messages for gains outside their valid range, and the check every
+// rule's constructor makes.
 #pragma once
+
+#include "tvsolve/config.hpp"
+#include "tvsolve/steppers/common_form.hpp"
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace tvsolve {
@@ -12,11 +17,21 @@ inline bool gain_in_open_interval(const char* name, double value, double lo, dou
                                   const char* reason, std::string* why) {
   if (std::isfinite(value) && value > lo && value < hi) return true;
   if (why) {
-    std::ostringstream text;
-    text << name << " = " << value << " is outside (" << lo << ", " << hi << "): " << reason;
-    *why = text.str();
+    *why = std::string(name) + " = " + format_number(value) + " is outside (" + format_number(lo) +
+           ", " + format_number(hi) + "): " + reason;
   }
   return false;
+}
+
+// Throws "RULE: why" unless the options are valid (or, unchecked, the gains finite).
+template <class Options>
+void check_gains(const char* rule, const Options& options, GainCheck check,
+                 std::initializer_list<double> gains) {
+  for (double g : gains)
+    if (!std::isfinite(g)) throw std::invalid_argument(std::string(rule) + ": gains must be finite");
+  std::string why;
+  if (check == GainCheck::StableRegion && !options.IsValid(&why))
+    throw std::invalid_argument(std::string(rule) + ": " + why);
 }
 
 }  // namespace tvsolve

@@ -1,11 +1,7 @@
 // The integral-enhanced Newton rules: u_k = a1 e_k + a2 Σ_{j≤k} e_j.
 // NSN/DTNSN (seed 001 eq. 8) takes a1, a2; MNI (seed 000 eq. 8) is a1 = 1, a2 = ϑ.
-// The accumulator is the plain sum of the residuals seen, e_k included.
 #include "gain_check.hpp"
-#include "tvsolve/stepper.hpp"
-
-#include <sstream>
-#include <stdexcept>
+#include "tvsolve/steppers/rules.hpp"
 
 namespace tvsolve {
 
@@ -19,54 +15,35 @@ bool NsnOptions::IsValid(std::string* why) const {
   const bool finite = std::isfinite(a1) && std::isfinite(a2);
   if (finite && a1 > 0.0 && a1 < 2.0 && a2 > 0.0 && 2.0 * a1 + a2 < 4.0) return true;
   if (why) {
-    std::ostringstream text;
-    text << "a1 = " << a1 << ", a2 = " << a2
-         << " is outside the stable region 0 < a1 < 2, a2 > 0, 2*a1 + a2 < 4";
-    *why = text.str();
+    *why = "a1 = " + format_number(a1) + ", a2 = " + format_number(a2) +
+           " is outside the stable region 0 < a1 < 2, a2 > 0, 2*a1 + a2 < 4";
   }
   return false;
 }
 
-namespace {
+Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, double a1, double a2)
+    : CommonFormStepper(std::move(backend)), a1_(a1), a2_(a2) {}
 
-class IntegralNewton final : public Stepper {
- public:
-  IntegralNewton(std::unique_ptr<PseudoInverse> backend, std::string name, double a1, double a2)
-      : Stepper(std::move(backend)), name_(std::move(name)), a1_(a1), a2_(a2) {}
-  std::string name() const override { return name_; }
-
- protected:
-  void observe_residual(const Eigen::VectorXd& e_k) override { sum_ += e_k; }
-  void form_bracket(const Evaluation& eval, double, Eigen::VectorXd& u) override {
-    u = a1_ * eval.f + a2_ * sum_;
-  }
-  void reset_state(int m, int) override { sum_.setZero(m); }
-  void save_state(StepperState& state) const override { state.accumulator = sum_; }
-  void restore_state(const StepperState& state) override {
-    if (state.accumulator.size() != sum_.size())
-      throw std::invalid_argument(name_ + ": a saved state needs an accumulator of size " +
-                                  std::to_string(sum_.size()));
-    sum_ = state.accumulator;
-  }
-
- private:
-  std::string name_;
-  double a1_, a2_;
-  Eigen::VectorXd sum_;  // Σ_{j≤k} e_j
-};
-
-}  // namespace
-
-std::unique_ptr<Stepper> make_mni(std::unique_ptr<PseudoInverse> backend, const MniOptions& options) {
-  std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("mni: " + why);
-  return std::make_unique<IntegralNewton>(std::move(backend), "mni", 1.0, options.theta);
+Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, const NsnOptions& options, GainCheck check)
+    : Nsn(std::move(backend), options.a1, options.a2) {
+  check_gains("nsn", options, check, {options.a1, options.a2});
 }
 
-std::unique_ptr<Stepper> make_nsn(std::unique_ptr<PseudoInverse> backend, const NsnOptions& options) {
-  std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("nsn: " + why);
-  return std::make_unique<IntegralNewton>(std::move(backend), "nsn", options.a1, options.a2);
+Mni::Mni(std::unique_ptr<PseudoInverse> backend, const MniOptions& options, GainCheck check)
+    : Nsn(std::move(backend), 1.0, options.theta) {
+  check_gains("mni", options, check, {options.theta});
+}
+
+void Nsn::form_bracket(const Evaluation& eval, double, Eigen::VectorXd& u) {
+  u = a1_ * eval.f + a2_ * sum_;
+}
+
+void Nsn::reset_state(int m, int) { sum_.setZero(m); }
+
+void Nsn::save_state(StepperState& state) const { state.parts["accumulator"] = sum_; }
+
+void Nsn::restore_state(const StepperState& state) {
+  sum_ = saved_part(state, "accumulator", sum_.size());
 }
 
 }  // namespace tvsolve

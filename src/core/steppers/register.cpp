@@ -1,43 +1,53 @@
-#include "tvsolve/builtin.hpp"
+// The five rules by name, with their gains as declared settings.
+#include "tvsolve/plugins.hpp"
+#include "tvsolve/steppers/rules.hpp"
 
 namespace tvsolve {
-namespace {
 
-std::unique_ptr<PseudoInverse> backend_from(const Config& config) {
-  return builtin_backends().create(config.get_string("backend", "cod"), config);
-}
-
-}  // namespace
-
-void register_builtin_steppers(Registry<Stepper>& registry) {
-  registry.add("nri", "Newton-Raphson iteration, seed 000 eq. (3)", [](const Config& c) {
-    return make_nri(backend_from(c));
-  });
-  registry.add("znn", "zeroing neural network, Euler (ZDE), seed 000 eq. (9); gain eta",
-               [](const Config& c) {
-                 ZnnOptions o;
-                 o.eta = c.get_double("eta", o.eta);
-                 return make_znn(backend_from(c), o);
-               });
-  registry.add("zdt", "zeroing dynamics, Taylor 3-step (ZDT), seed 001 Table I; gain eta",
-               [](const Config& c) {
-                 ZdtOptions o;
-                 o.eta = c.get_double("eta", o.eta);
-                 return make_zdt(backend_from(c), o);
-               });
-  registry.add("mni", "modified Newton integration, seed 000 eq. (8); gain theta",
-               [](const Config& c) {
-                 MniOptions o;
-                 o.theta = c.get_double("theta", o.theta);
-                 return make_mni(backend_from(c), o);
-               });
-  registry.add("nsn", "noise-suppressing Newton (DTNSN), seed 001 eq. (8); gains a1, a2",
-               [](const Config& c) {
-                 NsnOptions o;
-                 o.a1 = c.get_double("a1", o.a1);
-                 o.a2 = c.get_double("a2", o.a2);
-                 return make_nsn(backend_from(c), o);
-               });
+void register_core_steppers(StepperRegistry& registry) {
+  using S = const Settings&;
+  using M = const BackendMaker&;
+  const ZnnOptions znn;
+  const ZdtOptions zdt;
+  const MniOptions mni;
+  const NsnOptions nsn;
+  registry
+      .add("nri", "Newton-Raphson iteration, seed 000 eq. (3)", Schema(),
+           [](S, M backend) { return std::make_unique<Nri>(backend()); })
+      .add("znn", "zeroing neural network, Euler (ZDE), seed 000 eq. (9)",
+           Schema().real("eta", znn.eta, "gain; stable for 0 < eta < 2", Range::open(0.0, 2.0)),
+           [](S s, M backend) {
+             ZnnOptions o;
+             o.eta = s.real("eta");
+             return std::make_unique<Znn>(backend(), o);
+           })
+      .add("zdt", "zeroing dynamics, Taylor 3-step (ZDT), seed 001 Table I",
+           Schema().real("eta", zdt.eta, "gain; stable for 0 < eta < 1", Range::open(0.0, 1.0)),
+           [](S s, M backend) {
+             ZdtOptions o;
+             o.eta = s.real("eta");
+             return std::make_unique<Zdt>(backend(), o);
+           })
+      .add("mni", "modified Newton integration, seed 000 eq. (8)",
+           Schema().real("theta", mni.theta, "integral gain theta = beta*Delta^2; seed 000: 0 < theta < 1",
+                         Range::open(0.0, 1.0)),
+           [](S s, M backend) {
+             MniOptions o;
+             o.theta = s.real("theta");
+             return std::make_unique<Mni>(backend(), o);
+           })
+      .add("nsn", "noise-suppressing Newton (DTNSN), seed 001 eq. (8)",
+           Schema()
+               .real("a1", nsn.a1, "proportional gain; stable region 0 < a1 < 2, 2*a1 + a2 < 4",
+                     Range::open(0.0, 2.0))
+               .real("a2", nsn.a2, "integral gain; stable region a2 > 0, 2*a1 + a2 < 4",
+                     Range::open(0.0, 4.0)),
+           [](S s, M backend) {
+             NsnOptions o;
+             o.a1 = s.real("a1");
+             o.a2 = s.real("a2");
+             return std::make_unique<Nsn>(backend(), o);
+           });
 }
 
 }  // namespace tvsolve

@@ -1,0 +1,3 @@
+tvsolve_layer(tvsolve_experiments experiments)
+target_link_libraries(tvsolve_experiments PUBLIC tvsolve_builtin tvsolve_report)
+target_sources(tvsolve_experiments PRIVATE study.cpp)

@@ -1,0 +1,21 @@
+// Output files that are either absent or complete.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace tvsolve::report {
+
+// Writes `content` to path.tmp, then renames it to `path`. Throws std::runtime_error.
+void write_file_atomically(const std::string& path, const std::string& content);
+// Creates the directory and its parents. Throws std::runtime_error.
+void make_directories(const std::string& path);
+// The first line of a generated report: the command that writes it and the source to edit.
+std::string generated_banner(const std::string& reproduction);
+// Writes OUT/NAME.csv and OUT/NAME.md, then draws the figures (when given), then says so.
+void write_report(const std::string& out, const std::string& name, const std::string& csv,
+                  const std::string& md, const std::function<void()>& draw_figures);
+// Formats v with `digits` significant digits in scientific notation, e.g. 1.054e-03.
+std::string sci(double v, int digits = 3);
+
+}  // namespace tvsolve::report

@@ -1,0 +1,5 @@
+add_subdirectory(serial_chain)
+add_subdirectory(paths)
+add_subdirectory(tracking)
+add_subdirectory(stewart)
+target_sources(tvsolve_robots PRIVATE register.cpp)

@@ -1,0 +1,1 @@
+target_sources(tvsolve_robots PRIVATE position_tracking.cpp velocity_tracking.cpp)

@@ -1,0 +1,99 @@
+#include "tvsolve/problems/velocity_tracking.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tvsolve {
+namespace {
+
+// θ_k, and the chain's scratch for J at θ_k and at θ_k ± hθ̇.
+struct VelocityWorkspace final : ProblemWorkspace {
+  explicit VelocityWorkspace(const SerialChain& chain)
+      : chain_ws(chain),
+        theta(Eigen::VectorXd::Zero(chain.dof())),
+        shifted(chain.dof()),
+        J_plus(3, chain.dof()),
+        J_minus(3, chain.dof()) {}
+  ChainWorkspace chain_ws;
+  Eigen::VectorXd theta, shifted;
+  Eigen::MatrixXd J_plus, J_minus;
+};
+
+VelocityWorkspace& workspace_of(ProblemWorkspace* ws, const std::string& name) {
+  auto* v = dynamic_cast<VelocityWorkspace*>(ws);
+  if (v == nullptr) throw std::logic_error(name + ": evaluation was not prepared for it");
+  return *v;
+}
+
+}  // namespace
+
+VelocityEquation::VelocityEquation(const PositionTrackingProblem& problem, double difference_step)
+    : problem_(problem), h_(difference_step) {
+  if (!(std::isfinite(h_) && h_ > 0.0))
+    throw std::invalid_argument(name() + ": the difference step must be > 0");
+}
+
+std::unique_ptr<ProblemWorkspace> VelocityEquation::make_workspace() const {
+  return std::make_unique<VelocityWorkspace>(problem_.chain());
+}
+
+void VelocityEquation::set_joint_angles(ProblemWorkspace& workspace,
+                                        const Eigen::Ref<const Eigen::VectorXd>& theta) const {
+  workspace_of(&workspace, name()).theta = theta;
+}
+
+void VelocityEquation::evaluate(const Eigen::Ref<const Eigen::VectorXd>& theta_dot, double t,
+                                const EvalRequest& request, Evaluation& out) const {
+  VelocityWorkspace& ws = workspace_of(out.workspace.get(), name());
+  const SerialChain& chain = problem_.chain();
+  const Path& path = problem_.path();
+  forward_kinematics(chain, ws.theta, ws.chain_ws);
+  position_jacobian(chain, ws.chain_ws, out.J_f_x);
+  out.f = out.J_f_x * theta_dot - path.velocity(t);
+  if (!request.time_derivative) return;
+  // J̇ = d/ds J(θ + s θ̇) at s = 0, and r̈_d, by central differences (error O(h²)).
+  ws.shifted = ws.theta + h_ * theta_dot;
+  forward_kinematics(chain, ws.shifted, ws.chain_ws);
+  position_jacobian(chain, ws.chain_ws, ws.J_plus);
+  ws.shifted = ws.theta - h_ * theta_dot;
+  forward_kinematics(chain, ws.shifted, ws.chain_ws);
+  position_jacobian(chain, ws.chain_ws, ws.J_minus);
+  ws.J_plus = (ws.J_plus - ws.J_minus) / (2.0 * h_);  // J̇, in place: no allocation
+  out.f_t.noalias() = ws.J_plus * theta_dot;
+  out.f_t -= (path.velocity(t + h_) - path.velocity(t - h_)) / (2.0 * h_);
+}
+
+VelocityLevel::VelocityLevel(const PositionTrackingProblem& problem, double difference_step)
+    : problem_(problem), equation_(problem, difference_step) {
+  prepare_evaluation(problem_, position_);
+}
+
+void VelocityLevel::start(Stepper& stepper, const Eigen::VectorXd& theta0) {
+  if (theta0.size() != problem_.cols())
+    throw std::invalid_argument("theta0 has " + std::to_string(theta0.size()) + " entries, " +
+                                problem_.name() + " has " + std::to_string(problem_.cols()) +
+                                " joints");
+  stepper.reset(equation_, Eigen::VectorXd::Zero(problem_.cols()));
+  if (stepper.problem_workspace() == nullptr)
+    throw std::invalid_argument("stepper " + stepper.name() +
+                                " keeps no problem workspace: it cannot run at velocity level");
+  theta_ = theta0;
+  state_ = theta0;
+}
+
+StepReport VelocityLevel::advance(Stepper& stepper, long, double t, double dt,
+                                  const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) {
+  state_ = theta_;
+  problem_.evaluate(theta_, t, EvalRequest{}, position_);
+  const double error = position_.f.norm();
+  StepReport report;
+  if (!last) {
+    equation_.set_joint_angles(*stepper.problem_workspace(), theta_);
+    report = stepper.step(equation_, t, dt, d_k);
+    if (report.updated) theta_ += dt * stepper.x();
+  }
+  report.residual_norm = error;
+  return report;
+}
+
+}  // namespace tvsolve

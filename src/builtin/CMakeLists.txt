@@ -1,0 +1,3 @@
+tvsolve_layer(tvsolve_builtin builtin)
+target_link_libraries(tvsolve_builtin PUBLIC tvsolve_core tvsolve_dense tvsolve_problems tvsolve_robots)
+target_sources(tvsolve_builtin PRIVATE builtin.cpp)

@@ -1,0 +1,59 @@
+#include "plugin_flags.hpp"
+
+#include <set>
+#include <stdexcept>
+
+namespace tvsolve::cli {
+namespace {
+
+// Every key the plugins declare, with the plugins that declare it, for --help.
+template <class R>
+void collect_keys(const R& registry, std::map<std::string, std::set<std::string>>& keys) {
+  for (const std::string& name : registry.names())
+    for (const Setting& s : registry.schema(name).settings()) keys[s.key].insert(name);
+}
+
+}  // namespace
+
+void PluginFlags::add_to(CLI::App& cmd, const Plugins& plugins) {
+  cmd.add_option("--set", set_, "KEY=VALUE for a problem, stepper or backend setting, repeatable")
+      ->group("Plugin settings");
+  std::map<std::string, std::set<std::string>> keys;
+  collect_keys(plugins.problems, keys);
+  collect_keys(plugins.steppers, keys);
+  collect_keys(plugins.backends, keys);
+  for (const auto& [key, owners] : keys) {
+    const std::string flag = "--" + key;
+    if (cmd.get_option_no_throw(flag) != nullptr) continue;  // e.g. --seed is the noise's; use --set
+    std::string help = "setting of ";
+    for (const auto& o : owners) help += (help.size() > 11 ? ", " : "") + o;
+    cmd.add_option(flag, flags_[key], help)->group("Plugin settings")->expected(1);
+  }
+}
+
+Config PluginFlags::collect() const {
+  Config out;
+  auto put = [&out](const std::string& key, const std::string& value, const std::string& form) {
+    if (out.has(key))
+      throw std::invalid_argument("setting '" + key + "' is given twice (" + form +
+                                  "); give it once");
+    out.set(key, value);
+  };
+  for (const std::string& s : set_) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--set '" + s + "': expected KEY=VALUE");
+    put(s.substr(0, eq), s.substr(eq + 1), "--set " + s);
+  }
+  for (const auto& [key, values] : flags_)
+    for (const std::string& v : values) put(key, v, "--" + key + " " + v);
+  return out;
+}
+
+Window parse_window(const std::string& text) {
+  const auto w = parse_doubles(text, "--window");
+  if (w.size() != 2) throw std::invalid_argument("--window: expected T0,T1, got '" + text + "'");
+  return Window{w[0], w[1]};
+}
+
+}  // namespace tvsolve::cli

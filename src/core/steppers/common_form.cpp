@@ -1,0 +1,117 @@
+#include "tvsolve/steppers/common_form.hpp"
+
+#include <stdexcept>
+
+namespace tvsolve {
+
+CommonFormStepper::CommonFormStepper(std::unique_ptr<PseudoInverse> backend)
+    : backend_(std::move(backend)) {
+  if (!backend_) throw std::invalid_argument("a common-form stepper needs a PseudoInverse backend");
+}
+
+void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0) {
+  const int m = problem.rows(), n = problem.cols();
+  if (x0.size() != n)
+    throw std::invalid_argument("x0 has " + std::to_string(x0.size()) + " entries, problem '" +
+                                problem.name() + "' has " + std::to_string(n) + " unknowns");
+  storage_ = problem.storage();
+  std::string why;
+  if (!backend_->accepts(storage_, m, n, &why))
+    throw std::invalid_argument("backend " + backend_->name() + " cannot serve problem '" +
+                                problem.name() + "': " + why);
+  prepare_evaluation(problem, eval_);
+  if (storage_ == JacobianStorage::Sparse) backend_->analyze(eval_.J_f_x_sparse);
+  x_ = x0;
+  base_.setZero(n);
+  dx_.setZero(n);
+  u_.setZero(m);
+  steps_ = 0;
+  reset_state(m, n);
+}
+
+StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt,
+                                   const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) {
+  if (x_.size() != problem.cols() || eval_.f.size() != problem.rows())
+    throw std::logic_error(name() + ": step() before reset() with this problem");
+  EvalRequest request;
+  request.jacobian = true;
+  request.time_derivative = needs_time_derivative();
+  eval_.failed = false;
+  problem.evaluate(x_, t_k, request, eval_);
+
+  StepReport report;
+  report.residual_norm = eval_.f.norm();
+  if (eval_.failed) {
+    report.evaluation_failed = true;
+    report.message = problem.name() + ": " + eval_.failure;
+    return report;
+  }
+  report.status = storage_ == JacobianStorage::Dense ? backend_->factorize(eval_.J_f_x)
+                                                     : backend_->factorize(eval_.J_f_x_sparse);
+  report.rank = backend_->rank();
+  if (report.status != FactorStatus::Ok) {
+    report.message = "backend " + backend_->name() + " could not factorize J (" +
+                     to_string(report.status) + ")";
+    if (!backend_->message().empty()) report.message += ": " + backend_->message();
+    return report;
+  }
+
+  observe_residual(eval_.f);
+  form_bracket(eval_, dt, u_);
+  u_ += disturbance_term;
+  form_base(base_);
+  report.solve = backend_->solve(u_, dx_);
+  if (!report.solve.converged) {
+    // The correction is what the iteration reached; the run stops here, as on a failed factorization.
+    report.status = FactorStatus::NotConverged;
+    report.message = "backend " + backend_->name() + " did not converge (" +
+                     std::to_string(report.solve.iterations) + " iterations)";
+    if (!backend_->message().empty()) report.message += ": " + backend_->message();
+    return report;
+  }
+  remember(x_);
+  x_ = base_ - dx_;
+  ++steps_;
+  report.updated = true;
+  return report;
+}
+
+double CommonFormStepper::residual_norm(const Problem& problem, double t) {
+  eval_.failed = false;
+  problem.evaluate(x_, t, EvalRequest{}, eval_);
+  return eval_.f.norm();
+}
+
+StepperState CommonFormStepper::save() const {
+  StepperState state;
+  state.stepper = name();
+  state.x = x_;
+  state.steps = steps_;
+  save_state(state);
+  return state;
+}
+
+void CommonFormStepper::restore(const StepperState& state) {
+  if (state.stepper != name())
+    throw std::invalid_argument("cannot restore a '" + state.stepper + "' state into a '" + name() +
+                                "' stepper");
+  if (state.x.size() != x_.size())
+    throw std::invalid_argument("saved state has " + std::to_string(state.x.size()) +
+                                " unknowns, the stepper was reset with " +
+                                std::to_string(x_.size()));
+  restore_state(state);  // first: it throws before anything changed
+  x_ = state.x;
+  steps_ = state.steps;
+}
+
+const Eigen::VectorXd& CommonFormStepper::saved_part(const StepperState& state,
+                                                     const std::string& key,
+                                                     Eigen::Index size) const {
+  const auto it = state.parts.find(key);
+  if (it == state.parts.end() || it->second.size() != size)
+    throw std::invalid_argument(name() + ": a saved state needs '" + key + "' of size " +
+                                std::to_string(size));
+  return it->second;
+}
+
+}  // namespace tvsolve
