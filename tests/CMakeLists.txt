@@ -1,7 +1,13 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
-# One executable; each test_*.cpp adds its cases. Tests that need an optional
+# The core alone: no plugin layer is linked, so the core cannot come to depend on one.
+file(GLOB TVSOLVE_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
+add_executable(tvsolve_core_tests main.cpp ${TVSOLVE_CORE_TEST_SOURCES})
+target_link_libraries(tvsolve_core_tests PRIVATE tvsolve_core Catch2::Catch2 tvsolve_warnings)
+catch_discover_tests(tvsolve_core_tests TEST_PREFIX "core: ")
+
+# Everything else: one executable; each test_*.cpp adds its cases. Tests that need an optional
 # oracle (KDL) add their own sources below.
 file(GLOB TVSOLVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(tvsolve_tests main.cpp ${TVSOLVE_TEST_SOURCES})

@@ -1,6 +1,6 @@
 // Disturbance models: values, parsing, and counter-based determinism.
 #include "tvsolve/disturbance.hpp"
-#include "tvsolve/plugins.hpp"
+#include "core_plugins.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -10,15 +10,7 @@ using namespace tvsolve;
 
 namespace {
 
-// The core's own plugins: the disturbance models need nothing else.
-const Plugins& core() {
-  static const Plugins plugins = [] {
-    Plugins p;
-    register_core_disturbances(p.disturbances);
-    return p;
-  }();
-  return plugins;
-}
+const Plugins& core() { return tvsolve_core_test::core_plugins(); }
 Eigen::VectorXd at(const Disturbance& d, long k, double t, int m = 4) {
   Eigen::VectorXd w(m);
   d.evaluate(k, t, w);
