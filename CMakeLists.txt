@@ -11,6 +11,26 @@ endif()
 option(TVSOLVE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TVSOLVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
+# Sanitized builds (scripts/sanitize.sh): every target, the tests included, is
+# instrumented, and the first report aborts the program (docs/reliability.md).
+set(TVSOLVE_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined or thread (empty: none)")
+# libFuzzer targets fuzz_* (tests/fuzz, scripts/fuzz.sh); needs clang (CXX=clang++-15).
+option(TVSOLVE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(TVSOLVE_SANITIZE)
+  add_compile_options(-fsanitize=${TVSOLVE_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TVSOLVE_SANITIZE})
+endif()
+if(TVSOLVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TVSOLVE_FUZZ needs clang with libFuzzer: configure with CXX=clang++-15")
+  endif()
+  # Coverage for the fuzzer in every library; the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -51,6 +71,9 @@ target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TVSOLVE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -64,6 +65,15 @@ class Problem {
   // Must be safe to call concurrently on one Problem with distinct Evaluations.
   virtual void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
                         const EvalRequest& request, Evaluation& out) const = 0;
+
+  // The part of a run's workspace that carries over from one sample to the
+  // next (a warm start), as named vectors, so that a checkpoint continues the
+  // run exactly. Default: none. restore_workspace throws std::invalid_argument
+  // on parts it does not know or whose sizes are wrong.
+  virtual void save_workspace(const ProblemWorkspace& workspace,
+                              std::map<std::string, Eigen::VectorXd>& parts) const;
+  virtual void restore_workspace(ProblemWorkspace& workspace,
+                                 const std::map<std::string, Eigen::VectorXd>& parts) const;
 
   // A starting point when the user gives none (default: the zero vector).
   virtual Eigen::VectorXd default_initial_state() const;

@@ -6,6 +6,8 @@
 #include "tvsolve/stepper.hpp"
 
 #include <atomic>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,23 @@ struct Window {
   double t_end = 0.0;
 };
 
+// The state of a run between two samples: all that resume() needs to continue
+// it as if it had never stopped (a checkpoint file holds one, checkpoint.hpp).
+struct RunProgress {
+  long next_sample = 0;  // the sample the run continues with
+  StepperState stepper;  // after the update of sample next_sample − 1
+  // The part of the problem's workspace that carries over between samples
+  // (Problem::save_workspace: a warm start); empty for most problems.
+  std::map<std::string, Eigen::VectorXd> problem_state;
+  // The summary so far.
+  long samples = 0;            // samples measured: next_sample
+  long window_samples = 0;     // of them inside the MSSRE window
+  double window_max = -1.0;    // the largest residual in the window so far; −1: none yet
+  long solver_iterations = 0;
+  double update_seconds = 0.0;  // Σ of the update times (ACTPU's numerator)
+  double wall_seconds = 0.0;    // wall time of the run so far
+};
+
 struct SimulateOptions {
   double t0 = 0.0;
   double tf = 10.0;
@@ -39,6 +58,12 @@ struct SimulateOptions {
   // When set and raised (by a signal handler, another thread), the run stops
   // before its next sample with RunStatus::Interrupted, keeping what it computed.
   const std::atomic<bool>* interrupt = nullptr;
+  // When set, the driver hands its progress to `checkpoint` before every
+  // sample k > its first with k % checkpoint_every == 0 (0: never), and before
+  // it stops for an interrupt. Only formulations whose state lives in the
+  // stepper and the problem's workspace can do so (Formulation::resumable()).
+  std::function<void(const RunProgress&)> checkpoint;
+  long checkpoint_every = 0;
   bool IsValid(std::string* why) const;
   Window effective_window() const;
   // Number of samples: the k with t0 + kΔ < tf.
@@ -117,6 +142,9 @@ class Formulation {
                              const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) = 0;
   // x_k of the sample last measured.
   virtual const Eigen::VectorXd& state() const = 0;
+  // True when the stepper and the problem's workspace hold the whole state of
+  // a run, so that RunProgress can continue it (checkpoints, resume()).
+  virtual bool resumable() const { return false; }
 };
 
 // The stepper solves f(x, t) = 0 of the problem itself.
@@ -130,6 +158,7 @@ class PositionLevel final : public Formulation {
   StepReport advance(Stepper& stepper, long k, double t, double dt,
                      const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) override;
   const Eigen::VectorXd& state() const override { return x_k_; }
+  bool resumable() const override { return true; }
 
  private:
   const Problem& problem_;
@@ -146,6 +175,16 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
 Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
                 const Eigen::VectorXd& x0, const SimulateOptions& options,
                 const std::vector<Observer*>& observers = {});
+
+// Continues a position-level run from `progress` (a checkpoint): the stepper
+// is reset for `problem`, restored, and run from sample progress.next_sample
+// on; the observers see on_start and those samples only (so does
+// Result::trace). With the problem, stepper, disturbance and options of the
+// first run, every sample and the summary equal that run's, bit for bit
+// (timings apart). Throws std::invalid_argument on progress that does not fit.
+Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
+              const SimulateOptions& options, const RunProgress& progress,
+              const std::vector<Observer*>& observers = {});
 
 // MSSRE of a trace over a window (NaN when no sample falls inside).
 double mssre(const std::vector<Sample>& trace, const Window& window);

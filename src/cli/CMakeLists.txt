@@ -7,6 +7,7 @@ target_sources(tvsolve_cli PRIVATE
   plugin_flags.cpp
   run_command.cpp
   serial_butterfly_command.cpp
+  signals.cpp
   stewart_command.cpp
   study_noise.cpp
   study_order.cpp

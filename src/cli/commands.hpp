@@ -11,8 +11,12 @@ namespace tvsolve::cli {
 
 using namespace ::tvsolve::report;
 
-// Exit codes: 0 completed, 2 bad input, 3 diverged, 4 non-finite, 5 singular.
+// Exit codes: 0 completed, 1 an output could not be written (a full disk, a
+// closed stdout), 2 bad input, 3 diverged, 4 non-finite, 5 singular,
+// 6 evaluation failed, 7 not converged, 130 interrupted (SIGINT or SIGTERM).
+constexpr int kExitOutputError = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
 int exit_code_for(RunStatus status);
 
 void add_run_command(CLI::App& app, int& exit_code);

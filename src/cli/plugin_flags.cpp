@@ -56,4 +56,34 @@ Window parse_window(const std::string& text) {
   return Window{w[0], w[1]};
 }
 
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          parse_double(text, "");
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what()).substr(2);  // CLI11 puts the flag's name before it
+        }
+        return std::string();
+      },
+      "NUMBER", "finite number");
+}
+
+CLI::Validator unsigned_integer() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const std::size_t digits = text.find_first_not_of("0123456789");
+        if (text.empty() || digits != std::string::npos)
+          return "'" + text + "' is not a non-negative integer";
+        try {
+          std::size_t end = 0;
+          (void)std::stoull(text, &end);
+        } catch (const std::out_of_range&) {
+          return "'" + text + "' is out of the range of a 64-bit unsigned integer";
+        }
+        return std::string();
+      },
+      "UINT64", "unsigned integer");
+}
+
 }  // namespace tvsolve::cli

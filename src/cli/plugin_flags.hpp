@@ -31,4 +31,10 @@ class PluginFlags {
 // "T0,T1" → a window; throws std::invalid_argument naming --window.
 Window parse_window(const std::string& text);
 
+// Validators for options bound to numbers, so that the flag's text is judged
+// by the library's strict parsers (config.hpp) before CLI11 converts it:
+// "1e400" is "too large for a double", not inf; "-1" is no seed.
+CLI::Validator finite_number();
+CLI::Validator unsigned_integer();
+
 }  // namespace tvsolve::cli

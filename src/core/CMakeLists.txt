@@ -1,6 +1,7 @@
 tvsolve_layer(tvsolve_core core)
 target_link_libraries(tvsolve_core PUBLIC Eigen3::Eigen)
 target_sources(tvsolve_core PRIVATE
+  checkpoint.cpp
   config.cpp
   disturbance.cpp
   linear_problem.cpp
@@ -15,4 +16,5 @@ target_sources(tvsolve_core PRIVATE
   steppers/znn.cpp
   steppers/zdt.cpp
   steppers/integral.cpp
-  steppers/register.cpp)
+  steppers/register.cpp
+  work_budget.cpp)

@@ -59,8 +59,11 @@ long parse_integer(const std::string& text, const std::string& what) {
   }
   // Not an integer literal: a number with a fraction, an exponent, or not a number at all.
   const double real = parse_double(text, what);
-  if (real == std::floor(real) && std::fabs(real) < 9.2e18) return static_cast<long>(real);
-  throw std::invalid_argument(what + ": '" + text + "' is not an integer");
+  if (real != std::floor(real))
+    throw std::invalid_argument(what + ": '" + text + "' is not an integer");
+  if (std::fabs(real) >= 9.2e18)
+    throw std::invalid_argument(what + ": '" + text + "' is out of the range of a 64-bit integer");
+  return static_cast<long>(real);
 }
 
 std::vector<double> parse_doubles(const std::string& text, const std::string& what) {

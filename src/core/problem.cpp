@@ -8,6 +8,16 @@ Eigen::SparseMatrix<double> Problem::jacobian_pattern() const {
   throw std::logic_error("problem '" + name() + "' has a dense Jacobian: it announces no pattern");
 }
 
+void Problem::save_workspace(const ProblemWorkspace&,
+                             std::map<std::string, Eigen::VectorXd>&) const {}
+
+void Problem::restore_workspace(ProblemWorkspace&,
+                                const std::map<std::string, Eigen::VectorXd>& parts) const {
+  if (!parts.empty())
+    throw std::invalid_argument("problem '" + name() + "' keeps no state between samples, but '" +
+                                parts.begin()->first + "' was saved for it");
+}
+
 Eigen::VectorXd Problem::default_initial_state() const { return Eigen::VectorXd::Zero(cols()); }
 
 Eigen::VectorXd Problem::exact_solution(double /*t*/) const {

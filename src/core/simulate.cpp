@@ -1,6 +1,7 @@
 #include "tvsolve/simulate.hpp"
 
 #include "tvsolve/config.hpp"
+#include "tvsolve/work_budget.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -73,6 +74,19 @@ bool SimulateOptions::IsValid(std::string* why) const {
                 << n(t0) << ", " << n(tf) << ") with dt = " << n(dt), fail();
   if (!(divergence_threshold > 0))
     return text << "divergence_threshold = " << n(divergence_threshold) << " must be > 0", fail();
+  if (checkpoint_every < 0)
+    return text << "checkpoint_every = " << checkpoint_every << " must be >= 0", fail();
+  if (keep_trace) {  // the trace in memory: refused with its size rather than a bad_alloc
+    WorkEstimate trace;
+    trace.samples_per_run = static_cast<double>(count);
+    trace.memory_bytes = static_cast<double>(count) * sizeof(Sample);
+    try {
+      check_work_budget("keep_trace of " + n(trace.samples_per_run) + " samples", trace);
+    } catch (const std::invalid_argument& e) {
+      return text << e.what() << "; set keep_trace = false and read the samples with an Observer",
+             fail();
+    }
+  }
   return true;
 }
 
@@ -143,10 +157,26 @@ RunStatus status_of_failed_step(const StepReport& report) {
 // made only when the run stops.
 class Recorder {
  public:
-  Recorder(Result& result, const SimulateOptions& options, const std::vector<Observer*>& observers)
-      : result_(result), options_(options), observers_(observers), window_(options.effective_window()) {
-    if (options.keep_trace) result_.trace.reserve(static_cast<std::size_t>(options.sample_count()));
+  // A resumed run starts from the summary so far.
+  Recorder(Result& result, const SimulateOptions& options, const std::vector<Observer*>& observers,
+           const RunProgress* from)
+      : result_(result),
+        options_(options),
+        observers_(observers),
+        window_(options.effective_window()) {
+    const long first = from ? from->next_sample : 0;
+    if (options.keep_trace)
+      result_.trace.reserve(static_cast<std::size_t>(options.sample_count() - first));
+    if (!from) return;
+    Summary& s = result_.summary;
+    s.samples = from->samples;
+    s.window_samples = from->window_samples;
+    s.solver_iterations = from->solver_iterations;
+    worst_ = from->window_max;
+    resumed_at_ = first;
   }
+
+  double window_max() const { return worst_; }
 
   // False when the run must stop at this sample (its status and reason are then set).
   bool record(const Sample& sample, const Eigen::VectorXd& state) {
@@ -178,12 +208,12 @@ class Recorder {
     return false;
   }
 
-  void finish(long steps, double update_seconds, const Clock::time_point& wall_start) {
+  void finish(long steps, double update_seconds, double wall_seconds) {
     Summary& s = result_.summary;
     s.steps = steps;
     s.mssre = worst_ < 0 ? std::numeric_limits<double>::quiet_NaN() : worst_;
     s.actpu = steps > 0 ? update_seconds / static_cast<double>(steps) : 0.0;
-    s.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    s.wall_seconds = wall_seconds;
     if (s.status == RunStatus::Completed) {
       std::ostringstream done;
       done << "all " << s.samples << " samples of t in [" << options_.t0 << ", " << options_.tf
@@ -192,6 +222,7 @@ class Recorder {
     } else {
       s.message = reason_ + "; kept the " + std::to_string(s.samples) + " samples computed so far";
     }
+    if (resumed_at_ > 0) s.message += " (resumed at k = " + std::to_string(resumed_at_) + ")";
     for (Observer* o : observers_) o->on_finish(s);
   }
 
@@ -201,18 +232,51 @@ class Recorder {
   const std::vector<Observer*>& observers_;
   const Window window_;
   double worst_ = -1.0;
+  long resumed_at_ = 0;
   std::string reason_;
 };
 
-}  // namespace
+// The run's state before sample k, for a checkpoint.
+RunProgress progress_before(long k, Stepper& stepper, const Problem& problem, const Summary& s,
+                            double window_max, double update_seconds, double wall_seconds) {
+  RunProgress p;
+  p.next_sample = k;
+  p.stepper = stepper.save();
+  if (const ProblemWorkspace* ws = stepper.problem_workspace())
+    problem.save_workspace(*ws, p.problem_state);
+  p.samples = s.samples;
+  p.window_samples = s.window_samples;
+  p.window_max = window_max;
+  p.solver_iterations = s.solver_iterations;
+  p.update_seconds = update_seconds;
+  p.wall_seconds = wall_seconds;
+  return p;
+}
 
-Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& disturbance,
-                const Eigen::VectorXd& x0, const SimulateOptions& options,
-                const std::vector<Observer*>& observers) {
+double seconds_since(const Clock::time_point& start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The one driver loop; `from` continues a run from its progress.
+Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& disturbance,
+             const Eigen::VectorXd& x0, const SimulateOptions& options,
+             const std::vector<Observer*>& observers, const RunProgress* from) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("simulate: " + why);
+  if ((options.checkpoint || from) && !formulation.resumable())
+    throw std::invalid_argument("simulate: the formulation of " + formulation.describe() +
+                                " keeps state outside the stepper and cannot be checkpointed");
+  const long count = options.sample_count();
+  const long first = from ? from->next_sample : 0;
   const auto wall_start = Clock::now();
   formulation.start(stepper, x0);
+  if (from) {
+    stepper.restore(from->stepper);
+    if (ProblemWorkspace* ws = stepper.problem_workspace())
+      formulation.problem().restore_workspace(*ws, from->problem_state);
+    else if (!from->problem_state.empty())
+      throw std::invalid_argument("resume: the saved problem state has no workspace to go to");
+  }
   Result result;
   Summary& s = result.summary;
   s.problem = formulation.describe();
@@ -223,28 +287,36 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
   s.dt = options.dt;
   s.window = options.effective_window();
   for (Observer* o : observers) o->on_start(formulation.problem(), options);
-  Recorder recorder(result, options, observers);
+  Recorder recorder(result, options, observers, from);
 
-  const long count = options.sample_count();
   const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
   const bool noisy = !disturbance.is_zero();
   Eigen::VectorXd term = Eigen::VectorXd::Zero(formulation.equation_rows());
-  double update_seconds = 0.0;
+  double update_seconds = from ? from->update_seconds : 0.0;
+  const double wall_before = from ? from->wall_seconds : 0.0;
+  auto save = [&](long k) {
+    options.checkpoint(progress_before(k, stepper, formulation.problem(), s, recorder.window_max(),
+                                       update_seconds, wall_before + seconds_since(wall_start)));
+  };
 
-  for (long k = 0; k < count; ++k) {
+  for (long k = first; k < count; ++k) {
     const double t = options.t0 + static_cast<double>(k) * options.dt;  // from k: no drift
     const bool last = k + 1 == count;
     if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
+      if (options.checkpoint) save(k);
       recorder.stop(RunStatus::Interrupted, "interrupted before the sample", Sample{k, t, 0.0});
       break;
     }
+    if (options.checkpoint && options.checkpoint_every > 0 && k > first &&
+        k % options.checkpoint_every == 0)
+      save(k);
     if (noisy && !last) {
       disturbance.evaluate(k, t, term);
       term *= scale;
     }
     const auto start = Clock::now();
     const StepReport report = formulation.advance(stepper, k, t, options.dt, term, last);
-    if (!last) update_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    if (!last) update_seconds += seconds_since(start);
     s.solver_iterations += report.solve.iterations;
     const Sample sample{k, t, report.residual_norm, report.solve.iterations};
     if (!recorder.record(sample, formulation.state()) || last) break;
@@ -253,8 +325,42 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
       break;
     }
   }
-  recorder.finish(stepper.steps(), update_seconds, wall_start);
+  recorder.finish(stepper.steps(), update_seconds, wall_before + seconds_since(wall_start));
   return result;
+}
+
+}  // namespace
+
+Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& disturbance,
+                const Eigen::VectorXd& x0, const SimulateOptions& options,
+                const std::vector<Observer*>& observers) {
+  return drive(formulation, stepper, disturbance, x0, options, observers, nullptr);
+}
+
+Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
+              const SimulateOptions& options, const RunProgress& progress,
+              const std::vector<Observer*>& observers) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("resume: " + why);
+  const long count = options.sample_count();
+  const auto bad = [](const std::string& what) {
+    return std::invalid_argument("resume: the saved progress " + what);
+  };
+  if (progress.next_sample < 0 || progress.next_sample >= count)
+    throw bad("continues at sample " + std::to_string(progress.next_sample) +
+              ", outside the run's " + std::to_string(count) + " samples");
+  if (progress.samples != progress.next_sample || progress.window_samples < 0 ||
+      progress.window_samples > progress.samples || progress.solver_iterations < 0)
+    throw bad("has inconsistent sample counts");
+  if (!(progress.window_max == -1.0 || progress.window_max >= 0) ||
+      !(progress.update_seconds >= 0) || !(progress.wall_seconds >= 0))
+    throw bad("has a negative or non-finite summary value");
+  if (progress.stepper.x.size() != problem.cols())
+    throw bad("has " + std::to_string(progress.stepper.x.size()) + " unknowns, problem '" +
+              problem.name() + "' has " + std::to_string(problem.cols()));
+  PositionLevel formulation(problem);
+  return drive(formulation, stepper, disturbance, progress.stepper.x, options, observers,
+               &progress);
 }
 
 Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,

@@ -1,46 +1,49 @@
 #include "tvsolve/report/csv_trace.hpp"
 
 #include <cstdio>
-#include <stdexcept>
 
 namespace tvsolve {
+namespace {
+
+// "%.17g": what an ostream with precision 17 writes, without its locale and state.
+void append(std::string& line, double v) {
+  char text[32];
+  const int n = std::snprintf(text, sizeof text, "%.17g", v);
+  line.append(text, static_cast<std::size_t>(n));
+}
+
+}  // namespace
 
 CsvTraceWriter::CsvTraceWriter(std::string path, bool with_state)
-    : path_(std::move(path)), tmp_path_(path_ + ".tmp"), with_state_(with_state) {
-  out_.open(tmp_path_, std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write trace file '" + tmp_path_ + "'");
-  out_.precision(17);
-}
+    : file_(std::make_unique<report::OutputFile>(std::move(path), "trace file")),
+      with_state_(with_state) {}
 
-CsvTraceWriter::~CsvTraceWriter() {
-  if (!finished_) {
-    out_.close();
-    std::remove(tmp_path_.c_str());
-  }
-}
+CsvTraceWriter::~CsvTraceWriter() = default;
 
 void CsvTraceWriter::on_start(const Problem& problem, const SimulateOptions&) {
-  out_ << "k,t,residual";
+  line_ = "k,t,residual";
   if (with_state_)
-    for (int i = 0; i < problem.cols(); ++i) out_ << ",x" << i;
-  out_ << '\n';
+    for (int i = 0; i < problem.cols(); ++i) line_ += ",x" + std::to_string(i);
+  line_ += '\n';
+  file_->write(line_);
 }
 
 void CsvTraceWriter::on_sample(const Sample& sample, const Eigen::VectorXd& x_k) {
-  out_ << sample.k << ',' << sample.t << ',' << sample.residual;
+  line_ = std::to_string(sample.k);
+  line_ += ',';
+  append(line_, sample.t);
+  line_ += ',';
+  append(line_, sample.residual);
   if (with_state_)
-    for (Eigen::Index i = 0; i < x_k.size(); ++i) out_ << ',' << x_k[i];
-  out_ << '\n';
+    for (Eigen::Index i = 0; i < x_k.size(); ++i) {
+      line_ += ',';
+      append(line_, x_k[i]);
+    }
+  line_ += '\n';
+  file_->write(line_);
+  ++rows_;
 }
 
-void CsvTraceWriter::on_finish(const Summary&) {
-  out_.close();
-  if (!out_ || std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
-    std::remove(tmp_path_.c_str());
-    finished_ = true;
-    throw std::runtime_error("cannot finish trace file '" + path_ + "'");
-  }
-  finished_ = true;
-}
+void CsvTraceWriter::on_finish(const Summary&) { file_->commit(); }
 
 }  // namespace tvsolve

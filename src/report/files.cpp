@@ -1,30 +1,20 @@
 #include "tvsolve/report/files.hpp"
 
+#include "tvsolve/report/output_file.hpp"
+
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 namespace tvsolve::report {
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
-    out << content;
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write '" + path + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot move '" + tmp + "' to '" + path + "'");
-  }
+void write_file_atomically(const std::string& path, const std::string& content,
+                           const std::string& what) {
+  OutputFile file(path, what);
+  file.write(content);
+  file.commit();
 }
 
 void make_directories(const std::string& path) {

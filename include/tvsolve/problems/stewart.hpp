@@ -154,6 +154,11 @@ class StewartTrackingProblem final : public Problem {
   std::unique_ptr<ProblemWorkspace> make_workspace() const override;
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
                 Evaluation& out) const override;
+  // The warm start of the forward kinematics, "last_position" and "last_rotation".
+  void save_workspace(const ProblemWorkspace& workspace,
+                      std::map<std::string, Eigen::VectorXd>& parts) const override;
+  void restore_workspace(ProblemWorkspace& workspace,
+                         const std::map<std::string, Eigen::VectorXd>& parts) const override;
   // The leg lengths at home.
   Eigen::VectorXd default_initial_state() const override;
 

@@ -1,33 +1,44 @@
 // An Observer that writes the trace as CSV: header `k,t,residual` (then, when
 // asked, x_0 … x_{n−1}), one row per sample, 17 significant digits.
 //
-// Rows go to FILE.tmp; on_finish renames it to FILE, so FILE is either absent
-// or complete — also after a run that stopped early (it then holds the samples
-// computed before the stop).
+// Rows go to a unique temporary beside FILE (report::OutputFile); on_finish
+// syncs it and renames it to FILE, so FILE is either absent or complete — also
+// after a run that stopped early (it then holds the samples computed before
+// the stop). The path is checked when the writer is made, before any work.
 #pragma once
 
+#include "tvsolve/report/output_file.hpp"
 #include "tvsolve/simulate.hpp"
 
-#include <fstream>
+#include <memory>
 #include <string>
 
 namespace tvsolve {
 
 class CsvTraceWriter final : public Observer {
  public:
-  // Throws std::runtime_error if FILE.tmp cannot be opened.
+  // Throws report::OutputError if FILE cannot be written (missing folder, a
+  // directory, a symlink, a FIFO, no permission).
   explicit CsvTraceWriter(std::string path, bool with_state = false);
-  ~CsvTraceWriter() override;  // removes FILE.tmp if the run never finished
+  ~CsvTraceWriter() override;  // removes the temporary if the run never finished
 
   void on_start(const Problem& problem, const SimulateOptions& options) override;
   void on_sample(const Sample& sample, const Eigen::VectorXd& x_k) override;
+  // Throws report::OutputError when the file cannot be completed (a full disk).
   void on_finish(const Summary& summary) override;
 
+  const std::string& path() const { return file_->path(); }
+  long rows() const { return rows_; }
+
+  // Bytes of one row of `columns` numbers, as an estimate for size checks
+  // (17 significant digits, sign, point and exponent: at most 24 each).
+  static double row_bytes(long columns) { return 24.0 * static_cast<double>(columns) + 1.0; }
+
  private:
-  std::string path_, tmp_path_;
+  std::unique_ptr<report::OutputFile> file_;
   bool with_state_;
-  bool finished_ = false;
-  std::ofstream out_;
+  long rows_ = 0;
+  std::string line_;
 };
 
 }  // namespace tvsolve

@@ -6,8 +6,11 @@
 
 namespace tvsolve::report {
 
-// Writes `content` to path.tmp, then renames it to `path`. Throws std::runtime_error.
-void write_file_atomically(const std::string& path, const std::string& content);
+// Writes `content` through an OutputFile (output_file.hpp): a unique temporary,
+// synced and renamed onto `path`. Throws OutputError (a std::runtime_error).
+// `what` names the file in messages.
+void write_file_atomically(const std::string& path, const std::string& content,
+                           const std::string& what = "output file");
 // Creates the directory and its parents. Throws std::runtime_error.
 void make_directories(const std::string& path);
 // The first line of a generated report: the command that writes it and the source to edit.

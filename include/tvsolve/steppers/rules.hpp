@@ -34,9 +34,17 @@ struct ZdtOptions {
 };
 
 // NSN / DTNSN, seed 001 eq. (8): u_k = a1 e_k + a2 Σ_{j≤k} e_j.
+//
+// Anti-windup (both integral rules): with accumulator_limit L > 0 each
+// component of Σ e_j is clamped to [−L, L] after every sample, so that a long
+// episode the rule cannot correct (a singular stretch, an unreachable target,
+// a huge initial error) does not wind the integral up and leave a long
+// overshoot behind it. The default 0 leaves Σ unbounded: the rule of the
+// papers, bit for bit. What a bound costs the theorems: docs/theory.md §9.
 struct NsnOptions {
   double a1 = 1.0;   // a1 = lς
   double a2 = 0.25;  // a2 = lκ
+  double accumulator_limit = 0.0;  // L ≥ 0; 0: unbounded
   // Stable iff 0 < a1 < 2, a2 > 0 and 2 a1 + a2 < 4 (Jury test, docs/theory.md).
   bool IsValid(std::string* why) const;
 };
@@ -44,6 +52,7 @@ struct NsnOptions {
 // MNI, seed 000 eq. (8): u_k = e_k + ϑ Σ_{i≤k} e_i, NSN with a1 = 1, a2 = ϑ.
 struct MniOptions {
   double theta = 0.25;  // the paper's domain 0 < ϑ < 1 (ϑ = βΔ²)
+  double accumulator_limit = 0.0;  // as NsnOptions'
   bool IsValid(std::string* why) const;
 };
 
@@ -96,7 +105,8 @@ class Zdt final : public CommonFormStepper {
 };
 
 // The integral-enhanced rule u_k = a1 e_k + a2 Σ_{j≤k} e_j; the accumulator
-// is the plain sum of the residuals seen, e_k included.
+// is the plain sum of the residuals seen, e_k included (clamped to ±L when an
+// accumulator_limit L is set).
 class Nsn : public CommonFormStepper {
  public:
   Nsn(std::unique_ptr<PseudoInverse> backend, const NsnOptions& options = {},
@@ -105,15 +115,15 @@ class Nsn : public CommonFormStepper {
   const Eigen::VectorXd& accumulator() const { return sum_; }
 
  protected:
-  Nsn(std::unique_ptr<PseudoInverse> backend, double a1, double a2);
-  void observe_residual(const Eigen::VectorXd& e_k) override { sum_ += e_k; }
+  Nsn(std::unique_ptr<PseudoInverse> backend, double a1, double a2, double limit);
+  void observe_residual(const Eigen::VectorXd& e_k) override;
   void form_bracket(const Evaluation& eval, double dt, Eigen::VectorXd& u) override;
   void reset_state(int m, int n) override;
   void save_state(StepperState& state) const override;
   void restore_state(const StepperState& state) override;
 
  private:
-  double a1_, a2_;
+  double a1_, a2_, limit_;
   Eigen::VectorXd sum_;  // Σ_{j≤k} e_j
 };
 

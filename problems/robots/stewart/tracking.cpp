@@ -47,6 +47,25 @@ std::unique_ptr<ProblemWorkspace> StewartTrackingProblem::make_workspace() const
   return ws;
 }
 
+void StewartTrackingProblem::save_workspace(const ProblemWorkspace& workspace,
+                                            std::map<std::string, Eigen::VectorXd>& parts) const {
+  const auto& ws = dynamic_cast<const StewartWorkspace&>(workspace);
+  parts["last_position"] = ws.last_pose.position;
+  parts["last_rotation"] = Eigen::Map<const Eigen::VectorXd>(ws.last_pose.rotation.data(), 9);
+}
+
+void StewartTrackingProblem::restore_workspace(
+    ProblemWorkspace& workspace, const std::map<std::string, Eigen::VectorXd>& parts) const {
+  auto& ws = dynamic_cast<StewartWorkspace&>(workspace);
+  const auto position = parts.find("last_position"), rotation = parts.find("last_rotation");
+  if (parts.size() != 2 || position == parts.end() || position->second.size() != 3 ||
+      rotation == parts.end() || rotation->second.size() != 9)
+    throw std::invalid_argument(name_ + ": a saved state needs last_position (3) and "
+                                "last_rotation (9), nothing else");
+  ws.last_pose.position = position->second;
+  ws.last_pose.rotation = Eigen::Map<const Eigen::Matrix3d>(rotation->second.data());
+}
+
 Eigen::VectorXd StewartTrackingProblem::default_initial_state() const {
   return platform_->leg_lengths(platform_->home());
 }

@@ -5,6 +5,17 @@
 
 namespace tvsolve {
 
+namespace {
+
+// The anti-windup bound is not a gain: it is checked whatever GainCheck says.
+void check_limit(const char* rule, double limit) {
+  if (!(std::isfinite(limit) && limit >= 0.0))
+    throw std::invalid_argument(std::string(rule) + ": accumulator_limit = " +
+                                format_number(limit) + " must be finite and >= 0 (0: unbounded)");
+}
+
+}  // namespace
+
 bool MniOptions::IsValid(std::string* why) const {
   return gain_in_open_interval("theta", theta, 0.0, 1.0,
                                "seed 000 defines MNI for 0 < theta = beta*Delta^2 < 1", why);
@@ -21,17 +32,24 @@ bool NsnOptions::IsValid(std::string* why) const {
   return false;
 }
 
-Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, double a1, double a2)
-    : CommonFormStepper(std::move(backend)), a1_(a1), a2_(a2) {}
+Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, double a1, double a2, double limit)
+    : CommonFormStepper(std::move(backend)), a1_(a1), a2_(a2), limit_(limit) {}
 
 Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, const NsnOptions& options, GainCheck check)
-    : Nsn(std::move(backend), options.a1, options.a2) {
+    : Nsn(std::move(backend), options.a1, options.a2, options.accumulator_limit) {
   check_gains("nsn", options, check, {options.a1, options.a2});
+  check_limit("nsn", options.accumulator_limit);
 }
 
 Mni::Mni(std::unique_ptr<PseudoInverse> backend, const MniOptions& options, GainCheck check)
-    : Nsn(std::move(backend), 1.0, options.theta) {
+    : Nsn(std::move(backend), 1.0, options.theta, options.accumulator_limit) {
   check_gains("mni", options, check, {options.theta});
+  check_limit("mni", options.accumulator_limit);
+}
+
+void Nsn::observe_residual(const Eigen::VectorXd& e_k) {
+  sum_ += e_k;
+  if (limit_ > 0.0) sum_ = sum_.cwiseMax(-limit_).cwiseMin(limit_);
 }
 
 void Nsn::form_bracket(const Evaluation& eval, double, Eigen::VectorXd& u) {

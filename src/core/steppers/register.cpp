@@ -11,6 +11,11 @@ void register_core_steppers(StepperRegistry& registry) {
   const ZdtOptions zdt;
   const MniOptions mni;
   const NsnOptions nsn;
+  // Shared by the two integral rules (docs/theory.md §9).
+  const Schema anti_windup = Schema().real(
+      "accumulator_limit", nsn.accumulator_limit,
+      "anti-windup: clamp each component of the sum of e_j to [-L, L]; 0: unbounded (the papers')",
+      Range::at_least(0.0));
   registry
       .add("nri", "Newton-Raphson iteration, seed 000 eq. (3)", Schema(),
            [](S, M backend) { return std::make_unique<Nri>(backend()); })
@@ -29,11 +34,14 @@ void register_core_steppers(StepperRegistry& registry) {
              return std::make_unique<Zdt>(backend(), o);
            })
       .add("mni", "modified Newton integration, seed 000 eq. (8)",
-           Schema().real("theta", mni.theta, "integral gain theta = beta*Delta^2; seed 000: 0 < theta < 1",
-                         Range::open(0.0, 1.0)),
+           Schema()
+               .real("theta", mni.theta, "integral gain theta = beta*Delta^2; seed 000: 0 < theta < 1",
+                     Range::open(0.0, 1.0))
+               .include(anti_windup),
            [](S s, M backend) {
              MniOptions o;
              o.theta = s.real("theta");
+             o.accumulator_limit = s.real("accumulator_limit");
              return std::make_unique<Mni>(backend(), o);
            })
       .add("nsn", "noise-suppressing Newton (DTNSN), seed 001 eq. (8)",
@@ -41,11 +49,13 @@ void register_core_steppers(StepperRegistry& registry) {
                .real("a1", nsn.a1, "proportional gain; stable region 0 < a1 < 2, 2*a1 + a2 < 4",
                      Range::open(0.0, 2.0))
                .real("a2", nsn.a2, "integral gain; stable region a2 > 0, 2*a1 + a2 < 4",
-                     Range::open(0.0, 4.0)),
+                     Range::open(0.0, 4.0))
+               .include(anti_windup),
            [](S s, M backend) {
              NsnOptions o;
              o.a1 = s.real("a1");
              o.a2 = s.real("a2");
+             o.accumulator_limit = s.real("accumulator_limit");
              return std::make_unique<Nsn>(backend(), o);
            });
 }

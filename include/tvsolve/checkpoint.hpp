@@ -1,0 +1,39 @@
+// A checkpoint: the whole description of a run (RunSpec) and its progress
+// (RunProgress), as versioned text, so that `tvsolve run --resume FILE`
+// continues a run with no other flag and computes exactly what the run would
+// have computed had it not stopped.
+//
+// The text is one record per line, `KEY VALUE…`; names and setting values are
+// percent-encoded (no blank or control byte survives as is), every double is
+// a C99 hex float (%a: exact, so a resumed run is bit-identical), and the last
+// line `end HASH` carries the FNV-1a hash of everything before it, so that a
+// truncated or edited file is refused, not half-read. Writing it atomically is
+// the caller's part (report::OutputFile): a crash during a write leaves the
+// previous checkpoint as it was.
+#pragma once
+
+#include "tvsolve/run_spec.hpp"
+
+#include <string>
+
+namespace tvsolve {
+
+constexpr int kCheckpointVersion = 1;
+
+struct Checkpoint {
+  RunSpec spec;    // its options' interrupt and checkpoint hooks are not saved
+  long every = 0;  // the run's checkpoint cadence, kept for a resumed run
+  RunProgress progress;
+};
+
+std::string format_checkpoint(const Checkpoint& checkpoint);
+
+// Throws std::invalid_argument, one line naming `origin` (the file), the line
+// number and what is wrong: an unknown version, a missing or repeated record,
+// a malformed number, a hash that does not match.
+Checkpoint parse_checkpoint(const std::string& text, const std::string& origin = "checkpoint");
+
+// The largest checkpoint file read (a state of 10⁷ unknowns is ~250 MB of text).
+constexpr unsigned long long kMaxCheckpointBytes = 1ull << 30;
+
+}  // namespace tvsolve

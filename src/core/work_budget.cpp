@@ -1,0 +1,42 @@
+#include "tvsolve/work_budget.hpp"
+
+#include "tvsolve/config.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace tvsolve {
+
+std::string format_bytes(double bytes) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  int unit = 0;
+  while (std::fabs(bytes) >= 1024.0 && unit < 6) {
+    bytes /= 1024.0;
+    ++unit;
+  }
+  char text[64];
+  std::snprintf(text, sizeof text, unit == 0 ? "%.0f %s" : "%.3g %s", bytes, units[unit]);
+  return text;
+}
+
+void check_work_budget(const std::string& what, const WorkEstimate& e, const WorkLimits& limits) {
+  const auto n = [](double v) { return format_number(v); };
+  const double samples = e.samples();
+  for (double v : {e.runs, e.samples_per_run, e.memory_bytes, e.output_bytes, samples})
+    if (!(std::isfinite(v) && v >= 0))
+      throw std::invalid_argument(what + ": the estimate of its work is not a finite count");
+  if (samples > limits.samples)
+    throw std::invalid_argument(what + " asks for " + n(samples) + " samples (" + n(e.runs) +
+                                " runs of " + n(e.samples_per_run) + "), more than the limit of " +
+                                n(limits.samples) + "; ask for fewer runs or samples");
+  if (e.memory_bytes > limits.memory_bytes)
+    throw std::invalid_argument(what + " would hold about " + format_bytes(e.memory_bytes) +
+                                " in memory, more than the limit of " +
+                                format_bytes(limits.memory_bytes));
+  if (e.output_bytes > limits.output_bytes)
+    throw std::invalid_argument(what + " would write about " + format_bytes(e.output_bytes) +
+                                ", more than the limit of " + format_bytes(limits.output_bytes));
+}
+
+}  // namespace tvsolve
