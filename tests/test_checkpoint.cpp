@@ -1,0 +1,346 @@
+// Checkpoints: the text format round-trips exactly and refuses damage; a run
+// resumed from one computes the uninterrupted run's samples bit for bit.
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/simulate.hpp"
+#include "tvsolve/checkpoint.hpp"
+#include "tvsolve/problems/velocity_tracking.hpp"
+#include "tvsolve/problems/tracking.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace {
+
+using namespace tvsolve;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  if (a.size() != b.size()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i)
+    if (!same_bits(a[i], b[i])) return false;
+  return true;
+}
+
+Checkpoint example() {
+  Checkpoint c;
+  c.spec.problem = "random-smooth";
+  c.spec.problem_settings.set("m", "3").set("n", "5");
+  c.spec.stepper = "nsn";
+  c.spec.gains.set("a1", "0.7").set("weird key", "a value with spaces, 100% and \xc3\xa9\n");
+  c.spec.backend = "dls";
+  c.spec.backend_settings.set("damping", "1e-3").set("empty", "");
+  c.spec.noise = {"uniform:0,2", "constant:1e-300"};
+  c.spec.seed = 18446744073709551615ull;
+  c.spec.options.t0 = -0.0;
+  c.spec.options.tf = 10.000000000000002;
+  c.spec.options.dt = 0.1;
+  c.spec.options.injection = NoiseInjection::Raw;
+  c.spec.options.window_set = true;
+  c.spec.options.window = {1.0 / 3.0, 7.5};
+  c.spec.options.divergence_threshold = 1e300;
+  c.spec.x0 = {1.0, -2.5, 4.9406564584124654e-324, 0.1, 1e-310};
+  c.every = 250;
+  RunProgress& p = c.progress;
+  p.next_sample = 37;
+  p.samples = 37;
+  p.window_samples = 4;
+  p.window_max = 0.30000000000000004;
+  p.solver_iterations = 12;
+  p.update_seconds = 1.25e-3;
+  p.wall_seconds = 2.0;
+  p.stepper.stepper = "nsn";
+  p.stepper.steps = 37;
+  p.stepper.x = Eigen::VectorXd::LinSpaced(5, -1.0, 1.0) / 3.0;
+  p.stepper.x[2] = std::numeric_limits<double>::infinity();
+  p.stepper.parts["accumulator"] = Eigen::VectorXd::Constant(3, std::nextafter(1.0, 2.0));
+  p.problem_state["warm start"] = Eigen::VectorXd::Constant(2, -1e-320);
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
+  const Checkpoint c = example();
+  const std::string text = format_checkpoint(c);
+  CHECK(text.rfind("tvsolve-checkpoint 1\n", 0) == 0);
+  const Checkpoint back = parse_checkpoint(text);
+  CHECK(format_checkpoint(back) == text);
+  CHECK(back.spec.problem == c.spec.problem);
+  CHECK(back.spec.problem_settings.entries() == c.spec.problem_settings.entries());
+  CHECK(back.spec.gains.entries() == c.spec.gains.entries());
+  CHECK(back.spec.backend_settings.entries() == c.spec.backend_settings.entries());
+  CHECK(back.spec.noise == c.spec.noise);
+  CHECK(back.spec.seed == c.spec.seed);
+  CHECK(same_bits(back.spec.options.t0, -0.0));
+  CHECK(same_bits(back.spec.options.tf, c.spec.options.tf));
+  CHECK(same_bits(back.spec.options.dt, c.spec.options.dt));
+  CHECK(back.spec.options.injection == NoiseInjection::Raw);
+  CHECK(back.spec.options.window_set);
+  CHECK(same_bits(back.spec.options.window.t_begin, c.spec.options.window.t_begin));
+  CHECK(same_bits(back.spec.options.divergence_threshold, 1e300));
+  REQUIRE(back.spec.x0.size() == c.spec.x0.size());
+  for (std::size_t i = 0; i < c.spec.x0.size(); ++i)
+    CHECK(same_bits(back.spec.x0[i], c.spec.x0[i]));
+  CHECK(back.every == 250);
+  CHECK(back.progress.next_sample == 37);
+  CHECK(back.progress.window_samples == 4);
+  CHECK(same_bits(back.progress.window_max, 0.30000000000000004));
+  CHECK(back.progress.solver_iterations == 12);
+  CHECK(same_bits(back.progress.update_seconds, 1.25e-3));
+  CHECK(back.progress.stepper.stepper == "nsn");
+  CHECK(back.progress.stepper.steps == 37);
+  CHECK(same_bits(back.progress.stepper.x, c.progress.stepper.x));
+  CHECK(same_bits(back.progress.stepper.parts.at("accumulator"),
+                  c.progress.stepper.parts.at("accumulator")));
+  CHECK(same_bits(back.progress.problem_state.at("warm start"),
+                  c.progress.problem_state.at("warm start")));
+}
+
+TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
+          "[checkpoint][bad-input]") {
+  const std::string good = format_checkpoint(example());
+  // Re-signs an edited body, so that the parser, not the hash, must find the fault.
+  auto signed_text = [](std::string body) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : body) {
+      h ^= c;
+      h *= 0x100000001b3ULL;
+    }
+    char hash[20];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h));
+    return body + "end " + hash + "\n";
+  };
+  const std::string body = good.substr(0, good.rfind("end "));
+  CHECK(signed_text(body) == good);  // the test's hash is the format's
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string b = body;
+    const auto at = b.find(from);
+    REQUIRE(at != std::string::npos);
+    return signed_text(b.replace(at, from.size(), to));
+  };
+  for (const auto& [text, message] : std::initializer_list<std::pair<std::string, const char*>>{
+           {"", "is empty or cut off"},
+           {good.substr(0, good.size() / 2), "cut off"},
+           {good.substr(0, good.size() - 1), "cut off"},
+           {std::string(good).replace(good.find("next-sample 37"), 14, "next-sample 38"),
+            "does not match its hash"},
+           {replaced("tvsolve-checkpoint 1", "tvsolve-checkpoint 2"),
+            "version 2 is not the version 1"},
+           {replaced("tvsolve-checkpoint 1", "something-else 1"), "not a tvsolve checkpoint"},
+           {replaced("next-sample 37\n", "next-sample 37\nnext-sample 38\n"),
+            "(next-sample): given twice"},
+           {replaced("next-sample 37\n", "next-sample 3x\n"), "'3x' is not an integer"},
+           {replaced("next-sample 37\n", "next-sample -1\n"), "the count -1 is negative"},
+           {replaced("next-sample 37\n", ""), "lacks its 'next-sample' record"},
+           {replaced("state-x 5 ", "state-x 6 "), "declares 6 values, holds 5"},
+           {replaced("state-x 5 ", "state-x 99999999999999999999 "), "is not an integer"},
+           {replaced("window-max ", "window-max 1 "), "expected 1 value(s), got 2"},
+           {replaced("injection raw", "injection sideways"),
+            "noise injection 'sideways' is unknown"},
+           {replaced("seed 18446744073709551615", "seed -1"), "not an unsigned 64-bit integer"},
+           {replaced("stepper nsn", "stepper ns%4"), "a cut-off %-escape"},
+           {replaced("stepper nsn", "stepper ns%zz"), "a malformed %-escape"},
+           {replaced("every 250\n", "every 250\nbogus 1\n"), "(bogus): unknown record"},
+           {replaced("every 250\n", "every 250\n\n"), "unknown record"},
+           {replaced("stepper-setting a1 0.7\n",
+                     "stepper-setting a1 0.7\nstepper-setting a1 0.8\n"),
+            "setting 'a1' given twice"}}) {
+    INFO(text.substr(0, 200));
+    CHECK_THROWS_WITH(parse_checkpoint(text, "checkpoint 'c.txt'"),
+                      Catch::Contains("checkpoint 'c.txt'") && Catch::Contains(message));
+  }
+}
+
+namespace {
+
+// One run split at sample k0: the first part saves its progress there, the
+// second resumes from the progress after a trip through the text format.
+struct Split {
+  Result whole, resumed;
+  long k0 = 0;
+};
+
+Split run_split(const RunSpec& spec, long k0) {
+  const Plugins& plugins = builtin_plugins();
+  Split out;
+  out.k0 = k0;
+  {
+    RunParts parts = make_run(plugins, spec);
+    out.whole =
+        simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, spec.options);
+  }
+  std::string text;
+  {
+    RunParts parts = make_run(plugins, spec);
+    SimulateOptions o = spec.options;
+    o.checkpoint_every = k0;
+    o.checkpoint = [&](const RunProgress& p) {
+      if (p.next_sample == k0) text = format_checkpoint(Checkpoint{spec, k0, p});
+    };
+    simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, o);
+  }
+  REQUIRE_FALSE(text.empty());
+  const Checkpoint saved = parse_checkpoint(text);
+  RunParts parts = make_run(plugins, saved.spec);
+  out.resumed = resume(*parts.problem, *parts.stepper, *parts.disturbance, saved.spec.options,
+                       saved.progress);
+  return out;
+}
+
+void check_same_run(const Split& s) {
+  const Summary &a = s.whole.summary, &b = s.resumed.summary;
+  CHECK(a.status == b.status);
+  CHECK(a.samples == b.samples);
+  CHECK(a.steps == b.steps);
+  CHECK(a.window_samples == b.window_samples);
+  CHECK(same_bits(a.mssre, b.mssre));
+  CHECK(a.solver_iterations == b.solver_iterations);
+  CHECK(same_bits(s.whole.x_final, s.resumed.x_final));
+  REQUIRE(s.resumed.trace.size() + static_cast<std::size_t>(s.k0) == s.whole.trace.size());
+  for (std::size_t i = 0; i < s.resumed.trace.size(); ++i) {
+    const Sample &w = s.whole.trace[i + static_cast<std::size_t>(s.k0)], &r = s.resumed.trace[i];
+    if (w.k != r.k || !same_bits(w.t, r.t) || !same_bits(w.residual, r.residual)) {
+      FAIL_CHECK("sample " << w.k << " differs: " << w.residual << " against " << r.residual);
+      break;
+    }
+  }
+  CHECK_THAT(b.message, Catch::Contains("(resumed at k = " + std::to_string(s.k0) + ")"));
+}
+
+}  // namespace
+
+TEST_CASE("a resumed run equals the uninterrupted one bit for bit: every rule and backend",
+          "[checkpoint]") {
+  const Plugins& plugins = builtin_plugins();
+  for (const std::string& stepper : plugins.steppers.names())
+    for (const std::string& backend : plugins.backends.names()) {
+      RunSpec spec;
+      spec.problem = "random-smooth";
+      spec.problem_settings.set("m", "3").set("n", "5").set("seed", "4");
+      spec.stepper = stepper;
+      spec.backend = backend;
+      spec.noise = {"uniform:1,2", "harmonic:3,0.5"};
+      spec.seed = 9;
+      spec.options.tf = 3.0;
+      spec.options.dt = 0.01;
+      RunParts probe = make_run(plugins, spec);
+      try {
+        probe.stepper->reset(*probe.problem, probe.x0);
+      } catch (const std::invalid_argument&) {
+        continue;  // a backend that cannot serve a dense 3 x 5 problem
+      }
+      INFO(stepper << " with " << backend);
+      check_same_run(run_split(spec, 137));
+    }
+}
+
+TEST_CASE("a resumed run equals the uninterrupted one on the robots", "[checkpoint][robots]") {
+  // stewart-cylinder carries a warm start in its workspace (Problem::save_workspace).
+  for (const std::string problem : {"stewart-cylinder", "puma560-tricuspid", "serial-butterfly"}) {
+    INFO(problem);
+    RunSpec spec;
+    spec.problem = problem;
+    spec.stepper = "zdt";
+    spec.noise = {"gaussian:0,0.5"};
+    spec.options.tf = 1.0;
+    spec.options.dt = 0.005;
+    check_same_run(run_split(spec, 77));
+  }
+}
+
+TEST_CASE("an interrupted run saves where it stopped and resumes from there", "[checkpoint]") {
+  RunSpec spec;
+  spec.noise = {"constant:200"};
+  spec.options.tf = 4.0;
+  const Plugins& plugins = builtin_plugins();
+  std::atomic<bool> interrupt{false};
+  struct RaiseAt final : Observer {
+    std::atomic<bool>* flag;
+    long at;
+    void on_sample(const Sample& s, const Eigen::VectorXd&) override {
+      if (s.k == at) flag->store(true);
+    }
+  } raise_at;
+  raise_at.flag = &interrupt;
+  raise_at.at = 250;
+  std::vector<RunProgress> saved;
+  RunParts parts = make_run(plugins, spec);
+  SimulateOptions o = spec.options;
+  o.interrupt = &interrupt;
+  o.checkpoint = [&](const RunProgress& p) { saved.push_back(p); };
+  o.checkpoint_every = 100;
+  const Result cut =
+      simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, o, {&raise_at});
+  CHECK(cut.summary.status == RunStatus::Interrupted);
+  CHECK(cut.summary.samples == 251);
+  REQUIRE(saved.size() == 3);  // before samples 100, 200, and 251 (the stop)
+  CHECK(saved[0].next_sample == 100);
+  CHECK(saved[1].next_sample == 200);
+  CHECK(saved[2].next_sample == 251);
+  RunParts again = make_run(plugins, spec);
+  const Result rest =
+      resume(*again.problem, *again.stepper, *again.disturbance, spec.options, saved[2]);
+  RunParts whole = make_run(plugins, spec);
+  const Result full =
+      simulate(*whole.problem, *whole.stepper, *whole.disturbance, whole.x0, spec.options);
+  CHECK(rest.summary.status == RunStatus::Completed);
+  CHECK(same_bits(rest.summary.mssre, full.summary.mssre));
+  CHECK(same_bits(rest.x_final, full.x_final));
+  CHECK(rest.summary.samples == full.summary.samples);
+}
+
+TEST_CASE("progress that does not fit the run is refused", "[checkpoint][bad-input]") {
+  const Plugins& plugins = builtin_plugins();
+  RunSpec spec;
+  spec.options.tf = 1.0;
+  RunParts parts = make_run(plugins, spec);
+  RunProgress p;
+  p.stepper = parts.stepper->save();
+  p.stepper.x = Eigen::VectorXd::Zero(11);
+  p.stepper.parts["accumulator"] = Eigen::VectorXd::Zero(10);
+  auto refused = [&](const RunProgress& bad, const char* message) {
+    INFO(message);
+    CHECK_THROWS_WITH(resume(*parts.problem, *parts.stepper, *parts.disturbance, spec.options, bad),
+                      Catch::Contains(message));
+  };
+  RunProgress q = p;
+  q.next_sample = 100;
+  q.samples = 100;
+  refused(q, "continues at sample 100, outside the run's 100 samples");
+  q = p;
+  q.next_sample = 5;
+  refused(q, "inconsistent sample counts");
+  q = p;
+  q.stepper.x = Eigen::VectorXd::Zero(3);
+  refused(q, "has 3 unknowns, problem 'paper-linear' has 11");
+  q = p;
+  q.stepper.stepper = "znn";
+  refused(q, "cannot restore a 'znn' state into a 'mni' stepper");
+  q = p;
+  q.stepper.parts.clear();
+  refused(q, "needs 'accumulator' of size 10");
+  q = p;
+  q.problem_state["warm"] = Eigen::VectorXd::Zero(1);
+  refused(q, "keeps no state between samples");
+  q = p;
+  q.window_max = std::nan("");
+  refused(q, "non-finite summary value");
+}
+
+TEST_CASE("a formulation with state outside the stepper cannot be checkpointed", "[checkpoint]") {
+  const Plugins& plugins = builtin_plugins();
+  auto problem = plugins.problem("puma560-tricuspid");
+  const auto& tracking = dynamic_cast<const PositionTrackingProblem&>(*problem);
+  VelocityLevel formulation(tracking);
+  auto stepper = plugins.stepper("nri");
+  SimulateOptions o;
+  o.tf = 0.1;
+  o.checkpoint = [](const RunProgress&) {};
+  CHECK_THROWS_WITH(simulate(formulation, *stepper, *make_zero_disturbance(),
+                             problem->default_initial_state(), o),
+                    Catch::Contains("cannot be checkpointed"));
+}
