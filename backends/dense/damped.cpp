@@ -28,7 +28,8 @@ class DampedPseudoInverse final : public detail::DenseBackend {
   FactorStatus factorize_finite(const Eigen::MatrixXd& J) override {
     normal_equations_.form(J);
     rank_ = rank_of_normal_matrix(J);
-    if (!normal_equations_.factor(options_.damping * options_.damping)) {
+    const double lambda = options_.damping * scale();  // λ for the scaled J (dense_backend.hpp)
+    if (!normal_equations_.factor(lambda * lambda)) {
       char text[160];
       std::snprintf(text, sizeof text,
                     "dls: the damped normal matrix is not positive definite (J is rank-deficient "

@@ -35,8 +35,20 @@ class DenseBackend : public PseudoInverse {
       message_ = name() + ": J has a non-finite entry, " + first_non_finite(J);
       return status_;
     }
+    // Entries whose squares would overflow or underflow (in normal matrices, in
+    // Householder norms) are first brought near 1 by a power of two, exact both
+    // ways: J = Ĵ / scale_, so J⁺ r = scale_ · Ĵ⁺ r (a fuzz finding: cod and
+    // cholesky returned NaN with status Ok for entries near 1e188).
+    scale_ = 1.0;
+    const double largest = J.size() == 0 ? 0.0 : J.cwiseAbs().maxCoeff();
+    if (largest > 0x1p400 || (largest > 0.0 && largest < 0x1p-400)) {
+      // 2^1074 (a denormal J) is not a double; 2^1000 lifts even that above 2^-400.
+      scale_ = std::ldexp(1.0, std::min(-std::ilogb(largest), 1000));
+      scaled_.noalias() = J * scale_;
+    }
     // An empty J has rank 0; no decomposition needs to see it.
-    status_ = J.size() == 0 ? FactorStatus::Singular : factorize_finite(J);
+    status_ = J.size() == 0 ? FactorStatus::Singular
+                            : factorize_finite(scale_ == 1.0 ? J : scaled_);
     if (status_ == FactorStatus::Ok && rank_ == 0) status_ = FactorStatus::Singular;
     return status_;
   }
@@ -57,10 +69,15 @@ class DenseBackend : public PseudoInverse {
       throw std::invalid_argument(name() + ": solve needs r of size " + std::to_string(rows_) +
                                   " and dx of size " + std::to_string(cols_) + ", got " +
                                   std::to_string(r.size()) + " and " + std::to_string(dx.size()));
-    if (status_ == FactorStatus::Singular)
+    if (status_ == FactorStatus::Singular) {
       dx.setZero();
-    else
-      solve_factorized(r, dx);
+      return SolveReport{};
+    }
+    solve_factorized(r, dx);
+    if (scale_ != 1.0) dx *= scale_;
+    // ‖J⁺ r‖ can exceed the doubles when ‖r‖/σ_min does: no Ok answer then.
+    if (!dx.allFinite() && r.allFinite())
+      return SolveReport{0, std::numeric_limits<double>::infinity(), false};
     return SolveReport{};
   }
 
@@ -84,6 +101,10 @@ class DenseBackend : public PseudoInverse {
     return static_cast<double>(std::max(rows_, cols_)) * std::numeric_limits<double>::epsilon();
   }
 
+  // The power of two factorize_finite's J was multiplied by (1: none); a
+  // backend whose options are absolute, as the damping λ, scales them by it.
+  double scale() const { return scale_; }
+
   const PseudoInverseOptions options_;
   int rank_ = 0;
 
@@ -99,6 +120,8 @@ class DenseBackend : public PseudoInverse {
 
   Eigen::Index rows_ = 0;
   Eigen::Index cols_ = 0;
+  double scale_ = 1.0;
+  Eigen::MatrixXd scaled_;
 };
 
 }  // namespace tvsolve::detail

@@ -30,11 +30,13 @@ struct PseudoInverseOptions {
 enum class FactorStatus { Ok, NotFactorized, Singular, NonFinite, Unsupported, NotConverged };
 const char* to_string(FactorStatus status);
 
-// What one solve did. Direct backends report no iterations and converged.
+// What one solve did. Direct backends report no iterations and converged,
+// unless dx came out non-finite from a finite r (the solve overflowed).
 struct SolveReport {
   int iterations = 0;              // iterations of an iterative solver
   double relative_residual = 0.0;  // achieved ‖r − J dx‖/‖r‖ where the solver measures it
-  bool converged = true;           // false: the iteration stopped before its tolerance
+  bool converged = true;           // false: the iteration stopped before its tolerance,
+                                   // or dx is not finite: no usable dx either way
 };
 
 class PseudoInverse {

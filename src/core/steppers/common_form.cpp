@@ -61,6 +61,11 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
   u_ += disturbance_term;
   form_base(base_);
   report.solve = backend_->solve(u_, dx_);
+  if (!dx_.allFinite()) {  // J⁺u overflowed, or u was not finite: no update, a clear reason
+    report.status = FactorStatus::NonFinite;
+    report.message = "backend " + backend_->name() + ": the correction J^+ u is not finite";
+    return report;
+  }
   if (!report.solve.converged) {
     // The correction is what the iteration reached; the run stops here, as on a failed factorization.
     report.status = FactorStatus::NotConverged;
