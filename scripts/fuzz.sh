@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang++-15, ASan + UBSan) into build-fuzz/ and
+# runs each for a bounded time from its seed corpus in tests/fuzz/<target>/.
+# Any crash, sanitizer report, leak, timeout or broken property fails; the
+# input that caused it is left in build-fuzz/findings/ (make it a regression
+# test in the normal suite).
+#
+#   bash scripts/fuzz.sh                 every target, FUZZ_SECONDS (default 60) each
+#   bash scripts/fuzz.sh fuzz_backends   one target
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${FUZZ_SECONDS:-60}"
+jobs="${JOBS:-$(nproc)}"
+targets=(fuzz_disturbance_spec fuzz_config fuzz_backends fuzz_stepper fuzz_checkpoint)
+[ $# -gt 0 ] && targets=("$@")
+
+CXX=clang++-15 cmake -S . -B build-fuzz -DTVSOLVE_FUZZ=ON -DTVSOLVE_BUILD_TESTS=OFF \
+    -DTVSOLVE_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" > /dev/null
+cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
+
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+mkdir -p build-fuzz/findings
+status=0
+printf "%-24s %8s %10s %12s %8s\n" target seeds runs "execs/s" corpus
+for target in "${targets[@]}"; do
+  # New inputs go to a scratch corpus; the committed seeds are only read.
+  work="build-fuzz/corpus/$target"
+  mkdir -p "$work"
+  log="build-fuzz/$target.log"
+  if "build-fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+       -max_len=4096 -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$target-" \
+       "$work" "tests/fuzz/$target" > "$log" 2>&1; then
+    result=ok
+  else
+    result=FAILED
+    status=1
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
+  speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
+  printf "%-24s %8s %10s %12s %8s %s\n" "$target" "$(ls "tests/fuzz/$target" | wc -l)" "$runs" \
+         "$speed" "$(ls "$work" | wc -l)" "$result"
+  [ "$result" = ok ] || tail -n 40 "$log"
+done
+exit $status

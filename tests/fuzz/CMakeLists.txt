@@ -1,0 +1,9 @@
+# libFuzzer targets (TVSOLVE_FUZZ=ON, clang): each takes arbitrary bytes and
+# must never crash, hang, leak, trip ASan/UBSan or break its stated property.
+# Seed corpora: tests/fuzz/<target>/. Run them with scripts/fuzz.sh.
+foreach(target fuzz_disturbance_spec fuzz_config fuzz_backends fuzz_stepper fuzz_checkpoint)
+  add_executable(${target} ${target}.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE tvsolve_builtin tvsolve_warnings)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
