@@ -5,6 +5,9 @@ packages=(
   cmake g++ make
   libeigen3-dev libsuitesparse-dev libceres-dev libnlopt-cxx-dev libomp-dev
   libbenchmark-dev catch2 libcli11-dev gnuplot-nox liborocos-kdl-dev
+  # scripts/fuzz.sh (clang 15 with libFuzzer) and scripts/sanitize.sh thread (clang 14,
+  # whose libomp and Archer tool let ThreadSanitizer see OpenMP)
+  clang-15 libfuzzer-15-dev clang-14 libclang-rt-14-dev libomp-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
