@@ -29,7 +29,7 @@ for target in "${targets[@]}"; do
   work="build-fuzz/corpus/$target"
   mkdir -p "$work"
   log="build-fuzz/$target.log"
-  if "build-fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if "build-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
        -max_len=4096 -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$target-" \
        "$work" "tests/fuzz/$target" > "$log" 2>&1; then
     result=ok

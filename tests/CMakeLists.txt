@@ -21,3 +21,7 @@ target_compile_definitions(tvsolve_tests PRIVATE
   TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>")
 add_dependencies(tvsolve_tests tvsolve_cli)
 catch_discover_tests(tvsolve_tests)
+
+# The soak of scripts/soak.sh: built on request only, never run by ctest.
+add_executable(tvsolve_soak EXCLUDE_FROM_ALL soak/soak.cpp)
+target_link_libraries(tvsolve_soak PRIVATE tvsolve tvsolve_warnings)

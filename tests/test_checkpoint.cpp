@@ -104,18 +104,9 @@ TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
           "[checkpoint][bad-input]") {
   const std::string good = format_checkpoint(example());
   // Re-signs an edited body, so that the parser, not the hash, must find the fault.
-  auto signed_text = [](std::string body) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : body) {
-      h ^= c;
-      h *= 0x100000001b3ULL;
-    }
-    char hash[20];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h));
-    return body + "end " + hash + "\n";
-  };
+  auto signed_text = [](const std::string& body) { return body + checkpoint_end_line(body); };
   const std::string body = good.substr(0, good.rfind("end "));
-  CHECK(signed_text(body) == good);  // the test's hash is the format's
+  CHECK(signed_text(body) == good);
   auto replaced = [&](const std::string& from, const std::string& to) {
     std::string b = body;
     const auto at = b.find(from);

@@ -33,6 +33,11 @@ std::string format_checkpoint(const Checkpoint& checkpoint);
 // a malformed number, a hash that does not match.
 Checkpoint parse_checkpoint(const std::string& text, const std::string& origin = "checkpoint");
 
+// The line that ends a checkpoint whose other lines are `body`: "end HASH\n",
+// HASH the FNV-1a hash of `body` in 16 hex digits (for tools and tests that
+// write a checkpoint by hand).
+std::string checkpoint_end_line(const std::string& body);
+
 // The largest checkpoint file read (a state of 10⁷ unknowns is ~250 MB of text).
 constexpr unsigned long long kMaxCheckpointBytes = 1ull << 30;
 

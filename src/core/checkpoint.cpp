@@ -83,10 +83,7 @@ class Writer {
   void settings(const char* k, const Config& config) {
     for (const auto& [name, value] : config.entries()) key(k).word(name).word(value).end();
   }
-  std::string finish() {
-    const std::uint64_t h = fnv1a(text_.data(), text_.size());
-    return text_ + "end " + hash_text(h) + "\n";
-  }
+  std::string finish() { return text_ + checkpoint_end_line(text_); }
 
  private:
   std::string text_;
@@ -193,6 +190,10 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 }  // namespace
+
+std::string checkpoint_end_line(const std::string& body) {
+  return "end " + hash_text(fnv1a(body.data(), body.size())) + "\n";
+}
 
 std::string format_checkpoint(const Checkpoint& c) {
   const RunSpec& spec = c.spec;

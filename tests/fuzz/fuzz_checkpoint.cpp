@@ -17,17 +17,6 @@ using tvsolve_fuzz::violated;
 
 namespace {
 
-std::string signed_text(const std::string& body) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : body) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  char hash[20];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(h));
-  return body + "end " + hash + "\n";
-}
-
 // Only runs that take moments: small settings, at most 200 samples.
 bool small(const Checkpoint& c) {
   for (const Config* config : {&c.spec.problem_settings, &c.spec.gains, &c.spec.backend_settings})
@@ -46,7 +35,7 @@ bool small(const Checkpoint& c) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0 || size > 65536) return 0;
   std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] & 1) text = signed_text(text);
+  if (data[0] & 1) text += checkpoint_end_line(text);
   Checkpoint c;
   try {
     c = parse_checkpoint(text, "fuzz");
