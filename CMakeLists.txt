@@ -11,8 +11,26 @@ endif()
 option(TVSOLVE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TVSOLVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
+option(TVSOLVE_WITH_CERES "Autodiff problems and the ceres stepper (tvsolve::ceres), when Ceres is found" ON)
+option(TVSOLVE_WITH_NLOPT "Gain tuning (tvsolve tune) with NLopt, when NLopt is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Optional dependencies: a layer whose dependency is missing is left out, and what needs it says so.
+if(TVSOLVE_WITH_CERES)
+  find_package(Ceres 2.1 CONFIG QUIET)
+  if(NOT Ceres_FOUND)
+    message(STATUS "tvsolve: Ceres not found: no autodiff problems, no ceres stepper")
+    set(TVSOLVE_WITH_CERES OFF)
+  endif()
+endif()
+if(TVSOLVE_WITH_NLOPT)
+  find_package(NLopt 2.7 CONFIG QUIET)  # libnlopt-dev's NLopt::nlopt; nlopt.hpp wraps its C API
+  if(NOT NLopt_FOUND OR NOT EXISTS "${NLOPT_INCLUDE_DIRS}/nlopt.hpp")
+    message(STATUS "tvsolve: NLopt (with nlopt.hpp) not found: no gain tuning")
+    set(TVSOLVE_WITH_NLOPT OFF)
+  endif()
+endif()
 
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)
@@ -33,6 +51,7 @@ endfunction()
 add_subdirectory(src/core)         # tvsolve::core — Problem, Stepper, the rules, simulate, plugin sets
 add_subdirectory(backends)         # tvsolve::dense — the dense PseudoInverse backends
 add_subdirectory(problems)         # tvsolve::problems, tvsolve::robots
+add_subdirectory(solvers)          # tvsolve::ceres — autodiff problems, the ceres stepper (optional)
 add_subdirectory(src/builtin)      # tvsolve::builtin — builtin_plugins()
 add_subdirectory(src/report)       # tvsolve::report — files, CSV traces, figures
 add_subdirectory(experiments)      # tvsolve::experiments — reproductions and studies
@@ -55,3 +74,4 @@ endif()
 if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+add_subdirectory(examples)

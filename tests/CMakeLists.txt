@@ -10,6 +10,13 @@ catch_discover_tests(tvsolve_core_tests TEST_PREFIX "core: ")
 # Everything else: one executable; each test_*.cpp adds its cases. Tests that need an optional
 # oracle (KDL) add their own sources below.
 file(GLOB TVSOLVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# Tests of an optional layer run only when it is built.
+if(NOT TARGET tvsolve_ceres)
+  list(FILTER TVSOLVE_TEST_SOURCES EXCLUDE REGEX "/test_(autodiff|ceres)[^/]*\\.cpp$")
+endif()
+if(NOT TVSOLVE_WITH_NLOPT)
+  list(FILTER TVSOLVE_TEST_SOURCES EXCLUDE REGEX "/test_tune[^/]*\\.cpp$")
+endif()
 add_executable(tvsolve_tests main.cpp ${TVSOLVE_TEST_SOURCES})
 target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvsolve_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
