@@ -17,6 +17,7 @@ int exit_code_for(RunStatus status);
 
 void add_run_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);
+void add_tune_command(CLI::App& app, int& exit_code);
 void add_table1_command(CLI::App& reproduce, int& exit_code);
 // The tracking reproductions: their runs that fail are results, not errors.
 void add_puma560_command(CLI::App& reproduce);

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   add_run_command(app, exit_code);
   add_list_command(app, exit_code);
+  add_tune_command(app, exit_code);
   CLI::App* reproduce = app.add_subcommand("reproduce", "reproduce an experiment of the seed papers");
   reproduce->require_subcommand(1);
   add_table1_command(*reproduce, exit_code);

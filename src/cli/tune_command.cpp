@@ -1,0 +1,200 @@
+// `tvsolve tune`: the gains that minimize an objective of a run (docs/tuning.md),
+// with the flags of `run` for the run itself.
+#include "commands.hpp"
+#include "run_flags.hpp"
+
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/config.hpp"
+#include "tvsolve/experiments/tune.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace tvsolve::cli {
+namespace {
+
+struct TuneArgs {
+  RunFlags run;
+  std::string objective = "mssre", algorithm = "auto", robust_seeds, json, plot, history;
+  std::vector<std::string> gains, ranges, robust_noise;
+  TuneOptions options;
+};
+
+// "KEY=LO,HI" → the range of one gain.
+void parse_range(const std::string& text, std::map<std::string, GainRange>& ranges) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument("--range '" + text + "': expected KEY=LO,HI");
+  const std::vector<double> v = parse_doubles(text.substr(eq + 1), "--range " + text);
+  if (v.size() != 2) throw std::invalid_argument("--range '" + text + "': expected KEY=LO,HI");
+  if (!ranges.emplace(text.substr(0, eq), GainRange{v[0], v[1]}).second)
+    throw std::invalid_argument("--range: '" + text.substr(0, eq) + "' is given twice");
+}
+
+std::vector<std::uint64_t> parse_seeds(const std::string& text) {
+  std::vector<std::uint64_t> seeds;
+  std::stringstream fields(text);
+  for (std::string field; std::getline(fields, field, ',');) {
+    const long seed = parse_integer(field, "--robust-seeds");
+    if (seed < 0) throw std::invalid_argument("--robust-seeds: seed " + field + " is negative");
+    seeds.push_back(static_cast<std::uint64_t>(seed));
+  }
+  if (seeds.empty() || text.back() == ',')
+    throw std::invalid_argument("--robust-seeds '" + text + "': expected S1,S2,...");
+  return seeds;
+}
+
+// Six significant digits for reading; --json and --history keep every digit.
+std::string gains_text(const TuneResult& r, const std::vector<double>& values) {
+  std::ostringstream text;
+  text.precision(6);
+  for (std::size_t i = 0; i < r.names.size(); ++i)
+    text << (i ? ", " : "") << r.names[i] << " = " << values[i];
+  return text.str();
+}
+
+// evaluation, objective, best so far, the gains, failed — one row per point.
+std::string history_csv(const TuneResult& r) {
+  std::ostringstream csv;
+  csv << "evaluation,objective,best";
+  for (const auto& name : r.names) csv << ',' << name;
+  csv << ",failed\n";
+  double best = 0.0;
+  for (std::size_t i = 0; i < r.history.size(); ++i) {
+    const TuneEvaluation& e = r.history[i];
+    best = i == 0 ? e.objective : std::min(best, e.objective);
+    csv << i << ',' << format_number(e.objective) << ',' << format_number(best);
+    for (double g : e.gains) csv << ',' << format_number(g);
+    csv << ',' << (e.failed ? 1 : 0) << '\n';
+  }
+  return csv.str();
+}
+
+void draw_history(const TuneResult& r, const std::string& png, const std::string& csv) {
+  Plot plot;
+  plot.title = r.stepper + " on " + r.problem + ": " + r.objective_text;
+  plot.xlabel = "evaluation";
+  plot.ylabel = "objective";
+  plot.log_y = true;
+  plot.series = {{csv, "objective at the point", "1", "2", "", "points pt 7 ps 0.8"},
+                 {csv, "best so far", "1", "3", "", "steps lw 2"}};
+  plot_grid(png, "tvsolve tune: " + gains_text(r, r.gains), {plot}, 1, 800, 500);
+}
+
+void print(const TuneResult& r, std::ostream& out) {
+  const TuneEvaluation& best = r.best();
+  const TuneEvaluation& start = r.history.front();
+  out << "tvsolve tune: " << r.stepper << " on " << r.problem << ", " << r.objective_text << "\n"
+      << "  search  " << r.algorithm << ", " << r.evaluations << " points evaluated (" << r.runs
+      << " runs); stopped: " << r.stop_reason << "\n"
+      << "  start   " << gains_text(r, r.start) << (r.start_moved ? " (moved into the region)" : "")
+      << ": objective " << sci(r.objective_start, 4)
+      << (start.failed ? " (" + start.failure + ")" : "") << "\n"
+      << "  tuned   " << gains_text(r, r.gains) << ": objective " << sci(r.objective, 4)
+      << (best.failed ? " (" + best.failure + ")" : "") << "\n";
+  if (r.every_point_failed) return;
+  if (start.failed) {
+    out << "  the start fails; the tuned gains complete\n";
+  } else if (r.objective < r.objective_start) {
+    out << "  better than the start by " << sci(r.objective_start - r.objective, 3) << ": "
+        << format_number(std::round(1000.0 * (1.0 - r.objective / r.objective_start)) / 10.0)
+        << "% lower, " << format_number(std::round(100.0 * r.objective_start / r.objective) / 100.0)
+        << " times smaller\n";
+  } else {
+    out << "  no point improved on the start\n";
+  }
+}
+
+void tune(TuneArgs& a, int& exit_code) {
+  const Plugins& plugins = builtin_plugins();
+  TuneOptions& o = a.options;
+  o.base = a.run.resolve(plugins);
+  o.gains = a.gains;
+  for (const std::string& r : a.ranges) parse_range(r, o.ranges);
+  o.objective = parse_tune_objective(a.objective);
+  o.algorithm = parse_tune_algorithm(a.algorithm);
+  o.robust_noise = a.robust_noise;
+  if (!a.robust_seeds.empty()) o.robust_seeds = parse_seeds(a.robust_seeds);
+  if (!a.plot.empty() && !gnuplot_available())
+    throw std::invalid_argument("--plot needs gnuplot (Debian: gnuplot-nox), which cannot be run");
+
+  const TuneResult result = tvsolve::tune(plugins, o);  // bad input throws before any run
+  print(result, std::cout);
+  if (!a.json.empty()) {
+    write_file_atomically(a.json, tune_json(result));
+    std::cout << "  json written to " << a.json << "\n";
+  }
+  if (!a.history.empty()) write_file_atomically(a.history, history_csv(result));
+  if (!a.plot.empty()) {
+    const std::string csv = a.history.empty() ? a.plot + ".history.csv" : a.history;
+    if (a.history.empty()) write_file_atomically(csv, history_csv(result));
+    try {
+      draw_history(result, a.plot, csv);
+    } catch (...) {
+      if (a.history.empty()) std::remove(csv.c_str());
+      throw;
+    }
+    if (a.history.empty()) std::remove(csv.c_str());
+    std::cout << "  plot written to " << a.plot << "\n";
+  }
+  exit_code = 0;
+  if (result.every_point_failed) {
+    const TuneEvaluation& best = result.best();
+    std::cerr << "tvsolve: tune: every one of the " << result.evaluations
+              << " points evaluated failed (" << best.failure << "); kept the best found, "
+              << gains_text(result, result.gains) << "\n";
+    exit_code = best.refused ? kExitBadInput : exit_code_for(best.status);
+  }
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<TuneArgs>();
+  TuneOptions& o = args->options;
+  CLI::App* cmd = app.add_subcommand(
+      "tune", "find the gains that minimize an objective of a run, inside the stability region");
+  args->run.add_to(*cmd);
+  cmd->add_option("--objective", args->objective,
+                  "mssre (over --window) | settling (time to stay within --settle-tolerance)")
+      ->capture_default_str()->group("Tuning");
+  cmd->add_option("--settle-tolerance", o.settling_tolerance, "tolerance of the settling time")
+      ->capture_default_str()->group("Tuning");
+  cmd->add_option("--effort-weight", o.effort_weight,
+                  "adds W * sum ||x_{k+1} - x_k|| (the control effort) to the objective")
+      ->capture_default_str()->group("Tuning");
+  cmd->add_option("--gain", args->gains,
+                  "a gain to tune, repeatable (default: theta for mni, a1 and a2 for nsn, eta for "
+                  "znn and zdt)")->group("Tuning");
+  cmd->add_option("--range", args->ranges,
+                  "KEY=LO,HI: search LO <= KEY <= HI, inside the stability region (default: all "
+                  "of it)")->group("Tuning");
+  cmd->add_option("--algorithm", args->algorithm,
+                  "auto (cobyla for mssre or a constrained region, else bobyqa) | bobyqa | cobyla | direct | crs2")
+      ->capture_default_str()->group("Tuning");
+  cmd->add_option("--max-evaluations", o.max_evaluations, "calls of the objective by NLopt")
+      ->capture_default_str()->group("Tuning");
+  cmd->add_option("--xtol", o.xtol_rel, "stop when a step moves every gain by less than this, relatively")
+      ->capture_default_str()->group("Tuning");
+  cmd->add_option("--robust-noise", args->robust_noise,
+                  "robust tuning: a disturbance spec added to --noise, repeatable; the objective "
+                  "is the worst case over them (and --robust-seeds)")->group("Tuning");
+  cmd->add_option("--robust-seeds", args->robust_seeds,
+                  "robust tuning: S1,S2,... the seeds every scenario runs with")->group("Tuning");
+  cmd->add_option("--json", args->json,
+                  "write gains, objective_start, objective, evaluations, history ... as JSON")
+      ->group("Output");
+  cmd->add_option("--plot", args->plot, "draw the objective along the search into a PNG")
+      ->group("Output");
+  cmd->add_option("--history", args->history, "write every evaluated point as CSV")
+      ->group("Output");
+  args->run.settings.add_to(*cmd, builtin_plugins());
+  cmd->callback([args, &exit_code] { tune(*args, exit_code); });
+}
+
+}  // namespace tvsolve::cli
