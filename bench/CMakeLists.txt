@@ -1,5 +1,8 @@
 find_package(benchmark REQUIRED)
 file(GLOB TVSOLVE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(NOT TARGET tvsolve_ceres)  # autodiff needs the Ceres layer
+  list(FILTER TVSOLVE_BENCH_SOURCES EXCLUDE REGEX "/bench_autodiff\\.cpp$")
+endif()
 foreach(src ${TVSOLVE_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

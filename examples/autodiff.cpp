@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace {
 
@@ -45,11 +46,18 @@ int main() {
   options.tf = 10.0;
   options.dt = 0.01;
 
-  // 3. Each stepper by name, with its gains; `tvsolve list` shows them all.
+  // 3. Each stepper by name, with its gains (`tvsolve list` shows them all), backend cod.
+  const std::pair<const char*, tvsolve::Config> rules[] = {
+      {"nri", {}},
+      {"znn", tvsolve::Config().set("eta", 0.5)},
+      {"mni", tvsolve::Config().set("theta", 0.25)},
+      {"nsn", tvsolve::Config().set("a1", 1.0).set("a2", 0.5)},
+      {"ceres", {}},  // solves each sample to convergence
+  };
   std::printf("%-6s %-12s %12s %14s %10s\n", "rule", "status", "MSSRE", "|x - x*| end", "ACTPU (s)");
   int failures = 0;
-  for (const char* name : {"nri", "znn", "mni", "nsn", "ceres"}) {
-    const auto stepper = plugins.stepper(name);  // default gains, backend cod
+  for (const auto& [name, gains] : rules) {
+    const auto stepper = plugins.stepper(name, gains);
     const tvsolve::Result result = tvsolve::simulate(*problem, *stepper, *noise,
                                                      problem->default_initial_state(), options);
     const tvsolve::Summary& s = result.summary;

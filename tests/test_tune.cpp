@@ -278,3 +278,38 @@ TEST_CASE("tvsolve tune: the issue's command, its JSON and its plot", "[tune][cl
   CHECK(failed.good());
   std::remove("tune_failed.json");
 }
+
+#ifdef TVSOLVE_HAVE_CERES
+#include "tvsolve/autodiff.hpp"
+
+namespace {
+// x' tracks sin t, until its functor returns NaN after t = 0.5.
+struct TurnsNaN {
+  template <class T>
+  bool operator()(const T* x, const T& t, T* f) const {
+    using std::sin;
+    f[0] = x[0] - sin(t);
+    if (t > 0.5) f[0] = f[0] * std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+};
+}  // namespace
+
+TEST_CASE("tune: a functor that returns NaN fails every run with its status", "[tune][autodiff]") {
+  tvsolve::Plugins plugins = tvsolve::builtin_plugins();
+  plugins.problems.add("turns-nan", "NaN after t = 0.5", tvsolve::Schema(),
+                       [](const tvsolve::Settings&, const tvsolve::BackendMaker&) {
+                         return tvsolve::autodiff_problem<1, 1>("turns-nan", TurnsNaN{});
+                       });
+  tvsolve::TuneOptions o;
+  o.base.problem = "turns-nan";
+  o.base.stepper = "znn";
+  o.base.options.tf = 1.0;
+  o.max_evaluations = 5;
+  const tvsolve::TuneResult r = tvsolve::tune(plugins, o);
+  CHECK(r.every_point_failed);
+  CHECK(r.best().status == tvsolve::RunStatus::NonFinite);
+  // 52 of the 100 samples measured (the last one NaN): 2 − 0.52 = 1.48.
+  for (const auto& e : r.history) CHECK(e.objective == Approx(tvsolve::kFailedRunScore * 1.48));
+}
+#endif

@@ -18,10 +18,13 @@
 //   auto problem = tvsolve::autodiff_problem<2, 2>("circle", Circle{});  // sizes fixed
 //   auto problem = tvsolve::autodiff_problem("circle", 2, 2, Circle{});  // sizes at run time
 //
-// t is a dual variable as well, so f_t costs one more dual component and no
-// extra pass. With fixed N the derivatives take one pass with Jets of N + 1
-// components; with N known only at run time, ⌈(n + 1)/Stride⌉ passes with Jets
-// of Stride components (Ceres' DynamicAutoDiffCostFunction does the same).
+// t is a dual variable as well, so f_t costs one more dual component, not
+// another differentiation. The derivatives take ⌈(n + 1)/Stride⌉ passes of the
+// functor with Jets of Stride components (min(Stride, N + 1) for a fixed N),
+// as Ceres' DynamicAutoDiffCostFunction does; Stride = 4 by default, measured
+// (docs/autodiff.md): wide Jets cost more than the passes they save in
+// functors that do small Eigen matrix algebra. Fixed sizes keep every buffer
+// on the stack and need no workspace.
 // A residual the functor leaves unwritten is NaN, so it stops the run as
 // non-finite instead of passing as a stale number. The functor is called
 // concurrently when runs share the problem: keep its call operator const and
@@ -100,7 +103,7 @@ bool jet_pass(const Functor& functor, const double* x, double t, int m, int n, i
 }  // namespace autodiff_detail
 
 // M equations, N unknowns, each fixed or kDynamicSize. Stride: the dual
-// components per pass when N is dynamic.
+// components per pass (N + 1 with a fixed N: all of them in one pass).
 template <class Functor, int M = kDynamicSize, int N = kDynamicSize, int Stride = 4>
 class AutoDiffProblem final : public Problem {
   static_assert(M == kDynamicSize || M >= 1, "M must be positive or kDynamicSize");
@@ -108,8 +111,8 @@ class AutoDiffProblem final : public Problem {
   static_assert(Stride >= 1, "Stride must be positive");
 
  public:
-  // With N fixed, all n + 1 inputs in one pass; otherwise Stride at a time.
-  static constexpr int kWidth = N == kDynamicSize ? Stride : N + 1;
+  // Dual components per pass: Stride, or all n + 1 inputs when fewer.
+  static constexpr int kWidth = N == kDynamicSize ? Stride : std::min(N + 1, Stride);
   using Jet = ceres::Jet<double, kWidth>;
 
   // Throws std::invalid_argument unless m, n >= 1, they match the fixed sizes,

@@ -6,6 +6,8 @@
 #include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/run_spec.hpp"
 
+#include <algorithm>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -48,6 +50,12 @@ void run(RunArgs& a, int& exit_code) {
   const Result result = simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0,
                                  spec.options, observers);
   std::cout << result.summary.brief_report() << "\n";
+  if (result.summary.solver_iterations > 0)  // iterative backends and the ceres stepper
+    std::cout << "  solver iterations " << result.summary.solver_iterations << ", "
+              << std::setprecision(3)
+              << static_cast<double>(result.summary.solver_iterations) /
+                     static_cast<double>(std::max(1L, result.summary.steps))
+              << " per update\n";
   if (writer) std::cout << "  trace written to " << a.trace << "\n";
   exit_code = exit_code_for(result.summary.status);
 }
