@@ -7,7 +7,6 @@
 // row to its baseline (hand-written; NRI) from the same run.
 //
 //   bench_autodiff --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include "../problems/robots/stewart/leg_length_solver.hpp"
 #include "../tests/autodiff_functors.hpp"
 
 #include "tvsolve/autodiff.hpp"
@@ -51,29 +50,6 @@ void bench_evaluate(benchmark::State& state, const Problem& problem, const Eigen
     t += 1e-6;
   }
 }
-
-// The Stewart leg-length equation, aimed at one target in every workspace it makes.
-class AimedLegs final : public Problem {
- public:
-  explicit AimedLegs(const Eigen::Matrix<double, 6, 1>& b)
-      : equation_(platform(), tvsolve::detail::LegLengthUnknowns::Pose), b_(b) {}
-  std::string name() const override { return equation_.name(); }
-  int rows() const override { return 6; }
-  int cols() const override { return 6; }
-  std::unique_ptr<tvsolve::ProblemWorkspace> make_workspace() const override {
-    auto ws = equation_.make_workspace();
-    equation_.aim(*ws, b_, reference_rotation());
-    return ws;
-  }
-  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& r,
-                tvsolve::Evaluation& out) const override {
-    equation_.evaluate(x, t, r, out);
-  }
-
- private:
-  tvsolve::detail::LegLengthEquation equation_;
-  Eigen::Matrix<double, 6, 1> b_;
-};
 
 // A problem's rows: hand-written, autodiff with fixed sizes, autodiff at run
 // time (stride 4, Ceres' default for dynamic sizes, and 8), for each request.

@@ -1,7 +1,10 @@
 // The built-in problems written once more as templated residual functors,
 // for include/tvsolve/autodiff.hpp: the tests compare their derivatives with
 // the hand-written ones, the benchmark their cost (bench/bench_autodiff.cpp).
+// The Stewart legs' hand-written twin, AimedLegs, is here too.
 #pragma once
+
+#include "../problems/robots/stewart/leg_length_solver.hpp"
 
 #include "tvsolve/constants.hpp"
 #include "tvsolve/problems/path.hpp"
@@ -137,6 +140,31 @@ struct LegLengths {
     }
     return true;
   }
+};
+
+// The hand-written leg-length equation (problems/robots/stewart/) over the
+// full pose, which keeps its target in the workspace: aimed at b and
+// reference_rotation() in every workspace it makes.
+class AimedLegs final : public tvsolve::Problem {
+ public:
+  explicit AimedLegs(const Eigen::Matrix<double, 6, 1>& b)
+      : equation_(platform(), tvsolve::detail::LegLengthUnknowns::Pose), b_(b) {}
+  std::string name() const override { return equation_.name(); }
+  int rows() const override { return 6; }
+  int cols() const override { return 6; }
+  std::unique_ptr<tvsolve::ProblemWorkspace> make_workspace() const override {
+    auto ws = equation_.make_workspace();
+    equation_.aim(*ws, b_, reference_rotation());
+    return ws;
+  }
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
+                const tvsolve::EvalRequest& request, tvsolve::Evaluation& out) const override {
+    equation_.evaluate(x, t, request, out);
+  }
+
+ private:
+  tvsolve::detail::LegLengthEquation equation_;
+  Eigen::Matrix<double, 6, 1> b_;
 };
 
 }  // namespace tvsolve_test

@@ -2,7 +2,6 @@
 // Jacobians and time derivatives of the built-in problems — the m x n paper
 // system, two serial chains tracking their paths, the Stewart leg lengths —
 // to 1e-12 at random points; and what a functor that fails does to a run.
-#include "../problems/robots/stewart/leg_length_solver.hpp"
 #include "autodiff_functors.hpp"
 #include "fd_check.hpp"
 
@@ -161,28 +160,8 @@ TEST_CASE("autodiff: serial chains tracking their paths (PUMA 560, Panda)", "[au
 }
 
 TEST_CASE("autodiff: the Stewart leg lengths over the full pose", "[autodiff][robots]") {
-  tvsolve::detail::LegLengthEquation equation(platform(), tvsolve::detail::LegLengthUnknowns::Pose);
-  // The analytic equation keeps its target in the workspace: aim it in every evaluation it makes.
-  struct Aimed final : Problem {
-    const tvsolve::detail::LegLengthEquation& eq;
-    Eigen::Matrix<double, 6, 1> b;
-    Aimed(const tvsolve::detail::LegLengthEquation& e, const Eigen::Matrix<double, 6, 1>& target)
-        : eq(e), b(target) {}
-    std::string name() const override { return eq.name(); }
-    int rows() const override { return 6; }
-    int cols() const override { return 6; }
-    std::unique_ptr<tvsolve::ProblemWorkspace> make_workspace() const override {
-      auto ws = eq.make_workspace();
-      eq.aim(*ws, b, reference_rotation());
-      return ws;
-    }
-    void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& r,
-                  Evaluation& out) const override {
-      eq.evaluate(x, t, r, out);
-    }
-  };
   const Eigen::Matrix<double, 6, 1> b = platform().leg_lengths(platform().home());
-  const Aimed analytic(equation, b);
+  const AimedLegs analytic(b);
   const auto autodiff = tvsolve::autodiff_problem<6, 6>("legs", LegLengths{b});
   auto near_home = [](std::mt19937_64& rng) {
     std::uniform_real_distribution<double> offset(-0.03, 0.03), angle(-0.3, 0.3);
