@@ -11,6 +11,7 @@
 #include <nlopt.hpp>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -349,7 +350,8 @@ TuneResult tune(const Plugins& plugins, const TuneOptions& options) {
   result.evaluations = static_cast<int>(result.history.size());
   result.runs = scorer.runs();
   result.optimizer_calls = search.calls - 1;
-  result.every_point_failed = best.failed;  // the best is failed only when every point is
+  result.every_point_failed = std::all_of(result.history.begin(), result.history.end(),
+                                          [](const TuneEvaluation& e) { return e.failed; });
   return result;
 }
 

@@ -133,11 +133,11 @@ TEST_CASE("ceres: identity damping keeps an underdetermined sample's correction 
   const tvsolve::PaperLinearSystem problem(10, 11);
   const auto nri = tvsolve::builtin_plugins().stepper("nri");
   const auto identity = ceres_stepper();
-  const auto scaled = ceres_stepper(tvsolve::Config().set("damping", "scaled"));
+  const auto scaled = ceres_stepper(tvsolve::Config().set("scaling", "jacobi"));
   const Eigen::VectorXd x0 = Eigen::VectorXd::LinSpaced(11, -1.0, 1.0);
   const Eigen::VectorXd d = Eigen::VectorXd::Constant(10, 0.02);
   for (auto* s : {nri.get(), identity.get(), scaled.get()}) s->reset(problem, x0);
-  CHECK(scaled->backend_name() == "ceres-scaled-dense-qr");
+  CHECK(scaled->backend_name() == "ceres-jacobi-dense-qr");
   double drift = 0.0;
   for (int k = 0; k < 50; ++k) {
     for (auto* s : {nri.get(), identity.get(), scaled.get()})

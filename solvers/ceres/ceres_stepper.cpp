@@ -33,14 +33,14 @@ CeresLinearSolver parse_ceres_linear_solver(const std::string& text) {
                               "sparse-normal-cholesky");
 }
 
-const char* to_string(CeresDamping damping) {
-  return damping == CeresDamping::Scaled ? "scaled" : "identity";
+const char* to_string(CeresScaling scaling) {
+  return scaling == CeresScaling::Jacobi ? "jacobi" : "none";
 }
 
-CeresDamping parse_ceres_damping(const std::string& text) {
-  if (text == "identity") return CeresDamping::Identity;
-  if (text == "scaled") return CeresDamping::Scaled;
-  throw std::invalid_argument("ceres: damping '" + text + "' is not one of identity, scaled");
+CeresScaling parse_ceres_scaling(const std::string& text) {
+  if (text == "none") return CeresScaling::None;
+  if (text == "jacobi") return CeresScaling::Jacobi;
+  throw std::invalid_argument("ceres: scaling '" + text + "' is not one of none, jacobi");
 }
 
 CeresTrustRegion parse_ceres_trust_region(const std::string& text) {
@@ -109,7 +109,7 @@ CeresStepper::CeresStepper(const CeresStepperOptions& options) : impl_(std::make
   s.trust_region_strategy_type = options.trust_region == CeresTrustRegion::Dogleg
                                      ? ceres::DOGLEG
                                      : ceres::LEVENBERG_MARQUARDT;
-  if (options.damping == CeresDamping::Identity) {
+  if (options.scaling == CeresScaling::None) {
     // Every trust-region step then lies in the row space of J, so on an
     // underdetermined sample x moves the least (the minimum-norm correction of
     // the rules); Ceres' default diag(JᵀJ) damping lets x drift along the null
@@ -130,7 +130,7 @@ const CeresStepperOptions& CeresStepper::options() const { return impl_->options
 std::string CeresStepper::backend_name() const {
   std::string name = "ceres-";
   if (impl_->options.trust_region == CeresTrustRegion::Dogleg) name += "dogleg-";
-  if (impl_->options.damping == CeresDamping::Scaled) name += "scaled-";
+  if (impl_->options.scaling == CeresScaling::Jacobi) name += "jacobi-";
   return name + to_string(impl_->linear_solver);
 }
 

@@ -25,9 +25,9 @@ void register_ceres_steppers(StepperRegistry& registry) {
                   "auto: dense-qr for dense problems, sparse-normal-cholesky for sparse ones")
           .choice("trust_region", to_string(d.trust_region), {"levenberg-marquardt", "dogleg"},
                   "Ceres' trust-region strategy")
-          .choice("damping", to_string(d.damping), {"identity", "scaled"},
-                  "identity: steps in the row space of J (minimum-norm, as the rules); "
-                  "scaled: Ceres' default Jacobi scaling, x drifts along the null space"),
+          .choice("scaling", to_string(d.scaling), {"none", "jacobi"},
+                  "none: identity damping, steps in the row space of J (minimum-norm, as the "
+                  "rules); jacobi: Ceres' default, x drifts along the null space of J"),
       [](const Settings& s, const BackendMaker&) {
         CeresStepperOptions o;
         o.max_num_iterations = static_cast<int>(s.integer("max_num_iterations"));
@@ -36,7 +36,7 @@ void register_ceres_steppers(StepperRegistry& registry) {
         o.parameter_tolerance = s.real("parameter_tolerance");
         o.linear_solver = parse_ceres_linear_solver(s.text("linear_solver"));
         o.trust_region = parse_ceres_trust_region(s.text("trust_region"));
-        o.damping = parse_ceres_damping(s.text("damping"));
+        o.scaling = parse_ceres_scaling(s.text("scaling"));
         return std::make_unique<CeresStepper>(o);
       });
 }

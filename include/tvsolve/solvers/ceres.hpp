@@ -31,24 +31,24 @@ enum class CeresLinearSolver {
 };
 enum class CeresTrustRegion { LevenbergMarquardt, Dogleg };
 // How the trust region measures a step.
-enum class CeresDamping {
+enum class CeresScaling {
   // Unscaled, identity damping: every step lies in the row space of J, so an
   // underdetermined sample moves x the least (the rules' minimum-norm correction).
-  Identity,
+  None,
   // Ceres' defaults (Jacobi scaling, diag(JᵀJ) damping): x drifts along the
   // null space of J from sample to sample.
-  Scaled,
+  Jacobi,
 };
 
 // "auto", "dense-qr", "dense-normal-cholesky", "sparse-normal-cholesky";
-// "levenberg-marquardt", "dogleg"; "identity", "scaled". The parsers throw
+// "levenberg-marquardt", "dogleg"; "none", "jacobi". The parsers throw
 // std::invalid_argument.
 const char* to_string(CeresLinearSolver solver);
 const char* to_string(CeresTrustRegion strategy);
-const char* to_string(CeresDamping damping);
+const char* to_string(CeresScaling scaling);
 CeresLinearSolver parse_ceres_linear_solver(const std::string& text);
 CeresTrustRegion parse_ceres_trust_region(const std::string& text);
-CeresDamping parse_ceres_damping(const std::string& text);
+CeresScaling parse_ceres_scaling(const std::string& text);
 
 // Ceres' own stopping rules (Solver::Options), tighter by default than
 // Ceres' defaults, since the point of the baseline is accuracy.
@@ -59,7 +59,7 @@ struct CeresStepperOptions {
   double parameter_tolerance = 1e-12; // ‖Δx‖ / (‖x‖ + tolerance)
   CeresLinearSolver linear_solver = CeresLinearSolver::Auto;
   CeresTrustRegion trust_region = CeresTrustRegion::LevenbergMarquardt;
-  CeresDamping damping = CeresDamping::Identity;
+  CeresScaling scaling = CeresScaling::None;
   bool IsValid(std::string* why) const;
 };
 
@@ -70,7 +70,7 @@ class CeresStepper final : public Stepper {
   ~CeresStepper() override;
 
   std::string name() const override { return "ceres"; }
-  // "ceres-dense-qr", "ceres-sparse-normal-cholesky", "ceres-dogleg-scaled-dense-qr" …:
+  // "ceres-dense-qr", "ceres-sparse-normal-cholesky", "ceres-dogleg-jacobi-dense-qr" …:
   // the linear solver chosen for the problem of the last reset().
   std::string backend_name() const override;
 
