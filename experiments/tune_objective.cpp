@@ -171,6 +171,9 @@ TuneEvaluation Scorer::evaluate(const std::vector<double>& gains, std::vector<do
       terms.push_back(settling_score(measures));
     }
   }
+  if (terms.size() != term_count())  // COBYLA reads exactly term_count() constraints
+    throw std::logic_error("tune: " + std::to_string(terms.size()) + " objective terms, expected " +
+                           std::to_string(term_count()));
   out.objective = *std::max_element(terms.begin(), terms.end());
   if (!std::isfinite(out.objective)) {  // never handed to the optimizer
     out.objective = 2.0 * kFailedRunScore;
