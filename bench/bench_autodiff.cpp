@@ -71,17 +71,19 @@ Case make_case(const std::string& name, std::shared_ptr<const Problem> hand, con
 
 std::vector<Case> cases() {
   std::vector<Case> out;
-  out.push_back(make_case<10, 11>("paper-10x11", std::make_shared<tvsolve::PaperLinearSystem>(10, 11),
+  out.push_back(make_case<10, 11>("paper-10x11",
+                                  std::make_shared<tvsolve::PaperLinearSystem>(10, 11),
                                   PaperLinear{10, 11}, Eigen::VectorXd::LinSpaced(11, -1, 1)));
   std::shared_ptr<const Problem> puma = tvsolve::builtin_plugins().problem("puma560-tricuspid");
   const auto& arm = dynamic_cast<const tvsolve::PositionTrackingProblem&>(*puma);
-  const Tracking<Tricuspid> tracking{arm.chain(), dynamic_cast<const tvsolve::CurvePath&>(arm.path()),
-                                     Tricuspid{}};
+  const Tracking<Tricuspid> tracking{
+      arm.chain(), dynamic_cast<const tvsolve::CurvePath&>(arm.path()), Tricuspid{}};
   out.push_back(make_case<3, 6>("puma560-tricuspid", puma, tracking, arm.default_initial_state()));
   const Eigen::Matrix<double, 6, 1> b = platform().leg_lengths(platform().home());
   Eigen::VectorXd pose(6);
   pose << platform().home().position, 0.1, -0.05, 0.2;
-  out.push_back(make_case<6, 6>("stewart-legs", std::make_shared<AimedLegs>(b), LegLengths{b}, pose));
+  out.push_back(
+      make_case<6, 6>("stewart-legs", std::make_shared<AimedLegs>(b), LegLengths{b}, pose));
   return out;
 }
 
@@ -97,7 +99,8 @@ void bench_step(benchmark::State& state, const Problem& problem, const std::stri
   const Eigen::VectorXd none = Eigen::VectorXd::Zero(problem.rows());
   long k = 0, iterations = 0;
   for (auto _ : state) {
-    const tvsolve::StepReport report = stepper->step(problem, 0.01 * static_cast<double>(k), 0.01, none);
+    const tvsolve::StepReport report =
+        stepper->step(problem, 0.01 * static_cast<double>(k), 0.01, none);
     iterations += report.solve.iterations;
     if (++k == 500) {
       k = 0;
@@ -114,7 +117,8 @@ const bool registered = [] {
   static const std::vector<Case> all = cases();  // alive for the whole run
   for (const Case& c : all)
     for (Ask ask : {Ask::F, Ask::FJ, Ask::FJT})
-      for (auto [form, problem] : {std::pair{"hand", c.hand.get()}, {"autodiff-fixed", c.fixed.get()},
+      for (auto [form, problem] : {std::pair{"hand", c.hand.get()},
+                                   {"autodiff-fixed", c.fixed.get()},
                                    {"autodiff-fixed-one-pass", c.fixed_one_pass.get()},
                                    {"autodiff-dynamic4", c.dynamic4.get()},
                                    {"autodiff-dynamic8", c.dynamic8.get()}})

@@ -54,7 +54,8 @@ int main() {
       {"nsn", tvsolve::Config().set("a1", 1.0).set("a2", 0.5)},
       {"ceres", {}},  // solves each sample to convergence
   };
-  std::printf("%-6s %-12s %12s %14s %10s\n", "rule", "status", "MSSRE", "|x - x*| end", "ACTPU (s)");
+  std::printf("%-6s %-12s %12s %14s %10s\n", "rule", "status", "MSSRE", "|x - x*| end",
+              "ACTPU (s)");
   int failures = 0;
   for (const auto& [name, gains] : rules) {
     const auto stepper = plugins.stepper(name, gains);

@@ -87,7 +87,8 @@ class Search {
 
   // The evaluation of x, or of its projection when x lies outside the region:
   // no run is made outside it. `terms`: the terms whose maximum is its objective.
-  const TuneEvaluation& at(const std::vector<double>& x, const std::vector<double>** terms = nullptr) {
+  const TuneEvaluation& at(const std::vector<double>& x,
+                           const std::vector<double>** terms = nullptr) {
     ++calls;
     const std::vector<double> point = region_.feasible(x) ? x : region_.project(x);
     auto known = index_.find(point);
@@ -104,7 +105,9 @@ class Search {
   }
 
   double best_objective() const { return history[static_cast<std::size_t>(best)].objective; }
-  const std::vector<double>& best_point() const { return history[static_cast<std::size_t>(best)].gains; }
+  const std::vector<double>& best_point() const {
+    return history[static_cast<std::size_t>(best)].gains;
+  }
 
   std::vector<TuneEvaluation> history;
   long best = -1;
@@ -143,7 +146,7 @@ TuneAlgorithm resolve(const TuneOptions& options, const tune_detail::Region& reg
 nlopt::algorithm nlopt_algorithm(TuneAlgorithm algorithm) {
   switch (algorithm) {
     case TuneAlgorithm::Cobyla: return nlopt::LN_COBYLA;
-    case TuneAlgorithm::Direct: return nlopt::GN_ORIG_DIRECT_L;  // the DIRECT that takes constraints
+    case TuneAlgorithm::Direct: return nlopt::GN_ORIG_DIRECT_L;  // the DIRECT with constraints
     case TuneAlgorithm::Crs2: return nlopt::GN_CRS2_LM;
     default: return nlopt::LN_BOBYQA;
   }
@@ -237,7 +240,8 @@ std::string optimize(TuneAlgorithm algorithm, const tune_detail::Region& region,
   std::vector<Linear> linear;
   for (const tune_detail::LinearConstraint& c : region.constraints) linear.push_back({c});
   for (Linear& l : linear) opt.add_inequality_constraint(constraint, &l, 0.0);
-  if (epigraph) opt.add_inequality_mconstraint(terms_below_z, &call, std::vector<double>(term_count, 0.0));
+  if (epigraph)
+    opt.add_inequality_mconstraint(terms_below_z, &call, std::vector<double>(term_count, 0.0));
   opt.set_xtol_rel(options.xtol_rel);
   // A local method also stalls where the max over scenarios changes hands;
   // started again from its best point with a fresh simplex of another size it

@@ -119,7 +119,8 @@ double Scorer::settling_score(const RunMeasures& measures) const {
   // Past the horizon, growing with how far above the tolerance the run ends:
   // a slope for the search where a plain settling time would be flat.
   if (value < 0.0)
-    value = (o.tf - o.t0) * (1.0 + std::log10(measures.last_residual / options_.settling_tolerance));
+    value = (o.tf - o.t0) *
+            (1.0 + std::log10(measures.last_residual / options_.settling_tolerance));
   return value + options_.effort_weight * measures.effort;
 }
 

@@ -166,7 +166,8 @@ TEST_CASE("autodiff: the Stewart leg lengths over the full pose", "[autodiff][ro
   auto near_home = [](std::mt19937_64& rng) {
     std::uniform_real_distribution<double> offset(-0.03, 0.03), angle(-0.3, 0.3);
     Eigen::VectorXd x(6);
-    x.head<3>() = platform().home().position + Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
+    x.head<3>() =
+        platform().home().position + Eigen::Vector3d(offset(rng), offset(rng), offset(rng));
     for (int i = 3; i < 6; ++i) x[i] = angle(rng);
     return x;
   };
@@ -218,7 +219,8 @@ TEST_CASE("autodiff: runs share one problem across threads", "[autodiff]") {
     out.setZero(11, 200);
     for (int k = 0; k < 200; ++k) {
       problem->evaluate(Eigen::VectorXd::Constant(11, 0.01 * k), 0.05 * k, all, eval);
-      out.col(k) = eval.J_f_x.row(k % 10).transpose() + eval.f_t[k % 10] * Eigen::VectorXd::Ones(11);
+      out.col(k) =
+          eval.J_f_x.row(k % 10).transpose() + eval.f_t[k % 10] * Eigen::VectorXd::Ones(11);
     }
   };
   Eigen::MatrixXd serial, first, second;

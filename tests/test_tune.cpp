@@ -28,7 +28,8 @@ tvsolve::Plugins plugins_with_constant_problem() {
   tvsolve::Plugins plugins = tvsolve::builtin_plugins();
   plugins.problems.add(
       "constant-linear", "P x = q, constant", tvsolve::Schema(),
-      [](const tvsolve::Settings&, const tvsolve::BackendMaker&) -> std::unique_ptr<tvsolve::Problem> {
+      [](const tvsolve::Settings&,
+         const tvsolve::BackendMaker&) -> std::unique_ptr<tvsolve::Problem> {
         Eigen::MatrixXd P(2, 3);
         P << 2, 1, 0, 0, 1, 3;
         const Eigen::Vector2d q(1, -1);

@@ -161,7 +161,8 @@ class AutoDiffProblem final : public Problem {
       ok = derivatives(x.data(), t, request, xj.data(), fj.data(), out);
     } else {
       auto* buffers = dynamic_cast<JetBuffers*>(out.workspace.get());
-      if (buffers == nullptr) throw std::logic_error(name_ + ": evaluation was not prepared for it");
+      if (buffers == nullptr)
+        throw std::logic_error(name_ + ": evaluation was not prepared for it");
       ok = derivatives(x.data(), t, request, buffers->x.data(), buffers->f.data(), out);
     }
     if (!ok) out.fail("the residual functor returned false");

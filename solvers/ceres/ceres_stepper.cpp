@@ -57,9 +57,10 @@ bool CeresStepperOptions::IsValid(std::string* why) const {
   };
   if (max_num_iterations < 1)
     return fail("max_num_iterations = " + std::to_string(max_num_iterations) + " must be >= 1");
-  for (auto [key, value] : {std::pair<const char*, double>{"function_tolerance", function_tolerance},
-                            {"gradient_tolerance", gradient_tolerance},
-                            {"parameter_tolerance", parameter_tolerance}})
+  using Named = std::pair<const char*, double>;
+  for (auto [key, value] : {Named{"function_tolerance", function_tolerance},
+                            Named{"gradient_tolerance", gradient_tolerance},
+                            Named{"parameter_tolerance", parameter_tolerance}})
     if (!(std::isfinite(value) && value >= 0.0 && value < 1.0))
       return fail(std::string(key) + " = " + format_number(value) + " must lie in [0, 1)");
   return true;
@@ -120,7 +121,8 @@ CeresStepper::CeresStepper(const CeresStepperOptions& options) : impl_(std::make
   s.num_threads = 1;  // runs are parallel one level up (batches), not inside a sample
   s.logging_type = ceres::SILENT;
   s.minimizer_progress_to_stdout = false;
-  if (options.linear_solver != CeresLinearSolver::Auto) impl_->linear_solver = options.linear_solver;
+  if (options.linear_solver != CeresLinearSolver::Auto)
+    impl_->linear_solver = options.linear_solver;
 }
 
 CeresStepper::~CeresStepper() = default;

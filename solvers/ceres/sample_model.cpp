@@ -86,7 +86,8 @@ void SampleEvaluation::aim(double t) {
   has_values_ = has_jacobian_ = false;
 }
 
-void SampleEvaluation::PrepareForEvaluation(bool evaluate_jacobians, bool /*new_evaluation_point*/) {
+void SampleEvaluation::PrepareForEvaluation(bool evaluate_jacobians,
+                                            bool /*new_evaluation_point*/) {
   // Compared with the point itself rather than trusted to the flag, so that
   // the measurement at x_k also serves Ceres' first evaluation.
   evaluate(evaluate_jacobians);

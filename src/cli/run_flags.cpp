@@ -3,13 +3,16 @@
 namespace tvsolve::cli {
 
 void RunFlags::add_to(CLI::App& cmd) {
-  cmd.add_option("--problem", spec.problem, "problem name (see `tvsolve list`)")->capture_default_str();
-  cmd.add_option("--stepper", spec.stepper, "stepper name (see `tvsolve list`)")->capture_default_str();
+  cmd.add_option("--problem", spec.problem, "problem name (see `tvsolve list`)")
+      ->capture_default_str();
+  cmd.add_option("--stepper", spec.stepper, "stepper name (see `tvsolve list`)")
+      ->capture_default_str();
   cmd.add_option("--backend", spec.backend, "pseudo-inverse backend (see `tvsolve list`)")
       ->capture_default_str();
   cmd.add_option("--dt", spec.options.dt, "sampling period Delta (s)")->capture_default_str();
   cmd.add_option("--t0", spec.options.t0, "first sample time")->capture_default_str();
-  cmd.add_option("--tf", spec.options.tf, "samples k = 0, 1, ... while t_k < tf")->capture_default_str();
+  cmd.add_option("--tf", spec.options.tf, "samples k = 0, 1, ... while t_k < tf")
+      ->capture_default_str();
   cmd.add_option("--x0", x0, "initial state, comma-separated (default: the problem's)");
   cmd.add_option("--noise", spec.noise,
                  "disturbance spec, repeatable and summed, e.g. constant:200 (see `tvsolve list`)");

@@ -175,11 +175,13 @@ void add_tune_command(CLI::App& app, int& exit_code) {
                   "KEY=LO,HI: search LO <= KEY <= HI, inside the stability region (default: all "
                   "of it)")->group("Tuning");
   cmd->add_option("--algorithm", args->algorithm,
-                  "auto (cobyla for mssre or a constrained region, else bobyqa) | bobyqa | cobyla | direct | crs2")
+                  "auto (cobyla for mssre or a constrained region, else bobyqa) | bobyqa | "
+                  "cobyla | direct | crs2")
       ->capture_default_str()->group("Tuning");
   cmd->add_option("--max-evaluations", o.max_evaluations, "calls of the objective by NLopt")
       ->capture_default_str()->group("Tuning");
-  cmd->add_option("--xtol", o.xtol_rel, "stop when a step moves every gain by less than this, relatively")
+  cmd->add_option("--xtol", o.xtol_rel,
+                  "stop when a step moves every gain by less than this, relatively")
       ->capture_default_str()->group("Tuning");
   cmd->add_option("--robust-noise", args->robust_noise,
                   "robust tuning: a disturbance spec added to --noise, repeatable; the objective "

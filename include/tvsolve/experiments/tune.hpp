@@ -77,7 +77,7 @@ struct TuneEvaluation {
   double objective = std::numeric_limits<double>::quiet_NaN();
   bool failed = false;        // a run did not complete (or the stepper refused the gains)
   RunStatus status = RunStatus::Completed;  // of the first run that did not complete
-  bool refused = false;       // the stepper refused the gains (a user rule stricter than its schema)
+  bool refused = false;       // the stepper refused the gains (a rule stricter than its schema)
   std::string failure;        // what stopped it, one line
 };
 
