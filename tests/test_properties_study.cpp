@@ -105,9 +105,9 @@ TEST_CASE("tvsolve study noise fits MSSRE against the noise magnitude", "[study]
 TEST_CASE("tvsolve study refuses bad input with one line and exit code 2", "[study][cli][bad-input]") {
   for (const auto& [args, message] : std::initializer_list<std::pair<const char*, const char*>>{
            {"study order --count 4 --no-plots", "at least 5 values"},
-           {"study order --ratio 2 --no-plots", "--ratio must be in (0, 1)"},
+           {"study order --ratio 2 --no-plots", "ratio = 2 must be in (0, 1)"},
            {"study noise --noise-template constant --no-plots", "has no {}"},
-           {"study noise --ratio 0.5 --no-plots", "--ratio must be > 1"},
+           {"study noise --ratio 0.5 --no-plots", "ratio = 0.5 must be > 1"},
            {"study order --stepper mni --theta 1.5 --no-plots", "theta = 1.5 is outside (0, 1)"},
            {"study order --set m --no-plots", "expected KEY=VALUE"}}) {
     INFO(args);

@@ -10,17 +10,8 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   add_run_command(app, exit_code);
   add_list_command(app, exit_code);
-  CLI::App* reproduce = app.add_subcommand("reproduce", "reproduce an experiment of the seed papers");
-  reproduce->require_subcommand(1);
-  add_table1_command(*reproduce, exit_code);
-  add_puma560_command(*reproduce);
-  add_panda_clover_command(*reproduce);
-  add_serial_butterfly_command(*reproduce);
-  add_stewart_command(*reproduce);
-  CLI::App* study = app.add_subcommand("study", "measure a property of the steppers: order, noise");
-  study->require_subcommand(1);
-  add_study_order_command(*study, exit_code);
-  add_study_noise_command(*study, exit_code);
+  add_reproduce_commands(app, exit_code);
+  add_study_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

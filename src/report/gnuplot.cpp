@@ -1,38 +1,118 @@
 #include "tvsolve/report/gnuplot.hpp"
 
-#include "tvsolve/report/files.hpp"
-
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
 
 namespace tvsolve::report {
+
 namespace {
+
+// What a child process wrote and how it ended.
+struct ProcessOutput {
+  bool started = false;  // false: the program could not be run (spawn_error says why)
+  int spawn_error = 0;
+  int exit_status = -1;  // the exit code; -1 when it did not exit normally
+  std::string out, err;
+};
+
+void close_fd(int& fd) {
+  if (fd >= 0) ::close(fd);
+  fd = -1;
+}
+
+// Runs argv[0] (searched on PATH) with the argument vector `argv` — no shell —
+// writing `input` to its standard input and collecting its standard output and
+// error. Its stdin is one end of a socket pair, so that a child that stops
+// reading early gives EPIPE to send(MSG_NOSIGNAL) instead of SIGPIPE to us.
+ProcessOutput run_process(const std::vector<std::string>& argv, const std::string& input) {
+  ProcessOutput result;
+  int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1};
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0 || ::pipe2(out, O_CLOEXEC) != 0 ||
+      ::pipe2(err, O_CLOEXEC) != 0) {
+    result.spawn_error = errno;
+    for (int* fds : {in, out, err}) close_fd(fds[0]), close_fd(fds[1]);
+    return result;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, in[1], STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close_fd(in[1]);
+  close_fd(out[1]);
+  close_fd(err[1]);
+  if (spawned != 0) {
+    result.spawn_error = spawned;
+    close_fd(in[0]);
+    close_fd(out[0]);
+    close_fd(err[0]);
+    return result;
+  }
+  result.started = true;
+
+  // Feed stdin and drain stdout and stderr together: a large script and a
+  // large PNG would otherwise fill the buffers and block both sides.
+  std::size_t written = 0;
+  if (input.empty()) close_fd(in[0]);
+  char buffer[1 << 16];
+  while (in[0] >= 0 || out[0] >= 0 || err[0] >= 0) {
+    pollfd fds[3] = {{in[0], POLLOUT, 0}, {out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
+    if (::poll(fds, 3, -1) < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    if (in[0] >= 0 && (fds[0].revents & (POLLOUT | POLLERR | POLLHUP))) {
+      const std::size_t chunk = std::min<std::size_t>(input.size() - written, sizeof buffer);
+      const ssize_t n = ::send(in[0], input.data() + written, chunk, MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (n > 0) written += static_cast<std::size_t>(n);
+      if ((n < 0 && errno != EAGAIN && errno != EINTR) || written == input.size()) close_fd(in[0]);
+    }
+    for (int i = 1; i < 3; ++i) {
+      int& fd = i == 1 ? out[0] : err[0];
+      if (fd < 0 || !(fds[i].revents & (POLLIN | POLLERR | POLLHUP))) continue;
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n > 0)
+        (i == 1 ? result.out : result.err).append(buffer, static_cast<std::size_t>(n));
+      else if (n == 0 || errno != EINTR)
+        close_fd(fd);
+    }
+  }
+  close_fd(in[0]);
+  close_fd(out[0]);
+  close_fd(err[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status)) result.exit_status = WEXITSTATUS(status);
+  return result;
+}
 
 // gnuplot strings are single-quoted; a quote inside is doubled.
 std::string quoted(const std::string& text) {
   std::string out = "'";
   for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
-}
-
-// Runs `terminal` (a `set terminal` line), then `body` drawing into png.tmp,
-// then moves the PNG into place.
-void draw(const std::string& png, const std::string& terminal, const std::string& body) {
-  const std::string script = png + ".gp";
-  if (script.find('"') != std::string::npos)
-    throw std::runtime_error("plot path '" + png + "' must not contain a double quote");
-  write_file_atomically(
-      script, terminal + "set output " + quoted(png + ".tmp") + "\n" + body + "set output\n");
-  const std::string command = "gnuplot \"" + script + "\" 2>&1";
-  const int rc = std::system(command.c_str());
-  std::remove(script.c_str());
-  if (rc != 0 || std::rename((png + ".tmp").c_str(), png.c_str()) != 0) {
-    std::remove((png + ".tmp").c_str());
-    throw std::runtime_error("gnuplot failed to draw '" + png + "'");
-  }
 }
 
 // A `using` field: a column number becomes $N; on a log axis, values ≤ 0 become NaN.
@@ -43,7 +123,36 @@ std::string field(const std::string& expression, bool log_axis) {
   return log_axis ? "(" + value + " > 0 ? " + value + " : NaN)" : "(" + value + ")";
 }
 
-void write_plot(std::ostringstream& gp, const Plot& plot) {
+// Each table as a datablock $D0, $D1, … in the order of the figure's map.
+void write_datablocks(std::ostringstream& gp, const Figure& figure) {
+  int index = 0;
+  char number[32];
+  for (const auto& [name, table] : figure.data) {
+    gp << "$D" << index++ << " << EOD\n";
+    for (const auto& row : table.rows) {
+      for (std::size_t j = 0; j < row.size(); ++j) {
+        // gnuplot reads NaN as a missing point; %.10g is what the data files had.
+        if (std::isnan(row[j]))
+          std::snprintf(number, sizeof number, "NaN");
+        else
+          std::snprintf(number, sizeof number, "%.10g", row[j]);
+        gp << (j ? "," : "") << number;
+      }
+      gp << '\n';
+    }
+    gp << "EOD\n";
+  }
+}
+
+std::string datablock(const Figure& figure, const std::string& name) {
+  const auto it = figure.data.find(name);
+  if (it == figure.data.end())
+    throw std::invalid_argument("figure '" + figure.file + "': a series names table '" + name +
+                                "', which the figure does not hold");
+  return "$D" + std::to_string(std::distance(figure.data.begin(), it));
+}
+
+void write_plot(std::ostringstream& gp, const Figure& figure, const Plot& plot) {
   bool three_d = false;
   for (const Series& s : plot.series) three_d = three_d || !s.z.empty();
   gp << "unset logscale\nset format x '% h'\nset format y '% h'\nset size noratio\n"
@@ -70,10 +179,11 @@ void write_plot(std::ostringstream& gp, const Plot& plot) {
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const Series& s = plot.series[i];
     gp << (i ? ", " : "");
-    if (s.csv.empty()) {
+    if (s.data.empty()) {
       gp << s.y;
     } else {
-      gp << quoted(s.csv) << " using " << field(s.x, plot.log_x) << ':' << field(s.y, plot.log_y);
+      gp << datablock(figure, s.data) << " using " << field(s.x, plot.log_x) << ':'
+         << field(s.y, plot.log_y);
       if (three_d) gp << ':' << field(s.z, false);
     }
     gp << " with " << s.style << " title " << quoted(s.title);
@@ -81,47 +191,54 @@ void write_plot(std::ostringstream& gp, const Plot& plot) {
   gp << "\n";
 }
 
-}  // namespace
-
-void plot_grid(const std::string& png, const std::string& title, const std::vector<Plot>& plots,
-               int columns, int cell_width, int cell_height) {
-  if (plots.empty() || columns < 1) throw std::runtime_error("plot_grid: nothing to draw");
-  const int cols = std::min<int>(columns, static_cast<int>(plots.size()));
-  const int rows = (static_cast<int>(plots.size()) + cols - 1) / cols;
-  std::ostringstream terminal, gp;
-  // The gd terminal writes palette PNGs, several times smaller than pngcairo's for dense traces.
-  terminal << "set terminal png size " << cols * cell_width << ',' << rows * cell_height + 30
-           << " enhanced font 'DejaVu Sans,10'\n";
-  gp << "set datafile separator ','\nset grid\n"
-     << "set multiplot layout " << rows << ',' << cols << " title " << quoted(title) << "\n";
-  for (const Plot& plot : plots) write_plot(gp, plot);
-  gp << "unset multiplot\n";
-  draw(png, terminal.str(), gp.str());
+// gnuplot's first line of complaint, for the error message.
+std::string first_complaint(const std::string& err) {
+  std::istringstream lines(err);
+  std::string line, last;
+  while (std::getline(lines, line)) {
+    const auto start = line.find_first_not_of(" \t^");
+    if (start == std::string::npos) continue;
+    last = line.substr(start);
+    if (last.find("line ") != std::string::npos || last.find("rror") != std::string::npos) break;
+  }
+  return last.empty() ? "no message" : last;
 }
 
-bool gnuplot_available() { return std::system("gnuplot --version >/dev/null 2>&1") == 0; }
+}  // namespace
 
-void plot_residual_panels(const std::string& png, const std::string& title,
-                          const std::vector<Panel>& panels, const std::string& ylabel) {
-  std::ostringstream terminal, gp;
-  const int width = 640 * static_cast<int>(panels.size());
-  terminal << "set terminal pngcairo size " << width << ",480 enhanced font 'DejaVu Sans,11'\n";
-  gp << "set datafile separator ','\n"
-     << "set logscale y\nset format y '10^{%L}'\nset grid\n"
-     << "set xlabel 't (s)'\nset ylabel " << quoted(ylabel) << "\nset key top right\n"
-     << "set multiplot layout 1," << panels.size() << " title " << quoted(title) << "\n";
-  for (const Panel& panel : panels) {
-    gp << "set title " << quoted(panel.title) << "\nplot ";
-    for (std::size_t i = 0; i < panel.curves.size(); ++i) {
-      gp << (i ? ", " : "") << quoted(panel.curves[i].csv)
-         << " using 2:($" << panel.curves[i].column << " > 0 ? $" << panel.curves[i].column
-         << " : NaN) with lines lw 2 title "
-         << quoted(panel.curves[i].title);
-    }
-    gp << "\n";
-  }
+bool gnuplot_available() {
+  const ProcessOutput p = run_process({"gnuplot", "--version"}, "");
+  return p.started && p.exit_status == 0;
+}
+
+std::string gnuplot_script(const Figure& figure) {
+  if (figure.plots.empty() || figure.columns < 1)
+    throw std::invalid_argument("figure '" + figure.file + "': nothing to draw");
+  const int cols = std::min<int>(figure.columns, static_cast<int>(figure.plots.size()));
+  const int rows = (static_cast<int>(figure.plots.size()) + cols - 1) / cols;
+  std::ostringstream gp;
+  // The gd terminal writes palette PNGs, several times smaller than pngcairo's for dense traces.
+  gp << "set terminal png size " << cols * figure.cell_width << ','
+     << rows * figure.cell_height + 30 << " enhanced font 'DejaVu Sans,10'\n"
+     << "set datafile separator ','\n";
+  write_datablocks(gp, figure);
+  gp << "set grid\nset multiplot layout " << rows << ',' << cols << " title "
+     << quoted(figure.title) << "\n";
+  for (const Plot& plot : figure.plots) write_plot(gp, figure, plot);
   gp << "unset multiplot\n";
-  draw(png, terminal.str(), gp.str());
+  return gp.str();
+}
+
+std::string draw_png(const Figure& figure) {
+  const std::string script = gnuplot_script(figure);
+  const ProcessOutput p = run_process({"gnuplot"}, script);
+  const std::string who = "gnuplot failed to draw '" + figure.file + "': ";
+  if (!p.started)
+    throw std::runtime_error(who + "cannot run gnuplot (" + std::strerror(p.spawn_error) +
+                             "; apt-get install gnuplot-nox)");
+  if (p.exit_status != 0) throw std::runtime_error(who + first_complaint(p.err));
+  if (p.out.rfind("\x89PNG", 0) != 0) throw std::runtime_error(who + "it wrote no PNG");
+  return p.out;
 }
 
 }  // namespace tvsolve::report

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "tvsolve/plugins.hpp"
+#include "tvsolve/report/report.hpp"
 #include "tvsolve/simulate.hpp"
 
 #include <cstdint>
@@ -61,3 +62,90 @@ std::string instantiate_noise(const std::string& noise_template, double magnitud
 LogLogFit fit_points(const std::vector<StudyPoint>& points);
 
 }  // namespace tvsolve
+
+// The two studies as experiments, split as the reproductions are:
+//   compute_order_study / compute_noise_study  options → every run's MSSRE, in memory
+//   assess_study                               results → the fitted slope of each stepper
+//   render_study                               results and slopes → the report
+namespace tvsolve::experiments {
+
+// What both studies share: the problem, the steppers and their gains, the runs.
+struct StudyOptions {
+  std::string problem = "rotation2x2";
+  Config problem_settings;
+  std::vector<std::string> steppers{"nri", "znn", "zdt", "mni", "nsn"};
+  // Each stepper takes the gains its schema declares.
+  Config gains = Config().set("theta", 0.25).set("eta", 0.25).set("a1", 1.0).set("a2", 0.25);
+  std::string backend = "cod";
+  Config backend_settings;
+  double t0 = 0.0, tf = 10.0;
+  bool window_set = false;  // false: the MSSRE window is the second half of [t0, tf)
+  Window window;
+  NoiseInjection injection = NoiseInjection::ScaledBySamplingPeriod;
+  std::vector<std::string> noise;  // fixed disturbance specs, summed
+  std::uint64_t seed = 1;          // of the random noise (the first, with several seeds)
+  std::string name;     // the report's file stem; empty: study-KIND-PROBLEM
+  std::string command;  // the command line that regenerates the report, quoted in it
+};
+
+// MSSRE against the ladder Δ = dt_max·ratio^i, i < count: the convergence order.
+struct OrderStudyOptions : StudyOptions {
+  double dt_max = 0.04;
+  double ratio = 0.5;  // in (0, 1)
+  int count = 6;       // at least 5
+};
+
+// MSSRE against the ladder of magnitudes magnitude_min·ratio^i, i < count, of
+// `noise_template` ("constant:{}"), at a fixed Δ: the noise sensitivity.
+struct NoiseStudyOptions : StudyOptions {
+  double dt = 0.01;
+  std::string noise_template = "constant:{}";
+  double magnitude_min = 2.0;
+  double ratio = 10.0;  // > 1
+  int count = 5;        // at least 2
+  int seeds = 1;        // random noise: seeds per magnitude, the worst MSSRE is fitted
+};
+
+// One stepper's measurements along the swept parameter.
+struct StudySeries {
+  std::string stepper;
+  std::string label;  // "mni (theta = 0.25)": the stepper with the gains it took
+  std::vector<double> parameter;
+  std::vector<double> mssre;  // the worst over the seeds; NaN where a run did not complete
+  std::vector<double> mean;   // the mean over the seeds (equal to mssre for one seed)
+  std::vector<RunStatus> status;
+};
+
+struct StudyResults {
+  std::string kind;  // "order" or "noise"
+  OrderStudyOptions order;  // kind "order"
+  NoiseStudyOptions noise;  // kind "noise"
+  std::string problem;      // the problem's name, rows and columns
+  int rows = 0, cols = 0;
+  Window window;            // the MSSRE window of the runs
+  std::vector<StudySeries> series;
+
+  const StudyOptions& common() const;
+  std::string stem() const;  // the report's file stem
+  // The first status of a run that did not complete (Completed when all did).
+  RunStatus first_failure() const;
+};
+
+// The fitted power law of one series, over the runs that completed.
+struct SlopeFinding {
+  std::string stepper, label;
+  LogLogFit fit;
+  double local_min = 0.0, local_max = 0.0;  // slopes between neighbouring points (NaN: none)
+};
+
+// Throw std::invalid_argument, naming the option, on a ladder they cannot
+// make, an unknown plugin or bad gains — before any run.
+StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions& options);
+StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions& options);
+std::vector<SlopeFinding> assess_study(const StudyResults& results);
+// The report; `with_figure` links the log-log plot from the Markdown (the
+// figure itself is always in the report; the writer may skip drawing it).
+report::Report render_study(const StudyResults& results, const std::vector<SlopeFinding>& slopes,
+                            bool with_figure);
+
+}  // namespace tvsolve::experiments

@@ -1,7 +1,6 @@
 // Output files that are either absent or complete.
 #pragma once
 
-#include <functional>
 #include <string>
 
 namespace tvsolve::report {
@@ -10,11 +9,9 @@ namespace tvsolve::report {
 void write_file_atomically(const std::string& path, const std::string& content);
 // Creates the directory and its parents. Throws std::runtime_error.
 void make_directories(const std::string& path);
-// The first line of a generated report: the command that writes it and the source to edit.
+// The first line of a generated report: the command that writes it and the
+// experiment's source folder to edit (experiments/NAME/, '-' read as '_').
 std::string generated_banner(const std::string& reproduction);
-// Writes OUT/NAME.csv and OUT/NAME.md, then draws the figures (when given), then says so.
-void write_report(const std::string& out, const std::string& name, const std::string& csv,
-                  const std::string& md, const std::function<void()>& draw_figures);
 // Formats v with `digits` significant digits in scientific notation, e.g. 1.054e-03.
 std::string sci(double v, int digits = 3);
 

@@ -1,0 +1,152 @@
+// The two studies' runs: one ladder, every stepper at every rung (and, for a
+// random noise, every seed), each run owning its stepper.
+#include "tvsolve/experiments/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace tvsolve::experiments {
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The case of one stepper: the gains its schema declares, the backend, horizon, window, noise.
+StudyCase study_case(const Plugins& plugins, const StudyOptions& o, const std::string& stepper) {
+  StudyCase c;
+  c.stepper = stepper;
+  c.backend = o.backend;
+  c.backend_settings = o.backend_settings;
+  const Schema& schema = plugins.steppers.schema(stepper);
+  for (const auto& [key, value] : o.gains.entries())
+    if (schema.find(key)) c.gains.set(key, value);
+  c.noise = o.noise;
+  c.seed = o.seed;
+  c.options.t0 = o.t0;
+  c.options.tf = o.tf;
+  c.options.injection = o.injection;
+  c.options.window_set = o.window_set;
+  c.options.window = o.window;
+  std::string why;
+  if (!c.options.IsValid(&why)) throw std::invalid_argument(why);
+  plugins.stepper(c.stepper, c.gains, c.backend, c.backend_settings);  // bad gains: now
+  return c;
+}
+
+// "mni (theta = 0.25)": the stepper and the gains it took, in its schema's order.
+std::string label(const Plugins& plugins, const StudyCase& c) {
+  std::string gains;
+  for (const Setting& s : plugins.steppers.schema(c.stepper).settings())
+    if (c.gains.has(s.key))
+      gains += (gains.empty() ? "" : ", ") + s.key + " = " + number(c.gains.get_double(s.key, 0));
+  return gains.empty() ? c.stepper : c.stepper + " (" + gains + ")";
+}
+
+StudyResults start(const Plugins& plugins, const StudyOptions& o, const std::string& kind,
+                   std::unique_ptr<Problem>& problem) {
+  if (o.steppers.empty()) throw std::invalid_argument(kind + " study: no stepper to study");
+  problem = plugins.problem(o.problem, o.problem_settings);
+  StudyResults r;
+  r.kind = kind;
+  r.problem = problem->name();
+  r.rows = problem->rows();
+  r.cols = problem->cols();
+  return r;
+}
+
+}  // namespace
+
+const StudyOptions& StudyResults::common() const {
+  if (kind == "order") return order;
+  return noise;
+}
+
+std::string StudyResults::stem() const {
+  return common().name.empty() ? "study-" + kind + "-" + common().problem : common().name;
+}
+
+RunStatus StudyResults::first_failure() const {
+  for (const StudySeries& s : series)
+    for (RunStatus status : s.status)
+      if (status != RunStatus::Completed) return status;
+  return RunStatus::Completed;
+}
+
+StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions& o) {
+  if (o.count < 5)
+    throw std::invalid_argument("count = " + std::to_string(o.count) +
+                                ": an order needs at least 5 values of dt");
+  if (!(o.ratio > 0 && o.ratio < 1))
+    throw std::invalid_argument("ratio = " + number(o.ratio) +
+                                " must be in (0, 1): the ladder goes down from dt_max");
+  const auto dts = geometric_ladder(o.dt_max, o.ratio, o.count);
+  std::unique_ptr<Problem> problem;
+  StudyResults r = start(plugins, o, "order", problem);
+  r.order = o;
+  std::vector<StudyCase> cases;
+  for (const auto& stepper : o.steppers) cases.push_back(study_case(plugins, o, stepper));
+  r.window = cases.front().options.effective_window();
+  for (const StudyCase& c : cases) {
+    StudySeries s;
+    s.stepper = c.stepper;
+    s.label = label(plugins, c);
+    for (const StudyPoint& p : sweep_sampling_period(plugins, *problem, c, dts)) {
+      const bool done = p.summary.status == RunStatus::Completed;
+      s.parameter.push_back(p.parameter);
+      s.mssre.push_back(done ? p.summary.mssre : NAN);
+      s.mean.push_back(s.mssre.back());
+      s.status.push_back(p.summary.status);
+    }
+    r.series.push_back(s);
+  }
+  return r;
+}
+
+StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions& o) {
+  if (o.count < 2) throw std::invalid_argument("count = " + std::to_string(o.count) + " must be at least 2");
+  if (!(o.ratio > 1))
+    throw std::invalid_argument("ratio = " + number(o.ratio) +
+                                " must be > 1: the ladder goes up from magnitude_min");
+  if (o.seeds < 1) throw std::invalid_argument("seeds = " + std::to_string(o.seeds) + " must be at least 1");
+  instantiate_noise(o.noise_template, 1.0);  // refuses a template without {} before any run
+  const auto magnitudes = geometric_ladder(o.magnitude_min, o.ratio, o.count);
+  std::unique_ptr<Problem> problem;
+  StudyResults r = start(plugins, o, "noise", problem);
+  r.noise = o;
+  std::vector<StudyCase> cases;
+  for (const auto& stepper : o.steppers) {
+    cases.push_back(study_case(plugins, o, stepper));
+    cases.back().options.dt = o.dt;
+  }
+  r.window = cases.front().options.effective_window();
+  for (StudyCase& c : cases) {
+    StudySeries s;
+    s.stepper = c.stepper;
+    s.label = label(plugins, c);
+    s.parameter = magnitudes;
+    s.mssre.assign(magnitudes.size(), 0.0);
+    s.mean.assign(magnitudes.size(), 0.0);
+    s.status.assign(magnitudes.size(), RunStatus::Completed);
+    for (int k = 0; k < o.seeds; ++k) {
+      c.seed = o.seed + static_cast<std::uint64_t>(k);
+      const auto points = sweep_noise_magnitude(plugins, *problem, c, o.noise_template, magnitudes);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Summary& run = points[i].summary;
+        if (run.status != RunStatus::Completed) s.status[i] = run.status;
+        s.mssre[i] = std::max(s.mssre[i], run.mssre);
+        s.mean[i] += run.mssre / o.seeds;
+      }
+    }
+    for (std::size_t i = 0; i < magnitudes.size(); ++i)
+      if (s.status[i] != RunStatus::Completed) s.mssre[i] = s.mean[i] = NAN;
+    r.series.push_back(s);
+  }
+  return r;
+}
+
+}  // namespace tvsolve::experiments
