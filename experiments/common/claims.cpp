@@ -34,6 +34,12 @@ const Claim& find_claim(const std::vector<Claim>& claims, const std::string& key
   throw std::out_of_range("no claim '" + key + "' (known: " + known + ")");
 }
 
+std::string verdict_lines(const std::vector<Claim>& claims) {
+  std::string out;
+  for (const Claim& c : claims) out += std::string(to_string(c.verdict)) + ": " + c.paper + "\n";
+  return out;
+}
+
 std::string status_line(const std::vector<Claim>& claims) {
   int counts[3] = {0, 0, 0};
   for (const Claim& c : claims) ++counts[static_cast<int>(c.verdict)];
@@ -102,6 +108,12 @@ std::string power_text(double v, int digits) {
   return text.str();
 }
 
+std::string number_text(double v, int digits) {
+  std::ostringstream text;
+  text << std::setprecision(digits) << v;
+  return text.str();
+}
+
 std::string significant(double v, int digits) {
   std::ostringstream text;
   if (!(v != 0) || !std::isfinite(v)) {
@@ -110,7 +122,8 @@ std::string significant(double v, int digits) {
   }
   const int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
   const double unit = std::pow(10.0, e - digits + 1);
-  text << std::fixed << std::setprecision(std::max(0, digits - 1 - e)) << std::round(v / unit) * unit;
+  text << std::fixed << std::setprecision(std::max(0, digits - 1 - e))
+       << std::round(v / unit) * unit;
   return text.str();
 }
 

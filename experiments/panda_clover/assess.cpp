@@ -25,8 +25,8 @@ std::vector<Claim> assess_panda_clover(const PandaCloverResults& r) {
   tiny.paper = "Under ω = kΔ/T, MNI draws the clover with a tiny position error (Fig. 11a)";
   tiny.ours = "max error over " + span.str() + ": position level " +
               error_text(r.run(Level::Position, "MNI", true), 0, T) + ", velocity level " +
-              error_text(r.run(Level::Velocity, "MNI", true), 0, T) + " (zero noise: " +
-              error_text(r.run(Level::Position, "MNI", false), 0, T) + " and " +
+              error_text(r.run(Level::Velocity, "MNI", true), 0, T) +
+              " (zero noise: " + error_text(r.run(Level::Position, "MNI", false), 0, T) + " and " +
               error_text(r.run(Level::Velocity, "MNI", false), 0, T) + ")";
   bool tolerated = true;
   double nri_over_mni = 1e300;  // how much larger NRI's error is, in the form where it is least
@@ -47,8 +47,9 @@ std::vector<Claim> assess_panda_clover(const PandaCloverResults& r) {
 
   Claim nri;
   nri.key = "nri-presses";
-  nri.paper = "NRI's position error is too large: the pen presses on the desk, the robot's "
-              "reflex aborts the motion (Fig. 11b)";
+  nri.paper =
+      "NRI's position error is too large: the pen presses on the desk, the robot's "
+      "reflex aborts the motion (Fig. 11b)";
   const double z_pos = r.run(Level::Position, "NRI", true).final_offset.z();
   const double z_vel = r.run(Level::Velocity, "NRI", true).final_offset.z();
   std::ostringstream ours;
@@ -61,8 +62,8 @@ std::vector<Claim> assess_panda_clover(const PandaCloverResults& r) {
   const bool pressed = z_pos < 0 && z_vel < 0;
   nri.numbers = {{"nri_over_mni", nri_over_mni}, {"z_position", z_pos}, {"z_velocity", z_vel}};
   nri.verdict = nri_over_mni > o.pressed && pressed ? Verdict::Partly : Verdict::NotConfirmed;
-  nri.why = "the error is at least " + report::sci(nri_over_mni, 2) + " times MNI's in the same form" +
-            (pressed ? " and drives the pen into the desk" : "") +
+  nri.why = "the error is at least " + report::sci(nri_over_mni, 2) +
+            " times MNI's in the same form" + (pressed ? " and drives the pen into the desk" : "") +
             "; a simulation has no contact force and no reflex to abort";
   out.push_back(nri);
   return out;

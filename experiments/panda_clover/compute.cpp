@@ -7,7 +7,8 @@
 
 namespace tvsolve::experiments {
 
-const TrackingRun& PandaCloverResults::run(Level level, const std::string& method, bool with_ramp) const {
+const TrackingRun& PandaCloverResults::run(Level level, const std::string& method,
+                                           bool with_ramp) const {
   return runs.at(level == Level::Position ? 0 : 1)
       .at(method_index(options.methods, method, "panda-clover"))
       .at(with_ramp ? 1 : 0);
@@ -28,8 +29,8 @@ PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaClove
   r.rows = problem->rows();
   r.lower = arm.chain().lower_limits();
   r.upper = arm.chain().upper_limits();
-  r.runs.assign(2, std::vector<std::vector<TrackingRun>>(o.methods.size(),
-                                                         std::vector<TrackingRun>(2)));
+  r.runs.assign(
+      2, std::vector<std::vector<TrackingRun>>(o.methods.size(), std::vector<TrackingRun>(2)));
   const Level levels[] = {Level::Position, Level::Velocity};
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)

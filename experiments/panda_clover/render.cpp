@@ -17,12 +17,6 @@ using report::sci;
 const Level kLevels[] = {Level::Position, Level::Velocity};
 const Eigen::IOFormat kList(4, Eigen::DontAlignCols, ", ", ", ");
 
-std::string number(double v, int digits = 6) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
-
 std::string explanation(const PandaCloverResults& r) {
   const PandaCloverOptions& o = r.options;
   const double dt = o.dt, T = o.duration, root = std::sqrt(static_cast<double>(r.rows));
@@ -30,11 +24,12 @@ std::string explanation(const PandaCloverResults& r) {
   // The last sample, t = T − Δ, follows the update at T − 2Δ; the velocity level sums them all.
   const double last_omega = (T - 2 * dt) / T;
   double omega_sum = 0.0;
-  for (long k = 0; k < r.run(Level::Velocity, "NRI", true).summary.steps; ++k) omega_sum += k * dt / T;
+  for (long k = 0; k < r.run(Level::Velocity, "NRI", true).summary.steps; ++k)
+    omega_sum += k * dt / T;
   const double z_nri_pos = r.run(Level::Position, "NRI", true).final_offset.z();
   const double z_nri_vel = r.run(Level::Velocity, "NRI", true).final_offset.z();
   const double z_mni_pos = r.run(Level::Position, "MNI", true).final_offset.z();
-  const double mni_pos = lambda * dt * dt * root / o.gain;              // in norm
+  const double mni_pos = lambda * dt * dt * root / o.gain;  // in norm
   const double mni_vel = dt * dt * last_omega * root / o.gain;
   const bool below = mni_pos < max_error(r.run(Level::Position, "MNI", false), 0, T) &&
                      mni_vel < max_error(r.run(Level::Velocity, "MNI", false), 0, T);
@@ -44,7 +39,8 @@ std::string explanation(const PandaCloverResults& r) {
      << "- **NRI** passes the injected term straight through: e_{k+1} ≈ −Δ·ω_k in every row, "
         "so at the end the pen is Δ·ω = "
      << 1e3 * dt * last_omega << " mm low (position level; measured " << -1e3 * z_nri_pos
-     << " mm) and the error is that times √" << r.rows << " plus NRI's one-sample lag. At velocity "
+     << " mm) and the error is that times √" << r.rows
+     << " plus NRI's one-sample lag. At velocity "
         "level the velocity error −Δ·ω_k is integrated into a drift of Δ²·Σω_k per row: "
      << 1e3 * dt * dt * omega_sum << " mm predicted, " << -1e3 * z_nri_vel
      << " mm measured (the rest is the zero-noise drift).\n"
@@ -122,16 +118,16 @@ std::vector<report::Figure> figures(const PandaCloverResults& r) {
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m) {
       report::Plot p;
-      p.title = o.methods[m].label + ", " + to_string(kLevels[f]) +
-                ": (q − q_{min})/(q_{max} − q_{min})";
+      p.title =
+          o.methods[m].label + ", " + to_string(kLevels[f]) + ": (q − q_{min})/(q_{max} − q_{min})";
       p.yrange = "[-0.05:1.05]";
       for (Eigen::Index j = 0; j < r.lower.size(); ++j) {
         std::ostringstream y;
         y.precision(10);
         y << "(($" << col.angle(static_cast<int>(j)) << " - (" << r.lower[j] << "))/("
           << r.upper[j] - r.lower[j] << "))";
-        p.series.push_back({name(f, m), "q_" + s(static_cast<int>(j) + 1), "2", y.str(), "",
-                            "lines lw 2"});
+        p.series.push_back(
+            {name(f, m), "q_" + s(static_cast<int>(j) + 1), "2", y.str(), "", "lines lw 2"});
       }
       p.series.push_back({"", "limits", "", "0", "", "lines lc rgb 'gray50'"});
       p.series.push_back({"", "", "", "1", "", "lines lc rgb 'gray50'"});
@@ -151,8 +147,9 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)
       for (int n = 0; n < 2; ++n)
-        labelled.emplace_back(o.methods[m].label + " " + key_of(kLevels[f]) + " " + kPandaNoiseKeys[n],
-                              &r.runs[f][m][n]);
+        labelled.emplace_back(
+            o.methods[m].label + " " + key_of(kLevels[f]) + " " + kPandaNoiseKeys[n],
+            &r.runs[f][m][n]);
   std::ostringstream md;
   md << std::setprecision(3);
   md << report::generated_banner("panda-clover")
@@ -160,10 +157,10 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
      << status_line(claims) << "\n\n"
      << "Problem `panda-clover` (docs/robots.md): Franka Emika Panda from its ready pose, the "
         "flange tracks a four-leaf clover of a = "
-     << r.path_scale << " m (" << number(r.path.extent.x(), 2) << " × "
-     << number(r.path.extent.y(), 2) << " m) in the horizontal plane, the desk, in T = " << T
-     << " s, starting and ending at rest; Δ = " << o.dt << " s, t ∈ [0, " << T << "), ϑ = "
-     << o.gain << ", backend `" << o.backend
+     << r.path_scale << " m (" << number_text(r.path.extent.x(), 2) << " × "
+     << number_text(r.path.extent.y(), 2) << " m) in the horizontal plane, the desk, in T = " << T
+     << " s, starting and ending at rest; Δ = " << o.dt << " s, t ∈ [0, " << T
+     << "), ϑ = " << o.gain << ", backend `" << o.backend
      << "`. The seed ran this on the physical robot and gives no numbers; its noise "
         "ω = kΔ/T we read as the sample index k times Δ/T, i.e. ω(t_k) = t_k/T, a ramp from 0 "
         "to 1 in every row (`"
@@ -201,7 +198,7 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
                 << std::setw(4) << kPandaNoiseKeys[n] << "  max error " << error_text(run, 0, T)
                 << "  joint-limit margin " << run.limit_margin << " rad\n";
       }
-  for (const Claim& c : claims) console << to_string(c.verdict) << ": " << c.paper << "\n";
+  console << verdict_lines(claims);
   rep.csv = csv.str();
   rep.console = console.str();
   rep.figures = figures(r);

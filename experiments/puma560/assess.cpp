@@ -43,8 +43,9 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
     std::vector<std::string> of_order[2];  // by level: the rules of the paper's order
     std::ostringstream ours;
     for (const char* rule : kRules) {
-      ours << (rule == kRules[0] ? "" : ", ") << rule << " " << sci(whole(Level::Position, rule, "zero"))
-           << " / " << sci(whole(Level::Velocity, rule, "zero"));
+      ours << (rule == kRules[0] ? "" : ", ") << rule << " "
+           << sci(whole(Level::Position, rule, "zero")) << " / "
+           << sci(whole(Level::Velocity, rule, "zero"));
       for (Level level : kPumaLevels) {
         const double e = whole(level, rule, "zero");
         hi = worst({hi, e});
@@ -92,7 +93,9 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
     }
     c.ours = ours.str() + " (max over " + span.str() + ")";
     c.numbers = {{"meeting", static_cast<double>(meets)}};
-    c.verdict = meets == runs ? Verdict::Confirmed : meets > 0 ? Verdict::Partly : Verdict::NotConfirmed;
+    c.verdict = meets == runs ? Verdict::Confirmed
+                : meets > 0   ? Verdict::Partly
+                              : Verdict::NotConfirmed;
     std::ostringstream why;
     why << std::setprecision(3) << "with Δ·ω injected, ω = " << o.noises[1].a << " puts "
         << kick_per_row << " m per step into each row of the bracket; an integral rule rejects it "
@@ -189,8 +192,9 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
     c.ours = ours.str();
     c.numbers = {{"ratio", ratio}};
     c.verdict = ratio > kNoiseCostly ? Verdict::Confirmed : Verdict::NotConfirmed;
-    c.why = "our update does the same work whatever the noise; the seed does not say what grew in "
-            "its ZNN runs";
+    c.why =
+        "our update does the same work whatever the noise; the seed does not say what grew in "
+        "its ZNN runs";
     out.push_back(c);
   }
   return out;

@@ -102,8 +102,8 @@ Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& o) 
   std::vector<const PumaNoise*> noisy;
   for (const PumaNoise& n : o.noises)
     if (n.key != "zero") noisy.push_back(&n);
-  r.sweep.assign(2, std::vector<std::vector<double>>(noisy.size(),
-                                                     std::vector<double>(o.scales.size())));
+  r.sweep.assign(
+      2, std::vector<std::vector<double>>(noisy.size(), std::vector<double>(o.scales.size())));
   for (std::size_t i = 0; i < o.scales.size(); ++i)
     for (int f = 0; f < 2; ++f)
       for (std::size_t n = 0; n < noisy.size(); ++n)

@@ -20,12 +20,6 @@ constexpr double kAlike = 0.1;  // zero-noise errors "about the same for all thr
 
 const char* const kNoisy[] = {"constant", "linear", "random"};
 
-std::string number(double v, int digits = 6) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
-
 std::string span_text(double a, double b) {
   std::ostringstream s;
   s << "t ∈ [" << a << ", " << b << ")";
@@ -54,14 +48,14 @@ struct View {
   // ω of the smallest scale: below it the sweep says nothing.
   std::string omega_text(double omega) const {
     if (std::isnan(omega)) return "< " + sci(noise("constant").a * o.scales.front(), 2);
-    if (std::isinf(omega)) return "> " + number(noise("constant").a * o.scales.back());
+    if (std::isinf(omega)) return "> " + number_text(noise("constant").a * o.scales.back());
     return sci(omega, 2);
   }
 };
 
 // "200s", "200s(t + 1)", "200s + 2s·U[−1, 1]": a noise scaled by s, as the sweep reads it.
 std::string scaled_text(const PumaNoise& n) {
-  const std::string a = number(n.a) + "s", b = number(n.b) + "s";
+  const std::string a = number_text(n.a) + "s", b = number_text(n.b) + "s";
   if (n.kind == "linear") return n.a == n.b ? a + "(t + 1)" : a + "·t + " + b;
   if (n.kind == "uniform") return a + " + " + b + "·U[−1, 1]";
   return a;
@@ -121,7 +115,8 @@ std::string sweep_table(const View& v) {
   md << "| s | seed's ω (constant) | injected Δ·ω |";
   for (int f = 0; f < 2; ++f)
     for (std::size_t n = 0; n < noisy.size(); ++n)
-      md << ' ' << (n == 0 ? std::string(key_of(kPumaLevels[f])) + ": " : "") << noisy[n]->key << " |";
+      md << ' ' << (n == 0 ? std::string(key_of(kPumaLevels[f])) + ": " : "") << noisy[n]->key
+         << " |";
   md << "\n|---|---|---|";
   for (std::size_t j = 0; j < 2 * noisy.size(); ++j) md << "---|";
   md << "\n";
@@ -195,7 +190,8 @@ std::string explanation(const View& v) {
   const double vel_zero[] = {v.whole(Level::Velocity, "MNI", "zero"),
                              v.whole(Level::Velocity, "ZNN", "zero"),
                              v.whole(Level::Velocity, "NRI", "zero")};
-  const bool alike = agrees(vel_zero[1], vel_zero[0], kAlike) && agrees(vel_zero[2], vel_zero[0], kAlike);
+  const bool alike =
+      agrees(vel_zero[1], vel_zero[0], kAlike) && agrees(vel_zero[2], vel_zero[0], kAlike);
 
   // The rules' zero-noise times at position level, fastest to slowest.
   std::string fastest, slowest;
@@ -213,8 +209,9 @@ std::string explanation(const View& v) {
   x << std::setprecision(3);
   x << "## Why: what the noise does in each form\n\n"
     << "1. **Its size.** Δ·ω = " << dt * omega << " m per step in each row, " << sci(kick)
-    << " m in norm, against an arm whose links add up to " << number(r.reach, 3)
-    << " m and a path of " << number(r.path.extent.head<2>().maxCoeff(), 2) << " m. Every rule's first update from rest is the kick itself: at position level e_1 ≈ −Δω·√"
+    << " m in norm, against an arm whose links add up to " << number_text(r.reach, 3)
+    << " m and a path of " << number_text(r.path.extent.head<2>().maxCoeff(), 2)
+    << " m. Every rule's first update from rest is the kick itself: at position level e_1 ≈ −Δω·√"
     << r.rows << " (" << sci(kick) << " m predicted; "
     << (e1 < kick ? "the arm cannot go that far, and " : "") << "MNI's e_1 is " << sci(e1)
     << " m).\n"
@@ -225,8 +222,8 @@ std::string explanation(const View& v) {
     << "the " << dt * omega << " m per step keeps coming, and the error stays at the size of the "
     << "arm (MNI: " << error_text(pos_constant, o.settled, T) << " after " << o.settled
     << " s). It is met only where the first kick is within the bound: ω < " << bound << "/(Δ√"
-    << r.rows << ") = " << sci(bound_pos, 3) << ", the sweep's ω* = "
-    << v.omega_text(r.omega_star[0][0]) << ".\n"
+    << r.rows << ") = " << sci(bound_pos, 3)
+    << ", the sweep's ω* = " << v.omega_text(r.omega_star[0][0]) << ".\n"
     << "3. **Velocity level.** MNI rejects the constant velocity disturbance as well, but the "
        "joints integrate the velocity error of its transient, Σ_k Δ·(velocity error) = "
        "Δ·Δω/ϑ per row, into a position offset that nothing removes: Δ²·ω·√"
@@ -235,8 +232,8 @@ std::string explanation(const View& v) {
     << "leaves Δ²·ω(t)·√" << r.rows << "/ϑ: for the linear noise at t = " << T - dt << " s, "
     << sci(dt * dt * final_linear * root / gain) << " m predicted, "
     << sci(vel_linear.trace.back().residual) << " m measured. The bound then allows ω < " << bound
-    << "·ϑ/(Δ²√" << r.rows << ") = " << sci(bound_vel, 3) << " (sweep: ω* = "
-    << v.omega_text(r.omega_star[1][0]) << ", "
+    << "·ϑ/(Δ²√" << r.rows << ") = " << sci(bound_vel, 3)
+    << " (sweep: ω* = " << v.omega_text(r.omega_star[1][0]) << ", "
     << (r.omega_star[1][0] < bound_vel ? "less" : "more") << " because the "
     << sci(v.whole(Level::Velocity, "MNI", "zero")) << " m of the zero-noise drift combines with "
     << "it).\n"
@@ -245,7 +242,8 @@ std::string explanation(const View& v) {
     << 1 / dt << " times worse.";
   if (row >= 0) {
     const auto noisy = v.noisy();
-    x << " Injecting Δ²·ω instead (the sweep's s = " << o.scales[row] << " row) the velocity level gives ";
+    x << " Injecting Δ²·ω instead (the sweep's s = " << o.scales[row]
+      << " row) the velocity level gives ";
     for (std::size_t n = 0; n < noisy.size(); ++n)
       x << (n ? ", " : "") << sci(r.sweep[1][n][row]) << (n + 1 == noisy.size() ? " m" : "") << " ("
         << noisy[n]->key << ")";
@@ -275,8 +273,9 @@ std::string explanation(const View& v) {
       << " m";
   x << ": θ_{k+1} = θ_k + Δθ̇_{k+1} drops the O(Δ²) curvature of p(θ) at every step, and without "
        "position feedback the drops add up.\n"
-    << "7. **Timing.** Our runs take " << std::fixed << std::setprecision(2) << 1e3 * fast << " ms ("
-    << fastest << ") to " << 1e3 * slow << " ms (" << slowest << ") at position level, zero noise, "
+    << "7. **Timing.** Our runs take " << std::fixed << std::setprecision(2) << 1e3 * fast
+    << " ms (" << fastest << ") to " << 1e3 * slow << " ms (" << slowest
+    << ") at position level, zero noise, "
     << "some " << std::setprecision(0)
     << r.paper_seconds("MNI", "zero") /
            total_update_seconds(r.run(Level::Position, "MNI", "zero").summary)
@@ -324,9 +323,10 @@ report::Figure noise_figure(const View& v, std::size_t n) {
     report::Plot error;
     error.title = label + ": position error (m)";
     error.log_y = true;
-    error.series = {{pos, "position level", "2", "3", "", "lines lw 2"},
-                    {vel, "velocity level", "2", "3", "", "lines lw 2"},
-                    {"", sci(v.o.bound, 1) + " m", "", bound_value.str(), "", "lines lc rgb 'gray50'"}};
+    error.series = {
+        {pos, "position level", "2", "3", "", "lines lw 2"},
+        {vel, "velocity level", "2", "3", "", "lines lw 2"},
+        {"", sci(v.o.bound, 1) + " m", "", bound_value.str(), "", "lines lc rgb 'gray50'"}};
     f.plots.push_back(path);
     f.plots.push_back(rates);
     f.plots.push_back(error);
@@ -345,7 +345,8 @@ report::Figure sweep_figure(const View& v) {
   report::DataTable data;
   data.columns = {"omega", "injected"};
   for (Level level : kPumaLevels)
-    for (const PumaNoise* n : noisy) data.columns.push_back(std::string(key_of(level)) + "_" + n->key);
+    for (const PumaNoise* n : noisy)
+      data.columns.push_back(std::string(key_of(level)) + "_" + n->key);
   for (std::size_t i = 0; i < v.o.scales.size(); ++i) {
     std::vector<double> row{omega * v.o.scales[i], v.o.dt * omega * v.o.scales[i]};
     for (int l = 0; l < 2; ++l)
@@ -388,15 +389,16 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
      << status_line(claims) << "\n\n"
      << "Problem `puma560-tricuspid` (docs/robots.md): PUMA 560 without tool, the wrist centre "
         "tracks a tricuspid of c = "
-     << r.path_scale << " m (" << number(r.path.extent.x(), 2) << " × "
-     << number(r.path.extent.y(), 2) << " m) in T = "
-     << T << " s, starting and ending at rest; Δ = " << o.dt << " s, " << span_text(0, T) << " ("
-     << first.summary.samples << " samples, " << first.summary.steps << " updates), ϑ = η = "
-     << o.gain << ", backend `" << o.backend << "`, random-noise seed " << o.seed
-     << ". Noise is injected as Δ·ω into each of the " << r.rows
+     << r.path_scale << " m (" << number_text(r.path.extent.x(), 2) << " × "
+     << number_text(r.path.extent.y(), 2) << " m) in T = " << T
+     << " s, starting and ending at rest; Δ = " << o.dt << " s, " << span_text(0, T) << " ("
+     << first.summary.samples << " samples, " << first.summary.steps
+     << " updates), ϑ = η = " << o.gain << ", backend `" << o.backend << "`, random-noise seed "
+     << o.seed << ". Noise is injected as Δ·ω into each of the " << r.rows
      << " rows of the update's bracket (docs/noise.md): the seed's ω = " << omega << " is "
      << o.dt * omega << " m per step, " << o.dt * omega << "·√" << r.rows << " = "
-     << number(o.dt * omega * std::sqrt(static_cast<double>(r.rows)), 3) << " m in norm. Regenerate with `tvsolve reproduce puma560 --out docs/results`.\n\n"
+     << number_text(o.dt * omega * std::sqrt(static_cast<double>(r.rows)), 3)
+     << " m in norm. Regenerate with `tvsolve reproduce puma560 --out docs/results`.\n\n"
      << "Two formulations run every case (docs/robots.md, \"The reproductions: which formulation, "
         "and why\"):\n\n"
      << "- **position level**: f(θ, t) = p(θ) − r_d(t), J = ∂p/∂θ, f_t = −ṙ_d; the rules of "
@@ -413,12 +415,12 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)
       for (std::size_t n = 0; n < o.noises.size(); ++n)
-        labelled.emplace_back(o.methods[m].label + " " + key_of(kPumaLevels[f]) + " " + o.noises[n].key,
-                              &r.runs[f][m][n]);
+        labelled.emplace_back(
+            o.methods[m].label + " " + key_of(kPumaLevels[f]) + " " + o.noises[n].key,
+            &r.runs[f][m][n]);
   const auto noisy = v.noisy();
   std::string scaled;
-  for (std::size_t n = 0; n < noisy.size(); ++n)
-    scaled += (n ? ", " : "") + scaled_text(*noisy[n]);
+  for (std::size_t n = 0; n < noisy.size(); ++n) scaled += (n ? ", " : "") + scaled_text(*noisy[n]);
   md << limits_text(labelled) << "\n\n"
      << "## Table II: total computing time per run\n\n"
      << "Σ of the update times (ACTPU × updates) and the wall time of the whole run (with its "
@@ -427,7 +429,8 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
      << timing_table(v) << "\n"
      << "## At which noise does MNI keep the error below " << power_text(o.bound) << " m?\n\n"
      << "The seed's noises scaled by s (ω = " << scaled << "); MNI's maximum position error over "
-     << span_text(0, T) << " (m), bold where below the bound. Under the raw convention (ω added "
+     << span_text(0, T)
+     << " (m), bold where below the bound. Under the raw convention (ω added "
         "unscaled) every ω* below would be Δ = "
      << o.dt << " times as large in the injected term, i.e. " << 1 / o.dt
      << " times smaller in ω.\n\n"
@@ -439,7 +442,8 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
   for (std::size_t i = 0; i < labels.size(); ++i) md << (i ? ", " : "") << labels[i];
   md << "; columns: the x–y path (desired; actual at position level; actual at velocity level), "
         "the joint velocities at velocity level, the position error of both forms.\n\n";
-  for (const PumaNoise& n : o.noises) md << "![" << n.figure << "](puma560-" << n.key << ".png)\n\n";
+  for (const PumaNoise& n : o.noises)
+    md << "![" << n.figure << "](puma560-" << n.key << ".png)\n\n";
   md << "![MNI's error against the noise](puma560-sweep.png)\n";
   rep.markdown = md.str();
 
@@ -454,8 +458,9 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
         csv << key_of(kPumaLevels[f]) << ',' << o.methods[m].stepper << ',' << o.noises[n].key
             << ',' << v.whole(run) << ',' << v.settled(run) << ',' << run.peak_rate << ','
             << run.limit_margin << ',' << total_update_seconds(run.summary) << ','
-            << run.summary.wall_seconds << ',' << r.paper_seconds(o.methods[m].label, o.noises[n].key)
-            << ',' << to_string(run.summary.status) << '\n';
+            << run.summary.wall_seconds << ','
+            << r.paper_seconds(o.methods[m].label, o.noises[n].key) << ','
+            << to_string(run.summary.status) << '\n';
         console << std::setw(8) << key_of(kPumaLevels[f]) << ' ' << o.methods[m].label << ' '
                 << std::setw(8) << o.noises[n].key << "  max error " << error_text(run, 0, T)
                 << "  after " << o.settled << " s " << sci(v.settled(run)) << "  total "
@@ -464,9 +469,9 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
       }
   for (int f = 0; f < 2; ++f)
     for (std::size_t n = 0; n < noisy.size(); ++n)
-      console << key_of(kPumaLevels[f]) << " MNI, " << noisy[n]->key << ": error < "
-              << o.bound << " m up to omega = " << v.omega_text(r.omega_star[f][n]) << "\n";
-  for (const Claim& c : claims) console << to_string(c.verdict) << ": " << c.paper << "\n";
+      console << key_of(kPumaLevels[f]) << " MNI, " << noisy[n]->key << ": error < " << o.bound
+              << " m up to omega = " << v.omega_text(r.omega_star[f][n]) << "\n";
+  console << verdict_lines(claims);
   rep.csv = csv.str();
   rep.console = console.str();
 

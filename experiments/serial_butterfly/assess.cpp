@@ -14,16 +14,10 @@ namespace {
 
 using report::sci;
 
-constexpr double kAsLowAs = 1e-6;     // the seed's "as low as 10⁻⁶"
-constexpr double kCoincides = 1e-3;   // m: a path "coincides" within a millimetre
-constexpr double kDiverged = 1.0;     // m: an error "almost 10 m" is at least a metre
-constexpr double kRejected = 1.1;     // the bias is rejected: within 10 % of the noise-free error
-
-std::string number(double v, int digits = 3) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
+constexpr double kAsLowAs = 1e-6;    // the seed's "as low as 10⁻⁶"
+constexpr double kCoincides = 1e-3;  // m: a path "coincides" within a millimetre
+constexpr double kDiverged = 1.0;    // m: an error "almost 10 m" is at least a metre
+constexpr double kRejected = 1.1;    // the bias is rejected: within 10 % of the noise-free error
 
 }  // namespace
 
@@ -39,26 +33,29 @@ std::vector<Claim> assess_serial_butterfly(const SerialButterflyResults& r) {
 
   Claim low;
   low.key = "dtnsns-as-low-as";
-  low.paper = "Under Ξ = " + number(o.bias) + ", DTNSNS's steady-state residual error is as low as " +
-              power_text(kAsLowAs) + " (Fig. 1d)";
+  low.paper = "Under Ξ = " + number_text(o.bias, 3) +
+              ", DTNSNS's steady-state residual error is as low as " + power_text(kAsLowAs) +
+              " (Fig. 1d)";
   low.ours = "max over " + window.str() + ": " + settled_text(dtnsn) + " (raw injection " +
-             settled_text(r.run(2, "DTNSNS")) + "; zero noise " + settled_text(r.run(0, "DTNSNS")) + ")";
+             settled_text(r.run(2, "DTNSNS")) + "; zero noise " + settled_text(r.run(0, "DTNSNS")) +
+             ")";
   low.numbers = {{"steady", settled(dtnsn)}, {"noise_free", settled(r.run(0, "DTNSNS"))}};
-  low.verdict = settled(dtnsn) <= 10 * kAsLowAs                          ? Verdict::Confirmed
+  low.verdict = settled(dtnsn) <= 10 * kAsLowAs                             ? Verdict::Confirmed
                 : settled(dtnsn) <= kRejected * settled(r.run(0, "DTNSNS")) ? Verdict::Partly
-                                                                          : Verdict::NotConfirmed;
-  low.why = "the bias is rejected (the steady state is the noise-free error), but that error is "
-            "l²·|r̈_d|/a2 — " +
-            sci(o.dt * o.dt * r.path.peak_acceleration / o.a2) +
-            " m at this path's peak acceleration of " + sci(r.path.peak_acceleration, 2) +
-            " m/s²; seed 001 gives neither its path's size nor its gains";
+                                                                            : Verdict::NotConfirmed;
+  low.why =
+      "the bias is rejected (the steady state is the noise-free error), but that error is "
+      "l²·|r̈_d|/a2 — " +
+      sci(o.dt * o.dt * r.path.peak_acceleration / o.a2) +
+      " m at this path's peak acceleration of " + sci(r.path.peak_acceleration, 2) +
+      " m/s²; seed 001 gives neither its path's size nor its gains";
   out.push_back(low);
 
   Claim coincides;
   coincides.key = "dtnsns-coincides";
   coincides.paper = "…so the end effector's path coincides with the butterfly (Fig. 1b)";
   coincides.ours = "max error over " + window.str() + ": " + settled_text(dtnsn) + " on a " +
-                   number(r.path.extent.x(), 2) + " m figure, after a start-up transient of " +
+                   number_text(r.path.extent.x(), 2) + " m figure, after a start-up transient of " +
                    error_text(dtnsn, 0, o.settled);
   coincides.numbers = {{"steady", settled(dtnsn)}};
   coincides.verdict = settled(dtnsn) < kCoincides ? Verdict::Confirmed : Verdict::NotConfirmed;
@@ -69,18 +66,21 @@ std::vector<Claim> assess_serial_butterfly(const SerialButterflyResults& r) {
   range.paper = "The joints rotate within the normal working range (Fig. 1c)";
   const bool symmetric = r.upper.size() > 0 && (r.upper + r.lower).cwiseAbs().maxCoeff() < 1e-12 &&
                          (r.upper.array() == r.upper[0]).all();
-  const std::string limits = symmetric ? "±" + number(r.upper[0] * 180.0 / kPi) + "°" : "the limits";
-  range.ours = dtnsn.limit_margin >= 0
-                   ? "inside " + limits + " all along, at least " + sci(dtnsn.limit_margin, 2) + " rad away"
-                   : "leaves a limit by " + sci(-dtnsn.limit_margin, 2) + " rad";
+  const std::string limits =
+      symmetric ? "±" + number_text(r.upper[0] * 180.0 / kPi, 3) + "°" : "the limits";
+  range.ours =
+      dtnsn.limit_margin >= 0
+          ? "inside " + limits + " all along, at least " + sci(dtnsn.limit_margin, 2) + " rad away"
+          : "leaves a limit by " + sci(-dtnsn.limit_margin, 2) + " rad";
   range.numbers = {{"margin", dtnsn.limit_margin}};
   range.verdict = dtnsn.limit_margin >= 0 ? Verdict::Confirmed : Verdict::NotConfirmed;
   out.push_back(range);
 
   Claim diverge;
   diverge.key = "others-diverge";
-  diverge.paper = "NRIS's path completely diverges from the butterfly, its steady-state error "
-                  "almost 10 m, and so do ZDES's and ZDTS's (Fig. 2)";
+  diverge.paper =
+      "NRIS's path completely diverges from the butterfly, its steady-state error "
+      "almost 10 m, and so do ZDES's and ZDTS's (Fig. 2)";
   std::ostringstream ours;
   ours << "steady state, injected l·Ξ: NRIS " << settled_text(r.run(1, "NRIS")) << ", ZDES "
        << settled_text(r.run(1, "ZDES")) << ", ZDTS " << settled_text(r.run(1, "ZDTS"))
@@ -92,12 +92,12 @@ std::vector<Claim> assess_serial_butterfly(const SerialButterflyResults& r) {
     smallest = std::min(smallest, std::isnan(settled(r.run(1, m))) ? 1e300 : settled(r.run(1, m)));
   diverge.numbers = {{"smallest", smallest}};
   diverge.verdict = smallest > kDiverged ? Verdict::Confirmed : Verdict::NotConfirmed;
-  diverge.why = "with l·Ξ injected the bias is " + number(1e3 * o.dt * o.bias) +
+  diverge.why = "with l·Ξ injected the bias is " + number_text(1e3 * o.dt * o.bias, 3) +
                 " mm per step, and their offsets are l·Ξ·√" + std::to_string(r.rows) +
                 " (NRIS) and l·Ξ·√" + std::to_string(r.rows) +
                 "/a2 (ZDES, ZDTS): millimetres. Raw, they are metres, the seed's size, but an arm "
                 "whose links add up to " +
-                number(r.reach) + " m cannot be 10 m off a path inside its workspace";
+                number_text(r.reach, 3) + " m cannot be 10 m off a path inside its workspace";
   out.push_back(diverge);
   return out;
 }

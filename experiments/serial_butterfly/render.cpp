@@ -13,16 +13,10 @@ namespace {
 
 using report::sci;
 
-std::string number(double v, int digits = 6) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
-
 // An angle as a multiple of π/12 where it is one ("−π/6", "12π", "0"), else its value.
 std::string pi_text(double v) {
   const double k = v / (kPi / 12);
-  if (std::abs(k - std::round(k)) > 1e-9) return number(v, 4);
+  if (std::abs(k - std::round(k)) > 1e-9) return number_text(v, 4);
   long n = std::lround(k), d = 12;
   if (n == 0) return "0";
   for (long g = 12; g > 1; --g)
@@ -36,7 +30,7 @@ std::string pi_text(double v) {
 }
 
 std::string condition_label(const SerialButterflyOptions& o, const ButterflyCondition& c) {
-  return c.biased ? "Ξ = " + number(o.bias) + ", " + c.label : c.label;
+  return c.biased ? "Ξ = " + number_text(o.bias) + ", " + c.label : c.label;
 }
 
 report::Plot path_plot(const std::string& data, int joints, const std::string& title) {
@@ -58,8 +52,8 @@ report::Plot angles_plot(const std::string& data, int joints, const std::string&
   report::Plot p;
   p.title = title;
   for (int j = 0; j < joints; ++j)
-    p.series.push_back({data, "θ_" + std::to_string(j + 1), "2", std::to_string(col.angle(j)), "",
-                        "lines lw 2"});
+    p.series.push_back(
+        {data, "θ_" + std::to_string(j + 1), "2", std::to_string(col.angle(j)), "", "lines lw 2"});
   return p;
 }
 
@@ -81,7 +75,8 @@ report::Plot errors_plot(const std::vector<std::string>& labels, const std::stri
   report::Plot p;
   p.title = title;
   p.log_y = true;
-  for (const std::string& label : labels) p.series.push_back({label, label, "2", "3", "", "lines lw 2"});
+  for (const std::string& label : labels)
+    p.series.push_back({label, label, "2", "3", "", "lines lw 2"});
   return p;
 }
 
@@ -89,9 +84,10 @@ std::vector<report::Figure> figures(const SerialButterflyResults& r) {
   const int n = static_cast<int>(r.home.size());
   std::ostringstream dt;
   dt << r.options.dt;
-  const std::string bias = "Ξ = " + number(r.options.bias);
-  report::Figure fig1 = figure_of(r, 1, "serial-butterfly-fig1.png",
-                                  "Fig. 1: DTNSNS, " + bias + " injected as l·Ξ, l = " + dt.str(), 3, 420);
+  const std::string bias = "Ξ = " + number_text(r.options.bias);
+  report::Figure fig1 =
+      figure_of(r, 1, "serial-butterfly-fig1.png",
+                "Fig. 1: DTNSNS, " + bias + " injected as l·Ξ, l = " + dt.str(), 3, 420);
   fig1.plots = {path_plot("DTNSNS", n, "end-effector path (m)"),
                 angles_plot("DTNSNS", n, "joint angles (rad)"),
                 errors_plot({"DTNSNS"}, "residual error ||ε(t_k)||_2 (m)")};
@@ -123,14 +119,15 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
   std::ostringstream md;
   md << report::generated_banner("serial-butterfly")
      << "# Seed 001 Figs. 1–2, reproduced: the redundant arm tracks the butterfly under Ξ = "
-     << number(o.bias) << "\n\n"
+     << number_text(o.bias) << "\n\n"
      << status_line(claims) << "\n\n"
      << "Problem `serial-butterfly` (docs/robots.md): the " << r.home.size()
-     << "-joint arm of our choice from θ0 = [" << home << "], the end effector tracks the whole "
+     << "-joint arm of our choice from θ0 = [" << home
+     << "], the end effector tracks the whole "
         "butterfly (27), φ ∈ [0, "
-     << pi_text(r.phi_max) << "], at scale " << r.path_scale << " (" << number(r.path.extent.x(), 2)
-     << " × " << number(r.path.extent.y(), 2) << " m) in " << T
-     << " s, starting and ending at rest; l = Δ = " << o.dt << " s, t ∈ [0, " << T << ") ("
+     << pi_text(r.phi_max) << "], at scale " << r.path_scale << " ("
+     << number_text(r.path.extent.x(), 2) << " × " << number_text(r.path.extent.y(), 2) << " m) in "
+     << T << " s, starting and ending at rest; l = Δ = " << o.dt << " s, t ∈ [0, " << T << ") ("
      << r.run(1, "DTNSNS").summary.samples << " samples). Seed 001 gives no gains; we use DTNSN's "
      << "a1 = " << o.a1 << ", a2 = " << o.a2
      << " and, as its Table I writes ZDES and ZDTS with a2 for their gain, η = a2 = " << o.a2
@@ -138,9 +135,11 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
         "every rule of it is the common form of docs/update-rules.md. The bias is injected as "
         "l·Ξ = "
      << o.dt * o.bias << " m per step and row (docs/noise.md); the raw injection (Ξ itself, "
-     << o.bias << " m per step and row) runs as a diagnostic, because seed 001's magnitudes "
+     << o.bias
+     << " m per step and row) runs as a diagnostic, because seed 001's magnitudes "
         "match it. Backend `"
-     << o.backend << "`. Regenerate with `tvsolve reproduce serial-butterfly --out docs/results`.\n\n"
+     << o.backend
+     << "`. Regenerate with `tvsolve reproduce serial-butterfly --out docs/results`.\n\n"
      << "## The paper's claims\n\n"
      << claims_table(claims) << "\n";
   std::vector<std::pair<std::string, const TrackingRun*>> labelled;
@@ -151,7 +150,8 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
      << "## Position error (m): max over t ∈ [0, " << T << ") in bold / over the steady state t ∈ ["
      << o.settled << ", " << T << ")\n\n"
      << "| solution |";
-  for (const ButterflyCondition& c : kButterflyConditions) md << ' ' << condition_label(o, c) << " |";
+  for (const ButterflyCondition& c : kButterflyConditions)
+    md << ' ' << condition_label(o, c) << " |";
   md << "\n|---|---|---|---|\n";
   for (std::size_t m = 0; m < o.methods.size(); ++m) {
     md << "| " << o.methods[m].label << " |";
@@ -162,28 +162,32 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
   }
   const double kick = o.dt * o.bias * root, raw_kick = o.bias * root;
   double largest_raw = 0.0;  // the largest steady-state error of NRIS, ZDES, ZDTS raw
-  for (const char* m : {"NRIS", "ZDES", "ZDTS"}) largest_raw = worst({largest_raw, settled(r.run(2, m))});
+  for (const char* m : {"NRIS", "ZDES", "ZDTS"})
+    largest_raw = worst({largest_raw, settled(r.run(2, m))});
   md << std::setprecision(3) << "\n## Why\n\n"
      << "- **The injected bias** l·Ξ = " << o.dt * o.bias << " m per row is " << sci(kick)
      << " m in norm. NRIS passes it through (offset " << sci(kick) << " predicted, "
      << settled_text(1, "NRIS")
-     << "easured, which adds NRIS's one-sample lag); ZDES and ZDTS keep l·Ξ·√" << r.rows << "/a2 = "
-     << sci(kick / o.a2) << " (measured " << settled_text(1, "ZDES") << ", " << settled_text(1, "ZDTS")
+     << "easured, which adds NRIS's one-sample lag); ZDES and ZDTS keep l·Ξ·√" << r.rows
+     << "/a2 = " << sci(kick / o.a2) << " (measured " << settled_text(1, "ZDES") << ", "
+     << settled_text(1, "ZDTS")
      << "). DTNSNS's accumulator cancels a constant exactly after a transient that starts at the "
         "kick itself (max "
      << error_text(r.run(1, "DTNSNS"), 0, T) << "), leaving its noise-free error ("
      << settled_text(0, "DTNSNS") << " with no noise).\n"
      << "- **Raw injection** makes the kick Ξ·√" << r.rows << " = " << sci(raw_kick)
-     << " m per step: NRIS's offset would be that, ZDES's and ZDTS's Ξ·√" << r.rows << "/a2 = "
-     << sci(raw_kick / o.a2) << " m — the seed's \"almost 10 meters\". On an arm whose links add "
+     << " m per step: NRIS's offset would be that, ZDES's and ZDTS's Ξ·√" << r.rows
+     << "/a2 = " << sci(raw_kick / o.a2)
+     << " m — the seed's \"almost 10 meters\". On an arm whose links add "
         "up to "
      << r.reach << " m the error "
      << (largest_raw < raw_kick / o.a2 ? "cannot grow so far" : "grows as far")
      << ": every step throws the arm by metres, out of the region where J(θ) predicts the step, "
         "and the errors we measure ("
-     << settled_text(2, "NRIS") << ", " << settled_text(2, "ZDES") << ", " << settled_text(2, "ZDTS")
+     << settled_text(2, "NRIS") << ", " << settled_text(2, "ZDES") << ", "
+     << settled_text(2, "ZDTS")
      << ") are the size of the arm. DTNSNS, raw: " << settled_text(2, "DTNSNS")
-     << ": its first step alone is the " << number(raw_kick, 2)
+     << ": its first step alone is the " << number_text(raw_kick, 2)
      << " m kick, which throws the arm as far, and the accumulator's cancellation, exact for the "
         "linearized error, never gets the chance.\n"
      << "- **Zero noise**: the residual the seed calls \"as low as 10⁻⁶\" is, for the rules as "
@@ -210,7 +214,7 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
               << o.methods[m].label << "  max error " << error_text(run, 0, T) << "  steady state "
               << error_text(run, o.settled, T) << "\n";
     }
-  for (const Claim& c : claims) console << to_string(c.verdict) << ": " << c.paper << "\n";
+  console << verdict_lines(claims);
   rep.csv = csv.str();
   rep.console = console.str();
   rep.figures = figures(r);

@@ -13,21 +13,15 @@ namespace {
 
 using report::sci;
 
-constexpr double kOnPath = 0.01;       // "is the desired path": within 1 % of the path's width
-constexpr double kFailed = 0.1;        // "fails the task": off by a tenth of the path's width
-constexpr double kOrderBand = 10.0;    // an error "is" 10^p within a factor of ten
-constexpr double kHundredfold = 100.0; // the seed's "at least 10² times less"
-constexpr double kBelow = 0.1;         // the seed's "below 0.1"
+constexpr double kOnPath = 0.01;        // "is the desired path": within 1 % of the path's width
+constexpr double kFailed = 0.1;         // "fails the task": off by a tenth of the path's width
+constexpr double kOrderBand = 10.0;     // an error "is" 10^p within a factor of ten
+constexpr double kHundredfold = 100.0;  // the seed's "at least 10² times less"
+constexpr double kBelow = 0.1;          // the seed's "below 0.1"
 
 std::string gap_text(double l) {
   std::ostringstream s;
   s << "l = " << l;
-  return s.str();
-}
-
-std::string number(double v, int digits = 3) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
   return s.str();
 }
 
@@ -50,28 +44,32 @@ std::vector<Claim> assess_stewart(const StewartResults& r) {
   const TrackingRun& nri_raw = r.run("bias", 0, 1, "NRIP");
   Claim on_path;
   on_path.key = "dtnsnp-bias";
-  on_path.paper = bias.figure + ": under Ξ = " + number(bias.offset) + " (" + gap_text(bias.gaps[0]) +
-                  ") DTNSNP's trajectory is the desired path";
+  on_path.paper = bias.figure + ": under Ξ = " + number_text(bias.offset, 3) + " (" +
+                  gap_text(bias.gaps[0]) + ") DTNSNP's trajectory is the desired path";
   on_path.ours = "steady state " + settled_text(dtnsn) + " (raw injection " +
                  settled_text(r.run("bias", 0, 1, "DTNSNP")) + ") on a path " +
                  sci(r.path_width, 2) + " m wide";
   on_path.numbers = {{"steady", settled(dtnsn)}};
-  on_path.verdict = settled(dtnsn) < kOnPath * r.path_width ? Verdict::Confirmed : Verdict::NotConfirmed;
+  on_path.verdict =
+      settled(dtnsn) < kOnPath * r.path_width ? Verdict::Confirmed : Verdict::NotConfirmed;
   out.push_back(on_path);
 
   Claim fails;
   fails.key = "nrip-bias";
-  fails.paper = bias.figure + ": NRIP fails to complete the task under Ξ = " + number(bias.offset);
-  fails.ours = "steady state " + settled_text(nri) + " (raw injection " + settled_text(nri_raw) + ")";
+  fails.paper =
+      bias.figure + ": NRIP fails to complete the task under Ξ = " + number_text(bias.offset, 3);
+  fails.ours =
+      "steady state " + settled_text(nri) + " (raw injection " + settled_text(nri_raw) + ")";
   fails.numbers = {{"steady", settled(nri)}};
   const double fail = kFailed * r.path_width;
   fails.verdict = !(settled(nri) < fail) ? Verdict::Confirmed : Verdict::NotConfirmed;
   const bool raw_fails = !(settled(nri_raw) < fail);
-  fails.why = "injected as l·Ξ the bias is " + number(1e3 * bias.gaps[0] * bias.offset) +
+  fails.why = "injected as l·Ξ the bias is " + number_text(1e3 * bias.gaps[0] * bias.offset, 3) +
               " mm per step and NRIP's offset l·Ξ·" + sqrt_m + " = " +
-              sci(bias.gaps[0] * bias.offset * root, 2) + " m: it tracks, a little off. Raw, its "
-              "offset is Ξ·" + sqrt_m + (raw_fails ? " and it fails, as the seed shows"
-                                                   : ", and even so it tracks");
+              sci(bias.gaps[0] * bias.offset * root, 2) +
+              " m: it tracks, a little off. Raw, its "
+              "offset is Ξ·" +
+              sqrt_m + (raw_fails ? " and it fails, as the seed shows" : ", and even so it tracks");
   out.push_back(fails);
 
   std::ostringstream ours, ratios;
@@ -83,7 +81,8 @@ std::vector<Claim> assess_stewart(const StewartResults& r) {
     ours << (g ? "; " : "") << gap_text(linear.gaps[g]) << ": " << settled_text(mine);
     const double expected = 10.0 * linear.gaps[g];  // the seed's 10⁻¹, 10⁻², 10⁻³
     expected_text += (g ? ", " : "") + power_text(expected);
-    order_l = order_l && settled(mine) > expected / kOrderBand && settled(mine) < kOrderBand * expected;
+    order_l =
+        order_l && settled(mine) > expected / kOrderBand && settled(mine) < kOrderBand * expected;
     if (mine.summary.status != RunStatus::Completed) continue;
     ++survived;
     ratios << (survived > 1 ? "; " : "") << gap_text(linear.gaps[g]) << ":";
@@ -95,18 +94,20 @@ std::vector<Claim> assess_stewart(const StewartResults& r) {
     }
   }
   std::string gaps_text;
-  for (std::size_t g = 0; g < linear.gaps.size(); ++g) gaps_text += (g ? ", " : "") + number(linear.gaps[g]);
+  for (std::size_t g = 0; g < linear.gaps.size(); ++g)
+    gaps_text += (g ? ", " : "") + number_text(linear.gaps[g], 3);
   Claim orders;
   orders.key = "dtnsnp-linear-order";
-  orders.paper = linear.figure + ": under Ξ = t + " + number(linear.offset) +
+  orders.paper = linear.figure + ": under Ξ = t + " + number_text(linear.offset, 3) +
                  ", DTNSNP's steady-state errors are " + expected_text + " at l = " + gaps_text;
   orders.ours = ours.str() + " (injected l·Ξ)";
   orders.numbers = {{"survived", static_cast<double>(survived)}};
   orders.verdict = order_l ? Verdict::Confirmed : Verdict::NotConfirmed;
-  orders.why = "the seed's values are its Theorem 2 offset p·l/a2, which is the raw injection's (Ξ "
-               "unscaled, see the diagnostic table); injected as l·Ξ the ramp leaves p·l²·" + sqrt_m +
-               "/a2 and the constant " + number(linear.offset) + " a start-up kick of l·" +
-               number(linear.offset) + "·" + sqrt_m;
+  orders.why =
+      "the seed's values are its Theorem 2 offset p·l/a2, which is the raw injection's (Ξ "
+      "unscaled, see the diagnostic table); injected as l·Ξ the ramp leaves p·l²·" +
+      sqrt_m + "/a2 and the constant " + number_text(linear.offset, 3) + " a start-up kick of l·" +
+      number_text(linear.offset, 3) + "·" + sqrt_m;
   out.push_back(orders);
 
   const bool everywhere = survived == static_cast<int>(linear.gaps.size());
@@ -135,21 +136,26 @@ std::vector<Claim> assess_stewart(const StewartResults& r) {
     }
     ours << (g ? "; " : "") << gap_text(random.gaps[g]) << ": DTNSNP " << settled_text(mine)
          << ", NRIP " << settled_text(r.run("random", g, 0, "NRIP"));
-    kicks += (g == 0 ? "" : g + 1 == random.gaps.size() ? " and " : ", ") +
-             number(random.gaps[g] * random.offset);
+    kicks += (g == 0                        ? ""
+              : g + 1 == random.gaps.size() ? " and "
+                                            : ", ") +
+             number_text(random.gaps[g] * random.offset, 3);
   }
   Claim bounded;
   bounded.key = "dtnsnp-random";
-  bounded.paper = random.figure + ": under Ξ ∈ [499.7, 500.3] DTNSNP keeps the steady-state error "
-                  "below " + number(kBelow) + " while NRIP collapses to 10³";
+  bounded.paper = random.figure +
+                  ": under Ξ ∈ [499.7, 500.3] DTNSNP keeps the steady-state error "
+                  "below " +
+                  number_text(kBelow, 3) + " while NRIP collapses to 10³";
   bounded.ours = ours.str() + " (injected l·Ξ)";
   bounded.numbers = {{"survived", static_cast<double>(survived)}};
   bounded.verdict = below && survived ? Verdict::Partly : Verdict::NotConfirmed;
-  bounded.why = "NRIP's 10³ is Ξ·" + sqrt_m + " = " + number(random.offset * root) +
-                ", the raw injection; under l·Ξ a bias of " + number(random.offset) + " is " + kicks +
-                " m per step and row on legs of " + sci(r.leg, 2) +
+  bounded.why = "NRIP's 10³ is Ξ·" + sqrt_m + " = " + number_text(random.offset * root, 3) +
+                ", the raw injection; under l·Ξ a bias of " + number_text(random.offset, 3) +
+                " is " + kicks + " m per step and row on legs of " + sci(r.leg, 2) +
                 " m, which decides whether the iteration survives its first steps; where DTNSNP "
-                "survives it stays below " + number(kBelow);
+                "survives it stays below " +
+                number_text(kBelow, 3);
   out.push_back(bounded);
   return out;
 }

@@ -36,8 +36,8 @@ StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& o) 
   Config settings;
   settings.set("timing", "linear");  // seed 001's v = 0.6 t
   settings.set("T", o.duration);
-  const auto problem = plugins.problem("stewart-cylinder", settings,
-                                       plugins.backend(o.backend, o.backend_settings));
+  const auto problem =
+      plugins.problem("stewart-cylinder", settings, plugins.backend(o.backend, o.backend_settings));
   const auto& platform = dynamic_cast<const StewartTrackingProblem&>(*problem);
   const auto& path = dynamic_cast<const CurvePath&>(platform.path());
   StewartResults r;

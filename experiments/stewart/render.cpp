@@ -17,13 +17,7 @@ using report::sci;
 
 constexpr double kMatch = 2.0;  // the seed's values "match" an offset within a factor of two
 
-std::string number(double v, int digits = 6) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
-
-std::string gap_text(double l) { return "l = " + number(l); }
+std::string gap_text(double l) { return "l = " + number_text(l); }
 
 // The injected term per row of experiment `e` at gap `l`.
 double kick(const StewartExperiment& e, double l, int injection) {
@@ -34,7 +28,8 @@ int raw_completed(const StewartResults& r) {
   int n = 0;
   for (const auto& by_gap : r.runs)
     for (const auto& by_injection : by_gap)
-      for (const TrackingRun& run : by_injection[1]) n += run.summary.status == RunStatus::Completed;
+      for (const TrackingRun& run : by_injection[1])
+        n += run.summary.status == RunStatus::Completed;
   return n;
 }
 
@@ -81,7 +76,8 @@ std::string table(const StewartResults& r, int injection) {
          << " m |";
       for (const TrackingRun& run : r.runs[e][g][injection]) {
         md << " **" << error_text(run, o.settled, o.duration) << "**";
-        if (run.summary.status == RunStatus::Completed) md << " / " << error_text(run, 0, o.duration);
+        if (run.summary.status == RunStatus::Completed)
+          md << " / " << error_text(run, 0, o.duration);
         md << " |";
       }
       md << "\n";
@@ -96,7 +92,8 @@ std::string stop_statuses(const StewartResults& r) {
     for (const auto& by_injection : by_gap)
       for (const auto& by_method : by_injection)
         for (const TrackingRun& run : by_method)
-          if (run.summary.status != RunStatus::Completed) words.insert(to_string(run.summary.status));
+          if (run.summary.status != RunStatus::Completed)
+            words.insert(to_string(run.summary.status));
   return list_text(std::vector<std::string>(words.begin(), words.end()));
 }
 
@@ -148,7 +145,7 @@ std::vector<report::Figure> figures(const StewartResults& r) {
         }
       }
       p.ylabel = "position error (m)";
-      p.title = gap_text(ex.gaps[g]) + (p.series.empty()   ? ": all four stop at once"
+      p.title = gap_text(ex.gaps[g]) + (p.series.empty()  ? ": all four stop at once"
                                         : stopped.empty() ? ""
                                                           : "; stopped: " + stopped);
       f.plots.push_back(p);
@@ -173,9 +170,11 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
   double raw_lo = 1e300, raw_hi = 0.0;
   for (std::size_t e = 0; e < o.experiments.size(); ++e) {
     const StewartExperiment& ex = o.experiments[e];
-    noises += (e == 0 ? "" : e + 1 == o.experiments.size() ? " and " : ", ") +
-              (ex.slope != 0 ? (ex.slope == 1 ? "t + " : number(ex.slope) + "t + ") : "") +
-              number(ex.offset);
+    noises += (e == 0                          ? ""
+               : e + 1 == o.experiments.size() ? " and "
+                                               : ", ") +
+              (ex.slope != 0 ? (ex.slope == 1 ? "t + " : number_text(ex.slope) + "t + ") : "") +
+              number_text(ex.offset);
     scaled_kicks << (e == 0 ? "" : e + 1 == o.experiments.size() ? " and " : ", ");
     for (std::size_t g = 0; g < ex.gaps.size(); ++g)
       scaled_kicks << (g ? ", " : "") << kick(ex, ex.gaps[g], 0);
@@ -183,7 +182,8 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
     raw_hi = std::max(raw_hi, ex.offset);
   }
   std::string all_gaps;
-  for (std::size_t g = 0; g < linear.gaps.size(); ++g) all_gaps += (g ? ", " : "") + number(linear.gaps[g]);
+  for (std::size_t g = 0; g < linear.gaps.size(); ++g)
+    all_gaps += (g ? ", " : "") + number_text(linear.gaps[g]);
 
   std::ostringstream md;
   md << report::generated_banner("stewart")
@@ -191,13 +191,14 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
      << status_line(claims) << "\n\n"
      << "Problem `stewart-cylinder` with `timing=linear` (docs/robots.md): the symmetric platform "
         "(anchors on "
-     << (r.base_radius == r.platform_radius ? number(r.base_radius) + " m circles"
-                                            : number(r.base_radius) + " and " +
-                                                  number(r.platform_radius) + " m circles")
-     << ", home height " << number(r.home_height) << " m, legs " << sci(r.leg, 3)
-     << " m at home) tracks seed 001's path (28) with v = " << number(r.rate) << " t for "
+     << (r.base_radius == r.platform_radius
+             ? number_text(r.base_radius) + " m circles"
+             : number_text(r.base_radius) + " and " + number_text(r.platform_radius) + " m circles")
+     << ", home height " << number_text(r.home_height) << " m, legs " << sci(r.leg, 3)
+     << " m at home) tracks seed 001's path (28) with v = " << number_text(r.rate) << " t for "
      << o.duration << " s, drawn at scale " << r.path_scale << " of its printed size ("
-     << sci(r.path_width, 2) << " m wide), orientation held at home so that J⁺ = L(b, E), "
+     << sci(r.path_width, 2)
+     << " m wide), orientation held at home so that J⁺ = L(b, E), "
         "seed 001's matrix. Unknown: the "
      << r.legs << " leg lengths b; position level, as seed 001 (10) and its Table I write it. "
      << "DTNSN's a1 = " << o.a1 << ", a2 = " << o.a2 << "; ZDEP's and ZDTP's gain a2 = " << o.a2
@@ -228,7 +229,8 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
     const double raw = linear.slope * l * root / o.a2;
     scaled_offsets << (g ? ", " : "") << sci(linear.slope * l * l * root / o.a2);
     raw_offsets << (g ? ", " : "") << sci(raw);
-    measured << (g ? ", " : "") << error_text(r.run("linear", g, 0, "DTNSNP"), o.settled, o.duration);
+    measured << (g ? ", " : "")
+             << error_text(r.run("linear", g, 0, "DTNSNP"), o.settled, o.duration);
     paper << (g ? ", " : "") << power_text(10.0 * l);
     const double ratio = raw / (10.0 * l);
     match = match && ratio < kMatch && ratio > 1 / kMatch;
@@ -239,7 +241,8 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
      << "- **Linear noise, l·Ξ.** The ramp's step-to-step difference is p·l² per row, which "
         "DTNSN leaves as p·l²·√"
      << r.rows << "/a2 = " << scaled_offsets.str() << " m at the three l, once the kick of the "
-     << "constant " << number(linear.offset) << " has been survived (measured: " << measured.str()
+     << "constant " << number_text(linear.offset)
+     << " has been survived (measured: " << measured.str()
      << "). Seed 001's Theorem 2 gives p·l/a2 — the raw injection's offset, " << raw_offsets.str()
      << " m in norm — and its " << paper.str() << " "
      << (match ? "match that: seed 001's numbers are consistent with Ξ added unscaled."
@@ -249,13 +252,12 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
      << "- **Raw injection on this platform** puts " << raw_lo << " to " << raw_hi
      << " m per step into each row of the bracket, " << significant(raw_lo / r.leg) << " to "
      << significant(raw_hi / r.leg) << " times a leg: "
-     << (completed == 0 ? "whatever the rule, the first step asks for legs no pose can take; "
-                        : "")
+     << (completed == 0 ? "whatever the rule, the first step asks for legs no pose can take; " : "")
      << completed << " of the raw runs complete (diagnostic table).\n"
      << "- **The size.** Every offset above is in metres and does not shrink with the platform: "
         "an offset of the same size is a larger failure on our "
      << significant(r.path_width, 1) << " m path than on the seed's " << significant(seed_width, 1)
-     << " m one. At the seed's full size (`scale=1`) the path is " << number(1 / r.path_scale)
+     << " m one. At the seed's full size (`scale=1`) the path is " << number_text(1 / r.path_scale)
      << " times wider; the noise is unchanged.\n\n"
      << "## Figures\n\n![Fig. 3](stewart-fig3.png)\n\n![Fig. 4](stewart-fig4.png)\n\n"
      << "![Fig. 5](stewart-fig5.png)\n";
@@ -278,7 +280,7 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
                   << o.methods[m].label << "  steady state "
                   << error_text(run, o.settled, o.duration) << "\n";
         }
-  for (const Claim& c : claims) console << to_string(c.verdict) << ": " << c.paper << "\n";
+  console << verdict_lines(claims);
   rep.csv = csv.str();
   rep.console = console.str();
   rep.figures = figures(r);

@@ -2,6 +2,8 @@
 // random noise, every seed), each run owning its stepper.
 #include "tvsolve/experiments/study.hpp"
 
+#include "tvsolve/experiments/claims.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -9,12 +11,6 @@
 
 namespace tvsolve::experiments {
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // The case of one stepper: the gains its schema declares, the backend, horizon, window, noise.
 StudyCase study_case(const Plugins& plugins, const StudyOptions& o, const std::string& stepper) {
@@ -43,7 +39,8 @@ std::string label(const Plugins& plugins, const StudyCase& c) {
   std::string gains;
   for (const Setting& s : plugins.steppers.schema(c.stepper).settings())
     if (c.gains.has(s.key))
-      gains += (gains.empty() ? "" : ", ") + s.key + " = " + number(c.gains.get_double(s.key, 0));
+      gains +=
+          (gains.empty() ? "" : ", ") + s.key + " = " + number_text(c.gains.get_double(s.key, 0));
   return gains.empty() ? c.stepper : c.stepper + " (" + gains + ")";
 }
 
@@ -82,7 +79,7 @@ StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions
     throw std::invalid_argument("count = " + std::to_string(o.count) +
                                 ": an order needs at least 5 values of dt");
   if (!(o.ratio > 0 && o.ratio < 1))
-    throw std::invalid_argument("ratio = " + number(o.ratio) +
+    throw std::invalid_argument("ratio = " + number_text(o.ratio) +
                                 " must be in (0, 1): the ladder goes down from dt_max");
   const auto dts = geometric_ladder(o.dt_max, o.ratio, o.count);
   std::unique_ptr<Problem> problem;
@@ -108,11 +105,13 @@ StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions
 }
 
 StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions& o) {
-  if (o.count < 2) throw std::invalid_argument("count = " + std::to_string(o.count) + " must be at least 2");
+  if (o.count < 2)
+    throw std::invalid_argument("count = " + std::to_string(o.count) + " must be at least 2");
   if (!(o.ratio > 1))
-    throw std::invalid_argument("ratio = " + number(o.ratio) +
+    throw std::invalid_argument("ratio = " + number_text(o.ratio) +
                                 " must be > 1: the ladder goes up from magnitude_min");
-  if (o.seeds < 1) throw std::invalid_argument("seeds = " + std::to_string(o.seeds) + " must be at least 1");
+  if (o.seeds < 1)
+    throw std::invalid_argument("seeds = " + std::to_string(o.seeds) + " must be at least 1");
   instantiate_noise(o.noise_template, 1.0);  // refuses a template without {} before any run
   const auto magnitudes = geometric_ladder(o.magnitude_min, o.ratio, o.count);
   std::unique_ptr<Problem> problem;

@@ -50,8 +50,10 @@ Words order_words(const StudyResults& r) {
   w.key_position = "bottom right";
   w.parameter_key = "dt";
   w.slope_meaning =
-      "The slope is the measured order p of MSSRE = O(Δ^p); the residual is the RMS distance of the "
-      "points from the fitted line, in decades. Slopes between neighbours that drift show where the "
+      "The slope is the measured order p of MSSRE = O(Δ^p); the residual is the RMS distance of "
+      "the "
+      "points from the fitted line, in decades. Slopes between neighbours that drift show where "
+      "the "
       "power law stops: at large Δ a transient not yet over or a Δ not yet small against the time "
       "scale of x*(t) (near a singular P(t)), at small Δ round-off.";
   std::ostringstream ladder, window;
@@ -95,7 +97,8 @@ Words noise_words(const StudyResults& r) {
 report::Figure figure(const StudyResults& r, const std::vector<SlopeFinding>& slopes,
                       const Words& w, const report::DataTable& data) {
   // Colour-blind-safe and distinct on white (Dark2).
-  const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d"};
+  const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
+                           "#66a61e", "#e6ab02", "#a6761d"};
   report::Figure f;
   f.file = r.stem() + ".png";
   f.title = without_braces(w.title);
@@ -169,7 +172,8 @@ report::Report render_study(const StudyResults& r, const std::vector<SlopeFindin
   for (const auto& line : w.settings) md << "- " << line << "\n";
   if (!r.common().command.empty()) md << "- Regenerate: `" << r.common().command << "`\n";
   md << "- The closed forms these numbers are compared with, and the discussion: docs/theory.md\n\n"
-     << "## MSSRE" << (w.seeds > 1 ? ", the worst of " + std::to_string(w.seeds) + " seeds (mean)" : "")
+     << "## MSSRE"
+     << (w.seeds > 1 ? ", the worst of " + std::to_string(w.seeds) + " seeds (mean)" : "")
      << "\n\n| " << w.parameter << " |";
   for (const auto& s : r.series) md << ' ' << s.label << " |";
   md << "\n|---|";

@@ -7,8 +7,8 @@
 namespace tvsolve {
 
 std::vector<double> geometric_ladder(double first, double ratio, int count) {
-  if (!(std::isfinite(first) && first > 0) || !(std::isfinite(ratio) && ratio > 0) || ratio == 1.0 ||
-      count < 2) {
+  if (!(std::isfinite(first) && first > 0) || !(std::isfinite(ratio) && ratio > 0) ||
+      ratio == 1.0 || count < 2) {
     std::ostringstream text;
     text << "geometric ladder: need first > 0, ratio > 0, ratio != 1 and count >= 2, got first = "
          << first << ", ratio = " << ratio << ", count = " << count;
@@ -58,10 +58,12 @@ Summary run_steady_state(const Plugins& plugins, const Problem& problem, const S
   const auto disturbance = plugins.disturbance_sum(study.noise, study.seed);
   SimulateOptions options = study.options;
   options.keep_trace = false;
-  return simulate(problem, *stepper, *disturbance, problem.default_initial_state(), options).summary;
+  return simulate(problem, *stepper, *disturbance, problem.default_initial_state(), options)
+      .summary;
 }
 
-std::vector<StudyPoint> sweep_sampling_period(const Plugins& plugins, const Problem& problem, const StudyCase& study,
+std::vector<StudyPoint> sweep_sampling_period(const Plugins& plugins, const Problem& problem,
+                                              const StudyCase& study,
                                               const std::vector<double>& dts) {
   StudyCase c = study;
   c.options.window = study.options.effective_window();
@@ -83,12 +85,14 @@ std::string instantiate_noise(const std::string& noise_template, double magnitud
   value.precision(17);
   value << magnitude;
   std::string out = noise_template;
-  for (auto at = out.find(hole); at != std::string::npos; at = out.find(hole, at + value.str().size()))
+  for (auto at = out.find(hole); at != std::string::npos;
+       at = out.find(hole, at + value.str().size()))
     out.replace(at, hole.size(), value.str());
   return out;
 }
 
-std::vector<StudyPoint> sweep_noise_magnitude(const Plugins& plugins, const Problem& problem, const StudyCase& study,
+std::vector<StudyPoint> sweep_noise_magnitude(const Plugins& plugins, const Problem& problem,
+                                              const StudyCase& study,
                                               const std::string& noise_template,
                                               const std::vector<double>& magnitudes) {
   std::vector<StudyPoint> out;

@@ -3,8 +3,8 @@
 // size; render.cpp's explanation, item 1) with the tolerances named below.
 #include "tvsolve/experiments/table1.hpp"
 
-#include "tvsolve/report/files.hpp"
 #include "tolerances.hpp"
+#include "tvsolve/report/files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,6 @@ namespace {
 
 using report::sci;
 using namespace table1;
-
 
 const char* const kRules[] = {"MNI", "ZNN", "NRI"};
 
@@ -49,24 +48,17 @@ struct Reader {
   }
 };
 
-std::string number(double v, int digits = 3) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
 Claim order_claim(const Reader& in, const std::string& key, const char* noise,
                   const std::string& paper_text, double expected_order) {
   const double p = in.order("MNI", noise);
   Claim c;
   c.key = key;
   c.paper = paper_text;
-  c.ours = "MNI " + in.pair("MNI", noise) + " at " + in.steps() + ": order " + number(p) +
-           " (the paper's values: " + number(in.paper_order("MNI", noise)) + ")";
-  c.numbers = {{"order", p}, {"coarse", in.ours(0, "MNI", noise)}, {"fine", in.ours(1, "MNI", noise)}};
-  c.verdict = std::abs(p - expected_order) <= kOrder ? Verdict::Confirmed
-                                                              : Verdict::NotConfirmed;
+  c.ours = "MNI " + in.pair("MNI", noise) + " at " + in.steps() + ": order " + number_text(p, 3) +
+           " (the paper's values: " + number_text(in.paper_order("MNI", noise), 3) + ")";
+  c.numbers = {
+      {"order", p}, {"coarse", in.ours(0, "MNI", noise)}, {"fine", in.ours(1, "MNI", noise)}};
+  c.verdict = std::abs(p - expected_order) <= kOrder ? Verdict::Confirmed : Verdict::NotConfirmed;
   return c;
 }
 
@@ -86,15 +78,16 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
               in.paper_pair("NRI", "zero") + " at " + in.steps();
     bool worst = true;
     for (std::size_t d = 0; d < 2; ++d)
-      worst = worst && in.ours(d, "NRI", "zero") > std::max(in.ours(d, "MNI", "zero"),
-                                                              in.ours(d, "ZNN", "zero"));
+      worst = worst && in.ours(d, "NRI", "zero") >
+                           std::max(in.ours(d, "MNI", "zero"), in.ours(d, "ZNN", "zero"));
     c.ours = "NRI " + in.pair("NRI", "zero") + ", MNI " + in.pair("MNI", "zero") + ", ZNN " +
              in.pair("ZNN", "zero") + window.str();
-    c.numbers = {{"nri_coarse", in.ours(0, "NRI", "zero")}, {"nri_fine", in.ours(1, "NRI", "zero")},
+    c.numbers = {{"nri_coarse", in.ours(0, "NRI", "zero")},
+                 {"nri_fine", in.ours(1, "NRI", "zero")},
                  {"nri_order", in.order("NRI", "zero")}};
     c.verdict = worst ? Verdict::Confirmed : Verdict::NotConfirmed;
     c.why = "NRI solves for the previous sample's target: its error is O(Δ) (order " +
-            number(in.order("NRI", "zero")) + "), the others' O(Δ²)";
+            number_text(in.order("NRI", "zero"), 3) + "), the others' O(Δ²)";
     out.push_back(c);
   }
   {  // Zero noise: ZNN the most accurate.
@@ -103,24 +96,25 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     c.paper = "Zero noise: ZNN's MSSRE is the smallest of the three";
     bool best = true;
     for (std::size_t d = 0; d < 2; ++d)
-      best = best && in.ours(d, "ZNN", "zero") < std::min(in.ours(d, "MNI", "zero"),
-                                                           in.ours(d, "NRI", "zero"));
+      best = best && in.ours(d, "ZNN", "zero") <
+                         std::min(in.ours(d, "MNI", "zero"), in.ours(d, "NRI", "zero"));
     c.ours = "ZNN " + in.pair("ZNN", "zero") + " against MNI " + in.pair("MNI", "zero") +
              window.str() + "; the paper's ZNN: " + in.paper_pair("ZNN", "zero");
-    c.numbers = {{"znn_coarse", in.ours(0, "ZNN", "zero")}, {"znn_fine", in.ours(1, "ZNN", "zero")}};
+    c.numbers = {{"znn_coarse", in.ours(0, "ZNN", "zero")},
+                 {"znn_fine", in.ours(1, "ZNN", "zero")}};
     c.verdict = best ? Verdict::Confirmed : Verdict::NotConfirmed;
-    c.why = best ? "ZNN's f_t term feeds the motion of x*(t) forward; at Δ = " +
-                       number(in.coarse()) + " " +
-                       comparison_text(in.ours(0, "ZNN", "zero"), in.paper(0, "ZNN", "zero"),
-                                       kAgree) +
-                       " (item 3 below)"
-                 : "another rule is more accurate";
+    c.why =
+        best ? "ZNN's f_t term feeds the motion of x*(t) forward; at Δ = " +
+                   number_text(in.coarse(), 3) + " " +
+                   comparison_text(in.ours(0, "ZNN", "zero"), in.paper(0, "ZNN", "zero"), kAgree) +
+                   " (item 3 below)"
+             : "another rule is more accurate";
     out.push_back(c);
   }
   out.push_back(order_claim(in, "mni-order-zero-noise", "zero",
                             "Zero noise: MNI's MSSRE falls from " + in.paper_pair("MNI", "zero") +
-                                " as Δ goes from " + number(in.coarse()) + " to " +
-                                number(in.fine()) + ", O(Δ²) (Theorem 2)",
+                                " as Δ goes from " + number_text(in.coarse(), 3) + " to " +
+                                number_text(in.fine(), 3) + ", O(Δ²) (Theorem 2)",
                             2.0));
   {  // ACTPU.
     Claim c;
@@ -136,7 +130,7 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     const double nri = r.cell(0, "NRI", "zero").summary.actpu;
     std::ostringstream ours;
     ours << "zero noise, Δ = " << in.coarse() << ": " << sci(lo, 2) << " to " << sci(hi, 2)
-         << " s per update; the fastest other rule over NRI: " << number(others / nri, 2);
+         << " s per update; the fastest other rule over NRI: " << number_text(others / nri, 2);
     c.ours = ours.str();
     c.numbers = {{"spread", hi / lo}, {"others_over_nri", others / nri}};
     if (hi / lo >= 10.0)
@@ -153,8 +147,9 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
   {  // Constant noise: MNI to 10⁻³, ZNN and NRI to 10⁰.
     Claim c;
     c.key = "constant-noise";
-    c.paper = "Constant noise (Fig. 4): MNI converges to 10⁻³ at Δ = " + number(in.coarse()) +
-              " while ZNN and NRI drop to 10⁰";
+    c.paper =
+        "Constant noise (Fig. 4): MNI converges to 10⁻³ at Δ = " + number_text(in.coarse(), 3) +
+        " while ZNN and NRI drop to 10⁰";
     const double mni = in.ours(0, "MNI", "constant"), znn = in.ours(0, "ZNN", "constant"),
                  nri = in.ours(0, "NRI", "constant");
     c.ours = "MNI " + sci(mni) + ", ZNN " + sci(znn) + ", NRI " + sci(nri) + window.str();
@@ -174,10 +169,10 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     c.why = c.verdict == Verdict::Confirmed
                 ? ""
                 : "the implemented rule leaves λΔ²√m/ϑ (docs/noise.md), O(Δ²); at Δ = " +
-                      number(in.coarse()) + " ours and the paper's " +
+                      number_text(in.coarse(), 3) + " ours and the paper's " +
                       comparison_text(in.ours(0, "MNI", "linear"), in.paper(0, "MNI", "linear"),
                                       kAgree) +
-                      ", at Δ = " + number(in.fine()) + " " +
+                      ", at Δ = " + number_text(in.fine(), 3) + " " +
                       comparison_text(in.ours(1, "MNI", "linear"), in.paper(1, "MNI", "linear"),
                                       kAgree);
     out.push_back(c);
@@ -200,9 +195,11 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
       stopped = stopped && cell.summary.status != RunStatus::Completed;
       grows = grows && growth > 0.5 * (1 + expected);
       c.numbers[std::string(rule == std::string("NRI") ? "nri" : "znn") + "_growth"] = growth;
-      ours << (rule == std::string("NRI") ? " " : ", ") << number(growth) << " (" << rule << ")";
+      ours << (rule == std::string("NRI") ? " " : ", ") << number_text(growth, 3) << " (" << rule
+           << ")";
     }
-    ours << " at Δ = " << in.coarse() << "; the offset Δ·λ(t + 1)·√m predicts " << number(expected);
+    ours << " at Δ = " << in.coarse() << "; the offset Δ·λ(t + 1)·√m predicts "
+         << number_text(expected, 3);
     c.ours = ours.str();
     c.verdict = stopped ? Verdict::Confirmed : grows ? Verdict::Partly : Verdict::NotConfirmed;
     c.why = c.verdict == Verdict::Partly
@@ -220,8 +217,8 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     for (std::size_t d = 0; d < 2; ++d) {
       const double mni = in.ours(d, "MNI", "random");
       agree = agree && agrees(mni, in.paper(d, "MNI", "random"), kRandomSize);
-      smaller = smaller && kMuchSmaller * mni < std::min(in.ours(d, "NRI", "random"),
-                                                         in.ours(d, "ZNN", "random"));
+      smaller = smaller && kMuchSmaller * mni <
+                               std::min(in.ours(d, "NRI", "random"), in.ours(d, "ZNN", "random"));
       const int expected = -static_cast<int>(d);  // 10⁰ at the coarse Δ, 10⁻¹ at the fine
       nri_decades = nri_decades && decade(in.ours(d, "NRI", "random")) == expected;
       znn_decades = znn_decades && decade(in.ours(d, "ZNN", "random")) == expected;
@@ -231,13 +228,15 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     c.numbers = {{"mni_coarse", in.ours(0, "MNI", "random")},
                  {"mni_fine", in.ours(1, "MNI", "random")}};
     const bool all = agree && smaller && nri_decades && znn_decades;
-    c.verdict = all ? Verdict::Confirmed : agree && smaller ? Verdict::Partly : Verdict::NotConfirmed;
+    c.verdict = all                ? Verdict::Confirmed
+                : agree && smaller ? Verdict::Partly
+                                   : Verdict::NotConfirmed;
     std::string why;
     if (!agree) why = "MNI's values differ from the paper's by more than 25 %";
     if (!nri_decades) why += std::string(why.empty() ? "" : "; ") + "NRI is of another order";
     if (!znn_decades)
       why += std::string(why.empty() ? "" : "; ") + "ZNN is " +
-             number(in.ours(0, "ZNN", "random") / in.paper(0, "ZNN", "random"), 2) +
+             number_text(in.ours(0, "ZNN", "random") / in.paper(0, "ZNN", "random"), 2) +
              " times the paper's, as under every noise (item 3 below)";
     c.why = why;
     out.push_back(c);

@@ -11,21 +11,20 @@
 namespace tvsolve::experiments {
 namespace {
 
-// Seed 000 Table I: MSSRE and ACTPU [Δ = 0.01, 0.001][MNI, ZNN, NRI][zero, constant, linear, random].
-const double kPaperMssre[2][3][4] = {
-    {{1.054e-3, 1.046e-3, 2.536e-1, 5.716e-2},
-     {1.676e-4, 6.324e0, 6.944e1, 6.352e0},
-     {2.487e-2, 6.337e0, 6.957e1, 6.356e0}},
-    {{1.159e-5, 1.472e-5, 2.536e-2, 5.212e-3},
-     {1.648e-6, 6.324e-1, 6.955e0, 6.361e-1},
-     {2.490e-3, 6.346e-1, 6.957e0, 6.381e-1}}};
-const double kPaperActpu[2][3][4] = {
-    {{4.690e-5, 4.439e-5, 4.318e-5, 4.895e-5},
-     {3.321e-5, 3.371e-5, 3.315e-5, 3.330e-5},
-     {1.433e-5, 1.441e-5, 1.439e-5, 1.435e-5}},
-    {{4.276e-5, 4.362e-5, 4.529e-5, 4.126e-5},
-     {3.626e-5, 3.401e-5, 3.876e-5, 3.387e-5},
-     {1.537e-5, 1.456e-5, 1.448e-5, 1.443e-5}}};
+// Seed 000 Table I: MSSRE and ACTPU [Δ = 0.01, 0.001][MNI, ZNN, NRI][zero, constant, linear,
+// random].
+const double kPaperMssre[2][3][4] = {{{1.054e-3, 1.046e-3, 2.536e-1, 5.716e-2},
+                                      {1.676e-4, 6.324e0, 6.944e1, 6.352e0},
+                                      {2.487e-2, 6.337e0, 6.957e1, 6.356e0}},
+                                     {{1.159e-5, 1.472e-5, 2.536e-2, 5.212e-3},
+                                      {1.648e-6, 6.324e-1, 6.955e0, 6.361e-1},
+                                      {2.490e-3, 6.346e-1, 6.957e0, 6.381e-1}}};
+const double kPaperActpu[2][3][4] = {{{4.690e-5, 4.439e-5, 4.318e-5, 4.895e-5},
+                                      {3.321e-5, 3.371e-5, 3.315e-5, 3.330e-5},
+                                      {1.433e-5, 1.441e-5, 1.439e-5, 1.435e-5}},
+                                     {{4.276e-5, 4.362e-5, 4.529e-5, 4.126e-5},
+                                      {3.626e-5, 3.401e-5, 3.876e-5, 3.387e-5},
+                                      {1.537e-5, 1.456e-5, 1.448e-5, 1.443e-5}}};
 const char* const kPaperLabels[] = {"MNI", "ZNN", "NRI"};
 const char* const kPaperNoises[] = {"zero", "constant", "linear", "random"};
 const double kPaperSteps[] = {0.01, 0.001};
@@ -65,7 +64,8 @@ double table1_paper_actpu(const std::string& label, double dt, const std::string
 
 const Table1Cell& Table1Results::cell(std::size_t dt, const std::string& label,
                                       const std::string& noise) const {
-  return cells.at(dt).at(method_index(options.methods, label, "table1"))
+  return cells.at(dt)
+      .at(method_index(options.methods, label, "table1"))
       .at(noise_index(options, noise));
 }
 
@@ -118,8 +118,8 @@ Table1Results compute_table1(const Plugins& plugins, const Table1Options& option
         r.cells[d][s][w] = run_table1_cell(plugins, *problem, options, options.methods[s],
                                            options.gain, options.dts[d], options.noises[w]);
       if (options.znn_unit_gain)
-        r.znn_unit_gain[d][w] =
-            run_table1_cell(plugins, *problem, options, znn, 1.0, options.dts[d], options.noises[w]);
+        r.znn_unit_gain[d][w] = run_table1_cell(plugins, *problem, options, znn, 1.0,
+                                                options.dts[d], options.noises[w]);
     }
 
   const auto* linear = dynamic_cast<const LinearProblem*>(problem.get());

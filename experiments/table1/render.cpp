@@ -3,9 +3,9 @@
 // verdict word computed from the results), and the figures with their data.
 #include "tvsolve/experiments/table1.hpp"
 
+#include "tolerances.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/machine.hpp"
-#include "tolerances.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,16 +18,9 @@ namespace {
 using report::sci;
 using namespace table1;
 
-
 std::string window_text(const Window& w) {
   std::ostringstream s;
   s << "t ∈ [" << w.t_begin << ", " << w.t_end << ")";
-  return s.str();
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
   return s.str();
 }
 
@@ -111,7 +104,7 @@ std::string explanation(const Table1Results& r) {
     return o.noises.front();
   };
   const double level = level_of("constant").level;  // ω = 200
-  const Table1Noise linear = level_of("linear");      // ω = λ(t + 1)
+  const Table1Noise linear = level_of("linear");    // ω = λ(t + 1)
   const double lambda = linear.slope;
 
   double actpu_ratio_min = 1e300, actpu_ratio_max = 0;
@@ -129,7 +122,9 @@ std::string explanation(const Table1Results& r) {
   dip_text << std::setprecision(3);
   for (std::size_t i = 0; i < dips.size(); ++i) {
     const std::size_t k = dips[i];
-    dip_text << (i == 0 ? "at t ≈ " : i + 1 == dips.size() ? ", and again near t ≈ " : ", near t ≈ ")
+    dip_text << (i == 0                 ? "at t ≈ "
+                 : i + 1 == dips.size() ? ", and again near t ≈ "
+                                        : ", near t ≈ ")
              << r.sigma_t[k];
     if (i == 0)
       dip_text << ", where 1 + sin t = 0 zeroes P₁₁ (t = 3π/2), σ_min(P) falls to "
@@ -146,7 +141,7 @@ std::string explanation(const Table1Results& r) {
   const bool mni_unchanged = agrees(v(1, "MNI", "constant", B), v(1, "MNI", "zero", B), kSame);
 
   const double znn_offset = coarse * level * sqrt_m / gain;  // ZNN's constant-noise offset
-  const double unit_offset = coarse * level * sqrt_m;         // the same for η = 1
+  const double unit_offset = coarse * level * sqrt_m;        // the same for η = 1
   const double znn_over_paper = v(0, "ZNN", "constant", B) / paper(0, "ZNN", "constant");
   const bool paper_unit_gain = agrees(paper(0, "ZNN", "constant"), unit_offset, kOffset) &&
                                !agrees(paper(0, "ZNN", "constant"), znn_offset, kOffset);
@@ -172,18 +167,22 @@ std::string explanation(const Table1Results& r) {
     << "1. **The window.** The paper gives t ∈ [0, " << o.tf << ") and a \"steady state\" but no "
     << "window. P(t) nears singularity " << times_text(dips.size()) << ": " << dip_text.str()
     << " (figure below). The solution x*(t) moves fast there and "
-    << "every method's residual spikes, so over " << window_text(A) << " the maximum is set by those "
-    << "instants (MNI, zero noise, Δ = " << coarse << ": " << sci(v(0, "MNI", "zero", A)) << "; over "
-    << window_text(B) << ": " << sci(v(0, "MNI", "zero", B)) << "). The paper's zero-noise "
+    << "every method's residual spikes, so over " << window_text(A)
+    << " the maximum is set by those "
+    << "instants (MNI, zero noise, Δ = " << coarse << ": " << sci(v(0, "MNI", "zero", A))
+    << "; over " << window_text(B) << ": " << sci(v(0, "MNI", "zero", B))
+    << "). The paper's zero-noise "
     << "values are of the size of our residual on the well-conditioned part " << window_text(B)
-    << " (MNI " << sci(v(0, "MNI", "zero", B)) << " vs " << sci(paper(0, "MNI", "zero"))
-    << ", NRI " << sci(v(0, "NRI", "zero", B)) << " vs " << sci(paper(0, "NRI", "zero"))
-    << "), so we report both windows; without the paper's traces we cannot tell which window it used.\n"
-    << "2. **Orders are " << (orders ? "confirmed" : "not confirmed") << ".** Going from Δ = "
-    << coarse << " to " << fine << " divides our zero-noise MSSRE on " << window_text(B) << " by "
-    << mni_ratio << " for MNI (O(Δ²); paper " << paper(0, "MNI", "zero") / paper(1, "MNI", "zero")
-    << ") and by " << nri_ratio << " for NRI (O(Δ); paper "
-    << paper(0, "NRI", "zero") / paper(1, "NRI", "zero") << "). Constant noise "
+    << " (MNI " << sci(v(0, "MNI", "zero", B)) << " vs " << sci(paper(0, "MNI", "zero")) << ", NRI "
+    << sci(v(0, "NRI", "zero", B)) << " vs " << sci(paper(0, "NRI", "zero"))
+    << "), so we report both windows; without the paper's traces we cannot tell which window it "
+       "used.\n"
+    << "2. **Orders are " << (orders ? "confirmed" : "not confirmed")
+    << ".** Going from Δ = " << coarse << " to " << fine << " divides our zero-noise MSSRE on "
+    << window_text(B) << " by " << mni_ratio << " for MNI (O(Δ²); paper "
+    << paper(0, "MNI", "zero") / paper(1, "MNI", "zero") << ") and by " << nri_ratio
+    << " for NRI (O(Δ); paper " << paper(0, "NRI", "zero") / paper(1, "NRI", "zero")
+    << "). Constant noise "
     << (mni_unchanged ? "leaves MNI unchanged to rounding" : "changes MNI's MSSRE") << " ("
     << sci(v(1, "MNI", "constant", B)) << " with ω = " << level << " against "
     << sci(v(1, "MNI", "zero", B)) << " without, Δ = " << fine << ").\n"
@@ -212,21 +211,24 @@ std::string explanation(const Table1Results& r) {
     << ") and " << sci(lambda * fine * fine * sqrt_m / gain) << " at Δ = " << fine << " (ours "
     << sci(v(1, "MNI", "linear", B)) << ", paper " << sci(paper(1, "MNI", "linear")) << ", "
     << comparison_text(v(1, "MNI", "linear", B), paper(1, "MNI", "linear"), kAgree)
-    << "). The paper's Theorem 3 value λ/(βΔ) = λΔ/ϑ would be " << sci(theorem3) << " at Δ = "
-    << coarse << ", which its own table " << (table_contradicts ? "contradicts" : "bears out")
+    << "). The paper's Theorem 3 value λ/(βΔ) = λΔ/ϑ would be " << sci(theorem3)
+    << " at Δ = " << coarse << ", which its own table "
+    << (table_contradicts ? "contradicts" : "bears out")
     << "; docs/noise.md derives the offset for the implemented rule.\n"
     << "5. **NRI and ZNN under linear noise grow with t**, so their maximum is taken at the end of "
     << "the window: Δ·" << lambda << "·(t + 1)·√m at t = " << A.t_end << " is "
     << sci(coarse * lambda * (A.t_end + 1) * sqrt_m) << " (paper NRI "
     << sci(paper(0, "NRI", "linear")) << "); ours over " << window_text(A) << " is "
     << sci(v(0, "NRI", "linear", A)) << ", the near-singular episode adding to the noise.\n"
-    << "6. **Random noise** is drawn independently per component and sample (counter-based, seeded), "
+    << "6. **Random noise** is drawn independently per component and sample (counter-based, "
+       "seeded), "
     << "so single maxima differ from the paper's draw; the sizes "
     << (random_agrees ? "agree" : "differ") << " (MNI, Δ = " << coarse << ": ours "
     << sci(v(0, "MNI", "random", B)) << ", paper " << sci(paper(0, "MNI", "random")) << ").\n"
     << "7. **ACTPU.** Our updates take " << sci(fast, 2) << " s (" << fastest << ") to "
     << sci(slow, 2) << " s (" << slowest << ") per update with the `" << o.backend << "` backend, "
-    << actpu_ratio_min << "× to " << actpu_ratio_max << "× faster than the paper's MATLAB-era figures, "
+    << actpu_ratio_min << "× to " << actpu_ratio_max
+    << "× faster than the paper's MATLAB-era figures, "
     << "on " << report::machine_text() << ". Timing the ACTPU of single runs is noisy on a shared "
     << "machine; bench/ measures the per-update cost with Google Benchmark against a baseline.\n";
   return x.str();
@@ -270,12 +272,12 @@ std::vector<report::Figure> figures(const Table1Results& r) {
     f.cell_height = 480;
     for (std::size_t d = 0; d < o.dts.size(); ++d) {
       report::Plot panel;
-      panel.title = "Δ = " + number(o.dts[d]) + " s";
+      panel.title = "Δ = " + number_text(o.dts[d]) + " s";
       panel.ylabel = "||e_k||_2";
       panel.log_y = true;
       panel.key = "top right";
       for (std::size_t s = 0; s < o.methods.size(); ++s) {
-        const std::string name = number(o.dts[d]) + "-" + o.methods[s].label;
+        const std::string name = number_text(o.dts[d]) + "-" + o.methods[s].label;
         f.data[name] = trace_table(r.cells[d][s][w]);
         panel.series.push_back({name, o.methods[s].label, "2", "3", "", "lines lw 2"});
       }
@@ -324,7 +326,7 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
       }
       console << "\n";
     }
-  for (const Claim& c : claims) console << to_string(c.verdict) << ": " << c.paper << "\n";
+  console << verdict_lines(claims);
   rep.console = console.str();
 
   // Closed-form steady-state offsets of the noise under Δ·ω injection (docs/noise.md).
@@ -341,7 +343,8 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
      << "Problem: the " << r.rows << "×" << r.cols << " system of seed 000 Section IV (`"
      << r.problem << "`), x₀ = 0, t ∈ [0, " << o.tf << "), ϑ = η = " << o.gain << ", backend `"
      << o.backend << "`, noise injected as Δ·ω inside the update's bracket (docs/noise.md), random "
-     << "noise seed " << o.seed << ". Regenerate with `tvsolve reproduce table1 --out docs/results`.\n\n"
+     << "noise seed " << o.seed
+     << ". Regenerate with `tvsolve reproduce table1 --out docs/results`.\n\n"
      << "## The paper's claims\n\n"
      << "Decided on the MSSRE over " << window_text(B) << " (item 1 below).\n\n"
      << claims_table(claims) << "\n"
@@ -372,9 +375,11 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
      << level << "·√m/η | MNI, ω = " << lambda << "(t+1): " << lambda << "·Δ²·√m/ϑ |\n"
      << "|---|---|---|---|\n";
   for (double dt : o.dts)
-    md << "| " << dt << " | " << sci(dt * level * sqrt_m) << " | " << sci(dt * level * sqrt_m / o.gain)
-       << " | " << sci(lambda * dt * dt * sqrt_m / o.gain) << " |\n";
-  md << "\n" << explanation(r) << "\n## Figures\n\n"
+    md << "| " << dt << " | " << sci(dt * level * sqrt_m) << " | "
+       << sci(dt * level * sqrt_m / o.gain) << " | " << sci(lambda * dt * dt * sqrt_m / o.gain)
+       << " |\n";
+  md << "\n"
+     << explanation(r) << "\n## Figures\n\n"
      << "Smallest and largest singular value of P(t) — read the residual curves against it:\n\n"
      << "![singular values](table1-sigma.png)\n\n";
   for (const auto& n : o.noises) md << "![" << n.figure << "](table1-" << n.key << ".png)\n\n";

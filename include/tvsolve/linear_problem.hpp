@@ -25,6 +25,10 @@ class LinearProblem : public Problem {
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
                 Evaluation& out) const override;
 
+  // P(t)⁺ q(t), the minimum-norm least-squares solution: the exact solution
+  // x*(t) of a system whose P(t) has full row rank (not for hot loops).
+  Eigen::VectorXd minimum_norm_solution(double t) const;
+
  private:
   int m_, n_;
 };

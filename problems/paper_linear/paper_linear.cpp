@@ -47,12 +47,4 @@ void PaperLinearSystem::q_dot(double t, Eigen::Ref<Eigen::VectorXd> out) const {
   for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = i % 2 == 0 ? -std::sin(t) : std::cos(t);
 }
 
-Eigen::VectorXd PaperLinearSystem::exact_solution(double t) const {
-  Eigen::MatrixXd Pt(rows(), cols());
-  Eigen::VectorXd qt(rows());
-  P(t, Pt);
-  q(t, qt);
-  return Pt.completeOrthogonalDecomposition().solve(qt);
-}
-
 }  // namespace tvsolve

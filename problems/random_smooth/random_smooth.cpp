@@ -65,12 +65,4 @@ void RandomSmoothSystem::q_dot(double t, Eigen::Ref<Eigen::VectorXd> out) const 
   out = (w_[2] * std::cos(w_[2] * t)) * q1_ - (w_[3] * std::sin(w_[3] * t)) * q2_;
 }
 
-Eigen::VectorXd RandomSmoothSystem::exact_solution(double t) const {
-  Eigen::MatrixXd Pt(rows(), cols());
-  Eigen::VectorXd qt(rows());
-  P(t, Pt);
-  q(t, qt);
-  return Pt.completeOrthogonalDecomposition().solve(qt);
-}
-
 }  // namespace tvsolve

@@ -33,8 +33,10 @@ struct Study {
 };
 
 void add_common(CLI::App& cmd, StudyOptions& o, StudyArgs& a) {
-  cmd.add_option("--problem", o.problem, "problem name (see `tvsolve list`)")->capture_default_str();
-  cmd.add_option("--set", a.settings, "KEY=VALUE for the problem or the backend, repeatable (e.g. m=3)");
+  cmd.add_option("--problem", o.problem, "problem name (see `tvsolve list`)")
+      ->capture_default_str();
+  cmd.add_option("--set", a.settings,
+                 "KEY=VALUE for the problem or the backend, repeatable (e.g. m=3)");
   cmd.add_option("--stepper", o.steppers, "steppers to compare, repeatable")->capture_default_str();
   cmd.add_option("--theta", a.theta, "MNI gain")->capture_default_str();
   cmd.add_option("--eta", a.eta, "ZNN / ZDT gain")->capture_default_str();
@@ -44,7 +46,8 @@ void add_common(CLI::App& cmd, StudyOptions& o, StudyArgs& a) {
   cmd.add_option("--t0", o.t0, "first sample time")->capture_default_str();
   cmd.add_option("--tf", o.tf, "samples while t_k < tf")->capture_default_str();
   cmd.add_option("--window", a.window, "MSSRE window T0,T1 (default: second half of the run)");
-  cmd.add_option("--injection", a.injection, "scaled (Delta*omega) | raw (omega)")->capture_default_str();
+  cmd.add_option("--injection", a.injection, "scaled (Delta*omega) | raw (omega)")
+      ->capture_default_str();
   cmd.add_option("--noise", o.noise, "a fixed disturbance spec, repeatable and summed");
   cmd.add_option("--seed", o.seed, "seed of the random noise (the first, with --seeds)")
       ->capture_default_str();
@@ -68,7 +71,8 @@ std::string common_flags(const StudyOptions& o, const StudyArgs& a) {
   return s.str();
 }
 
-// Fills what the flags give as text: settings (a problem's or a backend's), gains, window, injection.
+// Fills what the flags give as text: settings (a problem's or a backend's), gains, window,
+// injection.
 void resolve(const Plugins& plugins, StudyOptions& o, const StudyArgs& a) {
   Config flat;
   for (const auto& s : a.settings) {
@@ -82,7 +86,8 @@ void resolve(const Plugins& plugins, StudyOptions& o, const StudyArgs& a) {
   const Schema& problem = plugins.problems.schema(o.problem);
   const Schema& backend = plugins.backends.schema(o.backend);
   for (const auto& [key, value] : flat.entries())
-    (problem.find(key) || !backend.find(key) ? o.problem_settings : o.backend_settings).set(key, value);
+    (problem.find(key) || !backend.find(key) ? o.problem_settings : o.backend_settings)
+        .set(key, value);
   o.gains = Config().set("theta", a.theta).set("eta", a.eta).set("a1", a.a1).set("a2", a.a2);
   o.injection = parse_noise_injection(a.injection);
   o.window_set = !a.window.empty();
@@ -97,7 +102,8 @@ void run_study(Study<Options>& study, const std::string& flags, Compute compute,
   resolve(plugins, o, a);
   o.command = flags + " --out " + a.out + (o.name.empty() ? "" : " --name " + o.name);
   if (a.plots && !report::gnuplot_available())
-    throw std::runtime_error("gnuplot is not installed (apt-get install gnuplot-nox), or pass --no-plots");
+    throw std::runtime_error(
+        "gnuplot is not installed (apt-get install gnuplot-nox), or pass --no-plots");
   const StudyResults results = compute(plugins, o);
   const report::Report rep = render_study(results, assess_study(results), a.plots);
   std::cout << rep.console;
@@ -113,11 +119,15 @@ void add_study_commands(CLI::App& app, int& exit_code) {
   study->require_subcommand(1);
 
   auto order = std::make_shared<Study<OrderStudyOptions>>();
-  CLI::App* cmd = study->add_subcommand("order", "fitted convergence order: MSSRE against a ladder of dt");
+  CLI::App* cmd =
+      study->add_subcommand("order", "fitted convergence order: MSSRE against a ladder of dt");
   add_common(*cmd, order->options, order->args);
-  cmd->add_option("--dt-max", order->options.dt_max, "the largest dt of the ladder")->capture_default_str();
-  cmd->add_option("--ratio", order->options.ratio, "ratio between neighbouring dt, in (0, 1)")->capture_default_str();
-  cmd->add_option("--count", order->options.count, "number of dt values, at least 5")->capture_default_str();
+  cmd->add_option("--dt-max", order->options.dt_max, "the largest dt of the ladder")
+      ->capture_default_str();
+  cmd->add_option("--ratio", order->options.ratio, "ratio between neighbouring dt, in (0, 1)")
+      ->capture_default_str();
+  cmd->add_option("--count", order->options.count, "number of dt values, at least 5")
+      ->capture_default_str();
   cmd->callback([order, &exit_code] {
     const OrderStudyOptions& o = order->options;
     std::ostringstream flags;
@@ -127,15 +137,19 @@ void add_study_commands(CLI::App& app, int& exit_code) {
   });
 
   auto noise = std::make_shared<Study<NoiseStudyOptions>>();
-  cmd = study->add_subcommand("noise", "noise sensitivity: MSSRE against a ladder of noise magnitudes");
+  cmd = study->add_subcommand("noise",
+                              "noise sensitivity: MSSRE against a ladder of noise magnitudes");
   add_common(*cmd, noise->options, noise->args);
   NoiseStudyOptions& n = noise->options;
   cmd->add_option("--dt", n.dt, "sampling period Delta")->capture_default_str();
-  cmd->add_option("--noise-template", n.noise_template,
-                  "disturbance spec with {} for the magnitude: constant:{} | linear:{},0 | uniform:0,{} …")
+  cmd->add_option(
+         "--noise-template", n.noise_template,
+         "disturbance spec with {} for the magnitude: constant:{} | linear:{},0 | uniform:0,{} …")
       ->capture_default_str();
-  cmd->add_option("--magnitude-min", n.magnitude_min, "the smallest magnitude")->capture_default_str();
-  cmd->add_option("--ratio", n.ratio, "ratio between neighbouring magnitudes, > 1")->capture_default_str();
+  cmd->add_option("--magnitude-min", n.magnitude_min, "the smallest magnitude")
+      ->capture_default_str();
+  cmd->add_option("--ratio", n.ratio, "ratio between neighbouring magnitudes, > 1")
+      ->capture_default_str();
   cmd->add_option("--count", n.count, "number of magnitudes")->capture_default_str();
   cmd->add_option("--seeds", n.seeds, "random noise: seeds per magnitude (the worst is fitted)")
       ->capture_default_str();

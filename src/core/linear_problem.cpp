@@ -77,4 +77,12 @@ void FunctionLinearProblem::q_dot(double t, Eigen::Ref<Eigen::VectorXd> out) con
   copy_checked(name_, "q_dot(t)", q_dot_(t), out);
 }
 
+Eigen::VectorXd LinearProblem::minimum_norm_solution(double t) const {
+  Eigen::MatrixXd Pt(rows(), cols());
+  Eigen::VectorXd qt(rows());
+  P(t, Pt);
+  q(t, qt);
+  return Pt.completeOrthogonalDecomposition().solve(qt);
+}
+
 }  // namespace tvsolve

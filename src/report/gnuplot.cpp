@@ -42,8 +42,8 @@ void close_fd(int& fd) {
 ProcessOutput run_process(const std::vector<std::string>& argv, const std::string& input) {
   ProcessOutput result;
   int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1};
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0 || ::pipe2(out, O_CLOEXEC) != 0 ||
-      ::pipe2(err, O_CLOEXEC) != 0) {
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0 ||
+      ::pipe2(out, O_CLOEXEC) != 0 || ::pipe2(err, O_CLOEXEC) != 0) {
     result.spawn_error = errno;
     for (int* fds : {in, out, err}) close_fd(fds[0]), close_fd(fds[1]);
     return result;
@@ -191,7 +191,8 @@ void write_plot(std::ostringstream& gp, const Figure& figure, const Plot& plot) 
   gp << "\n";
 }
 
-// gnuplot's first line of complaint, for the error message.
+// gnuplot's first line of complaint, for the error message: its errors read
+// "line N: what", after an echo of the command and a caret.
 std::string first_complaint(const std::string& err) {
   std::istringstream lines(err);
   std::string line, last;
@@ -199,7 +200,7 @@ std::string first_complaint(const std::string& err) {
     const auto start = line.find_first_not_of(" \t^");
     if (start == std::string::npos) continue;
     last = line.substr(start);
-    if (last.find("line ") != std::string::npos || last.find("rror") != std::string::npos) break;
+    if (last.rfind("line ", 0) == 0 || last.find("rror") != std::string::npos) return last;
   }
   return last.empty() ? "no message" : last;
 }

@@ -20,7 +20,7 @@ struct Claim {
   std::string paper;  // the claim, cited
   std::string ours;   // our numbers, as text
   Verdict verdict = Verdict::NotConfirmed;
-  std::string why;    // the reason, when not confirmed (or what qualifies a confirmation)
+  std::string why;  // the reason, when not confirmed (or what qualifies a confirmation)
   std::map<std::string, double> numbers;  // the numbers the verdict was decided on, by name
   // Throws std::out_of_range naming the claim and the number.
   double number(const std::string& name) const;
@@ -29,6 +29,8 @@ struct Claim {
 // The claim with `key`; throws std::out_of_range naming the known keys.
 const Claim& find_claim(const std::vector<Claim>& claims, const std::string& key);
 
+// "confirmed: the paper's claim", one line a claim, for the console.
+std::string verdict_lines(const std::vector<Claim>& claims);
 // "**Status:** 2 of 4 claims confirmed, 1 partly, 1 not confirmed."
 std::string status_line(const std::vector<Claim>& claims);
 // A Markdown table of the claims: the paper says | we measure | verdict | why.
@@ -46,6 +48,8 @@ double measured_order(double x1, double y1, double x2, double y2);
 std::string comparison_text(double ours, double paper, double tolerance);
 // v as the papers write it: "3.0·10⁻³" (`digits` significant digits), "10⁻⁴" for an exact power.
 std::string power_text(double v, int digits = 2);
+// v with `digits` significant digits, as a stream writes it by default (0.25, 1e-05).
+std::string number_text(double v, int digits = 6);
 // v rounded to `digits` significant digits, never in exponent form: 1700, 0.09, 3.5.
 std::string significant(double v, int digits = 2);
 // "a, b and c"; "" for none.

@@ -15,8 +15,9 @@ namespace tvsolve::experiments {
 
 // A row of a reproduction: a rule as the paper names it, and the plugin that runs it.
 struct Method {
-  std::string label;    // the paper's name ("MNI", "DTNSNP"); the assessment finds the paper's rules by it
-  std::string stepper;  // the stepper's registry name
+  std::string
+      label;  // the paper's name ("MNI", "DTNSNP"); the assessment finds the paper's rules by it
+  std::string stepper;       // the stepper's registry name
   Config settings = {};      // the stepper's own settings; they win over the experiment's gains
   std::string backend = {};  // empty: the experiment's backend
 };

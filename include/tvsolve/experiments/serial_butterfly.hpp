@@ -17,10 +17,10 @@
 namespace tvsolve::experiments {
 
 struct SerialButterflyOptions : ReproductionOptions {
-  double dt = 0.001;       // l
-  double duration = 10.0;  // T
-  double bias = 2.0;       // Ξ
-  double settled = 1.0;    // s: the steady state starts here
+  double dt = 0.001;           // l
+  double duration = 10.0;      // T
+  double bias = 2.0;           // Ξ
+  double settled = 1.0;        // s: the steady state starts here
   double a1 = 1.0, a2 = 0.25;  // DTNSN's gains; ZDE's and ZDT's gain is a2 (seed 001 Table I)
   std::vector<Method> methods = {
       {"DTNSNS", "nsn"}, {"NRIS", "nri"}, {"ZDES", "znn"}, {"ZDTS", "zdt"}};

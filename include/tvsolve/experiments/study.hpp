@@ -25,19 +25,19 @@ struct LogLogFit {
   double slope = std::numeric_limits<double>::quiet_NaN();
   double intercept = std::numeric_limits<double>::quiet_NaN();
   double residual = std::numeric_limits<double>::quiet_NaN();  // RMS of the log10 residuals
-  int points = 0;  // fewer than 2: no fit, NaN
+  int points = 0;                                              // fewer than 2: no fit, NaN
 };
 LogLogFit fit_log_log(const std::vector<double>& x, const std::vector<double>& y);
 
 // One run of a registered stepper from the problem's default initial state.
 struct StudyCase {
   std::string stepper = "mni";
-  Config gains;                     // the stepper's settings
+  Config gains;  // the stepper's settings
   std::string backend = "cod";
   Config backend_settings;
-  std::vector<std::string> noise;   // disturbance specs, summed (none: zero)
-  std::uint64_t seed = 1;           // of the random noise
-  SimulateOptions options;          // Δ, horizon, MSSRE window, injection
+  std::vector<std::string> noise;  // disturbance specs, summed (none: zero)
+  std::uint64_t seed = 1;          // of the random noise
+  SimulateOptions options;         // Δ, horizon, MSSRE window, injection
 };
 Summary run_steady_state(const Plugins& plugins, const Problem& problem, const StudyCase& study);
 
@@ -47,12 +47,14 @@ struct StudyPoint {
 };
 
 // One run per Δ; the MSSRE window stays the same interval of time for every Δ.
-std::vector<StudyPoint> sweep_sampling_period(const Plugins& plugins, const Problem& problem, const StudyCase& study,
+std::vector<StudyPoint> sweep_sampling_period(const Plugins& plugins, const Problem& problem,
+                                              const StudyCase& study,
                                               const std::vector<double>& dts);
 // One run per magnitude, the noise `noise_template` with every "{}" replaced by
 // it (e.g. "constant:{}", "linear:{},0", "uniform:0,{}"), added to study.noise.
 // Throws std::invalid_argument when the template has no "{}".
-std::vector<StudyPoint> sweep_noise_magnitude(const Plugins& plugins, const Problem& problem, const StudyCase& study,
+std::vector<StudyPoint> sweep_noise_magnitude(const Plugins& plugins, const Problem& problem,
+                                              const StudyCase& study,
                                               const std::string& noise_template,
                                               const std::vector<double>& magnitudes);
 // The template with every "{}" replaced by `magnitude`.
@@ -84,8 +86,8 @@ struct StudyOptions {
   NoiseInjection injection = NoiseInjection::ScaledBySamplingPeriod;
   std::vector<std::string> noise;  // fixed disturbance specs, summed
   std::uint64_t seed = 1;          // of the random noise (the first, with several seeds)
-  std::string name;     // the report's file stem; empty: study-KIND-PROBLEM
-  std::string command;  // the command line that regenerates the report, quoted in it
+  std::string name;                // the report's file stem; empty: study-KIND-PROBLEM
+  std::string command;             // the command line that regenerates the report, quoted in it
 };
 
 // MSSRE against the ladder Δ = dt_max·ratio^i, i < count: the convergence order.
@@ -117,12 +119,12 @@ struct StudySeries {
 };
 
 struct StudyResults {
-  std::string kind;  // "order" or "noise"
+  std::string kind;         // "order" or "noise"
   OrderStudyOptions order;  // kind "order"
   NoiseStudyOptions noise;  // kind "noise"
   std::string problem;      // the problem's name, rows and columns
   int rows = 0, cols = 0;
-  Window window;            // the MSSRE window of the runs
+  Window window;  // the MSSRE window of the runs
   std::vector<StudySeries> series;
 
   const StudyOptions& common() const;

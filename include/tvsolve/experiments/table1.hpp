@@ -32,9 +32,9 @@ struct Table1Noise {
 };
 
 struct Table1Options : ReproductionOptions {
-  int m = 10, n = 11;  // the paper system's size (seed 000 Sec. IV)
-  double gain = 0.25;  // ϑ = η
-  double tf = 10.0;    // t ∈ [0, tf)
+  int m = 10, n = 11;                       // the paper system's size (seed 000 Sec. IV)
+  double gain = 0.25;                       // ϑ = η
+  double tf = 10.0;                         // t ∈ [0, tf)
   std::vector<double> dts = {0.01, 0.001};  // the coarse Δ, then the fine one
   std::vector<Method> methods = {{"MNI", "mni"}, {"ZNN", "znn"}, {"NRI", "nri"}};
   std::vector<Table1Noise> noises = {

@@ -56,7 +56,7 @@ struct TrajectoryColumns {
 
 struct TrackingRun {
   Summary summary;
-  std::vector<Sample> trace;  // residual = the position error ‖p(x_k) − r_d(t_k)‖
+  std::vector<Sample> trace;     // residual = the position error ‖p(x_k) − r_d(t_k)‖
   report::DataTable trajectory;  // TrajectoryColumns, for the figures
   // Serial arms: the smallest distance of any joint to its nearest limit over
   // the run (rad; negative: outside by that much), and that joint (0-based).

@@ -21,7 +21,7 @@ class PaperLinearSystem final : public LinearProblem {
 
   // The minimum-norm solution P(t)⁺ q(t) (the exact solution when P has full row rank).
   bool has_exact_solution() const override { return true; }
-  Eigen::VectorXd exact_solution(double t) const override;
+  Eigen::VectorXd exact_solution(double t) const override { return minimum_norm_solution(t); }
 };
 
 }  // namespace tvsolve

@@ -26,7 +26,7 @@ class RandomSmoothSystem final : public LinearProblem {
 
   // The minimum-norm solution P(t)⁺ q(t).
   bool has_exact_solution() const override { return true; }
-  Eigen::VectorXd exact_solution(double t) const override;
+  Eigen::VectorXd exact_solution(double t) const override { return minimum_norm_solution(t); }
 
   // σ_min(P0) − ‖P1‖₂ − ‖P2‖₂, a lower bound on σ_min(P(t)) for every t (≥ 1/2).
   double singular_value_floor() const { return floor_; }

@@ -3,10 +3,24 @@
 #include "tvsolve/steppers/rules.hpp"
 
 namespace tvsolve {
+namespace {
+
+using S = const Settings&;
+using M = const BackendMaker&;
+
+// The factory of a rule whose one gain is eta (ZNN, ZDT).
+template <class Rule, class Options>
+StepperRegistry::Factory eta_rule() {
+  return [](S s, M backend) {
+    Options o;
+    o.eta = s.real("eta");
+    return std::make_unique<Rule>(backend(), o);
+  };
+}
+
+}  // namespace
 
 void register_core_steppers(StepperRegistry& registry) {
-  using S = const Settings&;
-  using M = const BackendMaker&;
   const ZnnOptions znn;
   const ZdtOptions zdt;
   const MniOptions mni;
@@ -16,18 +30,10 @@ void register_core_steppers(StepperRegistry& registry) {
            [](S, M backend) { return std::make_unique<Nri>(backend()); })
       .add("znn", "zeroing neural network, Euler (ZDE), seed 000 eq. (9)",
            Schema().real("eta", znn.eta, "gain; stable for 0 < eta < 2", Range::open(0.0, 2.0)),
-           [](S s, M backend) {
-             ZnnOptions o;
-             o.eta = s.real("eta");
-             return std::make_unique<Znn>(backend(), o);
-           })
+           eta_rule<Znn, ZnnOptions>())
       .add("zdt", "zeroing dynamics, Taylor 3-step (ZDT), seed 001 Table I",
            Schema().real("eta", zdt.eta, "gain; stable for 0 < eta < 1", Range::open(0.0, 1.0)),
-           [](S s, M backend) {
-             ZdtOptions o;
-             o.eta = s.real("eta");
-             return std::make_unique<Zdt>(backend(), o);
-           })
+           eta_rule<Zdt, ZdtOptions>())
       .add("mni", "modified Newton integration, seed 000 eq. (8)",
            Schema().real("theta", mni.theta, "integral gain theta = beta*Delta^2; seed 000: 0 < theta < 1",
                          Range::open(0.0, 1.0)),

@@ -1,0 +1,10 @@
+# Programs that use the library as a user would. Each is built with the project
+# and run by CTest, so that the code the README and docs show keeps compiling
+# and keeps working.
+foreach(example library experiments)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE tvsolve tvsolve_warnings)
+  if(TVSOLVE_BUILD_TESTS)
+    add_test(NAME example_${example} COMMAND example_${example})
+  endif()
+endforeach()

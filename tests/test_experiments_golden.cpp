@@ -1,0 +1,176 @@
+// Golden tests of every experiment's assess step: each reproduction and study
+// runs at full size through its library API, and its claims' verdicts and the
+// numbers behind them are pinned (values from docs/results/, to the stated
+// tolerance), so that a change that flips a verdict or moves a number fails
+// here. Timing claims are machine-dependent: their numbers are checked for
+// sense, their verdicts are not pinned (except "within the task's T", which no
+// machine misses).
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/experiments/panda_clover.hpp"
+#include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/experiments/serial_butterfly.hpp"
+#include "tvsolve/experiments/stewart.hpp"
+#include "tvsolve/experiments/study.hpp"
+#include "tvsolve/experiments/table1.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+namespace {
+
+using namespace tvsolve::experiments;
+using tvsolve::builtin_plugins;
+
+// A claim's verdict and, relative to `rel`, its numbers.
+void check_verdict(const std::vector<Claim>& claims, const std::string& key, Verdict verdict) {
+  INFO("claim " << key);
+  CHECK(to_string(find_claim(claims, key).verdict) == std::string(to_string(verdict)));
+}
+void check_number(const std::vector<Claim>& claims, const std::string& key,
+                  const std::string& number, double expected, double rel) {
+  INFO("claim " << key << ", number " << number);
+  CHECK(find_claim(claims, key).number(number) == Approx(expected).epsilon(rel));
+}
+
+constexpr double kValue = 1e-3;  // a deterministic error, pinned to 0.1 % (4 digits of the report)
+
+}  // namespace
+
+TEST_CASE("Table I: the claims, their verdicts and numbers", "[golden][table1]") {
+  const Table1Results r = compute_table1(builtin_plugins());
+  const std::vector<Claim> c = assess_table1(r);
+  REQUIRE(c.size() == 9);
+  check_verdict(c, "nri-least-accurate", Verdict::Confirmed);
+  check_verdict(c, "znn-most-accurate", Verdict::Confirmed);
+  check_verdict(c, "mni-order-zero-noise", Verdict::Confirmed);
+  check_verdict(c, "constant-noise", Verdict::Confirmed);
+  check_verdict(c, "mni-order-constant-noise", Verdict::Confirmed);
+  check_verdict(c, "mni-order-linear-noise", Verdict::NotConfirmed);
+  check_verdict(c, "linear-noise-nri-znn", Verdict::Partly);
+  check_verdict(c, "random-noise", Verdict::Partly);
+
+  // Orders measured from Δ = 0.01 to 0.001, to ±0.01.
+  CHECK(find_claim(c, "mni-order-zero-noise").number("order") == Approx(2.0).margin(0.01));
+  CHECK(find_claim(c, "nri-least-accurate").number("nri_order") == Approx(1.0).margin(0.01));
+  CHECK(find_claim(c, "mni-order-constant-noise").number("order") == Approx(2.0).margin(0.01));
+  CHECK(find_claim(c, "mni-order-linear-noise").number("order") == Approx(2.0).margin(0.01));
+  check_number(c, "nri-least-accurate", "nri_coarse", 3.154e-2, kValue);
+  check_number(c, "znn-most-accurate", "znn_coarse", 1.270e-3, kValue);
+  check_number(c, "constant-noise", "mni", 2.052e-3, kValue);
+  check_number(c, "constant-noise", "znn", 2.531e1, kValue);
+  check_number(c, "constant-noise", "nri", 6.377e0, kValue);
+  check_number(c, "linear-noise-nri-znn", "nri_growth", 2.256, 1e-3);
+  check_number(c, "linear-noise-nri-znn", "znn_growth", 2.212, 1e-3);
+  check_number(c, "random-noise", "mni_coarse", 5.567e-2, kValue);
+  check_number(c, "random-noise", "mni_fine", 6.105e-3, kValue);
+  const Claim& actpu = find_claim(c, "actpu");
+  CHECK(actpu.number("spread") >= 1.0);
+  CHECK(std::isfinite(actpu.number("others_over_nri")));
+
+  // The table itself: the paper's constants and a cell over both windows.
+  CHECK(table1_paper_mssre("MNI", 0.01, "zero") == 1.054e-3);
+  CHECK(std::isnan(table1_paper_mssre("Ceres", 0.01, "zero")));
+  const Table1Cell& cell = r.cell(0, "MNI", "zero");
+  CHECK(cell.mssre(r.options.steady_state) == Approx(1.549960259).epsilon(1e-8));
+  CHECK(cell.mssre(r.options.well_conditioned) == Approx(2.053037245e-3).epsilon(1e-8));
+  CHECK(r.first_failure() == tvsolve::RunStatus::Completed);
+}
+
+TEST_CASE("PUMA 560: the claims, their verdicts and numbers", "[golden][puma560]") {
+  const Puma560Results r = compute_puma560(builtin_plugins());
+  const std::vector<Claim> c = assess_puma560(r);
+  REQUIRE(c.size() == 6);
+  check_verdict(c, "zero-noise", Verdict::Partly);
+  check_verdict(c, "mni-bound", Verdict::NotConfirmed);
+  check_verdict(c, "nri-znn-fail", Verdict::Confirmed);
+  check_verdict(c, "mni-joint-rates", Verdict::NotConfirmed);
+  check_verdict(c, "table2-within-task", Verdict::Confirmed);
+  check_number(c, "zero-noise", "largest", 3.154e-3, kValue);
+  CHECK(find_claim(c, "mni-bound").number("meeting") == 0);
+  check_number(c, "nri-znn-fail", "smallest", 1.311, kValue);
+  CHECK(find_claim(c, "mni-joint-rates").number("spread") > 1.0);
+  CHECK(find_claim(c, "table2-znn-noise").number("ratio") > 0.0);
+  // The sweep: ω* where MNI's error crosses 3 mm, position and velocity level, constant noise.
+  CHECK(r.omega_star[0][0] == Approx(1.73e-1).epsilon(0.01));
+  CHECK(r.omega_star[1][0] == Approx(3.65).epsilon(0.01));
+  CHECK(r.run(tvsolve::experiments::Level::Velocity, "ZNN", "constant").summary.status ==
+        tvsolve::RunStatus::NonFinite);
+}
+
+TEST_CASE("Panda clover: the claims, their verdicts and numbers", "[golden][panda-clover]") {
+  const PandaCloverResults r = compute_panda_clover(builtin_plugins());
+  const std::vector<Claim> c = assess_panda_clover(r);
+  REQUIRE(c.size() == 2);
+  check_verdict(c, "mni-tiny-error", Verdict::Confirmed);
+  check_verdict(c, "nri-presses", Verdict::Partly);
+  check_number(c, "mni-tiny-error", "noise_over_noise_free", 8.602e-4 / 7.639e-4, 2 * kValue);
+  check_number(c, "nri-presses", "nri_over_mni", 16.4, 0.01);
+  check_number(c, "nri-presses", "z_position", -9.96e-3, 0.01);
+  check_number(c, "nri-presses", "z_velocity", -2.70e-2, 0.01);
+}
+
+TEST_CASE("Serial butterfly: the claims, their verdicts and numbers",
+          "[golden][serial-butterfly]") {
+  const SerialButterflyResults r = compute_serial_butterfly(builtin_plugins());
+  const std::vector<Claim> c = assess_serial_butterfly(r);
+  REQUIRE(c.size() == 4);
+  check_verdict(c, "dtnsns-as-low-as", Verdict::Partly);
+  check_verdict(c, "dtnsns-coincides", Verdict::Confirmed);
+  check_verdict(c, "joints-in-range", Verdict::Confirmed);
+  check_verdict(c, "others-diverge", Verdict::NotConfirmed);
+  check_number(c, "dtnsns-as-low-as", "steady", 1.575e-4, kValue);
+  check_number(c, "joints-in-range", "margin", 0.969, 0.01);
+  check_number(c, "others-diverge", "smallest", 4.672e-3, kValue);
+}
+
+TEST_CASE("Stewart platform: the claims, their verdicts and numbers", "[golden][stewart]") {
+  const StewartResults r = compute_stewart(builtin_plugins());
+  const std::vector<Claim> c = assess_stewart(r);
+  REQUIRE(c.size() == 5);
+  check_verdict(c, "dtnsnp-bias", Verdict::Confirmed);
+  check_verdict(c, "nrip-bias", Verdict::NotConfirmed);
+  check_verdict(c, "dtnsnp-linear-order", Verdict::NotConfirmed);
+  check_verdict(c, "dtnsnp-linear-hundredfold", Verdict::Partly);
+  check_verdict(c, "dtnsnp-random", Verdict::Partly);
+  check_number(c, "dtnsnp-bias", "steady", 3.097e-7, kValue);
+  check_number(c, "nrip-bias", "steady", 1.763e-3, kValue);
+  CHECK(find_claim(c, "dtnsnp-linear-order").number("survived") == 1);
+  CHECK(find_claim(c, "dtnsnp-random").number("survived") == 1);
+  // The forward kinematics reports failure as a status, not as NaN.
+  CHECK(r.run("bias", 0, 1, "DTNSNP").summary.status == tvsolve::RunStatus::EvaluationFailed);
+}
+
+TEST_CASE("study order: the fitted orders of docs/results/study-order-rotation2x2.md",
+          "[golden][study]") {
+  OrderStudyOptions o;
+  o.gains.set("a1", 0.7).set("a2", 0.3);
+  const std::vector<SlopeFinding> s = assess_study(compute_order_study(builtin_plugins(), o));
+  REQUIRE(s.size() == 5);
+  // Slopes to ±0.005 of the report's; the orders the theory gives, to ±0.02.
+  const double expected[] = {1.000, 1.995, 2.988, 1.994, 2.001};
+  const double theory[] = {1, 2, 3, 2, 2};
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    INFO(s[i].label);
+    CHECK(s[i].fit.slope == Approx(expected[i]).margin(0.005));
+    CHECK(s[i].fit.slope == Approx(theory[i]).margin(0.02));
+    CHECK(s[i].fit.points == 6);
+  }
+  CHECK(s[3].label == "mni (theta = 0.25)");
+  CHECK(s[4].label == "nsn (a1 = 0.7, a2 = 0.3)");
+}
+
+TEST_CASE("study noise: the slopes of docs/results/study-noise-constant-rotation2x2.md",
+          "[golden][study]") {
+  NoiseStudyOptions o;
+  o.gains.set("a1", 0.7).set("a2", 0.3);
+  o.count = 8;
+  const std::vector<SlopeFinding> s = assess_study(compute_noise_study(builtin_plugins(), o));
+  REQUIRE(s.size() == 5);
+  // The integral rules reject a constant (slope 0), the others grow with it (slope 1).
+  const double expected[] = {0.971, 0.999, 1.000, 0.000, 0.000};
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    INFO(s[i].label);
+    CHECK(s[i].fit.slope == Approx(expected[i]).margin(0.005));
+  }
+}
