@@ -7,4 +7,4 @@ foreach(experiment table1 puma560 panda_clover serial_butterfly stewart study)
     ${experiment}/compute.cpp ${experiment}/assess.cpp ${experiment}/render.cpp)
 endforeach()
 target_sources(tvsolve_experiments PRIVATE
-  common/claims.cpp common/method.cpp common/tracking.cpp study/sweeps.cpp)
+  common/claims.cpp common/method.cpp common/reporting.cpp common/tracking.cpp study/sweeps.cpp)

@@ -2,6 +2,7 @@
 // height, the explanation (every number and verdict word computed), figures.
 #include "tvsolve/experiments/panda_clover.hpp"
 #include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/experiments/reporting.hpp"
 
 #include "tvsolve/report/files.hpp"
 
@@ -81,6 +82,9 @@ std::vector<report::Figure> figures(const PandaCloverResults& r) {
   joints.title = "ω = kΔ/T: joint angles within their limits (0 and 1)";
   joints.cell_width = 480;
   joints.cell_height = 380;
+  paths.caption = "paths";
+  errors.caption = "errors";
+  joints.caption = "joints";
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)
       paths.data[name(f, m)] = errors.data[name(f, m)] = joints.data[name(f, m)] =
@@ -141,8 +145,7 @@ std::vector<report::Figure> figures(const PandaCloverResults& r) {
 report::Report render_panda_clover(const PandaCloverResults& r, const std::vector<Claim>& claims) {
   const PandaCloverOptions& o = r.options;
   const double T = o.duration;
-  report::Report rep;
-  rep.name = "panda-clover";
+  const std::vector<report::Figure> figs = figures(r);
   std::vector<std::pair<std::string, const TrackingRun*>> labelled;
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)
@@ -152,9 +155,10 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
             &r.runs[f][m][n]);
   std::ostringstream md;
   md << std::setprecision(3);
-  md << report::generated_banner("panda-clover")
-     << "# Seed 000 Section V-B (Fig. 11) in simulation: the Panda draws a four-leaf clover\n\n"
-     << status_line(claims) << "\n\n"
+  md << report_head(
+            "panda-clover",
+            "Seed 000 Section V-B (Fig. 11) in simulation: the Panda draws a four-leaf clover",
+            claims)
      << "Problem `panda-clover` (docs/robots.md): Franka Emika Panda from its ready pose, the "
         "flange tracks a four-leaf clover of a = "
      << r.path_scale << " m (" << number_text(r.path.extent.x(), 2) << " × "
@@ -180,9 +184,7 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
       md << "| " << o.methods[m].label << " | " << to_string(kLevels[f]) << " | "
          << error_text(r.runs[f][m][0], 0, T) << " | **" << error_text(r.runs[f][m][1], 0, T)
          << "** | " << 1e3 * r.runs[f][m][1].final_offset.z() << " mm |\n";
-  md << explanation(r) << "## Figures\n\n![paths](panda-clover-paths.png)\n\n"
-     << "![errors](panda-clover-error.png)\n\n![joints](panda-clover-joints.png)\n";
-  rep.markdown = md.str();
+  md << explanation(r) << "## Figures\n\n" << figure_links(figs);
 
   std::ostringstream csv, console;
   csv << "form,method,noise,max_error,final_z_error,limit_margin,status\n";
@@ -198,11 +200,7 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
                 << std::setw(4) << kPandaNoiseKeys[n] << "  max error " << error_text(run, 0, T)
                 << "  joint-limit margin " << run.limit_margin << " rad\n";
       }
-  console << verdict_lines(claims);
-  rep.csv = csv.str();
-  rep.console = console.str();
-  rep.figures = figures(r);
-  return rep;
+  return make_report("panda-clover", md.str(), csv.str(), console.str(), claims, figs);
 }
 
 }  // namespace tvsolve::experiments

@@ -184,10 +184,15 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
     std::ostringstream paper, ours;
     paper << std::fixed << std::setprecision(1) << "Table II: ZNN needs " << lo << "–" << hi
           << " s under noise, " << lo / zero << "–" << hi / zero << "× its zero-noise time";
-    const double ratio = total_update_seconds(r.run(Level::Position, "ZNN", "constant").summary) /
-                         total_update_seconds(r.run(Level::Position, "ZNN", "zero").summary);
-    ours << "ZNN, position level: constant noise / zero noise = " << std::fixed
-         << std::setprecision(2) << ratio;
+    // The median of the three noisy runs, so that one run slowed by a busy machine moves nothing.
+    std::vector<double> noisy;
+    for (const char* noise : kNoisy)
+      noisy.push_back(total_update_seconds(r.run(Level::Position, "ZNN", noise).summary));
+    std::sort(noisy.begin(), noisy.end());
+    const double ratio =
+        noisy[1] / total_update_seconds(r.run(Level::Position, "ZNN", "zero").summary);
+    ours << "ZNN, position level: the median of its noisy runs over its zero-noise run = "
+         << std::fixed << std::setprecision(2) << ratio;
     c.paper = paper.str();
     c.ours = ours.str();
     c.numbers = {{"ratio", ratio}};

@@ -3,6 +3,8 @@
 // word computed from the results), and the figures with their data.
 #include "tvsolve/experiments/puma560.hpp"
 
+#include "tvsolve/experiments/reporting.hpp"
+
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/machine.hpp"
 
@@ -297,6 +299,7 @@ report::Figure noise_figure(const View& v, std::size_t n) {
   report::Figure f;
   f.file = "puma560-" + v.o.noises[n].key + ".png";
   f.title = v.o.noises[n].figure + ": " + v.o.noises[n].label;
+  f.caption = v.o.noises[n].figure;
   f.columns = 3;
   f.cell_width = 400;
   f.cell_height = 350;
@@ -340,6 +343,7 @@ report::Figure sweep_figure(const View& v) {
   report::Figure f;
   f.file = "puma560-sweep.png";
   f.title = "seed 000's noises scaled by s";
+  f.caption = "MNI's error against the noise";
   f.cell_width = 720;
   f.cell_height = 460;
   report::DataTable data;
@@ -380,13 +384,15 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
   const double T = o.duration;
   const TrackingRun& first = r.run(Level::Position, "MNI", "zero");
   const double omega = v.noise("constant").a;
-  report::Report rep;
-  rep.name = "puma560";
+  std::vector<report::Figure> figs;
+  for (std::size_t n = 0; n < o.noises.size(); ++n) figs.push_back(noise_figure(v, n));
+  figs.push_back(sweep_figure(v));
 
   std::ostringstream md;
-  md << report::generated_banner("puma560")
-     << "# Seed 000 Section V-A (Figs. 7–10, Table II), reproduced: PUMA 560 on the tricuspid\n\n"
-     << status_line(claims) << "\n\n"
+  md << report_head("puma560",
+                    "Seed 000 Section V-A (Figs. 7–10, Table II), reproduced: PUMA 560 on the "
+                    "tricuspid",
+                    claims)
      << "Problem `puma560-tricuspid` (docs/robots.md): PUMA 560 without tool, the wrist centre "
         "tracks a tricuspid of c = "
      << r.path_scale << " m (" << number_text(r.path.extent.x(), 2) << " × "
@@ -441,11 +447,8 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
   for (const Method& m : o.methods) labels.push_back(m.label);
   for (std::size_t i = 0; i < labels.size(); ++i) md << (i ? ", " : "") << labels[i];
   md << "; columns: the x–y path (desired; actual at position level; actual at velocity level), "
-        "the joint velocities at velocity level, the position error of both forms.\n\n";
-  for (const PumaNoise& n : o.noises)
-    md << "![" << n.figure << "](puma560-" << n.key << ".png)\n\n";
-  md << "![MNI's error against the noise](puma560-sweep.png)\n";
-  rep.markdown = md.str();
+        "the joint velocities at velocity level, the position error of both forms.\n\n"
+     << figure_links(figs);
 
   std::ostringstream csv, console;
   csv << "form,method,noise,max_error,max_error_settled,peak_joint_rate,limit_margin,"
@@ -471,13 +474,7 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
     for (std::size_t n = 0; n < noisy.size(); ++n)
       console << key_of(kPumaLevels[f]) << " MNI, " << noisy[n]->key << ": error < " << o.bound
               << " m up to omega = " << v.omega_text(r.omega_star[f][n]) << "\n";
-  console << verdict_lines(claims);
-  rep.csv = csv.str();
-  rep.console = console.str();
-
-  for (std::size_t n = 0; n < o.noises.size(); ++n) rep.figures.push_back(noise_figure(v, n));
-  rep.figures.push_back(sweep_figure(v));
-  return rep;
+  return make_report("puma560", md.str(), csv.str(), console.str(), claims, figs);
 }
 
 }  // namespace tvsolve::experiments

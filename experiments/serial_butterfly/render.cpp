@@ -2,6 +2,8 @@
 // explanation (every number and verdict word computed), the figures.
 #include "tvsolve/experiments/serial_butterfly.hpp"
 
+#include "tvsolve/experiments/reporting.hpp"
+
 #include "tvsolve/report/files.hpp"
 
 #include <cmath>
@@ -88,16 +90,19 @@ std::vector<report::Figure> figures(const SerialButterflyResults& r) {
   report::Figure fig1 =
       figure_of(r, 1, "serial-butterfly-fig1.png",
                 "Fig. 1: DTNSNS, " + bias + " injected as l·Ξ, l = " + dt.str(), 3, 420);
+  fig1.caption = "Fig. 1";
   fig1.plots = {path_plot("DTNSNS", n, "end-effector path (m)"),
                 angles_plot("DTNSNS", n, "joint angles (rad)"),
                 errors_plot({"DTNSNS"}, "residual error ||ε(t_k)||_2 (m)")};
   report::Figure fig2 = figure_of(r, 1, "serial-butterfly-fig2.png",
                                   "Fig. 2: NRIS, ZDES, ZDTS, " + bias + " injected as l·Ξ", 3, 420);
+  fig2.caption = "Fig. 2";
   fig2.plots = {path_plot("NRIS", n, "NRIS: end-effector path (m)"),
                 angles_plot("NRIS", n, "NRIS: joint angles (rad)"),
                 errors_plot({"NRIS", "ZDES", "ZDTS", "DTNSNS"}, "residual error (m)")};
   report::Figure raw = figure_of(r, 2, "serial-butterfly-raw.png",
                                  "diagnostic: " + bias + " injected raw, l = " + dt.str(), 2, 440);
+  raw.caption = "raw injection";
   raw.plots = {path_plot("DTNSNS", n, "DTNSNS: end-effector path (m)"),
                errors_plot({"DTNSNS", "NRIS", "ZDES", "ZDTS"}, "residual error (m)")};
   return {fig1, fig2, raw};
@@ -111,16 +116,16 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
   const double T = o.duration, root = std::sqrt(static_cast<double>(r.rows));
   auto settled = [&](const TrackingRun& run) { return max_error(run, o.settled, T); };
   auto settled_text = [&](int c, const char* m) { return error_text(r.run(c, m), o.settled, T); };
-  report::Report rep;
-  rep.name = "serial-butterfly";
+  const std::vector<report::Figure> figs = figures(r);
   std::string home;
   for (Eigen::Index j = 0; j < r.home.size(); ++j) home += (j ? ", " : "") + pi_text(r.home[j]);
 
   std::ostringstream md;
-  md << report::generated_banner("serial-butterfly")
-     << "# Seed 001 Figs. 1–2, reproduced: the redundant arm tracks the butterfly under Ξ = "
-     << number_text(o.bias) << "\n\n"
-     << status_line(claims) << "\n\n"
+  md << report_head("serial-butterfly",
+                    "Seed 001 Figs. 1–2, reproduced: the redundant arm tracks the butterfly "
+                    "under Ξ = " +
+                        number_text(o.bias),
+                    claims)
      << "Problem `serial-butterfly` (docs/robots.md): the " << r.home.size()
      << "-joint arm of our choice from θ0 = [" << home
      << "], the end effector tracks the whole "
@@ -197,9 +202,7 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
      << "; l·max|ṙ_d| = " << sci(o.dt * r.path.peak_speed)
      << " m, l²·max|r̈_d|/a2 = " << sci(o.dt * o.dt * r.path.peak_acceleration / o.a2) << " m.\n\n"
      << "## Figures\n\n"
-     << "![Fig. 1](serial-butterfly-fig1.png)\n\n![Fig. 2](serial-butterfly-fig2.png)\n\n"
-     << "![raw injection](serial-butterfly-raw.png)\n";
-  rep.markdown = md.str();
+     << figure_links(figs);
 
   std::ostringstream csv, console;
   csv << "condition,solution,max_error,steady_state_error,limit_margin,status\n";
@@ -214,11 +217,7 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
               << o.methods[m].label << "  max error " << error_text(run, 0, T) << "  steady state "
               << error_text(run, o.settled, T) << "\n";
     }
-  console << verdict_lines(claims);
-  rep.csv = csv.str();
-  rep.console = console.str();
-  rep.figures = figures(r);
-  return rep;
+  return make_report("serial-butterfly", md.str(), csv.str(), console.str(), claims, figs);
 }
 
 }  // namespace tvsolve::experiments

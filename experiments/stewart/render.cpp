@@ -2,6 +2,8 @@
 // explanation (every number and verdict word computed), the figures.
 #include "tvsolve/experiments/stewart.hpp"
 
+#include "tvsolve/experiments/reporting.hpp"
+
 #include "tvsolve/report/files.hpp"
 
 #include <algorithm>
@@ -104,6 +106,7 @@ std::vector<report::Figure> figures(const StewartResults& r) {
   const StewartExperiment& bias = r.experiment("bias");
   report::Figure fig3;
   fig3.file = "stewart-fig3.png";
+  fig3.caption = bias.figure;
   fig3.title = bias.figure + ": " + bias.label + " injected as l·Ξ, " + gap_text(bias.gaps[0]);
   fig3.columns = 2;
   fig3.cell_width = 440;
@@ -127,6 +130,7 @@ std::vector<report::Figure> figures(const StewartResults& r) {
     report::Figure f;
     f.file = std::string("stewart-") + (std::string(key) == "linear" ? "fig4" : "fig5") + ".png";
     f.title = ex.figure + ": " + ex.label + ", injected l·Ξ";
+    f.caption = ex.figure;
     f.columns = 3;
     f.cell_width = 400;
     f.cell_height = 360;
@@ -161,8 +165,7 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
   const StewartOptions& o = r.options;
   const double root = std::sqrt(static_cast<double>(r.rows));
   const StewartExperiment& linear = r.experiment("linear");
-  report::Report rep;
-  rep.name = "stewart";
+  const std::vector<report::Figure> figs = figures(r);
 
   // The injected term per step and row of every experiment and gap, l·Ξ and raw.
   std::ostringstream scaled_kicks;
@@ -186,9 +189,10 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
     all_gaps += (g ? ", " : "") + number_text(linear.gaps[g]);
 
   std::ostringstream md;
-  md << report::generated_banner("stewart")
-     << "# Seed 001 Figs. 3–5, reproduced: the Gough–Stewart platform on the cylindrical path\n\n"
-     << status_line(claims) << "\n\n"
+  md << report_head("stewart",
+                    "Seed 001 Figs. 3–5, reproduced: the Gough–Stewart platform on the "
+                    "cylindrical path",
+                    claims)
      << "Problem `stewart-cylinder` with `timing=linear` (docs/robots.md): the symmetric platform "
         "(anchors on "
      << (r.base_radius == r.platform_radius
@@ -259,9 +263,8 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
      << significant(r.path_width, 1) << " m path than on the seed's " << significant(seed_width, 1)
      << " m one. At the seed's full size (`scale=1`) the path is " << number_text(1 / r.path_scale)
      << " times wider; the noise is unchanged.\n\n"
-     << "## Figures\n\n![Fig. 3](stewart-fig3.png)\n\n![Fig. 4](stewart-fig4.png)\n\n"
-     << "![Fig. 5](stewart-fig5.png)\n";
-  rep.markdown = md.str();
+     << "## Figures\n\n"
+     << figure_links(figs);
 
   std::ostringstream csv, console;
   csv << "experiment,l,injection,solution,steady_state_error,max_error,status\n";
@@ -280,11 +283,7 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
                   << o.methods[m].label << "  steady state "
                   << error_text(run, o.settled, o.duration) << "\n";
         }
-  console << verdict_lines(claims);
-  rep.csv = csv.str();
-  rep.console = console.str();
-  rep.figures = figures(r);
-  return rep;
+  return make_report("stewart", md.str(), csv.str(), console.str(), claims, figs);
 }
 
 }  // namespace tvsolve::experiments

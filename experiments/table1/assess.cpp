@@ -122,14 +122,14 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     c.paper = "ACTPU: all three of the order 10⁻⁵ s, NRI the fastest";
     double lo = 1e300, hi = 0.0, others = 1e300;
     for (const char* rule : kRules) {
-      const double a = r.cell(0, rule, "zero").summary.actpu;
+      const double a = r.median_actpu(rule);
       lo = std::min(lo, a);
       hi = std::max(hi, a);
       if (std::string(rule) != "NRI") others = std::min(others, a);
     }
-    const double nri = r.cell(0, "NRI", "zero").summary.actpu;
+    const double nri = r.median_actpu("NRI");
     std::ostringstream ours;
-    ours << "zero noise, Δ = " << in.coarse() << ": " << sci(lo, 2) << " to " << sci(hi, 2)
+    ours << "median over each rule's cells: " << sci(lo, 2) << " to " << sci(hi, 2)
          << " s per update; the fastest other rule over NRI: " << number_text(others / nri, 2);
     c.ours = ours.str();
     c.numbers = {{"spread", hi / lo}, {"others_over_nri", others / nri}};
@@ -232,7 +232,9 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
                 : agree && smaller ? Verdict::Partly
                                    : Verdict::NotConfirmed;
     std::string why;
-    if (!agree) why = "MNI's values differ from the paper's by more than 25 %";
+    if (!agree)
+      why = "MNI's values differ from the paper's by more than " +
+            number_text(100 * kRandomSize, 3) + " %";
     if (!nri_decades) why += std::string(why.empty() ? "" : "; ") + "NRI is of another order";
     if (!znn_decades)
       why += std::string(why.empty() ? "" : "; ") + "ZNN is " +

@@ -4,6 +4,7 @@
 
 #include "tvsolve/linear_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -71,6 +72,16 @@ const Table1Cell& Table1Results::cell(std::size_t dt, const std::string& label,
 
 const Table1Cell& Table1Results::znn_unit(std::size_t dt, const std::string& noise) const {
   return znn_unit_gain.at(dt).at(noise_index(options, noise));
+}
+
+double Table1Results::median_actpu(const std::string& label) const {
+  std::vector<double> a;
+  for (const auto& by_dt : cells)
+    for (const Table1Cell& c : by_dt.at(method_index(options.methods, label, "table1")))
+      a.push_back(c.summary.actpu);
+  std::sort(a.begin(), a.end());
+  const std::size_t n = a.size();
+  return n % 2 ? a[n / 2] : 0.5 * (a[n / 2 - 1] + a[n / 2]);
 }
 
 RunStatus Table1Results::first_failure() const {

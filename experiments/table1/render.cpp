@@ -3,6 +3,8 @@
 // verdict word computed from the results), and the figures with their data.
 #include "tvsolve/experiments/table1.hpp"
 
+#include "tvsolve/experiments/reporting.hpp"
+
 #include "tolerances.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/machine.hpp"
@@ -152,11 +154,11 @@ std::string explanation(const Table1Results& r) {
   const bool random_agrees =
       agrees(v(0, "MNI", "random", B), paper(0, "MNI", "random"), kRandomSize);
 
-  // The rule with the smallest and the largest ACTPU, zero noise, coarse Δ.
+  // The rules with the smallest and the largest median ACTPU.
   std::string fastest, slowest;
   double fast = 1e300, slow = 0.0;
   for (const char* rule : {"MNI", "ZNN", "NRI"}) {
-    const double a = cell(0, rule, "zero").summary.actpu;
+    const double a = r.median_actpu(rule);
     if (a < fast) fast = a, fastest = rule;
     if (a > slow) slow = a, slowest = rule;
   }
@@ -226,8 +228,8 @@ std::string explanation(const Table1Results& r) {
     << (random_agrees ? "agree" : "differ") << " (MNI, Δ = " << coarse << ": ours "
     << sci(v(0, "MNI", "random", B)) << ", paper " << sci(paper(0, "MNI", "random")) << ").\n"
     << "7. **ACTPU.** Our updates take " << sci(fast, 2) << " s (" << fastest << ") to "
-    << sci(slow, 2) << " s (" << slowest << ") per update with the `" << o.backend << "` backend, "
-    << actpu_ratio_min << "× to " << actpu_ratio_max
+    << sci(slow, 2) << " s (" << slowest << ") per update, the median over each rule's cells, "
+    << "with the `" << o.backend << "` backend, " << actpu_ratio_min << "× to " << actpu_ratio_max
     << "× faster than the paper's MATLAB-era figures, "
     << "on " << report::machine_text() << ". Timing the ACTPU of single runs is noisy on a shared "
     << "machine; bench/ measures the per-update cost with Google Benchmark against a baseline.\n";
@@ -246,6 +248,7 @@ std::vector<report::Figure> figures(const Table1Results& r) {
   report::Figure sigma;
   sigma.file = "table1-sigma.png";
   sigma.title = "singular values of P(t)";
+  sigma.caption = "singular values";
   sigma.cell_width = 640;
   sigma.cell_height = 480;
   report::DataTable values{{"t", "sigma_min", "sigma_max"}, {}};
@@ -267,6 +270,7 @@ std::vector<report::Figure> figures(const Table1Results& r) {
     report::Figure f;
     f.file = "table1-" + o.noises[w].key + ".png";
     f.title = o.noises[w].figure + ": " + o.noises[w].label;
+    f.caption = o.noises[w].figure;
     f.columns = static_cast<int>(o.dts.size());
     f.cell_width = 640;
     f.cell_height = 480;
@@ -292,8 +296,7 @@ std::vector<report::Figure> figures(const Table1Results& r) {
 
 report::Report render_table1(const Table1Results& r, const std::vector<Claim>& claims) {
   const Table1Options& o = r.options;
-  report::Report rep;
-  rep.name = "table1";
+  const std::vector<report::Figure> figs = figures(r);
   const Window& A = o.steady_state;
   const Window& B = o.well_conditioned;
 
@@ -312,7 +315,6 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
             << c.summary.actpu << ',' << table1_paper_actpu(label, o.dts[d], key) << ','
             << to_string(c.summary.status) << '\n';
       }
-  rep.csv = csv.str();
 
   console << "Seed 000 Table I, theta = eta = " << o.gain << ": MSSRE over " << window_text(A)
           << " | over " << window_text(B) << " | paper\n";
@@ -326,8 +328,6 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
       }
       console << "\n";
     }
-  console << verdict_lines(claims);
-  rep.console = console.str();
 
   // Closed-form steady-state offsets of the noise under Δ·ω injection (docs/noise.md).
   const double sqrt_m = std::sqrt(static_cast<double>(r.rows));
@@ -338,8 +338,7 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
   }
   const std::size_t znn = index_of(o, "ZNN");
   std::ostringstream md;
-  md << report::generated_banner("table1") << "# Seed 000 Table I and Figs. 3–6, reproduced\n\n"
-     << status_line(claims) << "\n\n"
+  md << report_head("table1", "Seed 000 Table I and Figs. 3–6, reproduced", claims)
      << "Problem: the " << r.rows << "×" << r.cols << " system of seed 000 Section IV (`"
      << r.problem << "`), x₀ = 0, t ∈ [0, " << o.tf << "), ϑ = η = " << o.gain << ", backend `"
      << o.backend << "`, noise injected as Δ·ω inside the update's bracket (docs/noise.md), random "
@@ -381,11 +380,8 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
   md << "\n"
      << explanation(r) << "\n## Figures\n\n"
      << "Smallest and largest singular value of P(t) — read the residual curves against it:\n\n"
-     << "![singular values](table1-sigma.png)\n\n";
-  for (const auto& n : o.noises) md << "![" << n.figure << "](table1-" << n.key << ".png)\n\n";
-  rep.markdown = md.str();
-  rep.figures = figures(r);
-  return rep;
+     << figure_links(figs);
+  return make_report("table1", md.str(), csv.str(), console.str(), claims, figs);
 }
 
 }  // namespace tvsolve::experiments

@@ -75,6 +75,9 @@ struct Table1Results {
   const Table1Cell& cell(std::size_t dt, const std::string& label, const std::string& noise) const;
   // The ZNN diagnostic with η = 1 at the dt-th Δ under the noise keyed `noise`.
   const Table1Cell& znn_unit(std::size_t dt, const std::string& noise) const;
+  // The median ACTPU of the method labelled `label` over all its cells: a
+  // timing that one slow cell on a busy machine does not move.
+  double median_actpu(const std::string& label) const;
   // The first status of a run that did not complete (Completed when all did).
   RunStatus first_failure() const;
 };

@@ -45,6 +45,7 @@ struct Plot {
 struct Figure {
   std::string file;  // the PNG's name inside the report's folder, e.g. "table1-zero.png"
   std::string title;
+  std::string caption;  // what the Markdown calls it: ![caption](file)
   std::vector<Plot> plots;
   int columns = 1;
   int cell_width = 480, cell_height = 360;
