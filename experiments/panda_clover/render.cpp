@@ -67,24 +67,13 @@ std::vector<report::Figure> figures(const PandaCloverResults& r) {
   auto s = [](int v) { return std::to_string(v); };
   const TrajectoryColumns col{static_cast<int>(r.lower.size())};
   auto name = [&](int f, std::size_t m) { return o.methods[m].label + "-" + key_of(kLevels[f]); };
-  report::Figure paths;
-  paths.file = "panda-clover-paths.png";
-  paths.title = "Fig. 11: the four-leaf clover";
-  paths.columns = 2;
-  paths.cell_width = 420;
-  paths.cell_height = 440;
-  report::Figure errors = paths, joints = paths;
-  errors.file = "panda-clover-error.png";
-  errors.title = "ω = kΔ/T";
-  errors.cell_width = 480;
-  errors.cell_height = 380;
-  joints.file = "panda-clover-joints.png";
-  joints.title = "ω = kΔ/T: joint angles within their limits (0 and 1)";
-  joints.cell_width = 480;
-  joints.cell_height = 380;
-  paths.caption = "paths";
-  errors.caption = "errors";
-  joints.caption = "joints";
+  report::Figure paths = report::make_figure("panda-clover-paths.png",
+                                             "Fig. 11: the four-leaf clover", "paths", 2, 420, 440);
+  report::Figure errors =
+      report::make_figure("panda-clover-error.png", "ω = kΔ/T", "errors", 2, 480, 380);
+  report::Figure joints = report::make_figure(
+      "panda-clover-joints.png", "ω = kΔ/T: joint angles within their limits (0 and 1)", "joints",
+      2, 480, 380);
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)
       paths.data[name(f, m)] = errors.data[name(f, m)] = joints.data[name(f, m)] =

@@ -296,13 +296,9 @@ report::Figure noise_figure(const View& v, std::size_t n) {
   const Puma560Results& r = v.r;
   const TrajectoryColumns col{r.joints};
   auto s = [](int i) { return std::to_string(i); };
-  report::Figure f;
-  f.file = "puma560-" + v.o.noises[n].key + ".png";
-  f.title = v.o.noises[n].figure + ": " + v.o.noises[n].label;
-  f.caption = v.o.noises[n].figure;
-  f.columns = 3;
-  f.cell_width = 400;
-  f.cell_height = 350;
+  report::Figure f = report::make_figure("puma560-" + v.o.noises[n].key + ".png",
+                                         v.o.noises[n].figure + ": " + v.o.noises[n].label,
+                                         v.o.noises[n].figure, 3, 400, 350);
   std::ostringstream bound_value;
   bound_value << v.o.bound;
   for (std::size_t m = 0; m < v.o.methods.size(); ++m) {
@@ -340,12 +336,8 @@ report::Figure noise_figure(const View& v, std::size_t n) {
 report::Figure sweep_figure(const View& v) {
   const auto noisy = v.noisy();
   const double omega = v.noise("constant").a;
-  report::Figure f;
-  f.file = "puma560-sweep.png";
-  f.title = "seed 000's noises scaled by s";
-  f.caption = "MNI's error against the noise";
-  f.cell_width = 720;
-  f.cell_height = 460;
+  report::Figure f = report::make_figure("puma560-sweep.png", "seed 000's noises scaled by s",
+                                         "MNI's error against the noise", 1, 720, 460);
   report::DataTable data;
   data.columns = {"omega", "injected"};
   for (Level level : kPumaLevels)

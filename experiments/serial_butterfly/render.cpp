@@ -62,12 +62,7 @@ report::Plot angles_plot(const std::string& data, int joints, const std::string&
 // A figure holding the trajectories of one condition, named by the methods' labels.
 report::Figure figure_of(const SerialButterflyResults& r, int condition, const std::string& file,
                          const std::string& title, int columns, int width) {
-  report::Figure f;
-  f.file = file;
-  f.title = title;
-  f.columns = columns;
-  f.cell_width = width;
-  f.cell_height = 400;
+  report::Figure f = report::make_figure(file, title, "", columns, width, 400);
   for (std::size_t m = 0; m < r.options.methods.size(); ++m)
     f.data[r.options.methods[m].label] = r.runs[condition][m].trajectory;
   return f;

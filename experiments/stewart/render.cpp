@@ -104,13 +104,10 @@ std::vector<report::Figure> figures(const StewartResults& r) {
   const TrajectoryColumns col{r.legs};
   auto s = [](int v) { return std::to_string(v); };
   const StewartExperiment& bias = r.experiment("bias");
-  report::Figure fig3;
-  fig3.file = "stewart-fig3.png";
-  fig3.caption = bias.figure;
-  fig3.title = bias.figure + ": " + bias.label + " injected as l·Ξ, " + gap_text(bias.gaps[0]);
-  fig3.columns = 2;
-  fig3.cell_width = 440;
-  fig3.cell_height = 400;
+  report::Figure fig3 = report::make_figure(
+      "stewart-fig3.png",
+      bias.figure + ": " + bias.label + " injected as l·Ξ, " + gap_text(bias.gaps[0]), bias.figure,
+      2, 440, 400);
   for (const char* m : {"DTNSNP", "NRIP"}) {
     fig3.data[m] = r.run("bias", 0, 0, m).trajectory;
     report::Plot p;
@@ -127,13 +124,9 @@ std::vector<report::Figure> figures(const StewartResults& r) {
   std::vector<report::Figure> out{fig3};
   for (const char* key : {"linear", "random"}) {
     const StewartExperiment& ex = r.experiment(key);
-    report::Figure f;
-    f.file = std::string("stewart-") + (std::string(key) == "linear" ? "fig4" : "fig5") + ".png";
-    f.title = ex.figure + ": " + ex.label + ", injected l·Ξ";
-    f.caption = ex.figure;
-    f.columns = 3;
-    f.cell_width = 400;
-    f.cell_height = 360;
+    report::Figure f = report::make_figure(
+        std::string("stewart-") + (std::string(key) == "linear" ? "fig4" : "fig5") + ".png",
+        ex.figure + ": " + ex.label + ", injected l·Ξ", ex.figure, 3, 400, 360);
     for (std::size_t g = 0; g < ex.gaps.size(); ++g) {
       report::Plot p;
       std::string stopped;

@@ -99,11 +99,8 @@ report::Figure figure(const StudyResults& r, const std::vector<SlopeFinding>& sl
   // Colour-blind-safe and distinct on white (Dark2).
   const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
                            "#66a61e", "#e6ab02", "#a6761d"};
-  report::Figure f;
-  f.file = r.stem() + ".png";
-  f.title = without_braces(w.title);
-  f.cell_width = 760;
-  f.cell_height = 540;
+  report::Figure f =
+      report::make_figure(r.stem() + ".png", without_braces(w.title), "log-log plot", 1, 760, 540);
   f.data["mssre"] = data;
   report::Plot p;
   p.xlabel = without_braces(w.parameter);

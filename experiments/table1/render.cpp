@@ -245,12 +245,8 @@ report::DataTable trace_table(const Table1Cell& cell) {
 std::vector<report::Figure> figures(const Table1Results& r) {
   const Table1Options& o = r.options;
   std::vector<report::Figure> out;
-  report::Figure sigma;
-  sigma.file = "table1-sigma.png";
-  sigma.title = "singular values of P(t)";
-  sigma.caption = "singular values";
-  sigma.cell_width = 640;
-  sigma.cell_height = 480;
+  report::Figure sigma = report::make_figure("table1-sigma.png", "singular values of P(t)",
+                                             "singular values", 1, 640, 480);
   report::DataTable values{{"t", "sigma_min", "sigma_max"}, {}};
   for (std::size_t k = 0; k < r.sigma_t.size(); ++k)
     values.add_row({r.sigma_t[k], r.sigma_min[k], r.sigma_max[k]});
@@ -267,13 +263,9 @@ std::vector<report::Figure> figures(const Table1Results& r) {
   out.push_back(sigma);
 
   for (std::size_t w = 0; w < o.noises.size(); ++w) {
-    report::Figure f;
-    f.file = "table1-" + o.noises[w].key + ".png";
-    f.title = o.noises[w].figure + ": " + o.noises[w].label;
-    f.caption = o.noises[w].figure;
-    f.columns = static_cast<int>(o.dts.size());
-    f.cell_width = 640;
-    f.cell_height = 480;
+    report::Figure f = report::make_figure(
+        "table1-" + o.noises[w].key + ".png", o.noises[w].figure + ": " + o.noises[w].label,
+        o.noises[w].figure, static_cast<int>(o.dts.size()), 640, 480);
     for (std::size_t d = 0; d < o.dts.size(); ++d) {
       report::Plot panel;
       panel.title = "Δ = " + number_text(o.dts[d]) + " s";

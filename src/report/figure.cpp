@@ -11,4 +11,16 @@ void DataTable::add_row(std::vector<double> row) {
   rows.push_back(std::move(row));
 }
 
+Figure make_figure(std::string file, std::string title, std::string caption, int columns,
+                   int cell_width, int cell_height) {
+  Figure f;
+  f.file = std::move(file);
+  f.title = std::move(title);
+  f.caption = std::move(caption);
+  f.columns = columns;
+  f.cell_width = cell_width;
+  f.cell_height = cell_height;
+  return f;
+}
+
 }  // namespace tvsolve::report

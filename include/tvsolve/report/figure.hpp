@@ -52,4 +52,8 @@ struct Figure {
   std::map<std::string, DataTable> data;  // the figure's own numbers, by name
 };
 
+// A figure with its name, title, caption and layout; the plots and data come after.
+Figure make_figure(std::string file, std::string title, std::string caption, int columns,
+                   int cell_width, int cell_height);
+
 }  // namespace tvsolve::report
