@@ -6,10 +6,11 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/config.hpp"
 #include "tvsolve/experiments/tune.hpp"
+#include "tvsolve/report/figure.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/gnuplot.hpp"
 
-#include <cstdio>
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -17,6 +18,8 @@
 
 namespace tvsolve::cli {
 namespace {
+
+using namespace ::tvsolve::report;
 
 struct TuneArgs {
   RunFlags run;
@@ -75,15 +78,25 @@ std::string history_csv(const TuneResult& r) {
   return csv.str();
 }
 
-void draw_history(const TuneResult& r, const std::string& png, const std::string& csv) {
+// The objective along the way, with the figure's own data (no file but the PNG).
+void draw_history(const TuneResult& r, const std::string& png) {
+  Figure figure = make_figure(png, "tvsolve tune: " + gains_text(r, r.gains), "", 1, 800, 500);
+  DataTable& table = figure.data["history"];
+  table.columns = {"evaluation", "objective", "best"};
+  double best = 0.0;
+  for (std::size_t i = 0; i < r.history.size(); ++i) {
+    best = i == 0 ? r.history[i].objective : std::min(best, r.history[i].objective);
+    table.add_row({static_cast<double>(i), r.history[i].objective, best});
+  }
   Plot plot;
   plot.title = r.stepper + " on " + r.problem + ": " + r.objective_text;
   plot.xlabel = "evaluation";
   plot.ylabel = "objective";
   plot.log_y = true;
-  plot.series = {{csv, "objective at the point", "1", "2", "", "points pt 7 ps 0.8"},
-                 {csv, "best so far", "1", "3", "", "steps lw 2"}};
-  plot_grid(png, "tvsolve tune: " + gains_text(r, r.gains), {plot}, 1, 800, 500);
+  plot.series = {{"history", "objective at the point", "1", "2", "", "points pt 7 ps 0.8"},
+                 {"history", "best so far", "1", "3", "", "steps lw 2"}};
+  figure.plots = {plot};
+  write_file_atomically(png, draw_png(figure));
 }
 
 void print(const TuneResult& r, std::ostream& out) {
@@ -131,15 +144,7 @@ void tune(TuneArgs& a, int& exit_code) {
   }
   if (!a.history.empty()) write_file_atomically(a.history, history_csv(result));
   if (!a.plot.empty()) {
-    const std::string csv = a.history.empty() ? a.plot + ".history.csv" : a.history;
-    if (a.history.empty()) write_file_atomically(csv, history_csv(result));
-    try {
-      draw_history(result, a.plot, csv);
-    } catch (...) {
-      if (a.history.empty()) std::remove(csv.c_str());
-      throw;
-    }
-    if (a.history.empty()) std::remove(csv.c_str());
+    draw_history(result, a.plot);
     std::cout << "  plot written to " << a.plot << "\n";
   }
   exit_code = 0;
