@@ -11,8 +11,10 @@ endif()
 option(TVSOLVE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TVSOLVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
+option(BUILD_SHARED_LIBS "Build the layers as shared libraries (default: static)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(cmake/install.cmake)  # install rules, the package config, the version header
 
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)
@@ -25,9 +27,11 @@ function(tvsolve_layer target alias)
   add_library(${target})
   add_library(tvsolve::${alias} ALIAS ${target})
   target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(${target} PRIVATE tvsolve_warnings)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:tvsolve_warnings>)
+  tvsolve_install_layer(${target} ${alias})  # cmake/install.cmake
 endfunction()
 
 add_subdirectory(src/core)         # tvsolve::core — Problem, Stepper, the rules, simulate, plugin sets
@@ -41,12 +45,15 @@ add_subdirectory(experiments)      # tvsolve::experiments — reproductions and 
 add_library(tvsolve INTERFACE)
 add_library(tvsolve::tvsolve ALIAS tvsolve)
 target_link_libraries(tvsolve INTERFACE tvsolve_builtin tvsolve_report tvsolve_experiments)
+tvsolve_install_layer(tvsolve tvsolve)
+add_subdirectory(src/experiment_file)  # tvsolve::experiment_file — runs as TOML files (optional)
 
 find_package(CLI11 REQUIRED)
 add_executable(tvsolve_cli)
 set_target_properties(tvsolve_cli PROPERTIES OUTPUT_NAME tvsolve)
 add_subdirectory(src/cli)
 target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
+install(TARGETS tvsolve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()
@@ -55,3 +62,7 @@ endif()
 if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# ---- Install and package (cmake/install.cmake): after every layer, so that the package
+# config and the version header know which optional layers were compiled in.
+tvsolve_write_package()

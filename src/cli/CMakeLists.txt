@@ -6,9 +6,11 @@ target_sources(tvsolve_cli PRIVATE
   reproduce_tracking.cpp
   plugin_flags.cpp
   run_command.cpp
+  run_outputs.cpp
   serial_butterfly_command.cpp
   stewart_command.cpp
   study_noise.cpp
   study_order.cpp
   study_report.cpp
-  table1_command.cpp)
+  table1_command.cpp
+  version.cpp)

@@ -15,6 +15,8 @@ using namespace ::tvsolve::report;
 constexpr int kExitBadInput = 2;
 int exit_code_for(RunStatus status);
 
+// `tvsolve --version`: the version, the library kind and the optional parts compiled in.
+std::string version_text();
 void add_run_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);
 void add_table1_command(CLI::App& reproduce, int& exit_code);

@@ -1,5 +1,6 @@
 // tvsolve: solve time-varying equations f(x, t) = 0 under noise, from the command line.
 #include "commands.hpp"
+#include "run_outputs.hpp"
 
 #include <iostream>
 
@@ -7,9 +8,11 @@ int main(int argc, char** argv) {
   using namespace tvsolve::cli;
   CLI::App app{"tvsolve: Newton-type solvers for time-varying equations under noise"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", version_text(), "print the version and the options built in");
   int exit_code = 0;
   add_run_command(app, exit_code);
   add_list_command(app, exit_code);
+  add_plot_command(app, exit_code);
   CLI::App* reproduce = app.add_subcommand("reproduce", "reproduce an experiment of the seed papers");
   reproduce->require_subcommand(1);
   add_table1_command(*reproduce, exit_code);

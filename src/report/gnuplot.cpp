@@ -35,6 +35,15 @@ void draw(const std::string& png, const std::string& terminal, const std::string
   }
 }
 
+// The terminal for `path`: SVG when it ends in ".svg", else PNG (`png` = gnuplot's terminal).
+std::string terminal_for(const std::string& path, const std::string& png, int width, int height,
+                         int font_size) {
+  const bool svg = path.size() >= 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
+  return "set terminal " + (svg ? std::string("svg dynamic") : png) + " size " +
+         std::to_string(width) + ',' + std::to_string(height) + " enhanced font 'DejaVu Sans," +
+         std::to_string(font_size) + "'\n";
+}
+
 // A `using` field: a column number becomes $N; on a log axis, values ≤ 0 become NaN.
 std::string field(const std::string& expression, bool log_axis) {
   const bool column =
@@ -88,24 +97,24 @@ void plot_grid(const std::string& png, const std::string& title, const std::vect
   if (plots.empty() || columns < 1) throw std::runtime_error("plot_grid: nothing to draw");
   const int cols = std::min<int>(columns, static_cast<int>(plots.size()));
   const int rows = (static_cast<int>(plots.size()) + cols - 1) / cols;
-  std::ostringstream terminal, gp;
+  std::ostringstream gp;
   // The gd terminal writes palette PNGs, several times smaller than pngcairo's for dense traces.
-  terminal << "set terminal png size " << cols * cell_width << ',' << rows * cell_height + 30
-           << " enhanced font 'DejaVu Sans,10'\n";
+  const std::string terminal =
+      terminal_for(png, "png", cols * cell_width, rows * cell_height + 30, 10);
   gp << "set datafile separator ','\nset grid\n"
      << "set multiplot layout " << rows << ',' << cols << " title " << quoted(title) << "\n";
   for (const Plot& plot : plots) write_plot(gp, plot);
   gp << "unset multiplot\n";
-  draw(png, terminal.str(), gp.str());
+  draw(png, terminal, gp.str());
 }
 
 bool gnuplot_available() { return std::system("gnuplot --version >/dev/null 2>&1") == 0; }
 
 void plot_residual_panels(const std::string& png, const std::string& title,
                           const std::vector<Panel>& panels, const std::string& ylabel) {
-  std::ostringstream terminal, gp;
-  const int width = 640 * static_cast<int>(panels.size());
-  terminal << "set terminal pngcairo size " << width << ",480 enhanced font 'DejaVu Sans,11'\n";
+  std::ostringstream gp;
+  const std::string terminal =
+      terminal_for(png, "pngcairo", 640 * static_cast<int>(panels.size()), 480, 11);
   gp << "set datafile separator ','\n"
      << "set logscale y\nset format y '10^{%L}'\nset grid\n"
      << "set xlabel 't (s)'\nset ylabel " << quoted(ylabel) << "\nset key top right\n"
@@ -121,7 +130,7 @@ void plot_residual_panels(const std::string& png, const std::string& title,
     gp << "\n";
   }
   gp << "unset multiplot\n";
-  draw(png, terminal.str(), gp.str());
+  draw(png, terminal, gp.str());
 }
 
 }  // namespace tvsolve::report

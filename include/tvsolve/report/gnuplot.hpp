@@ -20,7 +20,8 @@ struct Panel {
 
 // True when `gnuplot` can be run.
 bool gnuplot_available();
-// Draws the panels side by side, a log axis against t, into a PNG.
+// Draws the panels side by side, a log axis against t, into a PNG (an SVG when
+// the path ends in ".svg"; so does plot_grid).
 // Throws std::runtime_error when gnuplot fails.
 void plot_residual_panels(const std::string& png, const std::string& title,
                           const std::vector<Panel>& panels,

@@ -1,0 +1,36 @@
+// Experiments as files: a run described in TOML, whose keys mirror the flags
+// of `tvsolve run` (docs/toml.md):
+//
+//     problem = "paper-linear"      stepper = "mni"      backend = "cod"
+//     dt = 0.01   tf = 10.0   window = [1.0, 4.0]   noise = ["constant:200"]
+//     trace = "mni.csv"
+//     [gains]     theta = 0.25
+//     [settings]  m = 10   n = 11          ([backend-settings] for the backend)
+//
+// Part of the optional layer tvsolve::experiment_file (built when toml++ is found;
+// TVSOLVE_HAVE_TOML is then defined for its users).
+#pragma once
+
+#include "tvsolve/experiment.hpp"
+#include "tvsolve/plugins.hpp"
+
+#include <string>
+
+namespace tvsolve {
+
+// Reads an experiment from TOML text; `source` names it in errors. Unset keys
+// keep RunSpec's defaults. The names are looked up and each table is checked
+// against its plugin's schema in `plugins`. Throws std::invalid_argument with
+// one line "SOURCE:LINE:COLUMN: what is wrong" — an unknown key names the
+// nearest valid one.
+Experiment parse_experiment(const std::string& text, const std::string& source,
+                            const Plugins& plugins);
+// The same from a file; also throws std::invalid_argument when it cannot be read.
+Experiment read_experiment_file(const std::string& path, const Plugins& plugins);
+
+// The TOML text of an experiment, which parse_experiment reads back to the
+// same run: numbers in their shortest exact form, the settings not given
+// written as comments with their defaults.
+std::string experiment_to_toml(const Experiment& experiment, const Plugins& plugins);
+
+}  // namespace tvsolve

@@ -1,0 +1,242 @@
+#include "run_outputs.hpp"
+
+#include "commands.hpp"
+
+#include "tvsolve/problems/stewart.hpp"
+#include "tvsolve/problems/tracking.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/version.hpp"
+#ifdef TVSOLVE_HAVE_TOML
+#include "tvsolve/experiment_file.hpp"
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace tvsolve::cli {
+namespace {
+
+#ifndef TVSOLVE_HAVE_TOML
+[[noreturn]] void no_toml() {
+  throw std::invalid_argument(
+      "this tvsolve was built without TOML support (install libtomlplusplus-dev and rebuild)");
+}
+#endif
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += std::string("\\") + c;
+    else if (c == '\n') out += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
+      out += buffer;
+    } else out += c;
+  }
+  return out + "\"";
+}
+
+// JSON has no NaN or infinity: those are null.
+std::string json_number(double v) { return std::isfinite(v) ? format_number(v) : "null"; }
+
+std::string json_numbers(const std::vector<double>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + json_number(values[i]);
+  return out + "]";
+}
+
+// A plugin's settings, typed as its schema declares them.
+template <class R>
+std::string json_settings(const R& registry, const std::string& name, const Config& config) {
+  const Schema& schema = registry.schema(name);
+  std::string out = "{";
+  for (const auto& [key, value] : config.entries()) {
+    const Setting* s = schema.find(key);
+    std::string v = json_string(value);
+    if (s && s->type == SettingType::Real) v = json_number(parse_double(value, key));
+    if (s && s->type == SettingType::Integer) v = std::to_string(parse_integer(value, key));
+    if (s && s->type == SettingType::RealList) v = json_numbers(parse_doubles(value, key));
+    out += (out.size() > 1 ? ", " : "") + json_string(key) + ": " + v;
+  }
+  return out + "}";
+}
+
+const Path* tracked_path(const Problem& problem) {
+  if (const auto* p = dynamic_cast<const PositionTrackingProblem*>(&problem)) return &p->path();
+  if (const auto* p = dynamic_cast<const StewartTrackingProblem*>(&problem)) return &p->path();
+  return nullptr;
+}
+
+}  // namespace
+
+Experiment load_experiment(const std::string& path, const Plugins& plugins) {
+#ifdef TVSOLVE_HAVE_TOML
+  return read_experiment_file(path, plugins);
+#else
+  (void)path, (void)plugins;
+  no_toml();
+#endif
+}
+
+std::string experiment_toml(const Experiment& experiment, const Plugins& plugins) {
+#ifdef TVSOLVE_HAVE_TOML
+  return experiment_to_toml(experiment, plugins);
+#else
+  (void)experiment, (void)plugins;
+  no_toml();
+#endif
+}
+
+std::string summary_json(const Experiment& e, const Summary& s, const Plugins& plugins) {
+  const RunSpec& spec = e.spec;
+  const SimulateOptions& o = spec.options;
+  std::ostringstream out;
+  out << "{\n"
+      << "  \"tvsolve_version\": " << json_string(kVersion) << ",\n"
+      << "  \"status\": " << json_string(to_string(s.status)) << ",\n"
+      << "  \"exit_code\": " << exit_code_for(s.status) << ",\n"
+      << "  \"message\": " << json_string(s.message) << ",\n"
+      << "  \"mssre\": " << json_number(s.mssre) << ",\n"
+      << "  \"window\": " << json_numbers({s.window.t_begin, s.window.t_end}) << ",\n"
+      << "  \"window_samples\": " << s.window_samples << ",\n"
+      << "  \"actpu\": " << json_number(s.actpu) << ",\n"
+      << "  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n"
+      << "  \"samples\": " << s.samples << ",\n"
+      << "  \"steps\": " << s.steps << ",\n"
+      << "  \"solver_iterations\": " << s.solver_iterations << ",\n"
+      << "  \"disturbance\": " << json_string(s.disturbance) << ",\n"
+      << "  \"parameters\": {\n"
+      << "    \"problem\": " << json_string(spec.problem) << ",\n"
+      << "    \"settings\": " << json_settings(plugins.problems, spec.problem, spec.problem_settings)
+      << ",\n"
+      << "    \"stepper\": " << json_string(spec.stepper) << ",\n"
+      << "    \"gains\": " << json_settings(plugins.steppers, spec.stepper, spec.gains) << ",\n"
+      << "    \"backend\": " << json_string(spec.backend) << ",\n"
+      << "    \"backend-settings\": "
+      << json_settings(plugins.backends, spec.backend, spec.backend_settings) << ",\n"
+      << "    \"dt\": " << json_number(o.dt) << ",\n"
+      << "    \"t0\": " << json_number(o.t0) << ",\n"
+      << "    \"tf\": " << json_number(o.tf) << ",\n"
+      << "    \"window\": "
+      << (o.window_set ? json_numbers({o.window.t_begin, o.window.t_end}) : "null") << ",\n"
+      << "    \"noise\": [";
+  for (std::size_t i = 0; i < spec.noise.size(); ++i) out << (i ? ", " : "") << json_string(spec.noise[i]);
+  out << "],\n"
+      << "    \"injection\": " << json_string(to_string(o.injection)) << ",\n"
+      << "    \"seed\": " << spec.seed << ",\n"
+      << "    \"x0\": " << (spec.x0.empty() ? "null" : json_numbers(spec.x0)) << ",\n"
+      << "    \"trace\": " << (e.outputs.trace.empty() ? "null" : json_string(e.outputs.trace))
+      << ",\n"
+      << "    \"trace-state\": " << (e.outputs.trace_state ? "true" : "false") << "\n"
+      << "  }\n"
+      << "}\n";
+  return out.str();
+}
+
+std::unique_ptr<PathRecorder> PathRecorder::for_problem(const Problem& problem, std::string csv) {
+  const Path* path = tracked_path(problem);
+  if (!path) return nullptr;
+  return std::unique_ptr<PathRecorder>(new PathRecorder(problem, *path, std::move(csv)));
+}
+
+PathRecorder::PathRecorder(const Problem& problem, const Path& path, std::string csv)
+    : problem_(problem), path_(path), csv_(std::move(csv)) {}
+
+void PathRecorder::on_start(const Problem&, const SimulateOptions&) {
+  prepare_evaluation(problem_, eval_);
+  rows_ = "t,xd,yd,zd,x,y,z\n";
+  low_.setConstant(std::numeric_limits<double>::infinity());
+  high_ = -low_;
+}
+
+bool PathRecorder::planar() const {
+  const Eigen::Vector3d extent = (high_ - low_).cwiseMax(0.0);
+  return extent.z() <= 0.01 * std::max(extent.x(), extent.y());
+}
+
+void PathRecorder::on_sample(const Sample& sample, const Eigen::VectorXd& x_k) {
+  eval_.failed = false;
+  problem_.evaluate(x_k, sample.t, EvalRequest{}, eval_);
+  if (eval_.failed) return;  // the run stops there too
+  const Eigen::Vector3d desired = path_.position(sample.t);
+  const Eigen::Vector3d actual = desired + eval_.f.head<3>();
+  low_ = low_.cwiseMin(desired);
+  high_ = high_.cwiseMax(desired);
+  char row[256];
+  std::snprintf(row, sizeof row, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", sample.t,
+                desired.x(), desired.y(), desired.z(), actual.x(), actual.y(), actual.z());
+  rows_ += row;
+}
+
+void PathRecorder::on_finish(const Summary&) { report::write_file_atomically(csv_, rows_); }
+
+void check_figure_path(const std::string& path, const std::string& flag) {
+  auto ends = [&](const std::string& suffix) {
+    return path.size() > suffix.size() &&
+           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (!ends(".png") && !ends(".svg"))
+    throw std::invalid_argument(flag + " '" + path + "': the figure must be FILE.png or FILE.svg");
+}
+
+void plot_traces(const std::string& out, const std::string& title,
+                 const std::vector<std::string>& traces, const std::vector<std::string>& labels,
+                 const std::string& path_csv, bool planar) {
+  if (!report::gnuplot_available())
+    throw std::runtime_error("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
+  std::vector<report::Plot> plots(1);
+  plots[0].title = "residual";
+  plots[0].ylabel = "||f(x_k, t_k)||_2";
+  plots[0].log_y = true;
+  plots[0].key = traces.size() > 1 ? "top right" : "off";
+  for (std::size_t i = 0; i < traces.size(); ++i)
+    plots[0].series.push_back({traces[i], labels[i], "2", "3", "", "lines lw 2"});
+  if (!path_csv.empty()) {
+    report::Plot path;
+    path.title = "end-effector path";
+    path.xlabel = "x (m)";
+    path.ylabel = "y (m)";
+    path.zlabel = "z (m)";
+    path.equal_axes = true;
+    path.key = "top right";
+    path.series.push_back({path_csv, "desired", "2", "3", planar ? "" : "4", "lines lw 3 dt 2"});
+    path.series.push_back({path_csv, "actual", "5", "6", planar ? "" : "7", "lines lw 1.5"});
+    plots.push_back(path);
+  }
+  report::plot_grid(out, title, plots, static_cast<int>(plots.size()), 640, 480);
+}
+
+void add_plot_command(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::vector<std::string> traces, labels;
+    std::string out, title = "tvsolve";
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "draw the residual of traces written by `run --trace`, overlaid, on a log axis");
+  cmd->add_option("traces", a->traces, "CSV traces (header k,t,residual,...)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", a->out, "the figure, FILE.png or FILE.svg")->required();
+  cmd->add_option("--label", a->labels, "legend text of each trace, in order (default: file names)");
+  cmd->add_option("--title", a->title, "title of the figure")->capture_default_str();
+  cmd->callback([a, &exit_code] {
+    check_figure_path(a->out, "--out");
+    if (!a->labels.empty() && a->labels.size() != a->traces.size())
+      throw std::invalid_argument("--label is given " + std::to_string(a->labels.size()) +
+                                  " times for " + std::to_string(a->traces.size()) + " traces");
+    std::vector<std::string> labels = a->labels;
+    for (std::size_t i = labels.size(); i < a->traces.size(); ++i) labels.push_back(a->traces[i]);
+    plot_traces(a->out, a->title, a->traces, labels);
+    std::cout << "wrote " << a->out << "\n";
+    exit_code = 0;
+  });
+}
+
+}  // namespace tvsolve::cli
