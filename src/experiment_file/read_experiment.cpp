@@ -24,10 +24,12 @@ class Reader {
 
   // "SOURCE:LINE:COLUMN: what" for a node (or the file alone when it has no place).
   [[noreturn]] void fail(const toml::node* at, const std::string& what) const {
+    fail_at(at ? at->source() : toml::source_region{}, what);
+  }
+  [[noreturn]] void fail_at(const toml::source_region& at, const std::string& what) const {
     std::ostringstream out;
     out << source_;
-    if (at && at->source().begin.line > 0)
-      out << ':' << at->source().begin.line << ':' << at->source().begin.column;
+    if (at.begin.line > 0) out << ':' << at.begin.line << ':' << at.begin.column;
     throw std::invalid_argument(out.str() + ": " + what);
   }
 
@@ -100,7 +102,7 @@ class Reader {
       try {
         schema.check(Config().set(k, config.get_string(k, "")), registry.kind() + " '" + name + "'");
       } catch (const std::invalid_argument& e) {
-        fail(&value, "[" + table + "] " + e.what());
+        fail_at(schema.find(k) ? value.source() : key.source(), "[" + table + "] " + e.what());
       }
     }
     return config;
@@ -177,7 +179,7 @@ class Reader {
       else if (k == "settings") spec.problem_settings = settings(node, k, plugins_.problems, spec.problem);
       else if (k == "gains") spec.gains = settings(node, k, plugins_.steppers, spec.stepper);
       else if (k == "backend-settings") spec.backend_settings = settings(node, k, plugins_.backends, spec.backend);
-      else fail(&node, "unknown key '" + k + "'" + unknown_key(k, spec));
+      else fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, spec));
     }
     return e;
   }

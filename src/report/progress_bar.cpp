@@ -54,7 +54,7 @@ std::string progress_line(const std::string& label, long done, long total, const
   if (seconds > 0 && done > 0) {
     const double rate = static_cast<double>(done) / seconds;
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, rate >= 100 ? "%.2g" : "%.3g", rate);
+    std::snprintf(buffer, sizeof buffer, rate >= 100 && rate < 1e6 ? "%.0f" : "%.3g", rate);
     out << "  " << buffer << ' ' << unit << "/s";
     if (total > 0 && done < total)
       out << "  ETA " << duration_text(static_cast<double>(total - done) / rate);

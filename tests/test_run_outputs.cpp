@@ -1,0 +1,176 @@
+// `tvsolve run` with a TOML file, --dump, --json and --plot; `tvsolve plot`;
+// `tvsolve --version`; the progress bar's line; as a script would use them.
+#include "cli_runner.hpp"
+
+#include "tvsolve/report/progress_bar.hpp"
+#include "tvsolve/version.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using tvsolve_test::run_cli;
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A fresh, empty folder under the temporary directory.
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("tvsolve_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+const char* const kFlags =
+    "--problem paper-linear --m 10 --n 11 --stepper mni --theta 0.25 --dt 0.01 --tf 10 "
+    "--noise constant:200 --noise uniform:0,2 --seed 7 --window 1,4 ";
+
+}  // namespace
+
+TEST_CASE("tvsolve --version prints the version and the options built in", "[cli][version]") {
+  const auto out = run_cli("--version");
+  CHECK(out.code == 0);
+  CHECK(out.text.rfind(std::string("tvsolve ") + TVSOLVE_VERSION_STRING + "\n", 0) == 0);
+  CHECK_THAT(out.text, Catch::Contains("libraries: ") && Catch::Contains("options on: ") &&
+                           Catch::Contains("options off: "));
+#ifdef TVSOLVE_HAVE_TOML
+  CHECK_THAT(out.text, Catch::Contains("options on: ") && Catch::Contains("toml"));
+#endif
+}
+
+#ifdef TVSOLVE_HAVE_TOML
+TEST_CASE("a TOML file written by --dump runs to the same trace as its flags", "[cli][toml]") {
+  const fs::path dir = scratch("dump");
+  const std::string flags = kFlags, d = dir.string() + "/";
+  const auto direct = run_cli("run " + flags + "--trace " + d + "flags.csv");
+  REQUIRE(direct.code == 0);
+  const auto dump = run_cli("run " + flags + "--trace " + d + "file.csv --dump " + d + "run.toml");
+  INFO(dump.text);
+  REQUIRE(dump.code == 0);
+  CHECK_FALSE(fs::exists(d + "file.csv"));  // --dump writes the file and does not run
+  const std::string toml = read(d + "run.toml");
+  CHECK_THAT(toml, Catch::Contains("problem = \"paper-linear\"") &&
+                       Catch::Contains("noise = [\"constant:200\", \"uniform:0,2\"]") &&
+                       Catch::Contains("seed = 7") && Catch::Contains("window = [1.0, 4.0]"));
+  const auto from_file = run_cli("run " + d + "run.toml");
+  INFO(from_file.text);
+  CHECK(from_file.code == 0);
+  const std::string a = read(d + "flags.csv"), b = read(d + "file.csv");
+  CHECK(a.size() > 1000);
+  CHECK(a == b);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("flags given beside a TOML file override its values", "[cli][toml]") {
+  const fs::path dir = scratch("override");
+  const std::string d = dir.string() + "/";
+  std::ofstream(d + "e.toml") << "stepper = \"mni\"\ntf = 10.0\nnoise = [\"constant:200\"]\n"
+                              << "trace = \"" << d << "file.csv\"\n[gains]\ntheta = 0.25\n";
+  // tf, the gain and the trace file from the flags; the rest from the file.
+  const auto out = run_cli("run " + d + "e.toml --tf 2 --theta 0.5 --trace " + d + "flag.csv");
+  INFO(out.text);
+  CHECK(out.code == 0);
+  CHECK_FALSE(fs::exists(d + "file.csv"));
+  CHECK(read(d + "flag.csv") ==
+        [&] {
+          REQUIRE(run_cli(std::string("run --stepper mni --tf 2 --theta 0.5 --noise constant:200 "
+                                      "--trace ") + d + "ref.csv").code == 0);
+          return read(d + "ref.csv");
+        }());
+  // A setting given twice, in the file and as a flag, is the flag's; a bad file is exit 2.
+  std::ofstream(d + "bad.toml") << "stepper = \"mni\"\n[gains]\nthetaa = 0.25\n";
+  const auto bad = run_cli("run " + d + "bad.toml");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.text, Catch::Contains("bad.toml:3:1: [gains] stepper 'mni' has no setting 'thetaa' "
+                                       "(did you mean 'theta'?)"));
+  fs::remove_all(dir);
+}
+#endif
+
+TEST_CASE("--json writes the summary, the parameters and the version", "[cli][json]") {
+  const fs::path dir = scratch("json");
+  const std::string json = dir.string() + "/s.json";
+  const auto out = run_cli(std::string("run ") + kFlags + "--json " + json);
+  CHECK(out.code == 0);
+  const std::string text = read(json);
+  CHECK_THAT(text, Catch::Contains("\"status\": \"completed\"") &&
+                       Catch::Contains("\"tvsolve_version\": \"" TVSOLVE_VERSION_STRING "\"") &&
+                       Catch::Contains("\"window\": [1, 4]") &&
+                       Catch::Contains("\"settings\": {\"m\": 10, \"n\": 11}") &&
+                       Catch::Contains("\"gains\": {\"theta\": 0.25}") &&
+                       Catch::Contains("\"seed\": 7") && Catch::Contains("\"steps\": 999"));
+  // The MSSRE in the JSON is the summary's, to all its digits (python/tests parses the file).
+  CHECK_THAT(text, Catch::Contains("\"mssre\": "));
+  CHECK_FALSE(fs::exists(json + ".tmp"));
+  // A run that diverges still writes its summary, with its status.
+  const auto diverged = run_cli("run --stepper nri --injection raw --noise linear:1e12,0 --json " + json);
+  CHECK(diverged.code == 3);
+  CHECK_THAT(read(json), Catch::Contains("\"status\": \"diverged\"") &&
+                             Catch::Contains("\"exit_code\": 3"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("--plot draws PNG and SVG figures and leaves no scratch files", "[cli][plot]") {
+  if (std::system("gnuplot --version >/dev/null 2>&1") != 0) {
+    WARN("gnuplot cannot be run; skipped");
+    return;
+  }
+  const fs::path dir = scratch("plot");
+  const std::string d = dir.string() + "/";
+  auto png = run_cli("run --tf 2 --plot " + d + "r.png");
+  INFO(png.text);
+  CHECK(png.code == 0);
+  CHECK(read(d + "r.png").substr(1, 3) == "PNG");
+  auto svg = run_cli("run --problem puma560-tricuspid --tf 2 --trace " + d + "t.csv --plot " + d + "p.svg");
+  CHECK(svg.code == 0);
+  const std::string figure = read(d + "p.svg");
+  CHECK(figure.rfind("<?xml", 0) == 0);
+  CHECK_THAT(figure, Catch::Contains("desired") && Catch::Contains("actual"));  // the path panel
+  // Only the files asked for remain.
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(dir)) left.push_back(entry.path().filename());
+  std::sort(left.begin(), left.end());
+  CHECK(left == std::vector<std::string>{"p.svg", "r.png", "t.csv"});
+  // Several traces overlaid.
+  REQUIRE(run_cli("run --stepper nri --tf 2 --trace " + d + "n.csv").code == 0);
+  const auto overlay = run_cli("plot " + d + "t.csv " + d + "n.csv --label a --label b --out " + d + "o.svg");
+  CHECK(overlay.code == 0);
+  CHECK_THAT(read(d + "o.svg"), Catch::Contains(">a<") && Catch::Contains(">b<"));
+  CHECK(run_cli("run --plot " + d + "x.jpg").code == 2);
+  CHECK(run_cli("plot " + d + "t.csv --label a --label b --out " + d + "o.png").code == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a run in a pipe draws no progress bar", "[cli][progress]") {
+  const auto out = run_cli("run --tf 20 --dt 0.001");
+  CHECK(out.code == 0);
+  CHECK(out.text.find('\r') == std::string::npos);
+  CHECK(out.text.find("samples/s") == std::string::npos);
+}
+
+TEST_CASE("the progress line shows the count, the rate and the time left", "[progress]") {
+  using tvsolve::report::progress_line;
+  CHECK(progress_line("run", 250, 1000, "samples", 0.5) ==
+        "run [#####...............] 250/1000 samples  500 samples/s  ETA 1.5 s");
+  CHECK(progress_line("study", 3, 0, "runs", 2.0) == "study 3 runs  1.5 runs/s");
+  CHECK(progress_line("b", 10, 10, "runs", 1.0) == "b [####################] 10/10 runs  10 runs/s");
+  CHECK(progress_line("b", 1, 100, "runs", 90.0) ==
+        "b [....................] 1/100 runs  0.0111 runs/s  ETA 2h28m");
+  CHECK(progress_line("b", 1, 100, "runs", 90.0, 10).size() == 10);
+  CHECK(progress_line("b", 0, 100, "runs", 0.0) == "b [....................] 0/100 runs");
+  tvsolve::report::ProgressBar off("x", 10, "runs", /*enabled=*/false, 0.0);
+  off.advance(4);
+  CHECK(off.done() == 4);
+  CHECK_FALSE(off.enabled());
+}
