@@ -58,6 +58,11 @@ install(TARGETS tvsolve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The library guide's C++ examples, built in-tree here (scripts/consumer.sh builds them
+  # against an installed tree) and run by the suite.
+  add_subdirectory(examples/consumer)
+  add_test(NAME "example: first_run" COMMAND first_run)
+  add_test(NAME "example: own_problem" COMMAND own_problem)
 endif()
 if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

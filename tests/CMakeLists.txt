@@ -18,6 +18,6 @@ find_package(orocos_kdl REQUIRED)
 target_include_directories(tvsolve_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(tvsolve_tests PRIVATE ${orocos_kdl_LIBRARIES})
 target_compile_definitions(tvsolve_tests PRIVATE
-  TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>")
+  TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>" TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tvsolve_tests tvsolve_cli)
 catch_discover_tests(tvsolve_tests)

@@ -174,3 +174,33 @@ TEST_CASE("the progress line shows the count, the rate and the time left", "[pro
   CHECK(off.done() == 4);
   CHECK_FALSE(off.enabled());
 }
+
+#ifdef TVSOLVE_HAVE_TOML
+TEST_CASE("each example experiment file runs and measures what its comment says", "[cli][toml][examples]") {
+  const fs::path dir = scratch("examples");
+  int table1_rows = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(TVSOLVE_SOURCE_DIR) / "examples")) {
+    if (entry.path().extension() != ".toml") continue;
+    INFO(entry.path());
+    const std::string json = (dir / "s.json").string();
+    // The outputs go to the scratch folder: the flags override the file's.
+    const auto out = run_cli("run " + entry.path().string() + " --trace " + (dir / "t.csv").string() +
+                             " --json " + json + " --plot " + (dir / "f.svg").string());
+    INFO(out.text);
+    CHECK(out.code == 0);
+    const std::string text = read(entry.path());
+    const auto at = text.find("we measure ");
+    if (at == std::string::npos) continue;
+    // "we measure 2.052e-03": the run's MSSRE to those digits.
+    const std::string claimed = text.substr(at + 11, 9);
+    char ours[32];
+    const auto mssre_at = read(json).find("\"mssre\": ");
+    REQUIRE(mssre_at != std::string::npos);
+    std::snprintf(ours, sizeof ours, "%.3e", std::stod(read(json).substr(mssre_at + 9)));
+    CHECK(claimed == ours);
+    ++table1_rows;
+  }
+  CHECK(table1_rows >= 3);
+  fs::remove_all(dir);
+}
+#endif

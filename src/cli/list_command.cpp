@@ -9,6 +9,7 @@ namespace tvsolve::cli {
 namespace {
 
 void print_schema(const Schema& schema) {
+  if (schema.empty()) std::cout << "      (no settings)\n";
   for (const Setting& s : schema.settings()) {
     std::cout << "      " << s.key << " (" << to_string(s.type);
     if (s.type == SettingType::Choice) {

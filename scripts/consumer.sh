@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Installs tvsolve twice into one prefix — the static build in build/ (made by scripts/build.sh)
+# and a shared build in build-shared/ — then configures, builds and runs examples/consumer
+# against each, as a project outside the tree would, and runs the installed CLI and Python module.
+# Usage: bash scripts/consumer.sh [PREFIX]   (default out/install)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$PWD"
+prefix="$(realpath -m "${1:-out/install}")"
+jobs="$(nproc)"
+rm -rf "$prefix" out/consumer-static out/consumer-shared
+
+[ -f build/CMakeCache.txt ] || bash scripts/build.sh
+cmake --build build -j "$jobs"
+cmake --install build --prefix "$prefix" > /dev/null
+cmake -S . -B build-shared -DCMAKE_BUILD_TYPE=Release -DTVSOLVE_WERROR=ON -DBUILD_SHARED_LIBS=ON \
+      -DTVSOLVE_BUILD_TESTS=OFF -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_PYTHON=OFF > /dev/null
+cmake --build build-shared -j "$jobs"
+cmake --install build-shared --prefix "$prefix" > /dev/null
+
+for kind in static shared; do
+  shared=OFF
+  [ "$kind" = shared ] && shared=ON
+  echo "consumer: building examples/consumer against the $kind install in $prefix"
+  cmake -S examples/consumer -B "out/consumer-$kind" -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_PREFIX_PATH="$prefix" -Dtvsolve_SHARED_LIBS="$shared" > /dev/null
+  cmake --build "out/consumer-$kind" -j "$jobs" > /dev/null
+  "out/consumer-$kind/first_run"
+  "out/consumer-$kind/own_problem"
+done
+# The shared consumer loads the installed libraries; the static one none of them.
+ldd out/consumer-shared/first_run | grep -q "$prefix/lib/libtvsolve_core.so" \
+  || { echo "consumer: the shared consumer does not load $prefix/lib/libtvsolve_core.so" >&2; exit 1; }
+if ldd out/consumer-static/first_run | grep -q libtvsolve; then
+  echo "consumer: the static consumer loads a shared tvsolve library" >&2; exit 1
+fi
+
+# The installed CLI (the shared build's, last installed) finds its libraries from the prefix.
+cd "$(mktemp -d)"
+"$prefix/bin/tvsolve" --version
+"$prefix/bin/tvsolve" run "$root/examples/table1-mni-constant.toml" --trace trace.csv --json s.json
+# The installed Python module, when the static build made one.
+site="$(find "$prefix" -type d -name tvsolve -path '*-packages/*' | head -1)"
+if [ -n "$site" ]; then
+  PYTHONPATH="$(dirname "$site")" "$(grep -m1 '^Python3_EXECUTABLE:' "$root/build/CMakeCache.txt" | cut -d= -f2)" \
+    -c 'import tvsolve, sys; print("python: tvsolve", tvsolve.__version__, "from", tvsolve.__file__)'
+fi
+echo "consumer: passed (static and shared installs in $prefix)"
