@@ -55,6 +55,8 @@ add_subdirectory(src/cli)
 target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
 install(TARGETS tvsolve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+add_subdirectory(python)  # the Python module `tvsolve` (optional: TVSOLVE_PYTHON)
+
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

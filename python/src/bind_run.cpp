@@ -1,0 +1,333 @@
+// tvsolve.run(...) — keywords mirroring `tvsolve run`'s flags — and
+// tvsolve.simulate(problem, stepper, ...), returning the summary and the trace
+// as numpy arrays (and the states on request); experiment files.
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "function_problem.hpp"
+
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/report/csv_trace.hpp"
+#include "tvsolve/run_spec.hpp"
+#ifdef TVSOLVE_HAVE_TOML
+#include "tvsolve/experiment_file.hpp"
+#endif
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <optional>
+
+namespace tvsolve::python {
+namespace {
+
+// A run's trace as numpy arrays: one entry per sample whose residual was measured.
+struct Trace {
+  py::array_t<long> k;
+  py::array_t<double> t, residual;
+  py::array_t<int> iterations;
+  py::object x = py::none();  // (samples, n) when the states were asked for
+};
+
+struct RunResult {
+  Summary summary;
+  Trace trace;
+  Eigen::VectorXd x_final;
+};
+
+// Records x_k of every sample, for Trace::x.
+class StateRecorder final : public Observer {
+ public:
+  void on_sample(const Sample&, const Eigen::VectorXd& x_k) override {
+    n_ = x_k.size();
+    values_.insert(values_.end(), x_k.data(), x_k.data() + x_k.size());
+  }
+  py::array_t<double> array() const {
+    const py::ssize_t rows = n_ ? static_cast<py::ssize_t>(values_.size()) / n_ : 0;
+    py::array_t<double> out({rows, static_cast<py::ssize_t>(n_)});
+    std::copy(values_.begin(), values_.end(), out.mutable_data());
+    return out;
+  }
+
+ private:
+  Eigen::Index n_ = 0;
+  std::vector<double> values_;
+};
+
+// Lets Ctrl-C stop a long run: every 1024 samples it asks Python for pending signals and,
+// when a handler raised, stops the run (RunStatus::Interrupted) and keeps the exception.
+class SignalWatcher final : public Observer {
+ public:
+  explicit SignalWatcher(std::atomic<bool>& stop) : stop_(stop) {}
+  void on_sample(const Sample&, const Eigen::VectorXd&) override {
+    if (++count_ % 1024 != 0 || error_) return;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      error_ = std::make_unique<py::error_already_set>();
+      stop_ = true;
+    }
+  }
+  void rethrow() {
+    if (error_) throw std::move(*error_);
+  }
+
+ private:
+  std::atomic<bool>& stop_;
+  long count_ = 0;
+  std::unique_ptr<py::error_already_set> error_;
+};
+
+// A problem owned by Python, lent to a run made by make_run.
+class ProblemRef final : public Problem {
+ public:
+  explicit ProblemRef(std::shared_ptr<Problem> p) : p_(std::move(p)) {}
+  std::string name() const override { return p_->name(); }
+  int rows() const override { return p_->rows(); }
+  int cols() const override { return p_->cols(); }
+  JacobianStorage storage() const override { return p_->storage(); }
+  Eigen::SparseMatrix<double> jacobian_pattern() const override { return p_->jacobian_pattern(); }
+  std::unique_ptr<ProblemWorkspace> make_workspace() const override { return p_->make_workspace(); }
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
+                Evaluation& out) const override {
+    p_->evaluate(x, t, request, out);
+  }
+  Eigen::VectorXd default_initial_state() const override { return p_->default_initial_state(); }
+  bool has_exact_solution() const override { return p_->has_exact_solution(); }
+  Eigen::VectorXd exact_solution(double t) const override { return p_->exact_solution(t); }
+  const Problem& target() const { return *p_; }
+
+ private:
+  std::shared_ptr<Problem> p_;
+};
+
+// The Python-defined problem behind `problem`, lent or not; nullptr for a C++ problem.
+const FunctionProblem* function_problem(const Problem& problem) {
+  const auto* lent = dynamic_cast<const ProblemRef*>(&problem);
+  return dynamic_cast<const FunctionProblem*>(lent ? &lent->target() : &problem);
+}
+
+void check_time_derivative(const Problem& problem, const Stepper& stepper) {
+  const FunctionProblem* fp = function_problem(problem);
+  if (fp && !fp->has_time_derivative() && stepper.needs_time_derivative())
+    throw std::invalid_argument("stepper '" + stepper.name() + "' reads f_t, and problem '" +
+                                problem.name() + "' defines none (give f_t=...)");
+}
+
+SimulateOptions options_of(double dt, double t0, double tf, const py::object& window,
+                           const std::string& injection, double divergence_threshold) {
+  SimulateOptions o;
+  o.dt = dt;
+  o.t0 = t0;
+  o.tf = tf;
+  o.injection = parse_noise_injection(injection);
+  o.divergence_threshold = divergence_threshold;
+  if (!window.is_none()) {
+    const std::vector<double> w = to_doubles(window, "window");
+    if (w.size() != 2)
+      throw std::invalid_argument("window: expected (T0, T1), got " + std::to_string(w.size()) +
+                                  " numbers");
+    o.window_set = true;
+    o.window = Window{w[0], w[1]};
+  }
+  return o;
+}
+
+// Runs with the GIL released (a Python problem takes it back for its callbacks).
+RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
+                        const Eigen::VectorXd& x0, SimulateOptions options, bool states,
+                        const std::string& trace, bool trace_state) {
+  check_time_derivative(problem, stepper);
+  std::atomic<bool> stop{false};
+  options.interrupt = &stop;
+  options.keep_trace = true;
+  StateRecorder recorder;
+  SignalWatcher signals(stop);
+  std::unique_ptr<CsvTraceWriter> writer;
+  std::vector<Observer*> observers{&signals};
+  if (states) observers.push_back(&recorder);
+  if (!trace.empty()) {
+    writer = std::make_unique<CsvTraceWriter>(trace, trace_state);
+    observers.push_back(writer.get());
+  }
+  Result result;
+  {
+    py::gil_scoped_release release;
+    result = simulate(problem, stepper, disturbance, x0, options, observers);
+  }
+  if (const FunctionProblem* fp = function_problem(problem)) fp->rethrow_error();
+  signals.rethrow();
+  RunResult out{result.summary, {}, result.x_final};
+  const auto n = static_cast<py::ssize_t>(result.trace.size());
+  out.trace.k = py::array_t<long>(n);
+  out.trace.t = py::array_t<double>(n);
+  out.trace.residual = py::array_t<double>(n);
+  out.trace.iterations = py::array_t<int>(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Sample& s = result.trace[static_cast<std::size_t>(i)];
+    out.trace.k.mutable_at(i) = s.k;
+    out.trace.t.mutable_at(i) = s.t;
+    out.trace.residual.mutable_at(i) = s.residual;
+    out.trace.iterations.mutable_at(i) = s.iterations;
+  }
+  if (states) out.trace.x = recorder.array();
+  return out;
+}
+
+// A RunSpec from the keywords; a problem given as an object is registered, under a name of
+// its own, in `lent` (a copy of the plugin set) so that make_run treats it like any other.
+RunSpec spec_of(const py::object& problem, const py::object& settings, const std::string& stepper,
+                const py::object& gains, const std::string& backend,
+                const py::object& backend_settings, const py::object& x0, const py::object& noise,
+                std::uint64_t seed, SimulateOptions options, Plugins& lent) {
+  RunSpec spec;
+  if (py::isinstance<py::str>(problem)) {
+    spec.problem = problem.cast<std::string>();
+    spec.problem_settings = to_config(settings, "settings");
+  } else {
+    auto object = problem.cast<std::shared_ptr<Problem>>();
+    if (!to_config(settings, "settings").entries().empty())
+      throw std::invalid_argument("settings are for a problem given by name; problem '" +
+                                  object->name() + "' is an object already made");
+    spec.problem = "(python) " + object->name();
+    lent.problems.add(spec.problem, "a problem given to tvsolve.run", Schema(),
+                      [object](const Settings&, const BackendMaker&) {
+                        return std::make_unique<ProblemRef>(object);
+                      });
+  }
+  spec.stepper = stepper;
+  spec.gains = to_config(gains, "gains");
+  spec.backend = backend;
+  spec.backend_settings = to_config(backend_settings, "backend_settings");
+  spec.noise = to_specs(noise);
+  spec.seed = seed;
+  spec.options = options;
+  spec.x0 = to_doubles(x0, "x0");
+  return spec;
+}
+
+RunResult run_spec(const RunSpec& spec, const Plugins& plugins, bool states,
+                   const std::string& trace, bool trace_state) {
+  RunParts parts = make_run(plugins, spec);
+  return simulate_here(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, spec.options,
+                       states, trace, trace_state);
+}
+
+py::object window_or_none(const SimulateOptions& o) {
+  if (!o.window_set) return py::none();
+  return py::make_tuple(o.window.t_begin, o.window.t_end);
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  py::class_<Summary>(m, "Summary", "what a run did, as `tvsolve run` prints it")
+      .def_property_readonly("status", [](const Summary& s) { return to_string(s.status); })
+      .def_readonly("message", &Summary::message)
+      .def_readonly("problem", &Summary::problem)
+      .def_readonly("stepper", &Summary::stepper)
+      .def_readonly("backend", &Summary::backend)
+      .def_readonly("disturbance", &Summary::disturbance)
+      .def_readonly("dt", &Summary::dt)
+      .def_readonly("samples", &Summary::samples)
+      .def_readonly("steps", &Summary::steps)
+      .def_property_readonly("window", [](const Summary& s) {
+        return py::make_tuple(s.window.t_begin, s.window.t_end);
+      })
+      .def_readonly("window_samples", &Summary::window_samples)
+      .def_readonly("mssre", &Summary::mssre)
+      .def_readonly("actpu", &Summary::actpu)
+      .def_readonly("wall_seconds", &Summary::wall_seconds)
+      .def_readonly("solver_iterations", &Summary::solver_iterations)
+      .def("brief_report", &Summary::brief_report)
+      .def("__repr__", &Summary::brief_report);
+
+  py::class_<Trace>(m, "Trace", "one entry per sample: k, t, residual, iterations (and x)")
+      .def_readonly("k", &Trace::k)
+      .def_readonly("t", &Trace::t)
+      .def_readonly("residual", &Trace::residual)
+      .def_readonly("iterations", &Trace::iterations)
+      .def_readonly("x", &Trace::x)
+      .def("__len__", [](const Trace& t) { return t.k.size(); });
+
+  py::class_<RunResult>(m, "Result", "a run: .summary, .trace, .x_final")
+      .def_readonly("summary", &RunResult::summary)
+      .def_readonly("trace", &RunResult::trace)
+      .def_readonly("x_final", &RunResult::x_final)
+      .def("__repr__", [](const RunResult& r) { return r.summary.brief_report(); });
+
+  m.def("run", [](const py::object& problem, const py::object& settings, const std::string& stepper,
+                  const py::object& gains, const std::string& backend,
+                  const py::object& backend_settings, double dt, double t0, double tf,
+                  const py::object& x0, const py::object& noise, const std::string& injection,
+                  std::uint64_t seed, const py::object& window, bool states,
+                  const std::string& trace, bool trace_state, double divergence_threshold,
+                  const Plugins* plugins) {
+    Plugins lent = plugins ? *plugins : builtin_plugins();
+    const RunSpec spec =
+        spec_of(problem, settings, stepper, gains, backend, backend_settings, x0, noise, seed,
+                options_of(dt, t0, tf, window, injection, divergence_threshold), lent);
+    return run_spec(spec, lent, states, trace, trace_state);
+  },
+        py::arg("problem") = "paper-linear", py::arg("settings") = py::none(),
+        py::arg("stepper") = "mni", py::arg("gains") = py::none(), py::arg("backend") = "cod",
+        py::arg("backend_settings") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0,
+        py::arg("tf") = 10.0, py::arg("x0") = py::none(), py::arg("noise") = py::none(),
+        py::arg("injection") = "scaled", py::arg("seed") = 1, py::arg("window") = py::none(),
+        py::arg("states") = false, py::arg("trace") = "", py::arg("trace_state") = false,
+        py::arg("divergence_threshold") = 1e10, py::arg("plugins") = nullptr,
+        "one run, as `tvsolve run` with the same flags; `problem` is a name or a Problem");
+
+  m.def("simulate", [](const std::shared_ptr<Problem>& problem, const std::shared_ptr<Stepper>& stepper,
+                       const py::object& noise, std::uint64_t seed, const py::object& x0, double dt,
+                       double t0, double tf, const py::object& window, const std::string& injection,
+                       bool states, double divergence_threshold) {
+    std::shared_ptr<Disturbance> disturbance;
+    if (py::isinstance<Disturbance>(noise)) disturbance = noise.cast<std::shared_ptr<Disturbance>>();
+    else disturbance = builtin_plugins().disturbance_sum(to_specs(noise), seed);
+    const std::vector<double> start = to_doubles(x0, "x0");
+    Eigen::VectorXd x = problem->default_initial_state();
+    if (!x0.is_none()) x = Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
+    return simulate_here(*problem, *stepper, *disturbance, x,
+                         options_of(dt, t0, tf, window, injection, divergence_threshold), states, "",
+                         false);
+  },
+        py::arg("problem"), py::arg("stepper"), py::arg("noise") = py::none(), py::arg("seed") = 1,
+        py::arg("x0") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0, py::arg("tf") = 10.0,
+        py::arg("window") = py::none(), py::arg("injection") = "scaled", py::arg("states") = false,
+        py::arg("divergence_threshold") = 1e10,
+        "drive `stepper` over `problem` (objects), resetting it first; noise: a Disturbance or specs");
+
+#ifdef TVSOLVE_HAVE_TOML
+  m.def("load_experiment", [](const std::string& path, const Plugins* plugins) {
+    const Experiment e = read_experiment_file(path, plugins ? *plugins : builtin_plugins());
+    const RunSpec& s = e.spec;
+    auto dict_of = [](const Config& c) {
+      py::dict d;
+      for (const auto& [k, v] : c.entries()) d[py::str(k)] = v;
+      return d;
+    };
+    py::dict d;
+    d["problem"] = s.problem;
+    d["settings"] = dict_of(s.problem_settings);
+    d["stepper"] = s.stepper;
+    d["gains"] = dict_of(s.gains);
+    d["backend"] = s.backend;
+    d["backend_settings"] = dict_of(s.backend_settings);
+    d["dt"] = s.options.dt;
+    d["t0"] = s.options.t0;
+    d["tf"] = s.options.tf;
+    d["x0"] = s.x0.empty() ? py::object(py::none()) : py::cast(s.x0);
+    d["noise"] = s.noise;
+    d["injection"] = to_string(s.options.injection);
+    d["seed"] = s.seed;
+    d["window"] = window_or_none(s.options);
+    d["trace"] = e.outputs.trace;
+    d["trace_state"] = e.outputs.trace_state;
+    return d;
+  }, py::arg("path"), py::arg("plugins") = nullptr,
+        "the keywords of tvsolve.run(...) that a TOML experiment file gives (docs/toml.md)");
+#endif
+}
+
+}  // namespace tvsolve::python

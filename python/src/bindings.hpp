@@ -1,0 +1,13 @@
+// The parts of the module, each adding its classes and functions to it.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace tvsolve::python {
+
+namespace py = pybind11;
+
+void bind_plugins(py::module_& m);  // registries, problems, steppers, disturbances
+void bind_run(py::module_& m);      // run, simulate, results, experiment files
+
+}  // namespace tvsolve::python

@@ -1,0 +1,32 @@
+// Python values to the library's: settings dicts to Config, noise specs, states.
+#pragma once
+
+#include "tvsolve/config.hpp"
+
+#include <pybind11/pybind11.h>
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace tvsolve::python {
+
+namespace py = pybind11;
+
+// {"m": 10, "theta": 0.25, "q0": [0, 1], "timing": "smooth"} → Config, numbers in their
+// shortest exact text (as the CLI's flags and a TOML file give them). None → empty. `what`
+// names the argument in a TypeError.
+Config to_config(const py::handle& settings, const std::string& what);
+// "constant:200" or ["constant:200", "uniform:0,1"] or None.
+std::vector<std::string> to_specs(const py::handle& noise);
+// A sequence of numbers (list, tuple, 1-D numpy array) or None → values.
+std::vector<double> to_doubles(const py::handle& values, const std::string& what);
+// A 1-D array of `size` numbers returned by a callback (a 2-D when `cols` ≥ 0): copied into
+// `out`; throws std::invalid_argument naming `what` and the shapes when they differ.
+void copy_vector(const py::handle& value, Eigen::Index size, Eigen::VectorXd& out,
+                 const std::string& what);
+void copy_matrix(const py::handle& value, Eigen::Index rows, Eigen::Index cols,
+                 Eigen::MatrixXd& out, const std::string& what);
+
+}  // namespace tvsolve::python
