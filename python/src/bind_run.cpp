@@ -299,8 +299,9 @@ void bind_run(py::module_& m) {
         "drive `stepper` over `problem` (objects), resetting it first; noise: a Disturbance or specs");
 
 #ifdef TVSOLVE_HAVE_TOML
-  m.def("load_experiment", [](const std::string& path, const Plugins* plugins) {
-    const Experiment e = read_experiment_file(path, plugins ? *plugins : builtin_plugins());
+  m.def("load_experiment", [](const py::object& path, const Plugins* plugins) {
+    const std::string file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+    const Experiment e = read_experiment_file(file, plugins ? *plugins : builtin_plugins());
     const RunSpec& s = e.spec;
     auto dict_of = [](const Config& c) {
       py::dict d;

@@ -22,16 +22,16 @@ bool as_number(const py::handle& value, double& out) {
 std::string setting_text(const py::handle& value, const std::string& what) {
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  // Integers exactly (a double would round those above 2^53); numpy's too.
-  if (py::isinstance<py::int_>(value) || PyIndex_Check(value.ptr()))
-    return py::str(py::int_(py::reinterpret_borrow<py::object>(value)));
-  double number = 0;
-  if (as_number(value, number)) return format_number(number);
   if (py::isinstance<py::sequence>(value) || py::isinstance<py::array>(value)) {
     std::string out;
     for (double v : to_doubles(value, what)) out += (out.empty() ? "" : ",") + format_number(v);
     return out;
   }
+  // Integers exactly (a double would round those above 2^53); numpy's too.
+  if (py::isinstance<py::int_>(value) || PyIndex_Check(value.ptr()))
+    return py::str(py::int_(py::reinterpret_borrow<py::object>(value)));
+  double number = 0;
+  if (as_number(value, number)) return format_number(number);
   throw py::type_error(what + ": expected a number, text or a list of numbers, got " + type_name(value));
 }
 
