@@ -5,6 +5,7 @@ packages=(
   cmake g++ make
   libeigen3-dev libsuitesparse-dev libceres-dev libnlopt-cxx-dev libomp-dev
   libbenchmark-dev catch2 libcli11-dev gnuplot-nox liborocos-kdl-dev
+  libtomlplusplus-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -159,3 +159,24 @@ def test_a_toml_file_runs_as_in_the_cli(cli, tmp_path):
 def tvsolve_root():
     from conftest import ROOT
     return ROOT
+
+
+def test_the_table1_example_prints_the_reproduction_numbers(tmp_path):
+    """examples/table1_row.py gives the MSSRE that `tvsolve reproduce table1` committed."""
+    import os
+    import re
+    import subprocess
+    import sys
+    root = tvsolve_root()
+    # The example imports the module this suite tests, wherever it was found.
+    env = {**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(tvsolve.__file__)),
+           "MPLBACKEND": "Agg"}
+    done = subprocess.run([sys.executable, root / "examples" / "table1_row.py", "--stepper", "nri",
+                           "--out", tmp_path / "row.png"], capture_output=True, text=True, check=True,
+                          env=env)
+    ours = re.findall(r"^\S.*?\s+(\d\.\d{3}e[-+]\d\d)\s+\d\.\d{3}e[-+]\d\d$", done.stdout, re.M)
+    table = (root / "docs" / "results" / "table1.md").read_text()
+    before = table[table.index("before P(t) nears singularity"):]
+    row = re.search(r"^\| 0\.01 \| NRI \|(.*)$", before, re.M).group(1)
+    assert ours == re.findall(r"\*\*(\S+)\*\*", row)
+    assert (tmp_path / "row.png").read_bytes()[1:4] == b"PNG"
