@@ -27,4 +27,5 @@ PYBIND11_MODULE(_tvsolve, m) {
   m.attr("shared_libraries") = tvsolve::kSharedLibraries;
   tvsolve::python::bind_plugins(m);
   tvsolve::python::bind_run(m);
+  tvsolve::python::bind_experiments(m);
 }
