@@ -91,7 +91,8 @@ TEST_CASE("experiment_to_toml reads back to the same experiment, exactly", "[tom
   Experiment e;
   e.spec.problem = "puma560-tricuspid";
   e.spec.problem_settings.set("q0", "0.1,-0.2,0.30000000000000004,0,1e-300,3")
-      .set("timing", "linear").set("scale", 1.0 / 3.0);
+      .set("timing", "linear")
+      .set("scale", 1.0 / 3.0);
   e.spec.stepper = "nsn";
   e.spec.gains.set("a1", 0.7).set("a2", "0.3");
   e.spec.backend = "dls";
@@ -132,13 +133,16 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
   for (const auto& [text, message] : std::initializer_list<std::pair<const char*, const char*>>{
            {"stepr = \"mni\"", "e.toml:1:1: unknown key 'stepr' (did you mean 'stepper'?)"},
            {"dt = 0.01\ntheta = 0.2",
-            "e.toml:2:1: unknown key 'theta' ('theta' is a gain of stepper 'mni': put it under [gains])"},
+            "e.toml:2:1: unknown key 'theta' ('theta' is a gain of stepper 'mni': put it under "
+            "[gains])"},
            {"m = 4", "put it under [settings]"},
            {"dt = \"x\"", "e.toml:1:6: dt: expected a number, got text"},
-           {"problem = \"paper-lin\"", "e.toml:1:11: unknown problem 'paper-lin' (did you mean 'paper-linear'?)"},
+           {"problem = \"paper-lin\"",
+            "e.toml:1:11: unknown problem 'paper-lin' (did you mean 'paper-linear'?)"},
            {"[gains]\nthetaa = 0.1",
             "e.toml:2:1: [gains] stepper 'mni' has no setting 'thetaa' (did you mean 'theta'?)"},
-           {"[gains]\ntheta = 1.5", "e.toml:2:9: [gains] stepper 'mni': theta = 1.5 is outside (0, 1)"},
+           {"[gains]\ntheta = 1.5",
+            "e.toml:2:9: [gains] stepper 'mni': theta = 1.5 is outside (0, 1)"},
            {"[settings]\nm = 2.5", "[settings] problem 'paper-linear': m"},
            {"window = [1]", "window: expected [T0, T1], got 1 numbers"},
            {"seed = -1", "seed: expected an integer >= 0, got -1"},

@@ -82,18 +82,20 @@ TEST_CASE("flags given beside a TOML file override its values", "[cli][toml]") {
   INFO(out.text);
   CHECK(out.code == 0);
   CHECK_FALSE(fs::exists(d + "file.csv"));
-  CHECK(read(d + "flag.csv") ==
-        [&] {
-          REQUIRE(run_cli(std::string("run --stepper mni --tf 2 --theta 0.5 --noise constant:200 "
-                                      "--trace ") + d + "ref.csv").code == 0);
-          return read(d + "ref.csv");
-        }());
+  CHECK(read(d + "flag.csv") == [&] {
+    REQUIRE(run_cli(std::string("run --stepper mni --tf 2 --theta 0.5 --noise constant:200 "
+                                "--trace ") +
+                    d + "ref.csv")
+                .code == 0);
+    return read(d + "ref.csv");
+  }());
   // A setting given twice, in the file and as a flag, is the flag's; a bad file is exit 2.
   std::ofstream(d + "bad.toml") << "stepper = \"mni\"\n[gains]\nthetaa = 0.25\n";
   const auto bad = run_cli("run " + d + "bad.toml");
   CHECK(bad.code == 2);
-  CHECK_THAT(bad.text, Catch::Contains("bad.toml:3:1: [gains] stepper 'mni' has no setting 'thetaa' "
-                                       "(did you mean 'theta'?)"));
+  CHECK_THAT(bad.text,
+             Catch::Contains("bad.toml:3:1: [gains] stepper 'mni' has no setting 'thetaa' "
+                             "(did you mean 'theta'?)"));
   fs::remove_all(dir);
 }
 #endif
@@ -114,10 +116,11 @@ TEST_CASE("--json writes the summary, the parameters and the version", "[cli][js
   CHECK_THAT(text, Catch::Contains("\"mssre\": "));
   CHECK_FALSE(fs::exists(json + ".tmp"));
   // A run that diverges still writes its summary, with its status.
-  const auto diverged = run_cli("run --stepper nri --injection raw --noise linear:1e12,0 --json " + json);
+  const auto diverged =
+      run_cli("run --stepper nri --injection raw --noise linear:1e12,0 --json " + json);
   CHECK(diverged.code == 3);
-  CHECK_THAT(read(json), Catch::Contains("\"status\": \"diverged\"") &&
-                             Catch::Contains("\"exit_code\": 3"));
+  CHECK_THAT(read(json),
+             Catch::Contains("\"status\": \"diverged\"") && Catch::Contains("\"exit_code\": 3"));
   fs::remove_all(dir);
 }
 
@@ -132,7 +135,8 @@ TEST_CASE("--plot draws PNG and SVG figures and leaves no scratch files", "[cli]
   INFO(png.text);
   CHECK(png.code == 0);
   CHECK(read(d + "r.png").substr(1, 3) == "PNG");
-  auto svg = run_cli("run --problem puma560-tricuspid --tf 2 --trace " + d + "t.csv --plot " + d + "p.svg");
+  auto svg = run_cli("run --problem puma560-tricuspid --tf 2 --trace " + d + "t.csv --plot " + d +
+                     "p.svg");
   CHECK(svg.code == 0);
   const std::string figure = read(d + "p.svg");
   CHECK(figure.rfind("<?xml", 0) == 0);
@@ -144,7 +148,8 @@ TEST_CASE("--plot draws PNG and SVG figures and leaves no scratch files", "[cli]
   CHECK(left == std::vector<std::string>{"p.svg", "r.png", "t.csv"});
   // Several traces overlaid.
   REQUIRE(run_cli("run --stepper nri --tf 2 --trace " + d + "n.csv").code == 0);
-  const auto overlay = run_cli("plot " + d + "t.csv " + d + "n.csv --label a --label b --out " + d + "o.svg");
+  const auto overlay =
+      run_cli("plot " + d + "t.csv " + d + "n.csv --label a --label b --out " + d + "o.svg");
   CHECK(overlay.code == 0);
   CHECK_THAT(read(d + "o.svg"), Catch::Contains(">a<") && Catch::Contains(">b<"));
   CHECK(run_cli("run --plot " + d + "x.jpg").code == 2);
@@ -164,7 +169,8 @@ TEST_CASE("the progress line shows the count, the rate and the time left", "[pro
   CHECK(progress_line("run", 250, 1000, "samples", 0.5) ==
         "run [#####...............] 250/1000 samples  500 samples/s  ETA 1.5 s");
   CHECK(progress_line("study", 3, 0, "runs", 2.0) == "study 3 runs  1.5 runs/s");
-  CHECK(progress_line("b", 10, 10, "runs", 1.0) == "b [####################] 10/10 runs  10 runs/s");
+  CHECK(progress_line("b", 10, 10, "runs", 1.0) ==
+        "b [####################] 10/10 runs  10 runs/s");
   CHECK(progress_line("b", 1, 100, "runs", 90.0) ==
         "b [....................] 1/100 runs  0.0111 runs/s  ETA 2h28m");
   CHECK(progress_line("b", 1, 100, "runs", 90.0, 10).size() == 10);
@@ -176,7 +182,8 @@ TEST_CASE("the progress line shows the count, the rate and the time left", "[pro
 }
 
 #ifdef TVSOLVE_HAVE_TOML
-TEST_CASE("each example experiment file runs and measures what its comment says", "[cli][toml][examples]") {
+TEST_CASE("each example experiment file runs and measures what its comment says",
+          "[cli][toml][examples]") {
   const fs::path dir = scratch("examples");
   int table1_rows = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(TVSOLVE_SOURCE_DIR) / "examples")) {
@@ -184,8 +191,9 @@ TEST_CASE("each example experiment file runs and measures what its comment says"
     INFO(entry.path());
     const std::string json = (dir / "s.json").string();
     // The outputs go to the scratch folder: the flags override the file's.
-    const auto out = run_cli("run " + entry.path().string() + " --trace " + (dir / "t.csv").string() +
-                             " --json " + json + " --plot " + (dir / "f.svg").string());
+    const auto out =
+        run_cli("run " + entry.path().string() + " --trace " + (dir / "t.csv").string() +
+                " --json " + json + " --plot " + (dir / "f.svg").string());
     INFO(out.text);
     CHECK(out.code == 0);
     const std::string text = read(entry.path());

@@ -41,7 +41,8 @@ int main() {
     spec.stepper = stepper;
     spec.noise = {"constant:10"};
     const tvsolve::Result r = tvsolve::run(plugins, spec);
-    std::printf("%-4s %-10s %.3e\n", stepper, tvsolve::to_string(r.summary.status), r.summary.mssre);
+    std::printf("%-4s %-10s %.3e\n", stepper, tvsolve::to_string(r.summary.status),
+                r.summary.mssre);
     failures += r.summary.status != tvsolve::RunStatus::Completed;
   }
   return failures == 0 ? 0 : 1;

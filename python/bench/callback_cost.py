@@ -24,10 +24,13 @@ def rotation2x2():
         return np.array([[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]])
 
     return tvsolve.FunctionProblem(
-        "rotation2x2 (python)", 2, 2,
+        "rotation2x2 (python)",
+        2,
+        2,
         f=lambda x, t: A(t) @ x - np.array([np.sin(2 * t), np.cos(2 * t)]),
         J=lambda x, t: A(t),
-        f_t=lambda x, t: A_dot(t) @ x - np.array([2 * np.cos(2 * t), -2 * np.sin(2 * t)]))
+        f_t=lambda x, t: A_dot(t) @ x - np.array([2 * np.cos(2 * t), -2 * np.sin(2 * t)]),
+    )
 
 
 def paper_linear(m, n):
@@ -45,10 +48,13 @@ def paper_linear(m, n):
         return np.where(diag, np.cos(t), np.where(lower, -np.sin(t), np.cos(t)) * inv)
 
     return tvsolve.FunctionProblem(
-        f"paper-linear {m}x{n} (python)", m, n,
+        f"paper-linear {m}x{n} (python)",
+        m,
+        n,
         f=lambda x, t: P(t) @ x - np.where(odd, np.cos(t), np.sin(t)),
         J=lambda x, t: P(t),
-        f_t=lambda x, t: P_dot(t) @ x - np.where(odd, -np.sin(t), np.cos(t)))
+        f_t=lambda x, t: P_dot(t) @ x - np.where(odd, -np.sin(t), np.cos(t)),
+    )
 
 
 def measure(problem, stepper, samples, repeats):
@@ -66,19 +72,30 @@ def main():
     parser.add_argument("--samples", type=int, default=5000)
     parser.add_argument("--repeats", type=int, default=7)
     args = parser.parse_args()
-    cpu = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo")
-                if line.startswith("model name")), platform.processor())
-    print(f"machine: {cpu}; Python {platform.python_version()}, numpy {np.__version__}, "
-          f"tvsolve {tvsolve.__version__}; {args.samples} samples, median of {args.repeats}")
-    print("| problem | stepper | C++: s/sample | Python: s/sample | ratio | C++ ACTPU | Python ACTPU |")
+    cpu = next(
+        (
+            line.split(":", 1)[1].strip()
+            for line in open("/proc/cpuinfo")
+            if line.startswith("model name")
+        ),
+        platform.processor(),
+    )
+    print(
+        f"machine: {cpu}; Python {platform.python_version()}, numpy {np.__version__}, "
+        f"tvsolve {tvsolve.__version__}; {args.samples} samples, median of {args.repeats}"
+    )
+    print("| problem | stepper | C++ s/sample | Python s/sample | ratio | C++ ACTPU | Python ACTPU |")
     print("|---|---|---|---|---|---|---|")
     cases = [("rotation2x2", rotation2x2()), ("paper-linear", paper_linear(10, 11))]
     for name, python_problem in cases:
         for stepper in ("nri", "mni", "znn"):
             cpp_sample, cpp_actpu = measure(name, stepper, args.samples, args.repeats)
             py_sample, py_actpu = measure(python_problem, stepper, args.samples, args.repeats)
-            print(f"| {python_problem.name.replace(' (python)', '')} | {stepper} | {cpp_sample:.2e} | "
-                  f"{py_sample:.2e} | {py_sample / cpp_sample:.0f}x | {cpp_actpu:.2e} | {py_actpu:.2e} |")
+            name_shown = python_problem.name.replace(" (python)", "")
+            print(
+                f"| {name_shown} | {stepper} | {cpp_sample:.2e} | {py_sample:.2e} | "
+                f"{py_sample / cpp_sample:.0f}x | {cpp_actpu:.2e} | {py_actpu:.2e} |"
+            )
 
 
 if __name__ == "__main__":

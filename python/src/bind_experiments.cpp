@@ -26,14 +26,7 @@ StudyCase study_of(const std::string& stepper, const py::object& gains, const st
   study.options.t0 = t0;
   study.options.tf = tf;
   study.options.injection = parse_noise_injection(injection);
-  if (!window.is_none()) {
-    const std::vector<double> w = to_doubles(window, "window");
-    if (w.size() != 2)
-      throw std::invalid_argument("window: expected (T0, T1), got " + std::to_string(w.size()) +
-                                  " numbers");
-    study.options.window_set = true;
-    study.options.window = Window{w[0], w[1]};
-  }
+  set_window(window, study.options);
   return study;
 }
 
@@ -58,52 +51,60 @@ py::dict points_and_fit(const Problem& problem, const std::vector<StudyPoint>& p
 void bind_experiments(py::module_& m) {
   m.def("geometric_ladder", &geometric_ladder, py::arg("first"), py::arg("ratio"), py::arg("count"),
         "[first, first*ratio, first*ratio^2, ...], `count` values");
-  m.def("fit_log_log", [](const std::vector<double>& x, const std::vector<double>& y) {
-    const LogLogFit f = fit_log_log(x, y);
-    return py::dict(py::arg("slope") = f.slope, py::arg("intercept") = f.intercept,
-                    py::arg("residual") = f.residual, py::arg("points") = f.points);
-  }, py::arg("x"), py::arg("y"), "least-squares log10 y = intercept + slope * log10 x");
+  m.def(
+      "fit_log_log",
+      [](const std::vector<double>& x, const std::vector<double>& y) {
+        const LogLogFit f = fit_log_log(x, y);
+        return py::dict(py::arg("slope") = f.slope, py::arg("intercept") = f.intercept,
+                        py::arg("residual") = f.residual, py::arg("points") = f.points);
+      },
+      py::arg("x"), py::arg("y"), "least-squares log10 y = intercept + slope * log10 x");
 
-  m.def("sweep_sampling_period", [](const std::shared_ptr<Problem>& problem, const std::vector<double>& dts,
-                                    const std::string& stepper, const py::object& gains,
-                                    const std::string& backend, const py::object& backend_settings,
-                                    const py::object& noise, std::uint64_t seed, double t0, double tf,
-                                    const py::object& window, const std::string& injection) {
-    const StudyCase study =
-        study_of(stepper, gains, backend, backend_settings, noise, seed, t0, tf, window, injection);
-    std::vector<StudyPoint> points;
-    {
-      py::gil_scoped_release release;
-      points = sweep_sampling_period(builtin_plugins(), *problem, study, dts);
-    }
-    return points_and_fit(*problem, points);
-  }, py::arg("problem"), py::arg("dts"), py::arg("stepper") = "mni", py::arg("gains") = py::none(),
-     py::arg("backend") = "cod", py::arg("backend_settings") = py::none(),
-     py::arg("noise") = py::none(), py::arg("seed") = 1, py::arg("t0") = 0.0, py::arg("tf") = 10.0,
-     py::arg("window") = py::none(), py::arg("injection") = "scaled",
-     "one run per dt (`tvsolve study order`); the slope of log MSSRE against log dt is the order");
+  m.def(
+      "sweep_sampling_period",
+      [](const std::shared_ptr<Problem>& problem, const std::vector<double>& dts,
+         const std::string& stepper, const py::object& gains, const std::string& backend,
+         const py::object& backend_settings, const py::object& noise, std::uint64_t seed, double t0,
+         double tf, const py::object& window, const std::string& injection) {
+        const StudyCase study = study_of(stepper, gains, backend, backend_settings, noise, seed, t0,
+                                         tf, window, injection);
+        std::vector<StudyPoint> points;
+        {
+          py::gil_scoped_release release;
+          points = sweep_sampling_period(builtin_plugins(), *problem, study, dts);
+        }
+        return points_and_fit(*problem, points);
+      },
+      py::arg("problem"), py::arg("dts"), py::arg("stepper") = "mni", py::arg("gains") = py::none(),
+      py::arg("backend") = "cod", py::arg("backend_settings") = py::none(),
+      py::arg("noise") = py::none(), py::arg("seed") = 1, py::arg("t0") = 0.0, py::arg("tf") = 10.0,
+      py::arg("window") = py::none(), py::arg("injection") = "scaled",
+      "one run per dt (`tvsolve study order`); the slope of log MSSRE against log dt is the order");
 
-  m.def("sweep_noise_magnitude", [](const std::shared_ptr<Problem>& problem, const std::string& noise_template,
-                                    const std::vector<double>& magnitudes, const std::string& stepper,
-                                    const py::object& gains, const std::string& backend,
-                                    const py::object& backend_settings, const py::object& noise,
-                                    std::uint64_t seed, double dt, double t0, double tf,
-                                    const py::object& window, const std::string& injection) {
-    StudyCase study =
-        study_of(stepper, gains, backend, backend_settings, noise, seed, t0, tf, window, injection);
-    study.options.dt = dt;
-    std::vector<StudyPoint> points;
-    {
-      py::gil_scoped_release release;
-      points = sweep_noise_magnitude(builtin_plugins(), *problem, study, noise_template, magnitudes);
-    }
-    return points_and_fit(*problem, points);
-  }, py::arg("problem"), py::arg("noise_template"), py::arg("magnitudes"), py::arg("stepper") = "mni",
-     py::arg("gains") = py::none(), py::arg("backend") = "cod",
-     py::arg("backend_settings") = py::none(), py::arg("noise") = py::none(), py::arg("seed") = 1,
-     py::arg("dt") = 0.01, py::arg("t0") = 0.0, py::arg("tf") = 10.0, py::arg("window") = py::none(),
-     py::arg("injection") = "scaled",
-     "one run per magnitude of `noise_template` ('constant:{}', …) (`tvsolve study noise`)");
+  m.def(
+      "sweep_noise_magnitude",
+      [](const std::shared_ptr<Problem>& problem, const std::string& noise_template,
+         const std::vector<double>& magnitudes, const std::string& stepper, const py::object& gains,
+         const std::string& backend, const py::object& backend_settings, const py::object& noise,
+         std::uint64_t seed, double dt, double t0, double tf, const py::object& window,
+         const std::string& injection) {
+        StudyCase study = study_of(stepper, gains, backend, backend_settings, noise, seed, t0, tf,
+                                   window, injection);
+        study.options.dt = dt;
+        std::vector<StudyPoint> points;
+        {
+          py::gil_scoped_release release;
+          points =
+              sweep_noise_magnitude(builtin_plugins(), *problem, study, noise_template, magnitudes);
+        }
+        return points_and_fit(*problem, points);
+      },
+      py::arg("problem"), py::arg("noise_template"), py::arg("magnitudes"),
+      py::arg("stepper") = "mni", py::arg("gains") = py::none(), py::arg("backend") = "cod",
+      py::arg("backend_settings") = py::none(), py::arg("noise") = py::none(), py::arg("seed") = 1,
+      py::arg("dt") = 0.01, py::arg("t0") = 0.0, py::arg("tf") = 10.0,
+      py::arg("window") = py::none(), py::arg("injection") = "scaled",
+      "one run per magnitude of `noise_template` ('constant:{}', …) (`tvsolve study noise`)");
 }
 
 }  // namespace tvsolve::python

@@ -16,7 +16,8 @@ py::dict setting_dict(const Setting& s) {
   py::dict d;
   d["key"] = s.key;
   d["type"] = to_string(s.type);
-  d["default"] = s.default_text.empty() ? py::object(py::none()) : py::object(py::str(s.default_text));
+  d["default"] =
+      s.default_text.empty() ? py::object(py::none()) : py::object(py::str(s.default_text));
   d["range"] = s.range.text();
   d["choices"] = s.choices;
   d["help"] = s.help;
@@ -31,11 +32,15 @@ void bind_registry(py::module_& m, const char* name) {
       .def("__contains__", &R::contains)
       .def("__iter__", [](const R& r) { return py::iter(py::cast(r.names())); })
       .def("description", &R::description, py::arg("name"))
-      .def("schema", [](const R& r, const std::string& n) {
-        py::list out;
-        for (const Setting& s : r.schema(n).settings()) out.append(setting_dict(s));
-        return out;
-      }, py::arg("name"), "the settings of plugin `name`: key, type, default, range, choices, help");
+      .def(
+          "schema",
+          [](const R& r, const std::string& n) {
+            py::list out;
+            for (const Setting& s : r.schema(n).settings()) out.append(setting_dict(s));
+            return out;
+          },
+          py::arg("name"),
+          "the settings of plugin `name`: key, type, default, range, choices, help");
 }
 
 const Plugins& plugins_or_builtin(const Plugins* plugins) {
@@ -51,15 +56,19 @@ void bind_plugins(py::module_& m) {
   bind_registry<DisturbanceRegistry>(m, "DisturbanceRegistry");
 
   py::class_<Plugins>(m, "Plugins", "a plugin set: problems, steppers, backends, disturbances")
-      .def_property_readonly("problems", [](const Plugins& p) -> const ProblemRegistry& { return p.problems; },
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("steppers", [](const Plugins& p) -> const StepperRegistry& { return p.steppers; },
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("backends", [](const Plugins& p) -> const BackendRegistry& { return p.backends; },
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("disturbances",
-                             [](const Plugins& p) -> const DisturbanceRegistry& { return p.disturbances; },
-                             py::return_value_policy::reference_internal);
+      .def_property_readonly(
+          "problems", [](const Plugins& p) -> const ProblemRegistry& { return p.problems; },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "steppers", [](const Plugins& p) -> const StepperRegistry& { return p.steppers; },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "backends", [](const Plugins& p) -> const BackendRegistry& { return p.backends; },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "disturbances",
+          [](const Plugins& p) -> const DisturbanceRegistry& { return p.disturbances; },
+          py::return_value_policy::reference_internal);
   m.def("builtin_plugins", &builtin_plugins, py::return_value_policy::reference,
         "the built-in plugin set (the CLI's)");
 
@@ -70,22 +79,27 @@ void bind_plugins(py::module_& m) {
       .def("default_initial_state", &Problem::default_initial_state)
       .def("has_exact_solution", &Problem::has_exact_solution)
       .def("exact_solution", &Problem::exact_solution, py::arg("t"))
-      .def("evaluate", [](const Problem& p, const Eigen::VectorXd& x, double t) {
-        if (x.size() != p.cols())
-          throw std::invalid_argument("x has " + std::to_string(x.size()) + " values, problem '" +
-                                      p.name() + "' has " + std::to_string(p.cols()) + " unknowns");
-        Evaluation eval;
-        prepare_evaluation(p, eval);
-        {
-          py::gil_scoped_release release;  // a Python-defined problem takes it back
-          p.evaluate(x, t, EvalRequest{true, true}, eval);
-        }
-        if (const auto* fp = dynamic_cast<const FunctionProblem*>(&p)) fp->rethrow_error();
-        if (eval.failed) throw std::runtime_error(eval.failure);
-        const Eigen::MatrixXd J =
-            p.storage() == JacobianStorage::Sparse ? Eigen::MatrixXd(eval.J_f_x_sparse) : eval.J_f_x;
-        return py::make_tuple(eval.f, J, eval.f_t);
-      }, py::arg("x"), py::arg("t"), "(f, J, f_t) at (x, t)")
+      .def(
+          "evaluate",
+          [](const Problem& p, const Eigen::VectorXd& x, double t) {
+            if (x.size() != p.cols())
+              throw std::invalid_argument("x has " + std::to_string(x.size()) +
+                                          " values, problem '" + p.name() + "' has " +
+                                          std::to_string(p.cols()) + " unknowns");
+            Evaluation eval;
+            prepare_evaluation(p, eval);
+            {
+              py::gil_scoped_release release;  // a Python-defined problem takes it back
+              p.evaluate(x, t, EvalRequest{true, true}, eval);
+            }
+            if (const auto* fp = dynamic_cast<const FunctionProblem*>(&p)) fp->rethrow_error();
+            if (eval.failed) throw std::runtime_error(eval.failure);
+            const Eigen::MatrixXd J = p.storage() == JacobianStorage::Sparse
+                                          ? Eigen::MatrixXd(eval.J_f_x_sparse)
+                                          : eval.J_f_x;
+            return py::make_tuple(eval.f, J, eval.f_t);
+          },
+          py::arg("x"), py::arg("t"), "(f, J, f_t) at (x, t)")
       .def("__repr__", [](const Problem& p) {
         return "<tvsolve.Problem '" + p.name() + "' " + std::to_string(p.rows()) + "x" +
                std::to_string(p.cols()) + ">";
@@ -94,26 +108,31 @@ void bind_plugins(py::module_& m) {
   py::class_<FunctionProblem, Problem, std::shared_ptr<FunctionProblem>>(
       m, "FunctionProblem",
       "a problem defined in Python: f(x, t) -> (m,), J(x, t) -> (m, n), f_t(x, t) -> (m,)")
-      .def(py::init<std::string, int, int, py::object, py::object, py::object, py::object, py::object>(),
+      .def(py::init<std::string, int, int, py::object, py::object, py::object, py::object,
+                    py::object>(),
            py::arg("name"), py::arg("rows"), py::arg("cols"), py::arg("f"), py::arg("J"),
            py::arg("f_t") = py::none(), py::arg("x0") = py::none(), py::arg("exact") = py::none())
       .def_property_readonly("has_time_derivative", &FunctionProblem::has_time_derivative);
 
-  m.def("problem", [](const std::string& name, const py::object& settings, const std::string& backend,
-                      const py::object& backend_settings, const Plugins* plugins) {
-    const Plugins& p = plugins_or_builtin(plugins);
-    return std::shared_ptr<Problem>(
-        p.problem(name, to_config(settings, "settings"),
-                  p.backend(backend, to_config(backend_settings, "backend_settings"))));
-  }, py::arg("name"), py::arg("settings") = py::none(), py::arg("backend") = "cod",
-     py::arg("backend_settings") = py::none(), py::arg("plugins") = nullptr,
-     "a registered problem with its settings; `backend` serves its inner solve, if it has one");
+  m.def(
+      "problem",
+      [](const std::string& name, const py::object& settings, const std::string& backend,
+         const py::object& backend_settings, const Plugins* plugins) {
+        const Plugins& p = plugins_or_builtin(plugins);
+        return std::shared_ptr<Problem>(
+            p.problem(name, to_config(settings, "settings"),
+                      p.backend(backend, to_config(backend_settings, "backend_settings"))));
+      },
+      py::arg("name"), py::arg("settings") = py::none(), py::arg("backend") = "cod",
+      py::arg("backend_settings") = py::none(), py::arg("plugins") = nullptr,
+      "a registered problem with its settings; `backend` serves its inner solve, if it has one");
 
   py::class_<StepperState>(m, "StepperState", "what a stepper needs to continue a run exactly")
       .def(py::init([](std::string stepper, Eigen::VectorXd x, long steps,
                        std::map<std::string, Eigen::VectorXd> parts) {
              return StepperState{std::move(stepper), std::move(x), steps, std::move(parts)};
-           }), py::arg("stepper"), py::arg("x"), py::arg("steps"), py::arg("parts"))
+           }),
+           py::arg("stepper"), py::arg("x"), py::arg("steps"), py::arg("parts"))
       .def_readonly("stepper", &StepperState::stepper)
       .def_readonly("x", &StepperState::x)
       .def_readonly("steps", &StepperState::steps)
@@ -122,7 +141,8 @@ void bind_plugins(py::module_& m) {
           [](const StepperState& s) { return py::make_tuple(s.stepper, s.x, s.steps, s.parts); },
           [](const py::tuple& t) {
             return StepperState{t[0].cast<std::string>(), t[1].cast<Eigen::VectorXd>(),
-                                t[2].cast<long>(), t[3].cast<std::map<std::string, Eigen::VectorXd>>()};
+                                t[2].cast<long>(),
+                                t[3].cast<std::map<std::string, Eigen::VectorXd>>()};
           }));
 
   py::class_<StepReport>(m, "StepReport", "what one step did")
@@ -138,57 +158,78 @@ void bind_plugins(py::module_& m) {
       .def_property_readonly("name", &Stepper::name)
       .def_property_readonly("backend_name", &Stepper::backend_name)
       .def_property_readonly("needs_time_derivative", &Stepper::needs_time_derivative)
-      .def("reset", [](Stepper& s, const std::shared_ptr<Problem>& p, const py::object& x0) {
-        s.reset(*p, x0.is_none() ? p->default_initial_state() : x0.cast<Eigen::VectorXd>());
-      }, py::arg("problem"), py::arg("x0") = py::none(), py::keep_alive<1, 2>(),
-         "start a run of `problem` at x0 (default: the problem's)")
-      .def("step", [](Stepper& s, const std::shared_ptr<Problem>& p, double t, double dt,
-                      const py::object& d) {
-        const Eigen::VectorXd term =
-            d.is_none() ? Eigen::VectorXd::Zero(p->rows()) : d.cast<Eigen::VectorXd>();
-        if (term.size() != p->rows())
-          throw std::invalid_argument("d has " + std::to_string(term.size()) + " values, problem '" +
-                                      p->name() + "' has " + std::to_string(p->rows()) + " equations");
-        StepReport report;
-        {
-          py::gil_scoped_release release;
-          report = s.step(*p, t, dt, term);
-        }
-        if (const auto* fp = dynamic_cast<const FunctionProblem*>(p.get())) fp->rethrow_error();
-        return report;
-      }, py::arg("problem"), py::arg("t"), py::arg("dt"), py::arg("d") = py::none(),
-         "one update from (x_k, t_k) with step dt and disturbance term d (default zero)")
-      .def("residual_norm", [](Stepper& s, const std::shared_ptr<Problem>& p, double t) {
-        py::gil_scoped_release release;
-        return s.residual_norm(*p, t);
-      }, py::arg("problem"), py::arg("t"))
+      .def(
+          "reset",
+          [](Stepper& s, const std::shared_ptr<Problem>& p, const py::object& x0) {
+            s.reset(*p, x0.is_none() ? p->default_initial_state() : x0.cast<Eigen::VectorXd>());
+          },
+          py::arg("problem"), py::arg("x0") = py::none(), py::keep_alive<1, 2>(),
+          "start a run of `problem` at x0 (default: the problem's)")
+      .def(
+          "step",
+          [](Stepper& s, const std::shared_ptr<Problem>& p, double t, double dt,
+             const py::object& d) {
+            const Eigen::VectorXd term =
+                d.is_none() ? Eigen::VectorXd::Zero(p->rows()) : d.cast<Eigen::VectorXd>();
+            if (term.size() != p->rows())
+              throw std::invalid_argument("d has " + std::to_string(term.size()) +
+                                          " values, problem '" + p->name() + "' has " +
+                                          std::to_string(p->rows()) + " equations");
+            StepReport report;
+            {
+              py::gil_scoped_release release;
+              report = s.step(*p, t, dt, term);
+            }
+            if (const auto* fp = dynamic_cast<const FunctionProblem*>(p.get())) fp->rethrow_error();
+            return report;
+          },
+          py::arg("problem"), py::arg("t"), py::arg("dt"), py::arg("d") = py::none(),
+          "one update from (x_k, t_k) with step dt and disturbance term d (default zero)")
+      .def(
+          "residual_norm",
+          [](Stepper& s, const std::shared_ptr<Problem>& p, double t) {
+            py::gil_scoped_release release;
+            return s.residual_norm(*p, t);
+          },
+          py::arg("problem"), py::arg("t"))
       .def_property_readonly("x", &Stepper::x)
       .def_property_readonly("steps", &Stepper::steps)
       .def("save", &Stepper::save)
       .def("restore", &Stepper::restore, py::arg("state"));
 
-  m.def("stepper", [](const std::string& name, const py::object& gains, const std::string& backend,
-                      const py::object& backend_settings, const Plugins* plugins) {
-    return std::shared_ptr<Stepper>(plugins_or_builtin(plugins).stepper(
-        name, to_config(gains, "gains"), backend, to_config(backend_settings, "backend_settings")));
-  }, py::arg("name"), py::arg("gains") = py::none(), py::arg("backend") = "cod",
-     py::arg("backend_settings") = py::none(), py::arg("plugins") = nullptr,
-     "a registered stepper with its gains, solving with `backend`");
+  m.def(
+      "stepper",
+      [](const std::string& name, const py::object& gains, const std::string& backend,
+         const py::object& backend_settings, const Plugins* plugins) {
+        return std::shared_ptr<Stepper>(
+            plugins_or_builtin(plugins).stepper(name, to_config(gains, "gains"), backend,
+                                                to_config(backend_settings, "backend_settings")));
+      },
+      py::arg("name"), py::arg("gains") = py::none(), py::arg("backend") = "cod",
+      py::arg("backend_settings") = py::none(), py::arg("plugins") = nullptr,
+      "a registered stepper with its gains, solving with `backend`");
 
   py::class_<Disturbance, std::shared_ptr<Disturbance>>(m, "Disturbance", "the noise omega(t_k)")
       .def("describe", &Disturbance::describe)
-      .def("evaluate", [](const Disturbance& d, long k, double t, int m_rows) {
-        Eigen::VectorXd omega(m_rows);
-        d.evaluate(k, t, omega);
-        return omega;
-      }, py::arg("k"), py::arg("t"), py::arg("m"), "omega(t_k) for m equations")
-      .def("__repr__", [](const Disturbance& d) { return "<tvsolve.Disturbance " + d.describe() + ">"; });
+      .def(
+          "evaluate",
+          [](const Disturbance& d, long k, double t, int m_rows) {
+            Eigen::VectorXd omega(m_rows);
+            d.evaluate(k, t, omega);
+            return omega;
+          },
+          py::arg("k"), py::arg("t"), py::arg("m"), "omega(t_k) for m equations")
+      .def("__repr__",
+           [](const Disturbance& d) { return "<tvsolve.Disturbance " + d.describe() + ">"; });
 
-  m.def("disturbance", [](const py::object& specs, std::uint64_t seed, const Plugins* plugins) {
-    return std::shared_ptr<Disturbance>(
-        plugins_or_builtin(plugins).disturbance_sum(to_specs(specs), seed));
-  }, py::arg("noise"), py::arg("seed") = 1, py::arg("plugins") = nullptr,
-     "the sum of the specs, as the CLI's --noise: 'constant:200', ['linear:1,0', 'uniform:0,1']");
+  m.def(
+      "disturbance",
+      [](const py::object& specs, std::uint64_t seed, const Plugins* plugins) {
+        return std::shared_ptr<Disturbance>(
+            plugins_or_builtin(plugins).disturbance_sum(to_specs(specs), seed));
+      },
+      py::arg("noise"), py::arg("seed") = 1, py::arg("plugins") = nullptr,
+      "the sum of the specs, as the CLI's --noise: 'constant:200', ['linear:1,0', 'uniform:0,1']");
 }
 
 }  // namespace tvsolve::python

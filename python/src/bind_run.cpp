@@ -122,14 +122,7 @@ SimulateOptions options_of(double dt, double t0, double tf, const py::object& wi
   o.tf = tf;
   o.injection = parse_noise_injection(injection);
   o.divergence_threshold = divergence_threshold;
-  if (!window.is_none()) {
-    const std::vector<double> w = to_doubles(window, "window");
-    if (w.size() != 2)
-      throw std::invalid_argument("window: expected (T0, T1), got " + std::to_string(w.size()) +
-                                  " numbers");
-    o.window_set = true;
-    o.window = Window{w[0], w[1]};
-  }
+  set_window(window, o);
   return o;
 }
 
@@ -231,9 +224,9 @@ void bind_run(py::module_& m) {
       .def_readonly("dt", &Summary::dt)
       .def_readonly("samples", &Summary::samples)
       .def_readonly("steps", &Summary::steps)
-      .def_property_readonly("window", [](const Summary& s) {
-        return py::make_tuple(s.window.t_begin, s.window.t_end);
-      })
+      .def_property_readonly(
+          "window",
+          [](const Summary& s) { return py::make_tuple(s.window.t_begin, s.window.t_end); })
       .def_readonly("window_samples", &Summary::window_samples)
       .def_readonly("mssre", &Summary::mssre)
       .def_readonly("actpu", &Summary::actpu)
@@ -256,78 +249,89 @@ void bind_run(py::module_& m) {
       .def_readonly("x_final", &RunResult::x_final)
       .def("__repr__", [](const RunResult& r) { return r.summary.brief_report(); });
 
-  m.def("run", [](const py::object& problem, const py::object& settings, const std::string& stepper,
-                  const py::object& gains, const std::string& backend,
-                  const py::object& backend_settings, double dt, double t0, double tf,
-                  const py::object& x0, const py::object& noise, const std::string& injection,
-                  std::uint64_t seed, const py::object& window, bool states,
-                  const std::string& trace, bool trace_state, double divergence_threshold,
-                  const Plugins* plugins) {
-    Plugins lent = plugins ? *plugins : builtin_plugins();
-    const RunSpec spec =
-        spec_of(problem, settings, stepper, gains, backend, backend_settings, x0, noise, seed,
-                options_of(dt, t0, tf, window, injection, divergence_threshold), lent);
-    return run_spec(spec, lent, states, trace, trace_state);
-  },
-        py::arg("problem") = "paper-linear", py::arg("settings") = py::none(),
-        py::arg("stepper") = "mni", py::arg("gains") = py::none(), py::arg("backend") = "cod",
-        py::arg("backend_settings") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0,
-        py::arg("tf") = 10.0, py::arg("x0") = py::none(), py::arg("noise") = py::none(),
-        py::arg("injection") = "scaled", py::arg("seed") = 1, py::arg("window") = py::none(),
-        py::arg("states") = false, py::arg("trace") = "", py::arg("trace_state") = false,
-        py::arg("divergence_threshold") = 1e10, py::arg("plugins") = nullptr,
-        "one run, as `tvsolve run` with the same flags; `problem` is a name or a Problem");
+  m.def(
+      "run",
+      [](const py::object& problem, const py::object& settings, const std::string& stepper,
+         const py::object& gains, const std::string& backend, const py::object& backend_settings,
+         double dt, double t0, double tf, const py::object& x0, const py::object& noise,
+         const std::string& injection, std::uint64_t seed, const py::object& window, bool states,
+         const std::string& trace, bool trace_state, double divergence_threshold,
+         const Plugins* plugins) {
+        Plugins lent = plugins ? *plugins : builtin_plugins();
+        const RunSpec spec =
+            spec_of(problem, settings, stepper, gains, backend, backend_settings, x0, noise, seed,
+                    options_of(dt, t0, tf, window, injection, divergence_threshold), lent);
+        return run_spec(spec, lent, states, trace, trace_state);
+      },
+      py::arg("problem") = "paper-linear", py::arg("settings") = py::none(),
+      py::arg("stepper") = "mni", py::arg("gains") = py::none(), py::arg("backend") = "cod",
+      py::arg("backend_settings") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0,
+      py::arg("tf") = 10.0, py::arg("x0") = py::none(), py::arg("noise") = py::none(),
+      py::arg("injection") = "scaled", py::arg("seed") = 1, py::arg("window") = py::none(),
+      py::arg("states") = false, py::arg("trace") = "", py::arg("trace_state") = false,
+      py::arg("divergence_threshold") = 1e10, py::arg("plugins") = nullptr,
+      "one run, as `tvsolve run` with the same flags; `problem` is a name or a Problem");
 
-  m.def("simulate", [](const std::shared_ptr<Problem>& problem, const std::shared_ptr<Stepper>& stepper,
-                       const py::object& noise, std::uint64_t seed, const py::object& x0, double dt,
-                       double t0, double tf, const py::object& window, const std::string& injection,
-                       bool states, double divergence_threshold) {
-    std::shared_ptr<Disturbance> disturbance;
-    if (py::isinstance<Disturbance>(noise)) disturbance = noise.cast<std::shared_ptr<Disturbance>>();
-    else disturbance = builtin_plugins().disturbance_sum(to_specs(noise), seed);
-    const std::vector<double> start = to_doubles(x0, "x0");
-    Eigen::VectorXd x = problem->default_initial_state();
-    if (!x0.is_none()) x = Eigen::Map<const Eigen::VectorXd>(start.data(), static_cast<Eigen::Index>(start.size()));
-    return simulate_here(*problem, *stepper, *disturbance, x,
-                         options_of(dt, t0, tf, window, injection, divergence_threshold), states, "",
-                         false);
-  },
-        py::arg("problem"), py::arg("stepper"), py::arg("noise") = py::none(), py::arg("seed") = 1,
-        py::arg("x0") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0, py::arg("tf") = 10.0,
-        py::arg("window") = py::none(), py::arg("injection") = "scaled", py::arg("states") = false,
-        py::arg("divergence_threshold") = 1e10,
-        "drive `stepper` over `problem` (objects), resetting it first; noise: a Disturbance or specs");
+  m.def(
+      "simulate",
+      [](const std::shared_ptr<Problem>& problem, const std::shared_ptr<Stepper>& stepper,
+         const py::object& noise, std::uint64_t seed, const py::object& x0, double dt, double t0,
+         double tf, const py::object& window, const std::string& injection, bool states,
+         double divergence_threshold) {
+        std::shared_ptr<Disturbance> disturbance;
+        if (py::isinstance<Disturbance>(noise))
+          disturbance = noise.cast<std::shared_ptr<Disturbance>>();
+        else
+          disturbance = builtin_plugins().disturbance_sum(to_specs(noise), seed);
+        const std::vector<double> start = to_doubles(x0, "x0");
+        Eigen::VectorXd x = problem->default_initial_state();
+        if (!x0.is_none())
+          x = Eigen::Map<const Eigen::VectorXd>(start.data(),
+                                                static_cast<Eigen::Index>(start.size()));
+        return simulate_here(*problem, *stepper, *disturbance, x,
+                             options_of(dt, t0, tf, window, injection, divergence_threshold),
+                             states, "", false);
+      },
+      py::arg("problem"), py::arg("stepper"), py::arg("noise") = py::none(), py::arg("seed") = 1,
+      py::arg("x0") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0, py::arg("tf") = 10.0,
+      py::arg("window") = py::none(), py::arg("injection") = "scaled", py::arg("states") = false,
+      py::arg("divergence_threshold") = 1e10,
+      "drive `stepper` over `problem` (objects), resetting it first; noise: a Disturbance or "
+      "specs");
 
 #ifdef TVSOLVE_HAVE_TOML
-  m.def("load_experiment", [](const py::object& path, const Plugins* plugins) {
-    const std::string file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
-    const Experiment e = read_experiment_file(file, plugins ? *plugins : builtin_plugins());
-    const RunSpec& s = e.spec;
-    auto dict_of = [](const Config& c) {
-      py::dict d;
-      for (const auto& [k, v] : c.entries()) d[py::str(k)] = v;
-      return d;
-    };
-    py::dict d;
-    d["problem"] = s.problem;
-    d["settings"] = dict_of(s.problem_settings);
-    d["stepper"] = s.stepper;
-    d["gains"] = dict_of(s.gains);
-    d["backend"] = s.backend;
-    d["backend_settings"] = dict_of(s.backend_settings);
-    d["dt"] = s.options.dt;
-    d["t0"] = s.options.t0;
-    d["tf"] = s.options.tf;
-    d["x0"] = s.x0.empty() ? py::object(py::none()) : py::cast(s.x0);
-    d["noise"] = s.noise;
-    d["injection"] = to_string(s.options.injection);
-    d["seed"] = s.seed;
-    d["window"] = window_or_none(s.options);
-    d["trace"] = e.outputs.trace;
-    d["trace_state"] = e.outputs.trace_state;
-    return d;
-  }, py::arg("path"), py::arg("plugins") = nullptr,
-        "the keywords of tvsolve.run(...) that a TOML experiment file gives (docs/toml.md)");
+  m.def(
+      "load_experiment",
+      [](const py::object& path, const Plugins* plugins) {
+        const std::string file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+        const Experiment e = read_experiment_file(file, plugins ? *plugins : builtin_plugins());
+        const RunSpec& s = e.spec;
+        auto dict_of = [](const Config& c) {
+          py::dict d;
+          for (const auto& [k, v] : c.entries()) d[py::str(k)] = v;
+          return d;
+        };
+        py::dict d;
+        d["problem"] = s.problem;
+        d["settings"] = dict_of(s.problem_settings);
+        d["stepper"] = s.stepper;
+        d["gains"] = dict_of(s.gains);
+        d["backend"] = s.backend;
+        d["backend_settings"] = dict_of(s.backend_settings);
+        d["dt"] = s.options.dt;
+        d["t0"] = s.options.t0;
+        d["tf"] = s.options.tf;
+        d["x0"] = s.x0.empty() ? py::object(py::none()) : py::cast(s.x0);
+        d["noise"] = s.noise;
+        d["injection"] = to_string(s.options.injection);
+        d["seed"] = s.seed;
+        d["window"] = window_or_none(s.options);
+        d["trace"] = e.outputs.trace;
+        d["trace_state"] = e.outputs.trace_state;
+        return d;
+      },
+      py::arg("path"), py::arg("plugins") = nullptr,
+      "the keywords of tvsolve.run(...) that a TOML experiment file gives (docs/toml.md)");
 #endif
 }
 

@@ -7,8 +7,8 @@ namespace tvsolve::python {
 
 namespace py = pybind11;
 
-void bind_plugins(py::module_& m);  // registries, problems, steppers, disturbances
-void bind_run(py::module_& m);      // run, simulate, results, experiment files
+void bind_plugins(py::module_& m);      // registries, problems, steppers, disturbances
+void bind_run(py::module_& m);          // run, simulate, results, experiment files
 void bind_experiments(py::module_& m);  // sweeps and fits (the experiments layer)
 
 }  // namespace tvsolve::python

@@ -32,7 +32,8 @@ std::string setting_text(const py::handle& value, const std::string& what) {
     return py::str(py::int_(py::reinterpret_borrow<py::object>(value)));
   double number = 0;
   if (as_number(value, number)) return format_number(number);
-  throw py::type_error(what + ": expected a number, text or a list of numbers, got " + type_name(value));
+  throw py::type_error(what + ": expected a number, text or a list of numbers, got " +
+                       type_name(value));
 }
 
 }  // namespace
@@ -78,6 +79,16 @@ std::vector<double> to_doubles(const py::handle& values, const std::string& what
   return out;
 }
 
+void set_window(const py::handle& window, SimulateOptions& options) {
+  if (window.is_none()) return;
+  const std::vector<double> w = to_doubles(window, "window");
+  if (w.size() != 2)
+    throw std::invalid_argument("window: expected (T0, T1), got " + std::to_string(w.size()) +
+                                " numbers");
+  options.window_set = true;
+  options.window = Window{w[0], w[1]};
+}
+
 namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -92,7 +103,8 @@ Array as_array(const py::handle& value, const std::string& what) {
   Array a = Array::ensure(value);
   if (!a) {
     PyErr_Clear();
-    throw std::invalid_argument(what + " returned " + type_name(value) + ", not an array of numbers");
+    throw std::invalid_argument(what + " returned " + type_name(value) +
+                                ", not an array of numbers");
   }
   return a;
 }

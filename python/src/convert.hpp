@@ -2,6 +2,7 @@
 #pragma once
 
 #include "tvsolve/config.hpp"
+#include "tvsolve/simulate.hpp"
 
 #include <pybind11/pybind11.h>
 
@@ -22,6 +23,8 @@ Config to_config(const py::handle& settings, const std::string& what);
 std::vector<std::string> to_specs(const py::handle& noise);
 // A sequence of numbers (list, tuple, 1-D numpy array) or None → values.
 std::vector<double> to_doubles(const py::handle& values, const std::string& what);
+// window=(T0, T1) into the options (None: leave them at the default window).
+void set_window(const py::handle& window, SimulateOptions& options);
 // A 1-D array of `size` numbers returned by a callback (a 2-D when `cols` ≥ 0): copied into
 // `out`; throws std::invalid_argument naming `what` and the shapes when they differ.
 void copy_vector(const py::handle& value, Eigen::Index size, Eigen::VectorXd& out,

@@ -10,8 +10,14 @@ namespace tvsolve::python {
 
 FunctionProblem::FunctionProblem(std::string name, int rows, int cols, py::object f, py::object J,
                                  py::object f_t, py::object x0, py::object exact)
-    : name_(std::move(name)), rows_(rows), cols_(cols), f_(std::move(f)), J_(std::move(J)),
-      f_t_(std::move(f_t)), exact_(std::move(exact)), has_f_t_(!f_t_.is_none()),
+    : name_(std::move(name)),
+      rows_(rows),
+      cols_(cols),
+      f_(std::move(f)),
+      J_(std::move(J)),
+      f_t_(std::move(f_t)),
+      exact_(std::move(exact)),
+      has_f_t_(!f_t_.is_none()),
       has_exact_(!exact_.is_none()) {
   if (rows < 1 || cols < 1)
     throw std::invalid_argument("problem '" + name_ + "': rows = " + std::to_string(rows) +
@@ -21,13 +27,15 @@ FunctionProblem::FunctionProblem(std::string name, int rows, int cols, py::objec
       throw std::invalid_argument("problem '" + name_ + "': " + what + " must be callable as " +
                                   what + "(x, t)");
   if (has_f_t_ && !PyCallable_Check(f_t_.ptr()))
-    throw std::invalid_argument("problem '" + name_ + "': f_t must be callable as f_t(x, t) or None");
+    throw std::invalid_argument("problem '" + name_ +
+                                "': f_t must be callable as f_t(x, t) or None");
   x0_ = Eigen::VectorXd::Zero(cols);
   if (!x0.is_none()) {
     const std::vector<double> values = to_doubles(x0, "problem '" + name_ + "': x0");
     if (static_cast<int>(values.size()) != cols)
-      throw std::invalid_argument("problem '" + name_ + "': x0 has " + std::to_string(values.size()) +
-                                  " values, the problem has " + std::to_string(cols) + " unknowns");
+      throw std::invalid_argument("problem '" + name_ + "': x0 has " +
+                                  std::to_string(values.size()) + " values, the problem has " +
+                                  std::to_string(cols) + " unknowns");
     x0_ = Eigen::Map<const Eigen::VectorXd>(values.data(), cols);
   }
 }
@@ -49,8 +57,9 @@ void FunctionProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, doubl
     if (request.jacobian) copy_matrix(J_(xa, t), rows_, cols_, out.J_f_x, who + "J(x, t)");
     if (request.time_derivative) {
       if (!has_f_t_)
-        throw std::invalid_argument(who + "the stepper reads f_t, and the problem defines none "
-                                          "(give f_t=...)");
+        throw std::invalid_argument(who +
+                                    "the stepper reads f_t, and the problem defines none "
+                                    "(give f_t=...)");
       copy_vector(f_t_(xa, t), rows_, out.f_t, who + "f_t(x, t)");
     }
   } catch (py::error_already_set& e) {

@@ -10,7 +10,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
-# CTest passes the tool it built; by hand, the build tree's. Resolved before any test changes folder.
+# CTest passes the tool it built; by hand, the build tree's. Resolved before a test changes folder.
 CLI_PATH = os.path.abspath(os.environ.get("TVSOLVE_CLI", str(ROOT / "build" / "tvsolve")))
 
 
@@ -25,11 +25,14 @@ class Cli:
         self.folder = pathlib.Path(folder)
 
     def __call__(self, *args, check=True):
-        done = subprocess.run([cli_path(), *map(str, args)], cwd=self.folder,
-                              capture_output=True, text=True)
+        done = subprocess.run(
+            [cli_path(), *map(str, args)], cwd=self.folder, capture_output=True, text=True
+        )
         if check and done.returncode != 0:
-            raise AssertionError(f"tvsolve {' '.join(map(str, args))} exited {done.returncode}:\n"
-                                 f"{done.stdout}{done.stderr}")
+            raise AssertionError(
+                f"tvsolve {' '.join(map(str, args))} exited {done.returncode}:\n"
+                f"{done.stdout}{done.stderr}"
+            )
         return done
 
     def trace(self, *args):

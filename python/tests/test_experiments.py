@@ -7,8 +7,13 @@ import pytest
 import tvsolve
 from conftest import ROOT
 
-GAINS = {"nri": {}, "znn": {"eta": 0.25}, "zdt": {"eta": 0.25}, "mni": {"theta": 0.25},
-         "nsn": {"a1": 0.7, "a2": 0.3}}
+GAINS = {
+    "nri": {},
+    "znn": {"eta": 0.25},
+    "zdt": {"eta": 0.25},
+    "mni": {"theta": 0.25},
+    "nsn": {"a1": 0.7, "a2": 0.3},
+}
 
 
 def committed_table(name):
@@ -28,7 +33,9 @@ def test_a_sampling_period_sweep_reproduces_the_committed_study():
     assert [f"{dt:.3e}" for dt in dts] == [f"{dt:.3e}" for dt in rows]
     problem = tvsolve.problem("rotation2x2")
     for column, stepper in enumerate(steppers):
-        study = tvsolve.sweep_sampling_period(problem, dts, stepper=stepper, gains=GAINS[stepper], tf=10.0)
+        study = tvsolve.sweep_sampling_period(
+            problem, dts, stepper=stepper, gains=GAINS[stepper], tf=10.0
+        )
         ours = [f"{s.mssre:.3e}" for _, s in study["points"]]
         assert ours == [rows[dt][column] for dt in rows], stepper
         assert study["fitted_points"] == 6
@@ -42,7 +49,7 @@ def test_a_noise_sweep_measures_the_sensitivity():
     nri = tvsolve.sweep_noise_magnitude(problem, "constant:{}", mags, stepper="nri")
     mni = tvsolve.sweep_noise_magnitude(problem, "constant:{}", mags, stepper="mni")
     assert nri["slope"] == pytest.approx(1.0, abs=0.05)  # NRI's offset grows with the noise
-    assert abs(mni["slope"]) < 0.05                      # MNI's does not
+    assert abs(mni["slope"]) < 0.05  # MNI's does not
     with pytest.raises(ValueError, match=r"\{\}"):
         tvsolve.sweep_noise_magnitude(problem, "constant:2", mags)
     fit = tvsolve.fit_log_log([1, 10, 100], [3, 30, 300])

@@ -14,7 +14,7 @@ def paper_linear(m=10, n=11):
     with np.errstate(divide="ignore"):
         inv = np.where(a == b, 0.0, 1.0 / (a - b))
     lower, diag = a > b, a == b
-    odd = (np.arange(1, m + 1) % 2 == 1)
+    odd = np.arange(1, m + 1) % 2 == 1
 
     def P(t):
         return np.where(diag, a + np.sin(t), np.where(lower, np.cos(t), np.sin(t)) * inv)
@@ -29,16 +29,20 @@ def paper_linear(m=10, n=11):
         return np.where(odd, -np.sin(t), np.cos(t))
 
     return tvsolve.FunctionProblem(
-        "paper-linear (python)", m, n,
+        "paper-linear (python)",
+        m,
+        n,
         f=lambda x, t: P(t) @ x - q(t),
         J=lambda x, t: P(t),
-        f_t=lambda x, t: P_dot(t) @ x - q_dot(t))
+        f_t=lambda x, t: P_dot(t) @ x - q_dot(t),
+    )
 
 
 @pytest.mark.parametrize("stepper", tvsolve.steppers())
 def test_a_python_problem_follows_the_cpp_one(stepper):
-    kwargs = dict(stepper=stepper, tf=10.0, noise=["constant:200", "uniform:0,1"], seed=2,
-                  window=(1.0, 4.0))
+    kwargs = dict(
+        stepper=stepper, tf=10.0, noise=["constant:200", "uniform:0,1"], seed=2, window=(1.0, 4.0)
+    )
     ours = tvsolve.run(problem=paper_linear(), **kwargs)
     cpp = tvsolve.run(problem="paper-linear", **kwargs)
     assert ours.summary.status == cpp.summary.status == "completed"
@@ -60,12 +64,15 @@ def test_the_problem_evaluates_as_its_functions_say():
 
 
 def scalar(f_t=True, **changes):
-    functions = dict(f=lambda x, t: np.array([x[0] ** 2 - (2 + np.sin(t))]),
-                     J=lambda x, t: np.array([[2 * x[0]]]),
-                     f_t=(lambda x, t: np.array([-np.cos(t)])) if f_t else None)
+    functions = dict(
+        f=lambda x, t: np.array([x[0] ** 2 - (2 + np.sin(t))]),
+        J=lambda x, t: np.array([[2 * x[0]]]),
+        f_t=(lambda x, t: np.array([-np.cos(t)])) if f_t else None,
+    )
     functions.update(changes)
-    return tvsolve.FunctionProblem("sqrt", 1, 1, x0=[1.0],
-                                   exact=lambda t: np.array([np.sqrt(2 + np.sin(t))]), **functions)
+    return tvsolve.FunctionProblem(
+        "sqrt", 1, 1, x0=[1.0], exact=lambda t: np.array([np.sqrt(2 + np.sin(t))]), **functions
+    )
 
 
 def test_every_stepper_tracks_a_python_problem():
@@ -77,18 +84,26 @@ def test_every_stepper_tracks_a_python_problem():
         error = np.abs(r.trace.x[:, 0] - [p.exact_solution(t)[0] for t in r.trace.t])
         # NRI is O(dt), the others O(dt^2): after the transient every one is within 2e-2.
         assert error[r.trace.t > 5].max() < 2e-2, stepper
-        np.testing.assert_allclose(r.trace.residual, np.abs(r.trace.x[:, 0] ** 2 - 2 - np.sin(r.trace.t)),
-                                   rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(
+            r.trace.residual,
+            np.abs(r.trace.x[:, 0] ** 2 - 2 - np.sin(r.trace.t)),
+            rtol=1e-12,
+            atol=1e-15,
+        )
 
 
 def test_callback_errors_arrive_as_python_exceptions():
     with pytest.raises(ZeroDivisionError):
         tvsolve.run(problem=scalar(f=lambda x, t: 1 / 0), stepper="nri")
-    with pytest.raises(ValueError, match=r"problem 'sqrt': J\(x, t\) returned shape \(2,\), expected \(1, 1\)"):
+    with pytest.raises(
+        ValueError, match=r"problem 'sqrt': J\(x, t\) returned shape \(2,\), expected \(1, 1\)"
+    ):
         tvsolve.run(problem=scalar(J=lambda x, t: np.zeros(2)), stepper="nri")
     with pytest.raises(ValueError, match="returned str, not an array of numbers"):
         tvsolve.run(problem=scalar(f=lambda x, t: "one"), stepper="nri")
-    with pytest.raises(ValueError, match="stepper 'znn' reads f_t, and problem 'sqrt' defines none"):
+    with pytest.raises(
+        ValueError, match="stepper 'znn' reads f_t, and problem 'sqrt' defines none"
+    ):
         tvsolve.run(problem=scalar(f_t=False), stepper="znn")
     assert tvsolve.run(problem=scalar(f_t=False), stepper="nri").summary.status == "completed"
     with pytest.raises(ValueError, match="settings are for a problem given by name"):

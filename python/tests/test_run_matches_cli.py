@@ -8,12 +8,40 @@ import pytest
 import tvsolve
 
 
-def flags_of(problem="paper-linear", settings=None, stepper="mni", gains=None, backend="cod",
-             dt=0.01, t0=0.0, tf=10.0, noise=(), seed=1, window=None, injection="scaled"):
+def flags_of(
+    problem="paper-linear",
+    settings=None,
+    stepper="mni",
+    gains=None,
+    backend="cod",
+    dt=0.01,
+    t0=0.0,
+    tf=10.0,
+    noise=(),
+    seed=1,
+    window=None,
+    injection="scaled",
+):
     """The `tvsolve run` flags of a tvsolve.run(...) call: the keywords mirror them."""
-    args = ["run", "--problem", problem, "--stepper", stepper, "--backend", backend,
-            "--dt", repr(dt), "--t0", repr(t0), "--tf", repr(tf), "--seed", seed,
-            "--injection", injection]
+    args = [
+        "run",
+        "--problem",
+        problem,
+        "--stepper",
+        stepper,
+        "--backend",
+        backend,
+        "--dt",
+        repr(dt),
+        "--t0",
+        repr(t0),
+        "--tf",
+        repr(tf),
+        "--seed",
+        seed,
+        "--injection",
+        injection,
+    ]
     for spec in noise:
         args += ["--noise", spec]
     for key, value in {**(settings or {}), **(gains or {})}.items():
@@ -30,11 +58,25 @@ def check_same_trace(result, trace):
 
 
 def test_the_issue_call_gives_the_cli_numbers(cli):
-    r = tvsolve.run(problem="paper-linear", settings={"m": 10, "n": 11}, stepper="mni",
-                    gains={"theta": 0.25}, backend="cod", dt=0.01, t0=0.0, tf=10.0,
-                    noise=["constant:200"], seed=1, window=(1.0, 4.0))
-    flags = flags_of(settings={"m": 10, "n": 11}, gains={"theta": 0.25}, noise=["constant:200"],
-                     window=(1.0, 4.0))
+    r = tvsolve.run(
+        problem="paper-linear",
+        settings={"m": 10, "n": 11},
+        stepper="mni",
+        gains={"theta": 0.25},
+        backend="cod",
+        dt=0.01,
+        t0=0.0,
+        tf=10.0,
+        noise=["constant:200"],
+        seed=1,
+        window=(1.0, 4.0),
+    )
+    flags = flags_of(
+        settings={"m": 10, "n": 11},
+        gains={"theta": 0.25},
+        noise=["constant:200"],
+        window=(1.0, 4.0),
+    )
     trace = cli.trace(*flags, "--json", "s.json")
     summary = json.loads((cli.folder / "s.json").read_text())
     assert r.summary.status == summary["status"] == "completed"
@@ -49,23 +91,48 @@ def test_the_issue_call_gives_the_cli_numbers(cli):
     assert r.summary.mssre == r.trace.residual[inside].max()
 
 
-@pytest.mark.parametrize("stepper,gains", [("nri", {}), ("znn", {"eta": 0.5}), ("zdt", {"eta": 0.3}),
-                                           ("mni", {"theta": 0.4}), ("nsn", {"a1": 0.7, "a2": 0.3})])
-@pytest.mark.parametrize("problem,settings,noise", [
-    ("rotation2x2", {}, ["linear:2,1"]),
-    ("random-smooth", {"m": 3, "n": 5, "seed": 4}, ["uniform:0,1", "constant:3"]),
-    ("puma560-tricuspid", {"T": 2.0}, ["gaussian:0,0.1"]),
-])
+@pytest.mark.parametrize(
+    "stepper,gains",
+    [
+        ("nri", {}),
+        ("znn", {"eta": 0.5}),
+        ("zdt", {"eta": 0.3}),
+        ("mni", {"theta": 0.4}),
+        ("nsn", {"a1": 0.7, "a2": 0.3}),
+    ],
+)
+@pytest.mark.parametrize(
+    "problem,settings,noise",
+    [
+        ("rotation2x2", {}, ["linear:2,1"]),
+        ("random-smooth", {"m": 3, "n": 5, "seed": 4}, ["uniform:0,1", "constant:3"]),
+        ("puma560-tricuspid", {"T": 2.0}, ["gaussian:0,0.1"]),
+    ],
+)
 def test_every_stepper_matches_the_cli(cli, stepper, gains, problem, settings, noise):
-    kwargs = dict(problem=problem, settings=settings, stepper=stepper, gains=gains, dt=0.005,
-                  tf=2.0, noise=noise, seed=11)
+    kwargs = dict(
+        problem=problem,
+        settings=settings,
+        stepper=stepper,
+        gains=gains,
+        dt=0.005,
+        tf=2.0,
+        noise=noise,
+        seed=11,
+    )
     r = tvsolve.run(**kwargs)
     check_same_trace(r, cli.trace(*flags_of(**kwargs)))
 
 
 def test_states_match_the_cli_trace_state(cli):
-    kwargs = dict(problem="random-smooth", settings={"m": 2, "n": 4}, stepper="nsn", tf=1.0,
-                  noise=["uniform:1,2"], seed=5)
+    kwargs = dict(
+        problem="random-smooth",
+        settings={"m": 2, "n": 4},
+        stepper="nsn",
+        tf=1.0,
+        noise=["uniform:1,2"],
+        seed=5,
+    )
     r = tvsolve.run(states=True, **kwargs)
     trace = cli.trace(*flags_of(**kwargs), "--trace-state")
     assert r.trace.x.shape == (100, 4)
@@ -85,8 +152,18 @@ def test_a_run_that_stops_early_keeps_its_samples(cli):
     r = tvsolve.run(stepper="nri", injection="raw", noise=["linear:1e12,0"])
     assert r.summary.status == "diverged"
     assert "exceeds" in r.summary.message
-    done = cli("run", "--stepper", "nri", "--injection", "raw", "--noise", "linear:1e12,0",
-               "--trace", "d.csv", check=False)
+    done = cli(
+        "run",
+        "--stepper",
+        "nri",
+        "--injection",
+        "raw",
+        "--noise",
+        "linear:1e12,0",
+        "--trace",
+        "d.csv",
+        check=False,
+    )
     assert done.returncode == 3
     assert len(r.trace) == r.summary.samples == sum(1 for _ in open(cli.folder / "d.csv")) - 1
 
@@ -118,10 +195,13 @@ def test_errors_are_value_errors_with_the_cli_message(cli, kwargs, flags):
     message = str(error.value)
     if "thetaa" in kwargs.get("gains", {}):
         # The CLI's flat --set is placed by assign_settings; gains= goes to the stepper alone.
-        assert message == "stepper 'mni' has no setting 'thetaa' (did you mean 'theta'?); it takes: theta"
+        assert (
+            message
+            == "stepper 'mni' has no setting 'thetaa' (did you mean 'theta'?); it takes: theta"
+        )
         assert "did you mean 'theta'" in line
     else:
-        assert message == line[len("tvsolve: error: "):]
+        assert message == line[len("tvsolve: error: ") :]
 
 
 def test_wrong_python_types_are_type_errors():
@@ -134,13 +214,20 @@ def test_wrong_python_types_are_type_errors():
 
 
 def test_numpy_numbers_and_lists_are_settings(cli):
-    kwargs = dict(problem="puma560-tricuspid", settings={"T": np.float64(2.0),
-                  "q0": np.array([0.1, 0.2, 0.3, 0.0, 0.5, 0.0])}, tf=1.0)
+    kwargs = dict(
+        problem="puma560-tricuspid",
+        settings={"T": np.float64(2.0), "q0": np.array([0.1, 0.2, 0.3, 0.0, 0.5, 0.0])},
+        tf=1.0,
+    )
     r = tvsolve.run(**kwargs)
-    flags = flags_of(problem="puma560-tricuspid", settings={"T": 2.0, "q0": "0.1,0.2,0.3,0,0.5,0"},
-                     tf=1.0)
+    flags = flags_of(
+        problem="puma560-tricuspid", settings={"T": 2.0, "q0": "0.1,0.2,0.3,0,0.5,0"}, tf=1.0
+    )
     check_same_trace(r, cli.trace(*flags))
-    assert tvsolve.run(problem="random-smooth", settings={"m": np.int64(2), "n": 3}).summary.status == "completed"
+    assert (
+        tvsolve.run(problem="random-smooth", settings={"m": np.int64(2), "n": 3}).summary.status
+        == "completed"
+    )
 
 
 def test_a_toml_file_runs_as_in_the_cli(cli, tmp_path):
@@ -152,12 +239,15 @@ def test_a_toml_file_runs_as_in_the_cli(cli, tmp_path):
     kwargs = tvsolve.load_experiment(example)
     assert kwargs["settings"] == {"m": "10", "n": "11"} and kwargs["window"] == (1.0, 4.0)
     (tmp_path / "bad.toml").write_text('stepper = "mni"\nstepr = "nri"\n')
-    with pytest.raises(ValueError, match=r"bad.toml:2:1: unknown key 'stepr' \(did you mean 'stepper'\?\)"):
+    with pytest.raises(
+        ValueError, match=r"bad.toml:2:1: unknown key 'stepr' \(did you mean 'stepper'\?\)"
+    ):
         tvsolve.run_file(tmp_path / "bad.toml")
 
 
 def tvsolve_root():
     from conftest import ROOT
+
     return ROOT
 
 
@@ -167,16 +257,31 @@ def test_the_table1_example_prints_the_reproduction_numbers(tmp_path):
     import re
     import subprocess
     import sys
+
     root = tvsolve_root()
     # The example imports the module this suite tests, wherever it was found.
-    env = {**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(tvsolve.__file__)),
-           "MPLBACKEND": "Agg"}
-    done = subprocess.run([sys.executable, root / "examples" / "table1_row.py", "--stepper", "nri",
-                           "--out", tmp_path / "row.png"], capture_output=True, text=True, check=True,
-                          env=env)
+    env = {
+        **os.environ,
+        "PYTHONPATH": os.path.dirname(os.path.dirname(tvsolve.__file__)),
+        "MPLBACKEND": "Agg",
+    }
+    done = subprocess.run(
+        [
+            sys.executable,
+            root / "examples" / "table1_row.py",
+            "--stepper",
+            "nri",
+            "--out",
+            tmp_path / "row.png",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+        env=env,
+    )
     ours = re.findall(r"^\S.*?\s+(\d\.\d{3}e[-+]\d\d)\s+\d\.\d{3}e[-+]\d\d$", done.stdout, re.M)
     table = (root / "docs" / "results" / "table1.md").read_text()
-    before = table[table.index("before P(t) nears singularity"):]
+    before = table[table.index("before P(t) nears singularity") :]
     row = re.search(r"^\| 0\.01 \| NRI \|(.*)$", before, re.M).group(1)
     assert ours == re.findall(r"\*\*(\S+)\*\*", row)
     assert (tmp_path / "row.png").read_bytes()[1:4] == b"PNG"

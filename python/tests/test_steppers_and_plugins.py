@@ -25,7 +25,9 @@ def stepped(stepper, problem, samples, dt=0.01, start=0, noise=None):
     return np.array(residuals)
 
 
-@pytest.mark.parametrize("name,gains", [("mni", {"theta": 0.3}), ("nsn", {}), ("zdt", {}), ("nri", {})])
+@pytest.mark.parametrize(
+    "name,gains", [("mni", {"theta": 0.3}), ("nsn", {}), ("zdt", {}), ("nri", {})]
+)
 def test_stepping_by_hand_is_simulate(name, gains):
     problem = tvsolve.problem("random-smooth", {"m": 3, "n": 5})
     noise = tvsolve.disturbance(["constant:2", "uniform:0,1"], seed=3)
@@ -73,7 +75,9 @@ def test_restore_refuses_another_rule_state():
 
 
 def test_registries_are_what_tvsolve_list_shows():
-    listing = subprocess.run([cli_path(), "list"], capture_output=True, text=True, check=True).stdout
+    listing = subprocess.run(
+        [cli_path(), "list"], capture_output=True, text=True, check=True
+    ).stdout
     plugins = tvsolve.builtin_plugins()
     for registry in (plugins.problems, plugins.steppers, plugins.backends, plugins.disturbances):
         assert registry.names()
@@ -81,8 +85,11 @@ def test_registries_are_what_tvsolve_list_shows():
             assert f"  {name} — {registry.description(name)}\n" in listing
             for s in registry.schema(name):
                 default = s["default"] if s["default"] is not None else "none"
-                assert re.search(rf"\n      {re.escape(s['key'])} \(.*default {re.escape(default)}\) — "
-                                 rf"{re.escape(s['help'])}\n", listing), (name, s)
+                assert re.search(
+                    rf"\n      {re.escape(s['key'])} \(.*default {re.escape(default)}\) — "
+                    rf"{re.escape(s['help'])}\n",
+                    listing,
+                ), (name, s)
     assert tvsolve.steppers() == ["mni", "nri", "nsn", "zdt", "znn"]
     assert "paper-linear" in tvsolve.problems() and "cod" in tvsolve.backends()
     assert "constant" in tvsolve.disturbances()
@@ -92,8 +99,12 @@ def test_disturbances_are_the_cli_specs():
     d = tvsolve.disturbance(["constant:200", "linear:2,1"])
     np.testing.assert_array_equal(d.evaluate(3, 0.5, 2), [200 + 2 * 0.5 + 1] * 2)
     u = tvsolve.disturbance("uniform:0,1", seed=9)
-    np.testing.assert_array_equal(u.evaluate(5, 0.05, 4), tvsolve.disturbance("uniform:0,1", seed=9).evaluate(5, 0.05, 4))
-    assert not np.array_equal(u.evaluate(5, 0.05, 4), tvsolve.disturbance("uniform:0,1", seed=8).evaluate(5, 0.05, 4))
+    np.testing.assert_array_equal(
+        u.evaluate(5, 0.05, 4), tvsolve.disturbance("uniform:0,1", seed=9).evaluate(5, 0.05, 4)
+    )
+    assert not np.array_equal(
+        u.evaluate(5, 0.05, 4), tvsolve.disturbance("uniform:0,1", seed=8).evaluate(5, 0.05, 4)
+    )
     with pytest.raises(ValueError, match="unknown noise 'konstant'"):
         tvsolve.disturbance("konstant:1")
 
@@ -101,7 +112,9 @@ def test_disturbances_are_the_cli_specs():
 def test_a_terminal_sees_a_progress_bar_and_a_pipe_does_not():
     args = [cli_path(), "run", "--tf", "40", "--dt", "0.0001", "--stepper", "nri"]
     leader, follower = pty.openpty()
-    done = subprocess.run(args, stdout=subprocess.PIPE, stderr=follower, env={**os.environ, "TERM": "xterm"})
+    done = subprocess.run(
+        args, stdout=subprocess.PIPE, stderr=follower, env={**os.environ, "TERM": "xterm"}
+    )
     os.close(follower)
     shown = b""
     try:
@@ -111,7 +124,9 @@ def test_a_terminal_sees_a_progress_bar_and_a_pipe_does_not():
         pass
     os.close(leader)
     assert done.returncode == 0
-    assert b"\r" in shown and b"samples/s" in shown and b"ETA" in shown and b"/400000 samples" in shown
+    assert (
+        b"\r" in shown and b"samples/s" in shown and b"ETA" in shown and b"/400000 samples" in shown
+    )
     assert shown.endswith(b"\r\x1b[K")  # the bar erases itself
     piped = subprocess.run(args, capture_output=True)
     assert b"\r" not in piped.stderr + piped.stdout and piped.stderr == b""

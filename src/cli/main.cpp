@@ -8,7 +8,7 @@ int main(int argc, char** argv) {
   using namespace tvsolve::cli;
   CLI::App app{"tvsolve: Newton-type solvers for time-varying equations under noise"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", version_text(), "print the version and the options built in");
+  app.set_version_flag("--version", version_text(), "the version and the options built in");
   int exit_code = 0;
   add_run_command(app, exit_code);
   add_list_command(app, exit_code);

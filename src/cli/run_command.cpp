@@ -6,6 +6,7 @@
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/report/csv_trace.hpp"
+#include "tvsolve/report/gnuplot.hpp"
 #include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/run_spec.hpp"
 
@@ -81,6 +82,8 @@ void run(RunArgs& a, int& exit_code) {
     return;
   }
   const RunOutputs& outputs = e.outputs;
+  if (!outputs.plot.empty() && !gnuplot_available())  // before the run, not after it
+    throw std::invalid_argument("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
   // --plot draws from a trace file: the one asked for, or one of its own, removed afterwards.
   const std::string trace = !outputs.trace.empty() ? outputs.trace
                             : !outputs.plot.empty() ? outputs.plot + ".trace.csv" : "";
@@ -155,7 +158,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--trace-state", outputs.trace_state, "also write x_k in the trace");
   cmd->add_option("--json", outputs.json, "write the summary and the parameters as JSON");
   cmd->add_option("--plot", outputs.plot,
-                  "draw the residual against t (and a tracking problem's path): FILE.png or FILE.svg");
+                  "draw the residual against t (and a tracking problem's path): FILE.png | .svg");
   cmd->add_option("--dump", args->dump,
                   "write the TOML file of this command (flags and file merged) and do not run");
   args->settings.add_to(*cmd, builtin_plugins());

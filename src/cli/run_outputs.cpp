@@ -13,8 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -31,13 +31,16 @@ namespace {
 std::string json_string(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
-    if (c == '"' || c == '\\') out += std::string("\\") + c;
-    else if (c == '\n') out += "\\n";
+    if (c == '"' || c == '\\')
+      out += std::string("\\") + c;
+    else if (c == '\n')
+      out += "\\n";
     else if (static_cast<unsigned char>(c) < 0x20) {
       char buffer[8];
       std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
       out += buffer;
-    } else out += c;
+    } else
+      out += c;
   }
   return out + "\"";
 }
@@ -113,8 +116,8 @@ std::string summary_json(const Experiment& e, const Summary& s, const Plugins& p
       << "  \"disturbance\": " << json_string(s.disturbance) << ",\n"
       << "  \"parameters\": {\n"
       << "    \"problem\": " << json_string(spec.problem) << ",\n"
-      << "    \"settings\": " << json_settings(plugins.problems, spec.problem, spec.problem_settings)
-      << ",\n"
+      << "    \"settings\": "
+      << json_settings(plugins.problems, spec.problem, spec.problem_settings) << ",\n"
       << "    \"stepper\": " << json_string(spec.stepper) << ",\n"
       << "    \"gains\": " << json_settings(plugins.steppers, spec.stepper, spec.gains) << ",\n"
       << "    \"backend\": " << json_string(spec.backend) << ",\n"
@@ -126,7 +129,8 @@ std::string summary_json(const Experiment& e, const Summary& s, const Plugins& p
       << "    \"window\": "
       << (o.window_set ? json_numbers({o.window.t_begin, o.window.t_end}) : "null") << ",\n"
       << "    \"noise\": [";
-  for (std::size_t i = 0; i < spec.noise.size(); ++i) out << (i ? ", " : "") << json_string(spec.noise[i]);
+  for (std::size_t i = 0; i < spec.noise.size(); ++i)
+    out << (i ? ", " : "") << json_string(spec.noise[i]);
   out << "],\n"
       << "    \"injection\": " << json_string(to_string(o.injection)) << ",\n"
       << "    \"seed\": " << spec.seed << ",\n"
@@ -224,7 +228,8 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "the figure, FILE.png or FILE.svg")->required();
-  cmd->add_option("--label", a->labels, "legend text of each trace, in order (default: file names)");
+  cmd->add_option("--label", a->labels,
+                  "legend text of each trace, in order (default: file names)");
   cmd->add_option("--title", a->title, "title of the figure")->capture_default_str();
   cmd->callback([a, &exit_code] {
     check_figure_path(a->out, "--out");

@@ -4,18 +4,16 @@
 
 #include <toml++/toml.h>
 
+#include <cstdint>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 namespace tvsolve {
 namespace {
-
-// The top-level keys, in the order docs/toml.md lists them.
-const std::vector<std::string> kTopKeys = {
-    "problem", "stepper", "backend", "dt", "t0", "tf", "x0", "noise", "injection", "seed",
-    "window", "trace", "trace-state", "json", "plot", "settings", "gains", "backend-settings"};
 
 class Reader {
  public:
@@ -64,6 +62,33 @@ class Reader {
     return out;
   }
 
+  bool boolean(const toml::node& node, const std::string& key) const {
+    if (!node.is_boolean()) fail(&node, key + ": expected true or false, got " + type_name(node));
+    return node.as_boolean()->get();
+  }
+
+  NoiseInjection injection(const toml::node& node) const {
+    try {
+      return parse_noise_injection(text(node, "injection"));
+    } catch (const std::invalid_argument& e) {
+      fail(&node, e.what());
+    }
+  }
+
+  std::uint64_t seed(const toml::node& node) const {
+    if (!node.is_integer()) fail(&node, "seed: expected an integer >= 0, got " + type_name(node));
+    const std::int64_t v = node.as_integer()->get();
+    if (v < 0) fail(&node, "seed: expected an integer >= 0, got " + std::to_string(v));
+    return static_cast<std::uint64_t>(v);
+  }
+
+  Window window(const toml::node& node) const {
+    const std::vector<double> w = numbers(node, "window");
+    if (w.size() != 2)
+      fail(&node, "window: expected [T0, T1], got " + std::to_string(w.size()) + " numbers");
+    return Window{w[0], w[1]};
+  }
+
   // A string or an array of strings.
   std::vector<std::string> texts(const toml::node& node, const std::string& key) const {
     if (node.is_string()) return {node.as_string()->get()};
@@ -100,7 +125,8 @@ class Reader {
       const std::string k(key.str());
       config.set(k, setting_text(value, "[" + table + "] " + k));
       try {
-        schema.check(Config().set(k, config.get_string(k, "")), registry.kind() + " '" + name + "'");
+        schema.check(Config().set(k, config.get_string(k, "")),
+                     registry.kind() + " '" + name + "'");
       } catch (const std::invalid_argument& e) {
         fail_at(schema.find(k) ? value.source() : key.source(), "[" + table + "] " + e.what());
       }
@@ -109,14 +135,16 @@ class Reader {
   }
 
   // Why a top-level key is unknown: the nearest key, or the table a plugin setting belongs in.
-  std::string unknown_key(const std::string& key, const RunSpec& spec) const {
-    const std::string near = nearest_key(key, kTopKeys);
+  std::string unknown_key(const std::string& key, const std::vector<std::string>& known,
+                          const RunSpec& spec) const {
+    const std::string near = nearest_key(key, known);
     if (!near.empty()) return " (did you mean '" + near + "'?)";
     auto declares = [&](const auto& registry, const std::string& name) {
       return registry.contains(name) && registry.schema(name).find(key) != nullptr;
     };
     if (declares(plugins_.problems, spec.problem))
-      return " ('" + key + "' is a setting of problem '" + spec.problem + "': put it under [settings])";
+      return " ('" + key + "' is a setting of problem '" + spec.problem +
+             "': put it under [settings])";
     if (declares(plugins_.steppers, spec.stepper))
       return " ('" + key + "' is a gain of stepper '" + spec.stepper + "': put it under [gains])";
     if (declares(plugins_.backends, spec.backend))
@@ -142,44 +170,49 @@ class Reader {
     Experiment e;
     RunSpec& spec = e.spec;
     SimulateOptions& o = spec.options;
+    RunOutputs& out = e.outputs;
     // The names first: the tables are checked against the plugins they name.
-    if (const toml::node* n = root.get("problem")) spec.problem = plugin_name(*n, "problem", plugins_.problems);
-    if (const toml::node* n = root.get("stepper")) spec.stepper = plugin_name(*n, "stepper", plugins_.steppers);
-    if (const toml::node* n = root.get("backend")) spec.backend = plugin_name(*n, "backend", plugins_.backends);
+    if (const toml::node* n = root.get("problem"))
+      spec.problem = plugin_name(*n, "problem", plugins_.problems);
+    if (const toml::node* n = root.get("stepper"))
+      spec.stepper = plugin_name(*n, "stepper", plugins_.steppers);
+    if (const toml::node* n = root.get("backend"))
+      spec.backend = plugin_name(*n, "backend", plugins_.backends);
+    using Node = const toml::node&;
+    const std::map<std::string, std::function<void(Node)>> keys = {
+        {"problem", [](Node) {}},
+        {"stepper", [](Node) {}},
+        {"backend", [](Node) {}},
+        {"dt", [&](Node n) { o.dt = number(n, "dt"); }},
+        {"t0", [&](Node n) { o.t0 = number(n, "t0"); }},
+        {"tf", [&](Node n) { o.tf = number(n, "tf"); }},
+        {"x0", [&](Node n) { spec.x0 = numbers(n, "x0"); }},
+        {"noise", [&](Node n) { spec.noise = texts(n, "noise"); }},
+        {"injection", [&](Node n) { o.injection = injection(n); }},
+        {"seed", [&](Node n) { spec.seed = seed(n); }},
+        {"window", [&](Node n) { o.window = window(n), o.window_set = true; }},
+        {"trace", [&](Node n) { out.trace = text(n, "trace"); }},
+        {"trace-state", [&](Node n) { out.trace_state = boolean(n, "trace-state"); }},
+        {"json", [&](Node n) { out.json = text(n, "json"); }},
+        {"plot", [&](Node n) { out.plot = text(n, "plot"); }},
+        {"settings",
+         [&](Node n) {
+           spec.problem_settings = settings(n, "settings", plugins_.problems, spec.problem);
+         }},
+        {"gains",
+         [&](Node n) { spec.gains = settings(n, "gains", plugins_.steppers, spec.stepper); }},
+        {"backend-settings", [&](Node n) {
+           spec.backend_settings = settings(n, "backend-settings", plugins_.backends, spec.backend);
+         }}};
     for (const auto& [key, node] : root) {
       const std::string k(key.str());
-      if (k == "problem" || k == "stepper" || k == "backend") continue;
-      if (k == "dt") o.dt = number(node, k);
-      else if (k == "t0") o.t0 = number(node, k);
-      else if (k == "tf") o.tf = number(node, k);
-      else if (k == "x0") spec.x0 = numbers(node, k);
-      else if (k == "noise") spec.noise = texts(node, k);
-      else if (k == "injection") {
-        try {
-          o.injection = parse_noise_injection(text(node, k));
-        } catch (const std::invalid_argument& err) {
-          fail(&node, err.what());
-        }
-      } else if (k == "seed") {
-        if (!node.is_integer() || node.as_integer()->get() < 0)
-          fail(&node, "seed: expected an integer >= 0, got " +
-                          (node.is_integer() ? std::to_string(node.as_integer()->get()) : type_name(node)));
-        spec.seed = static_cast<std::uint64_t>(node.as_integer()->get());
-      } else if (k == "window") {
-        const std::vector<double> w = numbers(node, k);
-        if (w.size() != 2) fail(&node, "window: expected [T0, T1], got " + std::to_string(w.size()) + " numbers");
-        o.window = Window{w[0], w[1]};
-        o.window_set = true;
-      } else if (k == "trace") e.outputs.trace = text(node, k);
-      else if (k == "trace-state") {
-        if (!node.is_boolean()) fail(&node, "trace-state: expected true or false, got " + type_name(node));
-        e.outputs.trace_state = node.as_boolean()->get();
-      } else if (k == "json") e.outputs.json = text(node, k);
-      else if (k == "plot") e.outputs.plot = text(node, k);
-      else if (k == "settings") spec.problem_settings = settings(node, k, plugins_.problems, spec.problem);
-      else if (k == "gains") spec.gains = settings(node, k, plugins_.steppers, spec.stepper);
-      else if (k == "backend-settings") spec.backend_settings = settings(node, k, plugins_.backends, spec.backend);
-      else fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, spec));
+      const auto it = keys.find(k);
+      if (it == keys.end()) {
+        std::vector<std::string> known;
+        for (const auto& entry : keys) known.push_back(entry.first);
+        fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, known, spec));
+      }
+      it->second(node);
     }
     return e;
   }

@@ -87,17 +87,21 @@ std::string experiment_to_toml(const Experiment& experiment, const Plugins& plug
     throw std::invalid_argument("seed " + std::to_string(spec.seed) +
                                 " is beyond a TOML integer (at most 2^63 - 1)");
   std::ostringstream out;
-  out << "# A tvsolve " << kVersion << " experiment (docs/toml.md); run it with `tvsolve run FILE`.\n"
+  out << "# A tvsolve " << kVersion
+      << " experiment (docs/toml.md); run it with `tvsolve run FILE`.\n"
       << "problem = " << quoted(spec.problem) << "\n"
       << "stepper = " << quoted(spec.stepper) << "\n"
       << "backend = " << quoted(spec.backend) << "\n"
       << "dt = " << real(o.dt) << "\n"
       << "t0 = " << real(o.t0) << "\n"
       << "tf = " << real(o.tf) << "\n";
-  if (o.window_set) out << "window = " << reals({o.window.t_begin, o.window.t_end}) << "\n";
-  else out << "# window = [T0, T1]  # default: the second half of [t0, tf)\n";
+  if (o.window_set)
+    out << "window = " << reals({o.window.t_begin, o.window.t_end}) << "\n";
+  else
+    out << "# window = [T0, T1]  # default: the second half of [t0, tf)\n";
   out << "noise = [";
-  for (std::size_t i = 0; i < spec.noise.size(); ++i) out << (i ? ", " : "") << quoted(spec.noise[i]);
+  for (std::size_t i = 0; i < spec.noise.size(); ++i)
+    out << (i ? ", " : "") << quoted(spec.noise[i]);
   out << "]\n"
       << "injection = " << quoted(to_string(o.injection)) << "\n"
       << "seed = " << spec.seed << "\n";

@@ -1,12 +1,12 @@
 #include "tvsolve/report/progress_bar.hpp"
 
+#include <sys/ioctl.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
-#include <sys/ioctl.h>
-#include <unistd.h>
 
 namespace tvsolve::report {
 namespace {
@@ -15,7 +15,8 @@ constexpr auto kRedrawPeriod = std::chrono::milliseconds(100);
 
 std::string duration_text(double seconds) {
   char buffer[32];
-  if (seconds < 60) std::snprintf(buffer, sizeof buffer, "%.1f s", seconds);
+  if (seconds < 60)
+    std::snprintf(buffer, sizeof buffer, "%.1f s", seconds);
   else if (seconds < 3600)
     std::snprintf(buffer, sizeof buffer, "%dm%02ds", static_cast<int>(seconds / 60),
                   static_cast<int>(seconds) % 60);
@@ -45,7 +46,8 @@ std::string progress_line(const std::string& label, long done, long total, const
   if (total > 0) {
     constexpr int kBar = 20;
     const long shown = std::clamp(done, 0L, total);
-    const int filled = static_cast<int>(kBar * static_cast<double>(shown) / static_cast<double>(total));
+    const int filled =
+        static_cast<int>(kBar * static_cast<double>(shown) / static_cast<double>(total));
     out << '[' << std::string(filled, '#') << std::string(kBar - filled, '.') << "] " << done << '/'
         << total << ' ' << unit;
   } else {
@@ -60,13 +62,17 @@ std::string progress_line(const std::string& label, long done, long total, const
       out << "  ETA " << duration_text(static_cast<double>(total - done) / rate);
   }
   std::string line = out.str();
-  if (width > 0 && static_cast<int>(line.size()) > width) line.resize(static_cast<std::size_t>(width));
+  if (width > 0 && static_cast<int>(line.size()) > width)
+    line.resize(static_cast<std::size_t>(width));
   return line;
 }
 
 ProgressBar::ProgressBar(std::string label, long total, std::string unit, bool enabled,
                          double delay_seconds)
-    : label_(std::move(label)), unit_(std::move(unit)), total_(total), enabled_(enabled),
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      enabled_(enabled),
       start_(std::chrono::steady_clock::now()),
       next_draw_(start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(delay_seconds))) {}

@@ -16,8 +16,8 @@ namespace tvsolve::report {
 // True when stderr is a terminal and TERM is not "dumb": where a bar may draw.
 bool stderr_is_terminal();
 
-// The line a bar draws, e.g. "run [#########.........] 4200/10000 samples  2.1e+03 samples/s  ETA 2.8 s";
-// `total` ≤ 0 draws no bar and no ETA. `width` bounds the line (0: no bound).
+// The line a bar draws, e.g. "run [#########.........] 4200/10000 samples  2.1e+03 samples/s
+// ETA 2.8 s"; `total` ≤ 0 draws no bar and no ETA. `width` bounds the line (0: no bound).
 std::string progress_line(const std::string& label, long done, long total, const std::string& unit,
                           double seconds, int width = 0);
 
