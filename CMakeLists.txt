@@ -56,8 +56,6 @@ add_subdirectory(src/cli)
 target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
 install(TARGETS tvsolve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_subdirectory(python)  # the Python module `tvsolve` (optional: TVSOLVE_PYTHON)
-
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -70,6 +68,8 @@ endif()
 if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)  # the Python module `tvsolve` (optional: TVSOLVE_PYTHON), its tests
+
 
 # ---- Install and package (cmake/install.cmake): after every layer, so that the package
 # config and the version header know which optional layers were compiled in.

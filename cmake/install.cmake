@@ -66,6 +66,9 @@ function(tvsolve_write_package)
   endif()
   configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
                  ${PROJECT_BINARY_DIR}/include/tvsolve/version.hpp @ONLY)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/build_info.cpp.in
+                 ${PROJECT_BINARY_DIR}/generated/build_info.cpp @ONLY)
+  target_sources(tvsolve_core PRIVATE ${PROJECT_BINARY_DIR}/generated/build_info.cpp)
 
   # Headers: all of include/tvsolve, less those of optional layers left out.
   set(excluded)

@@ -100,7 +100,7 @@ TEST_CASE("flags given beside a TOML file override its values", "[cli][toml]") {
 }
 #endif
 
-TEST_CASE("--json writes the summary, the parameters and the version", "[cli][json]") {
+TEST_CASE("run --json writes the summary, the parameters and the version", "[cli][json]") {
   const fs::path dir = scratch("json");
   const std::string json = dir.string() + "/s.json";
   const auto out = run_cli(std::string("run ") + kFlags + "--json " + json);
@@ -124,7 +124,7 @@ TEST_CASE("--json writes the summary, the parameters and the version", "[cli][js
   fs::remove_all(dir);
 }
 
-TEST_CASE("--plot draws PNG and SVG figures and leaves no scratch files", "[cli][plot]") {
+TEST_CASE("run --plot draws PNG and SVG figures and leaves no scratch files", "[cli][plot]") {
   if (std::system("gnuplot --version >/dev/null 2>&1") != 0) {
     WARN("gnuplot cannot be run; skipped");
     return;

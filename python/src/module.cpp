@@ -23,8 +23,8 @@ std::vector<std::string> words(const char* text) {
 PYBIND11_MODULE(_tvsolve, m) {
   m.doc() = "tvsolve: Newton-type solvers for time-varying equations f(x, t) = 0 under noise";
   m.attr("__version__") = tvsolve::kVersion;
-  m.attr("features") = words(tvsolve::kFeaturesOn);
-  m.attr("shared_libraries") = tvsolve::kSharedLibraries;
+  m.attr("features") = words(tvsolve::build_info().features_on);
+  m.attr("shared_libraries") = tvsolve::build_info().shared_libraries;
   tvsolve::python::bind_plugins(m);
   tvsolve::python::bind_run(m);
   tvsolve::python::bind_experiments(m);

@@ -138,3 +138,13 @@ def test_ctrl_c_stops_a_long_run_with_keyboard_interrupt():
     with pytest.raises(KeyboardInterrupt):
         tvsolve.run(tf=1e4, dt=1e-3, stepper="nri")  # 10^7 samples: minutes if not stopped
     timer.join()
+
+
+def test_the_version_and_options_are_the_cli_ones():
+    shown = subprocess.run([cli_path(), "--version"], capture_output=True, text=True, check=True)
+    lines = shown.stdout.splitlines()
+    assert lines[0] == f"tvsolve {tvsolve.__version__}"
+    assert "python" in tvsolve.features
+    # The module links the same static layers as the CLI beside it (the CLI lists python too).
+    assert lines[1] == "libraries: " + ("shared" if tvsolve.shared_libraries else "static")
+    assert set(lines[2].removeprefix("options on: ").split()) == set(tvsolve.features)

@@ -8,11 +8,12 @@
 namespace tvsolve::cli {
 
 std::string version_text() {
+  const BuildInfo build = build_info();
   std::ostringstream out;
   out << "tvsolve " << kVersion << "\n"
-      << "libraries: " << (kSharedLibraries ? "shared" : "static") << "\n"
-      << "options on: " << (*kFeaturesOn ? kFeaturesOn : "(none)") << "\n"
-      << "options off: " << (*kFeaturesOff ? kFeaturesOff : "(none)");
+      << "libraries: " << (build.shared_libraries ? "shared" : "static") << "\n"
+      << "options on: " << (*build.features_on ? build.features_on : "(none)") << "\n"
+      << "options off: " << (*build.features_off ? build.features_off : "(none)");
   return out.str();
 }
 
