@@ -14,6 +14,8 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace tvsolve::cli {
 
@@ -39,6 +41,14 @@ struct RunArgs {
   std::string x0, window, injection = "scaled", dump;
   PluginFlags settings;
   CLI::App* cmd = nullptr;
+};
+
+// Files a run writes for itself (the figure's data), removed however the run ends.
+struct ScratchFiles {
+  std::vector<std::string> paths;
+  ~ScratchFiles() {
+    for (const std::string& p : paths) std::remove(p.c_str());
+  }
 };
 
 // The file's experiment (or the defaults), with every flag given on top.
@@ -87,6 +97,9 @@ void run(RunArgs& a, int& exit_code) {
   // --plot draws from a trace file: the one asked for, or one of its own, removed afterwards.
   const std::string trace = !outputs.trace.empty() ? outputs.trace
                             : !outputs.plot.empty() ? outputs.plot + ".trace.csv" : "";
+  const std::string path_csv = outputs.plot + ".path.csv";
+  ScratchFiles scratch;
+  if (trace != outputs.trace) scratch.paths.push_back(trace);
   std::unique_ptr<CsvTraceWriter> writer;
   std::unique_ptr<PathRecorder> path;
   RunProgress progress;
@@ -96,8 +109,11 @@ void run(RunArgs& a, int& exit_code) {
     observers.push_back(writer.get());
   }
   if (!outputs.plot.empty()) {
-    path = PathRecorder::for_problem(*parts.problem, outputs.plot + ".path.csv");
-    if (path) observers.push_back(path.get());
+    path = PathRecorder::for_problem(*parts.problem, path_csv);
+    if (path) {
+      observers.push_back(path.get());
+      scratch.paths.push_back(path_csv);
+    }
   }
   SimulateOptions options = e.spec.options;
   options.keep_trace = false;  // the summary needs no trace in memory
@@ -113,16 +129,8 @@ void run(RunArgs& a, int& exit_code) {
     const Summary& s = result.summary;
     const std::string title = s.problem + ", " + s.stepper + " (" + s.backend + "), noise " +
                               s.disturbance + ", dt " + format_number(s.dt);
-    const std::string path_csv = path ? outputs.plot + ".path.csv" : "";
-    try {
-      plot_traces(outputs.plot, title, {trace}, {s.stepper}, path_csv, path && path->planar());
-    } catch (...) {
-      if (outputs.trace.empty()) std::remove(trace.c_str());
-      if (path) std::remove(path_csv.c_str());
-      throw;
-    }
-    if (outputs.trace.empty()) std::remove(trace.c_str());
-    if (path) std::remove(path_csv.c_str());
+    plot_traces(outputs.plot, title, {trace}, {s.stepper}, path ? path_csv : "",
+                path && path->planar());
     std::cout << "  figure written to " << outputs.plot << "\n";
   }
   exit_code = exit_code_for(result.summary.status);
