@@ -27,7 +27,7 @@ if(Python3_FOUND AND pybind11_FOUND)
 endif()
 option(TVSOLVE_PYTHON "Build the Python module (default: on when Python 3 and pybind11 are found)"
        ${found})
-tvsolve_feature(python ${TVSOLVE_PYTHON})
+tvsolve_feature(python "${TVSOLVE_PYTHON}")
 if(NOT TVSOLVE_PYTHON)
   return()
 endif()

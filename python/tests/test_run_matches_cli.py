@@ -230,6 +230,7 @@ def test_numpy_numbers_and_lists_are_settings(cli):
     )
 
 
+@pytest.mark.skipif("toml" not in tvsolve.features, reason="built without toml++")
 def test_a_toml_file_runs_as_in_the_cli(cli, tmp_path):
     example = tvsolve_root() / "examples" / "table1-mni-constant.toml"
     r = tvsolve.run_file(example, trace="py.csv")

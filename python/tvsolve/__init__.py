@@ -17,6 +17,10 @@ from ._tvsolve import __version__, features, shared_libraries  # noqa: F401
 
 def run_file(path, **overrides):
     """Runs a TOML experiment file (docs/toml.md); keywords override its values, as flags do."""
+    if "toml" not in features:
+        raise RuntimeError(
+            "this tvsolve was built without TOML support (install libtomlplusplus-dev and rebuild)"
+        )
     kwargs = load_experiment(path)  # noqa: F405
     kwargs.update(overrides)
     return run(**kwargs)  # noqa: F405

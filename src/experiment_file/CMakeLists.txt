@@ -1,7 +1,7 @@
 # tvsolve::experiment_file — runs as TOML files (toml++ 3, Debian's libtomlplusplus-dev).
 # Optional: without toml++ the layer is left out and `tvsolve run FILE.toml` says so.
 find_package(tomlplusplus 3 QUIET)
-tvsolve_feature(toml ${tomlplusplus_FOUND})
+tvsolve_feature(toml "${tomlplusplus_FOUND}")
 set_property(GLOBAL APPEND PROPERTY TVSOLVE_HEADERS_OF_toml experiment_file.hpp)
 if(tomlplusplus_FOUND)
   tvsolve_layer(tvsolve_experiment_file experiment_file)
