@@ -14,47 +14,7 @@ import statistics
 import numpy as np
 
 import tvsolve
-
-
-def rotation2x2():
-    def A(t):
-        return np.array([[np.sin(t), np.cos(t)], [-np.cos(t), np.sin(t)]])
-
-    def A_dot(t):
-        return np.array([[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]])
-
-    return tvsolve.FunctionProblem(
-        "rotation2x2 (python)",
-        2,
-        2,
-        f=lambda x, t: A(t) @ x - np.array([np.sin(2 * t), np.cos(2 * t)]),
-        J=lambda x, t: A(t),
-        f_t=lambda x, t: A_dot(t) @ x - np.array([2 * np.cos(2 * t), -2 * np.sin(2 * t)]),
-    )
-
-
-def paper_linear(m, n):
-    a = np.arange(1, m + 1)[:, None]
-    b = np.arange(1, n + 1)[None, :]
-    with np.errstate(divide="ignore"):
-        inv = np.where(a == b, 0.0, 1.0 / (a - b))
-    lower, diag = a > b, a == b
-    odd = np.arange(1, m + 1) % 2 == 1
-
-    def P(t):
-        return np.where(diag, a + np.sin(t), np.where(lower, np.cos(t), np.sin(t)) * inv)
-
-    def P_dot(t):
-        return np.where(diag, np.cos(t), np.where(lower, -np.sin(t), np.cos(t)) * inv)
-
-    return tvsolve.FunctionProblem(
-        f"paper-linear {m}x{n} (python)",
-        m,
-        n,
-        f=lambda x, t: P(t) @ x - np.where(odd, np.cos(t), np.sin(t)),
-        J=lambda x, t: P(t),
-        f_t=lambda x, t: P_dot(t) @ x - np.where(odd, -np.sin(t), np.cos(t)),
-    )
+from tvsolve.numpy_problems import paper_linear, rotation2x2
 
 
 def measure(problem, stepper, samples, repeats):
@@ -84,16 +44,20 @@ def main():
         f"machine: {cpu}; Python {platform.python_version()}, numpy {np.__version__}, "
         f"tvsolve {tvsolve.__version__}; {args.samples} samples, median of {args.repeats}"
     )
-    print("| problem | stepper | C++ s/sample | Python s/sample | ratio | C++ ACTPU | Python ACTPU |")
+    print(
+        "| problem | stepper | C++ s/sample | Python s/sample | ratio | C++ ACTPU | Python ACTPU |"
+    )
     print("|---|---|---|---|---|---|---|")
-    cases = [("rotation2x2", rotation2x2()), ("paper-linear", paper_linear(10, 11))]
-    for name, python_problem in cases:
+    cases = [
+        ("rotation2x2", "rotation2x2", rotation2x2()),
+        ("paper-linear", "paper-linear 10x11", paper_linear(10, 11)),
+    ]
+    for name, shown, python_problem in cases:
         for stepper in ("nri", "mni", "znn"):
             cpp_sample, cpp_actpu = measure(name, stepper, args.samples, args.repeats)
             py_sample, py_actpu = measure(python_problem, stepper, args.samples, args.repeats)
-            name_shown = python_problem.name.replace(" (python)", "")
             print(
-                f"| {name_shown} | {stepper} | {cpp_sample:.2e} | {py_sample:.2e} | "
+                f"| {shown} | {stepper} | {cpp_sample:.2e} | {py_sample:.2e} | "
                 f"{py_sample / cpp_sample:.0f}x | {cpp_actpu:.2e} | {py_actpu:.2e} |"
             )
 

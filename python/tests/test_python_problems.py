@@ -5,37 +5,7 @@ import numpy as np
 import pytest
 
 import tvsolve
-
-
-def paper_linear(m=10, n=11):
-    """Seed 000's system (eq. 28) in numpy: f = P(t) x - q(t), J = P, f_t = P'(t) x - q'(t)."""
-    a = np.arange(1, m + 1)[:, None]
-    b = np.arange(1, n + 1)[None, :]
-    with np.errstate(divide="ignore"):
-        inv = np.where(a == b, 0.0, 1.0 / (a - b))
-    lower, diag = a > b, a == b
-    odd = np.arange(1, m + 1) % 2 == 1
-
-    def P(t):
-        return np.where(diag, a + np.sin(t), np.where(lower, np.cos(t), np.sin(t)) * inv)
-
-    def P_dot(t):
-        return np.where(diag, np.cos(t), np.where(lower, -np.sin(t), np.cos(t)) * inv)
-
-    def q(t):
-        return np.where(odd, np.cos(t), np.sin(t))
-
-    def q_dot(t):
-        return np.where(odd, -np.sin(t), np.cos(t))
-
-    return tvsolve.FunctionProblem(
-        "paper-linear (python)",
-        m,
-        n,
-        f=lambda x, t: P(t) @ x - q(t),
-        J=lambda x, t: P(t),
-        f_t=lambda x, t: P_dot(t) @ x - q_dot(t),
-    )
+from tvsolve.numpy_problems import paper_linear, rotation2x2
 
 
 @pytest.mark.parametrize("stepper", tvsolve.steppers())
@@ -53,11 +23,16 @@ def test_a_python_problem_follows_the_cpp_one(stepper):
     assert ours.summary.mssre == pytest.approx(cpp.summary.mssre, rel=1e-9)
 
 
-def test_the_problem_evaluates_as_its_functions_say():
+def test_the_numpy_problems_evaluate_as_the_cpp_ones():
     p = paper_linear(3, 4)
     c = tvsolve.problem("paper-linear", {"m": 3, "n": 4})
     x = np.array([0.3, -1.0, 2.0, 0.5])
     for ours, theirs in zip(p.evaluate(x, 0.7), c.evaluate(x, 0.7)):
+        np.testing.assert_allclose(ours, theirs, rtol=1e-14, atol=1e-15)
+    y = np.array([0.2, -0.4])
+    for ours, theirs in zip(
+        rotation2x2().evaluate(y, 1.3), tvsolve.problem("rotation2x2").evaluate(y, 1.3)
+    ):
         np.testing.assert_allclose(ours, theirs, rtol=1e-14, atol=1e-15)
     assert (p.rows, p.cols, p.name) == (3, 4, "paper-linear (python)")
     np.testing.assert_array_equal(p.default_initial_state(), np.zeros(4))
