@@ -206,10 +206,13 @@ RunResult run_spec(const RunSpec& spec, const Plugins& plugins, bool states,
                        states, trace, trace_state);
 }
 
+
+#ifdef TVSOLVE_HAVE_TOML
 py::object window_or_none(const SimulateOptions& o) {
   if (!o.window_set) return py::none();
   return py::make_tuple(o.window.t_begin, o.window.t_end);
 }
+#endif
 
 }  // namespace
 
