@@ -5,5 +5,7 @@ target_sources(tvsolve_cli PRIVATE
   reproduce_command.cpp
   run_command.cpp
   run_flags.cpp
+  run_outputs.cpp
   study_command.cpp
-  tune_command.cpp)
+  tune_command.cpp
+  version.cpp)

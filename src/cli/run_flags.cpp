@@ -23,12 +23,23 @@ void RunFlags::add_to(CLI::App& cmd) {
   cmd.add_option("--window", window, "MSSRE window T0,T1 (default: second half of the run)");
 }
 
-RunSpec RunFlags::resolve(const Plugins& plugins) const {
-  RunSpec out = spec;
-  out.options.injection = parse_noise_injection(injection);
-  if (!window.empty()) out.options.window = parse_window(window);
-  out.options.window_set = !window.empty();
-  if (!x0.empty()) out.x0 = parse_doubles(x0, "--x0");
+RunSpec RunFlags::resolve(const Plugins& plugins, const CLI::App& cmd, RunSpec base) const {
+  auto given = [&cmd](const char* flag) { return cmd.count(flag) > 0; };
+  RunSpec& out = base;
+  if (given("--problem")) out.problem = spec.problem;
+  if (given("--stepper")) out.stepper = spec.stepper;
+  if (given("--backend")) out.backend = spec.backend;
+  if (given("--dt")) out.options.dt = spec.options.dt;
+  if (given("--t0")) out.options.t0 = spec.options.t0;
+  if (given("--tf")) out.options.tf = spec.options.tf;
+  if (given("--noise")) out.noise = spec.noise;
+  if (given("--seed")) out.seed = spec.seed;
+  if (given("--injection")) out.options.injection = parse_noise_injection(injection);
+  if (given("--x0")) out.x0 = parse_doubles(x0, "--x0");
+  if (given("--window")) {
+    out.options.window = parse_window(window);
+    out.options.window_set = true;
+  }
   assign_settings(plugins, out, settings.collect());
   return out;
 }

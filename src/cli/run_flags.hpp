@@ -21,9 +21,10 @@ struct RunFlags {
   // Adds the run's flags to `cmd`. Add the plugin settings last, after the
   // command's own options (settings.add_to skips a --KEY that clashes).
   void add_to(CLI::App& cmd);
-  // The run the flags describe: texts parsed, settings placed with their
-  // plugins. Throws std::invalid_argument naming the flag.
-  RunSpec resolve(const Plugins& plugins) const;
+  // `base` (a TOML file's run, or the defaults) with every flag given on `cmd`
+  // on top: texts parsed, settings placed with their plugins. Throws
+  // std::invalid_argument naming the flag.
+  RunSpec resolve(const Plugins& plugins, const CLI::App& cmd, RunSpec base = {}) const;
 };
 
 }  // namespace tvsolve::cli

@@ -23,6 +23,7 @@ using namespace ::tvsolve::report;
 
 struct TuneArgs {
   RunFlags run;
+  CLI::App* cmd = nullptr;
   std::string objective = "mssre", algorithm = "auto", robust_seeds, json, plot, history;
   std::vector<std::string> gains, ranges, robust_noise;
   TuneOptions options;
@@ -96,7 +97,7 @@ void draw_history(const TuneResult& r, const std::string& png) {
   plot.series = {{"history", "objective at the point", "1", "2", "", "points pt 7 ps 0.8"},
                  {"history", "best so far", "1", "3", "", "steps lw 2"}};
   figure.plots = {plot};
-  write_file_atomically(png, draw_png(figure));
+  write_file_atomically(png, draw_figure(figure));
 }
 
 void print(const TuneResult& r, std::ostream& out) {
@@ -126,7 +127,7 @@ void print(const TuneResult& r, std::ostream& out) {
 void tune(TuneArgs& a, int& exit_code) {
   const Plugins& plugins = builtin_plugins();
   TuneOptions& o = a.options;
-  o.base = a.run.resolve(plugins);
+  o.base = a.run.resolve(plugins, *a.cmd);
   o.gains = a.gains;
   for (const std::string& r : a.ranges) parse_range(r, o.ranges);
   o.objective = parse_tune_objective(a.objective);
@@ -164,6 +165,7 @@ void add_tune_command(CLI::App& app, int& exit_code) {
   TuneOptions& o = args->options;
   CLI::App* cmd = app.add_subcommand(
       "tune", "find the gains that minimize an objective of a run, inside the stability region");
+  args->cmd = cmd;
   args->run.add_to(*cmd);
   cmd->add_option("--objective", args->objective,
                   "mssre (over --window) | settling (time to stay within --settle-tolerance)")

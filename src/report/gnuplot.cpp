@@ -212,6 +212,11 @@ bool gnuplot_available() {
   return p.started && p.exit_status == 0;
 }
 
+bool is_svg(const Figure& figure) {
+  const std::string& f = figure.file;
+  return f.size() >= 4 && f.compare(f.size() - 4, 4, ".svg") == 0;
+}
+
 std::string gnuplot_script(const Figure& figure) {
   if (figure.plots.empty() || figure.columns < 1)
     throw std::invalid_argument("figure '" + figure.file + "': nothing to draw");
@@ -219,8 +224,9 @@ std::string gnuplot_script(const Figure& figure) {
   const int rows = (static_cast<int>(figure.plots.size()) + cols - 1) / cols;
   std::ostringstream gp;
   // The gd terminal writes palette PNGs, several times smaller than pngcairo's for dense traces.
-  gp << "set terminal png size " << cols * figure.cell_width << ','
-     << rows * figure.cell_height + 30 << " enhanced font 'DejaVu Sans,10'\n"
+  gp << "set terminal " << (is_svg(figure) ? "svg dynamic" : "png") << " size "
+     << cols * figure.cell_width << ',' << rows * figure.cell_height + 30
+     << " enhanced font 'DejaVu Sans,10'\n"
      << "set datafile separator ','\n";
   write_datablocks(gp, figure);
   gp << "set grid\nset multiplot layout " << rows << ',' << cols << " title "
@@ -230,7 +236,7 @@ std::string gnuplot_script(const Figure& figure) {
   return gp.str();
 }
 
-std::string draw_png(const Figure& figure) {
+std::string draw_figure(const Figure& figure) {
   const std::string script = gnuplot_script(figure);
   const ProcessOutput p = run_process({"gnuplot"}, script);
   const std::string who = "gnuplot failed to draw '" + figure.file + "': ";
@@ -238,7 +244,9 @@ std::string draw_png(const Figure& figure) {
     throw std::runtime_error(who + "cannot run gnuplot (" + std::strerror(p.spawn_error) +
                              "; apt-get install gnuplot-nox)");
   if (p.exit_status != 0) throw std::runtime_error(who + first_complaint(p.err));
-  if (p.out.rfind("\x89PNG", 0) != 0) throw std::runtime_error(who + "it wrote no PNG");
+  const bool image = is_svg(figure) ? p.out.find("<svg") != std::string::npos
+                                     : p.out.rfind("\x89PNG", 0) == 0;
+  if (!image) throw std::runtime_error(who + (is_svg(figure) ? "it wrote no SVG" : "it wrote no PNG"));
   return p.out;
 }
 

@@ -13,7 +13,7 @@ std::vector<std::string> write_report(const Report& report, const std::string& o
   std::vector<std::pair<std::string, std::string>> files;  // path, content
   if (figures)
     for (const Figure& figure : report.figures)
-      files.emplace_back(out + "/" + figure.file, draw_png(figure));
+      files.emplace_back(out + "/" + figure.file, draw_figure(figure));
   files.emplace(files.begin(), out + "/" + report.name + ".md", report.markdown);
   files.emplace(files.begin(), out + "/" + report.name + ".csv", report.csv);
   make_directories(out);

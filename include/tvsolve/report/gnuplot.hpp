@@ -13,13 +13,15 @@ namespace tvsolve::report {
 
 // True when `gnuplot --version` runs and exits 0.
 bool gnuplot_available();
-// The gnuplot script that draws `figure` as a PNG on standard output.
+// True when the figure is to be an SVG (its file ends in ".svg"); otherwise a PNG.
+bool is_svg(const Figure& figure);
+// The gnuplot script that draws `figure` as a PNG (or SVG) on standard output.
 // Throws std::invalid_argument when a series names a table the figure lacks,
 // or the figure has no plots.
 std::string gnuplot_script(const Figure& figure);
-// The PNG bytes of `figure`. Throws std::runtime_error, naming the figure's
-// file and gnuplot's first line of complaint, when gnuplot cannot be run,
-// exits non-zero or writes no PNG.
-std::string draw_png(const Figure& figure);
+// The PNG (or SVG) bytes of `figure`. Throws std::runtime_error, naming the
+// figure's file and gnuplot's first line of complaint, when gnuplot cannot be
+// run, exits non-zero or writes no image.
+std::string draw_figure(const Figure& figure);
 
 }  // namespace tvsolve::report
