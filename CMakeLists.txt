@@ -27,12 +27,18 @@ if(TVSOLVE_WITH_CERES)
     set(TVSOLVE_WITH_CERES OFF)
   endif()
 endif()
+if(TVSOLVE_WITH_CERES)
+  tvsolve_package_dependency(PUBLIC "Ceres 2.1 CONFIG")  # tvsolve::ceres links it publicly
+endif()
 if(TVSOLVE_WITH_NLOPT)
   find_package(NLopt 2.7 CONFIG QUIET)  # libnlopt-dev's NLopt::nlopt; nlopt.hpp wraps its C API
   if(NOT NLopt_FOUND OR NOT EXISTS "${NLOPT_INCLUDE_DIRS}/nlopt.hpp")
     message(STATUS "tvsolve: NLopt (with nlopt.hpp) not found: no gain tuning")
     set(TVSOLVE_WITH_NLOPT OFF)
   endif()
+endif()
+if(TVSOLVE_WITH_NLOPT)
+  tvsolve_package_dependency(PRIVATE "NLopt 2.7 CONFIG")  # a static tvsolve::experiments links it
 endif()
 
 # Warnings for our own targets only.
