@@ -44,7 +44,7 @@ Checkpoint example() {
   c.spec.options.divergence_threshold = 1e300;
   c.spec.x0 = {1.0, -2.5, 4.9406564584124654e-324, 0.1, 1e-310};
   c.every = 250;
-  RunProgress& p = c.progress;
+  RunState& p = c.progress;
   p.next_sample = 37;
   p.samples = 37;
   p.window_samples = 4;
@@ -169,7 +169,7 @@ Split run_split(const RunSpec& spec, long k0) {
     RunParts parts = make_run(plugins, spec);
     SimulateOptions o = spec.options;
     o.checkpoint_every = k0;
-    o.checkpoint = [&](const RunProgress& p) {
+    o.checkpoint = [&](const RunState& p) {
       if (p.next_sample == k0) text = format_checkpoint(Checkpoint{spec, k0, p});
     };
     simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, o);
@@ -258,11 +258,11 @@ TEST_CASE("an interrupted run saves where it stopped and resumes from there", "[
   } raise_at;
   raise_at.flag = &interrupt;
   raise_at.at = 250;
-  std::vector<RunProgress> saved;
+  std::vector<RunState> saved;
   RunParts parts = make_run(plugins, spec);
   SimulateOptions o = spec.options;
   o.interrupt = &interrupt;
-  o.checkpoint = [&](const RunProgress& p) { saved.push_back(p); };
+  o.checkpoint = [&](const RunState& p) { saved.push_back(p); };
   o.checkpoint_every = 100;
   const Result cut =
       simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, o, {&raise_at});
@@ -289,16 +289,16 @@ TEST_CASE("progress that does not fit the run is refused", "[checkpoint][bad-inp
   RunSpec spec;
   spec.options.tf = 1.0;
   RunParts parts = make_run(plugins, spec);
-  RunProgress p;
+  RunState p;
   p.stepper = parts.stepper->save();
   p.stepper.x = Eigen::VectorXd::Zero(11);
   p.stepper.parts["accumulator"] = Eigen::VectorXd::Zero(10);
-  auto refused = [&](const RunProgress& bad, const char* message) {
+  auto refused = [&](const RunState& bad, const char* message) {
     INFO(message);
     CHECK_THROWS_WITH(resume(*parts.problem, *parts.stepper, *parts.disturbance, spec.options, bad),
                       Catch::Contains(message));
   };
-  RunProgress q = p;
+  RunState q = p;
   q.next_sample = 100;
   q.samples = 100;
   refused(q, "continues at sample 100, outside the run's 100 samples");
@@ -330,7 +330,7 @@ TEST_CASE("a formulation with state outside the stepper cannot be checkpointed",
   auto stepper = plugins.stepper("nri");
   SimulateOptions o;
   o.tf = 0.1;
-  o.checkpoint = [](const RunProgress&) {};
+  o.checkpoint = [](const RunState&) {};
   CHECK_THROWS_WITH(simulate(formulation, *stepper, *make_zero_disturbance(),
                              problem->default_initial_state(), o),
                     Catch::Contains("cannot be checkpointed"));

@@ -1,5 +1,5 @@
 // A checkpoint: the whole description of a run (RunSpec) and its progress
-// (RunProgress), as versioned text, so that `tvsolve run --resume FILE`
+// (RunState), as versioned text, so that `tvsolve run --resume FILE`
 // continues a run with no other flag and computes exactly what the run would
 // have computed had it not stopped.
 //
@@ -23,7 +23,7 @@ constexpr int kCheckpointVersion = 1;
 struct Checkpoint {
   RunSpec spec;    // its options' interrupt and checkpoint hooks are not saved
   long every = 0;  // the run's checkpoint cadence, kept for a resumed run
-  RunProgress progress;
+  RunState progress;
 };
 
 std::string format_checkpoint(const Checkpoint& checkpoint);

@@ -29,7 +29,7 @@ struct Window {
 
 // The state of a run between two samples: all that resume() needs to continue
 // it as if it had never stopped (a checkpoint file holds one, checkpoint.hpp).
-struct RunProgress {
+struct RunState {
   long next_sample = 0;  // the sample the run continues with
   StepperState stepper;  // after the update of sample next_sample − 1
   // The part of the problem's workspace that carries over between samples
@@ -62,7 +62,7 @@ struct SimulateOptions {
   // sample k > its first with k % checkpoint_every == 0 (0: never), and before
   // it stops for an interrupt. Only formulations whose state lives in the
   // stepper and the problem's workspace can do so (Formulation::resumable()).
-  std::function<void(const RunProgress&)> checkpoint;
+  std::function<void(const RunState&)> checkpoint;
   long checkpoint_every = 0;
   bool IsValid(std::string* why) const;
   Window effective_window() const;
@@ -143,7 +143,7 @@ class Formulation {
   // x_k of the sample last measured.
   virtual const Eigen::VectorXd& state() const = 0;
   // True when the stepper and the problem's workspace hold the whole state of
-  // a run, so that RunProgress can continue it (checkpoints, resume()).
+  // a run, so that RunState can continue it (checkpoints, resume()).
   virtual bool resumable() const { return false; }
 };
 
@@ -183,7 +183,7 @@ Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& dis
 // first run, every sample and the summary equal that run's, bit for bit
 // (timings apart). Throws std::invalid_argument on progress that does not fit.
 Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
-              const SimulateOptions& options, const RunProgress& progress,
+              const SimulateOptions& options, const RunState& progress,
               const std::vector<Observer*>& observers = {});
 
 // MSSRE of a trace over a window (NaN when no sample falls inside).

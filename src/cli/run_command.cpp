@@ -1,20 +1,29 @@
-// `tvsolve run`: one run, its summary on stdout, optionally its trace as CSV,
-// checkpoints of its state, and the resumption of a run from one.
+// `tvsolve run [FILE.toml]`: one run, its summary on stdout; optionally its trace as CSV,
+// its summary as JSON, its figure, checkpoints of its state, or (--dump) the TOML file of
+// the command instead; `--resume FILE` continues a run from its checkpoint.
 #include "commands.hpp"
-#include "plugin_flags.hpp"
+#include "run_flags.hpp"
+#include "run_outputs.hpp"
 #include "signals.hpp"
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/checkpoint.hpp"
 #include "tvsolve/report/csv_trace.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
 #include "tvsolve/report/output_file.hpp"
+#include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/run_spec.hpp"
 #include "tvsolve/work_budget.hpp"
 
+#include <algorithm>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace tvsolve::cli {
 
@@ -33,109 +42,148 @@ int exit_code_for(RunStatus status) {
 
 namespace {
 
+using namespace ::tvsolve::report;
+
 // Checkpoint every this many samples when --checkpoint is given without --checkpoint-every.
 constexpr long kDefaultCheckpointEvery = 10000;
 
+// What the command line says. Each flag given overrides the experiment file's value.
 struct RunArgs {
-  RunSpec spec;
-  std::string x0, window, trace, injection = "scaled";
-  bool trace_state = false;
+  std::string file;  // a TOML experiment (positional), or none
+  RunFlags run;
+  RunOutputs outputs;
+  std::string dump;
   std::string checkpoint, resume;
   long checkpoint_every = kDefaultCheckpointEvery;
-  PluginFlags settings;
+  CLI::App* cmd = nullptr;
 };
 
 // A resumed run takes its whole description from the checkpoint; only where
 // its outputs go may be given beside --resume.
 void refuse_description_flags(const CLI::App& cmd) {
-  static const std::set<std::string> outputs = {"--resume", "--trace", "--trace-state",
-                                                "--checkpoint", "--checkpoint-every"};
+  static const std::set<std::string> outputs = {"--resume",     "--trace", "--trace-state",
+                                                "--json",       "--plot",  "--checkpoint",
+                                                "--checkpoint-every"};
   for (const CLI::Option* option : cmd.get_options())
     if (option->count() > 0 && !outputs.count(option->get_name()))
-      throw std::invalid_argument(option->get_name() +
-                                  " cannot be given with --resume: the run is described by its "
-                                  "checkpoint (only --trace, --trace-state, --checkpoint and "
-                                  "--checkpoint-every may be)");
+      throw std::invalid_argument(
+          (option->get_name().empty() || option->get_name() == "file" ? "an experiment file"
+                                                                      : option->get_name()) +
+          " cannot be given with --resume: the run is described by its checkpoint (only "
+          "--trace, --trace-state, --json, --plot, --checkpoint and --checkpoint-every may be)");
 }
 
-// The run as flags describe it.
-void describe_from_flags(RunArgs& a, const Plugins& plugins) {
-  RunSpec& spec = a.spec;
-  spec.options.injection = parse_noise_injection(a.injection);
-  if (!a.window.empty()) spec.options.window = parse_window(a.window);
-  spec.options.window_set = !a.window.empty();
-  if (!a.x0.empty()) spec.x0 = parse_doubles(a.x0, "--x0");
-  assign_settings(plugins, spec, a.settings.collect());
+// The outputs the flags give, on top of the file's.
+void apply_output_flags(const RunArgs& a, RunOutputs& out) {
+  auto given = [&a](const char* name) { return a.cmd->count(name) > 0; };
+  if (given("--trace")) out.trace = a.outputs.trace;
+  if (given("--trace-state")) out.trace_state = true;
+  if (given("--json")) out.json = a.outputs.json;
+  if (given("--plot")) out.plot = a.outputs.plot;
+}
+
+// The file's experiment (or the defaults), with every flag given on top.
+Experiment experiment_of(const RunArgs& a, const Plugins& plugins) {
+  Experiment e = a.file.empty() ? Experiment{} : load_experiment(a.file, plugins);
+  e.spec = a.run.resolve(plugins, *a.cmd, e.spec);
+  apply_output_flags(a, e.outputs);
+  return e;
 }
 
 // The trace of samples first … count−1, refused up front when it would not
 // fit the limits or the free space of its folder.
-void check_trace_size(const RunArgs& a, const Problem& problem, long first) {
-  const long rows = a.spec.options.sample_count() - first;
-  const long columns = 3 + (a.trace_state ? problem.cols() : 0);
+void check_trace_size(const RunOutputs& out, const SimulateOptions& options,
+                      const Problem& problem, long first) {
+  const long rows = options.sample_count() - first;
+  const long columns = 3 + (out.trace_state ? problem.cols() : 0);
   WorkEstimate trace;
   trace.samples_per_run = static_cast<double>(rows);
   trace.output_bytes = static_cast<double>(rows) * CsvTraceWriter::row_bytes(columns);
   check_work_budget("--trace (" + format_number(static_cast<double>(rows)) + " rows of " +
                         std::to_string(columns) + " columns)",
                     trace);
-  const double free = report::free_bytes_beside(a.trace);
+  const double free = free_bytes_beside(out.trace);
   if (free >= 0 && trace.output_bytes > free)
-    throw std::invalid_argument("--trace '" + a.trace + "' would take about " +
+    throw std::invalid_argument("--trace '" + out.trace + "' would take about " +
                                 format_bytes(trace.output_bytes) + " (" +
                                 format_number(static_cast<double>(rows)) + " rows of " +
                                 std::to_string(columns) + " columns); its folder has " +
                                 format_bytes(free) + " free");
 }
 
-void run(RunArgs& a, const CLI::App& cmd, int& exit_code) {
+void run(RunArgs& a, int& exit_code) {
   handle_signals(true);
   const Plugins& plugins = builtin_plugins();
+  const CLI::App& cmd = *a.cmd;
   const bool resuming = !a.resume.empty();
   Checkpoint saved;
+  Experiment e;
   if (resuming) {
     refuse_description_flags(cmd);
-    saved = parse_checkpoint(report::read_file(a.resume, kMaxCheckpointBytes, "checkpoint"),
+    saved = parse_checkpoint(read_file(a.resume, kMaxCheckpointBytes, "checkpoint"),
                              "checkpoint '" + a.resume + "'");
-    a.spec = saved.spec;
+    e.spec = saved.spec;
+    apply_output_flags(a, e.outputs);
     if (a.checkpoint.empty()) a.checkpoint = a.resume;  // keeps checkpointing where it was
     if (cmd.count("--checkpoint-every") == 0 && saved.every > 0) a.checkpoint_every = saved.every;
   } else {
-    describe_from_flags(a, plugins);
-    saved.spec = a.spec;
+    e = experiment_of(a, plugins);
+    saved.spec = e.spec;
   }
   if (cmd.count("--checkpoint-every") > 0 && a.checkpoint.empty())
     throw std::invalid_argument("--checkpoint-every needs --checkpoint FILE");
   if (a.checkpoint_every < 1)
     throw std::invalid_argument("--checkpoint-every = " + std::to_string(a.checkpoint_every) +
                                 " must be at least 1");
-  RunSpec& spec = a.spec;
-  spec.options.keep_trace = false;  // the summary needs no trace in memory
+  if (!a.dump.empty() && !a.checkpoint.empty())
+    throw std::invalid_argument("--dump writes the experiment file and does not run: no "
+                                "--checkpoint beside it");
+  const RunOutputs& outputs = e.outputs;
 
   // Every check before any work: the output paths, the pieces, the sizes.
+  if (!outputs.plot.empty()) check_figure_path(outputs.plot, "--plot");
+  RunParts parts = make_run(plugins, e.spec);
+  if (!a.dump.empty()) {  // the file this command corresponds to; it runs with `tvsolve run FILE`
+    write_file_atomically(a.dump, experiment_toml(e, plugins), "--dump file");
+    std::cout << "wrote " << a.dump << " (not run; run it with `tvsolve run " << a.dump << "`)\n";
+    exit_code = 0;
+    return;
+  }
+  if (!outputs.plot.empty() && !gnuplot_available())  // before the run, not after it
+    throw std::invalid_argument("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
+  const bool plot = !outputs.plot.empty();
+  if (plot) check_output_path(outputs.plot, "--plot file");
+  if (!outputs.json.empty()) check_output_path(outputs.json, "--json file");
+  if (!a.checkpoint.empty()) check_output_path(a.checkpoint, "checkpoint file");
   std::unique_ptr<CsvTraceWriter> writer;
-  if (!a.trace.empty()) writer = std::make_unique<CsvTraceWriter>(a.trace, a.trace_state);
-  if (!a.checkpoint.empty()) report::check_output_path(a.checkpoint, "checkpoint file");
-  RunParts parts = make_run(plugins, spec);
+  if (!outputs.trace.empty()) writer = std::make_unique<CsvTraceWriter>(outputs.trace,
+                                                                        outputs.trace_state);
   const long first = resuming ? saved.progress.next_sample : 0;
-  if (writer) check_trace_size(a, *parts.problem, first);
+  if (writer) check_trace_size(outputs, e.spec.options, *parts.problem, first);
 
-  std::vector<Observer*> observers;
+  std::unique_ptr<PathRecorder> path;
+  RunProgress progress_bar;
+  std::vector<Observer*> observers{&progress_bar};
   if (writer) observers.push_back(writer.get());
-  SimulateOptions options = spec.options;
+  if (plot) {
+    path = PathRecorder::for_problem(*parts.problem);
+    if (path) observers.push_back(path.get());
+  }
+  SimulateOptions options = e.spec.options;
+  options.keep_trace = plot;  // the figure draws the trace from memory; the summary needs none
   options.interrupt = &interrupt_flag();
   std::string checkpoint_error;
   if (!a.checkpoint.empty()) {
     saved.every = a.checkpoint_every;
     options.checkpoint_every = a.checkpoint_every;
     // A checkpoint that cannot be written stops the run (the previous one stays intact).
-    options.checkpoint = [&](const RunProgress& progress) {
+    options.checkpoint = [&](const RunState& state) {
       if (!checkpoint_error.empty()) return;
-      saved.progress = progress;
+      saved.progress = state;
       try {
-        report::write_file_atomically(a.checkpoint, format_checkpoint(saved), "checkpoint file");
-      } catch (const std::exception& e) {
-        checkpoint_error = e.what();
+        write_file_atomically(a.checkpoint, format_checkpoint(saved), "checkpoint file");
+      } catch (const std::exception& error) {
+        checkpoint_error = error.what();
         raise_interrupt();
       }
     };
@@ -147,9 +195,15 @@ void run(RunArgs& a, const CLI::App& cmd, int& exit_code) {
                           observers);
   const Summary& s = result.summary;
   std::cout << s.brief_report() << "\n";
+  if (s.solver_iterations > 0)  // iterative backends and the ceres stepper
+    std::cout << "  solver iterations " << s.solver_iterations << ", " << std::setprecision(3)
+              << static_cast<double>(s.solver_iterations) /
+                     static_cast<double>(std::max(1L, s.steps))
+              << " per update\n";
   if (writer)
-    std::cout << "  trace written to " << a.trace << " (" << writer->rows() << " rows from k = "
-              << first << (s.status == RunStatus::Completed ? "" : ", stopped early") << ")\n";
+    std::cout << "  trace written to " << outputs.trace << " (" << writer->rows()
+              << " rows from k = " << first
+              << (s.status == RunStatus::Completed ? "" : ", stopped early") << ")\n";
   if (!checkpoint_error.empty()) {
     std::cerr << "tvsolve: error: " << checkpoint_error << "; the run stopped\n";
     exit_code = kExitOutputError;
@@ -158,6 +212,17 @@ void run(RunArgs& a, const CLI::App& cmd, int& exit_code) {
   if (s.status == RunStatus::Interrupted && !a.checkpoint.empty())
     std::cout << "  checkpoint written to " << a.checkpoint << "; continue with `tvsolve run "
               << "--resume " << a.checkpoint << "`\n";
+  if (!outputs.json.empty()) {
+    write_file_atomically(outputs.json, summary_json(e, s, plugins), "--json file");
+    std::cout << "  summary written to " << outputs.json << "\n";
+  }
+  if (plot) {
+    const std::string title = s.problem + ", " + s.stepper + " (" + s.backend + "), noise " +
+                              s.disturbance + ", dt " + format_number(s.dt);
+    plot_traces(outputs.plot, title, {residual_table(result.trace)}, {s.stepper},
+                path ? &path->table() : nullptr, path && path->planar());
+    std::cout << "  figure written to " << outputs.plot << "\n";
+  }
   exit_code = exit_code_for(s.status);
 }
 
@@ -165,33 +230,20 @@ void run(RunArgs& a, const CLI::App& cmd, int& exit_code) {
 
 void add_run_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
-  RunSpec& spec = args->spec;
   CLI::App* cmd = app.add_subcommand("run", "one run of one stepper on one problem");
-  cmd->add_option("--problem", spec.problem, "problem name (see `tvsolve list`)")->capture_default_str();
-  cmd->add_option("--stepper", spec.stepper, "stepper name (see `tvsolve list`)")->capture_default_str();
-  cmd->add_option("--backend", spec.backend, "pseudo-inverse backend (see `tvsolve list`)")
-      ->capture_default_str();
-  cmd->add_option("--dt", spec.options.dt, "sampling period Delta (s)")
-      ->capture_default_str()
-      ->check(finite_number());
-  cmd->add_option("--t0", spec.options.t0, "first sample time")
-      ->capture_default_str()
-      ->check(finite_number());
-  cmd->add_option("--tf", spec.options.tf, "samples k = 0, 1, ... while t_k < tf")
-      ->capture_default_str()
-      ->check(finite_number());
-  cmd->add_option("--x0", args->x0, "initial state, comma-separated (default: the problem's)");
-  cmd->add_option("--noise", spec.noise,
-                  "disturbance spec, repeatable and summed, e.g. constant:200 (see `tvsolve list`)");
-  cmd->add_option("--injection", args->injection,
-                  "how noise enters the update: scaled (Delta*omega, default) | raw (omega)")
-      ->capture_default_str();
-  cmd->add_option("--seed", spec.seed, "seed of the random noise")
-      ->capture_default_str()
-      ->check(unsigned_integer());
-  cmd->add_option("--window", args->window, "MSSRE window T0,T1 (default: second half of the run)");
-  cmd->add_option("--trace", args->trace, "write the trace as CSV (k,t,residual per sample)");
-  cmd->add_flag("--trace-state", args->trace_state, "also write x_k in the trace");
+  args->cmd = cmd;
+  cmd->add_option("file", args->file,
+                  "a TOML experiment file (docs/toml.md); the flags given override its values")
+      ->check(CLI::ExistingFile);
+  args->run.add_to(*cmd);
+  RunOutputs& outputs = args->outputs;
+  cmd->add_option("--trace", outputs.trace, "write the trace as CSV (k,t,residual per sample)");
+  cmd->add_flag("--trace-state", outputs.trace_state, "also write x_k in the trace");
+  cmd->add_option("--json", outputs.json, "write the summary and the parameters as JSON");
+  cmd->add_option("--plot", outputs.plot,
+                  "draw the residual against t (and a tracking problem's path): FILE.png | .svg");
+  cmd->add_option("--dump", args->dump,
+                  "write the TOML file of this command (flags and file merged) and do not run");
   cmd->add_option("--checkpoint", args->checkpoint,
                   "write the run's whole state to FILE every --checkpoint-every samples and when "
                   "interrupted");
@@ -199,8 +251,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--resume", args->resume,
                   "continue the run a checkpoint FILE describes (no other description flag)");
-  args->settings.add_to(*cmd, builtin_plugins());
-  cmd->callback([args, cmd, &exit_code] { run(*args, *cmd, exit_code); });
+  args->run.settings.add_to(*cmd, builtin_plugins());
+  cmd->callback([args, &exit_code] { run(*args, exit_code); });
 }
 
 }  // namespace tvsolve::cli

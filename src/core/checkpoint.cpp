@@ -198,7 +198,7 @@ std::string checkpoint_end_line(const std::string& body) {
 std::string format_checkpoint(const Checkpoint& c) {
   const RunSpec& spec = c.spec;
   const SimulateOptions& o = spec.options;
-  const RunProgress& p = c.progress;
+  const RunState& p = c.progress;
   Writer w;
   w.key("tvsolve-checkpoint").integer(kCheckpointVersion).end();
   w.key("# a run of `tvsolve run`; continue it with `tvsolve run --resume FILE`").end();
@@ -253,7 +253,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
   Checkpoint c;
   RunSpec& spec = c.spec;
   SimulateOptions& o = spec.options;
-  RunProgress& p = c.progress;
+  RunState& p = c.progress;
   std::set<std::string> seen;
   bool versioned = false;
   int number = 0;

@@ -159,7 +159,7 @@ class Recorder {
  public:
   // A resumed run starts from the summary so far.
   Recorder(Result& result, const SimulateOptions& options, const std::vector<Observer*>& observers,
-           const RunProgress* from)
+           const RunState* from)
       : result_(result),
         options_(options),
         observers_(observers),
@@ -237,9 +237,9 @@ class Recorder {
 };
 
 // The run's state before sample k, for a checkpoint.
-RunProgress progress_before(long k, Stepper& stepper, const Problem& problem, const Summary& s,
+RunState progress_before(long k, Stepper& stepper, const Problem& problem, const Summary& s,
                             double window_max, double update_seconds, double wall_seconds) {
-  RunProgress p;
+  RunState p;
   p.next_sample = k;
   p.stepper = stepper.save();
   if (const ProblemWorkspace* ws = stepper.problem_workspace())
@@ -260,7 +260,7 @@ double seconds_since(const Clock::time_point& start) {
 // The one driver loop; `from` continues a run from its progress.
 Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& disturbance,
              const Eigen::VectorXd& x0, const SimulateOptions& options,
-             const std::vector<Observer*>& observers, const RunProgress* from) {
+             const std::vector<Observer*>& observers, const RunState* from) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("simulate: " + why);
   if ((options.checkpoint || from) && !formulation.resumable())
@@ -338,7 +338,7 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
 }
 
 Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
-              const SimulateOptions& options, const RunProgress& progress,
+              const SimulateOptions& options, const RunState& progress,
               const std::vector<Observer*>& observers) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("resume: " + why);
