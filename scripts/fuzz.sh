@@ -11,16 +11,19 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
 jobs="${JOBS:-$(nproc)}"
-targets=(fuzz_disturbance_spec fuzz_config fuzz_backends fuzz_stepper fuzz_checkpoint)
+targets=(fuzz_disturbance_spec fuzz_config fuzz_experiment_file fuzz_backends fuzz_stepper
+         fuzz_checkpoint)
 [ $# -gt 0 ] && targets=("$@")
 
 CXX=clang++-15 cmake -S . -B build-fuzz -DTVSOLVE_FUZZ=ON -DTVSOLVE_BUILD_TESTS=OFF \
-    -DTVSOLVE_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" > /dev/null
 cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
 
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export GLOG_minloglevel=3  # Ceres logs every failed step of fuzz_stepper's hostile problems
 mkdir -p build-fuzz/findings
 status=0
 printf "%-24s %8s %10s %12s %8s\n" target seeds runs "execs/s" corpus

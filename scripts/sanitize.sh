@@ -6,6 +6,9 @@
 #   bash scripts/sanitize.sh thread     ThreadSanitizer (clang++-14, libomp with its Archer
 #                                       annotations), build-tsan/: the tests tagged [parallel]
 #
+# Only the tests and what they run are built: no benchmarks, no Python module, no example
+# programs (CI time; the normal build runs those).
+#
 # Extra arguments go to cmake. JOBS sets the build and test parallelism (default: nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,35 +17,34 @@ mode="${1:-address}"
 jobs="${JOBS:-$(nproc)}"
 # Optimized, with Eigen's assertions kept (no NDEBUG): an index out of range aborts too.
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
-        -DTVSOLVE_BUILD_BENCHMARKS=OFF)
+        -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF)
 
 case "$mode" in
   address)
     cmake -S . -B build-asan "${common[@]}" -DTVSOLVE_WERROR=ON \
           -DTVSOLVE_SANITIZE=address,undefined "$@"
-    cmake --build build-asan -j "$jobs" --target tvsolve_cli tvsolve_tests tvsolve_core_tests
+    # The suite: both test programs, the tool they drive, the library guide's two examples.
+    cmake --build build-asan -j "$jobs" --target tvsolve_cli tvsolve_tests tvsolve_core_tests \
+          first_run own_problem
     export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
     export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
     ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800
     ;;
   thread)
-    # The OpenMP paths only: without a [parallel] test there is nothing to race.
+    # The threaded and OpenMP paths: the tests tagged [parallel], in a program of their own
+    # (tests/CMakeLists.txt collects the files that hold one).
     if ! grep -rqsF '[parallel]' tests; then
       echo "sanitize thread: no test is tagged [parallel] yet; nothing to run"
       exit 0
     fi
     CXX=clang++-14 cmake -S . -B build-tsan "${common[@]}" -DTVSOLVE_SANITIZE=thread "$@"
-    cmake --build build-tsan -j "$jobs" --target tvsolve_cli tvsolve_tests tvsolve_core_tests
+    cmake --build build-tsan -j "$jobs" --target tvsolve_parallel_tests
     # libomp is not instrumented; Archer tells TSan about its barriers and tasks.
     archer=$(ls /usr/lib/llvm-14/lib/libarcher.so 2>/dev/null || true)
     export OMP_TOOL_LIBRARIES="$archer"
     export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1"
     export OMP_NUM_THREADS="${OMP_NUM_THREADS:-4}"
-    for suite in build-tsan/tests/tvsolve_core_tests build-tsan/tests/tvsolve_tests; do
-      if "$suite" --list-tests "[parallel]" | grep -q "^  [^ ]"; then
-        "$suite" "[parallel]"
-      fi
-    done
+    build-tsan/tests/tvsolve_parallel_tests "[parallel]"
     ;;
   *)
     echo "usage: bash scripts/sanitize.sh [address|thread] [cmake arguments…]" >&2

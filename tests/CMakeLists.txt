@@ -32,3 +32,21 @@ catch_discover_tests(tvsolve_tests)
 # The soak of scripts/soak.sh: built on request only, never run by ctest.
 add_executable(tvsolve_soak EXCLUDE_FROM_ALL soak/soak.cpp)
 target_link_libraries(tvsolve_soak PRIVATE tvsolve tvsolve_warnings)
+
+# The tests tagged [parallel] (threads, OpenMP), alone: what scripts/sanitize.sh thread builds
+# and runs under ThreadSanitizer, so that job compiles only the files that hold such tests.
+# Built on request only; a new file with a [parallel] test joins at the next configure.
+set(TVSOLVE_PARALLEL_TEST_SOURCES)
+foreach(source ${TVSOLVE_CORE_TEST_SOURCES} ${TVSOLVE_TEST_SOURCES})
+  file(STRINGS "${source}" tagged REGEX "\\[parallel\\]")
+  if(tagged)
+    list(APPEND TVSOLVE_PARALLEL_TEST_SOURCES "${source}")
+  endif()
+endforeach()
+add_executable(tvsolve_parallel_tests EXCLUDE_FROM_ALL main.cpp ${TVSOLVE_PARALLEL_TEST_SOURCES})
+target_include_directories(tvsolve_parallel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tvsolve_parallel_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(tvsolve_parallel_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings
+                                                     ${orocos_kdl_LIBRARIES})
+target_compile_definitions(tvsolve_parallel_tests PRIVATE
+  TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>" TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -209,7 +209,7 @@ TEST_CASE("autodiff: each request fills what it asks for", "[autodiff]") {
   CHECK((part.J_f_x.array() == poison).all());
 }
 
-TEST_CASE("autodiff: runs share one problem across threads", "[autodiff]") {
+TEST_CASE("autodiff: runs share one problem across threads", "[autodiff][parallel]") {
   const auto problem = tvsolve::autodiff_problem("paper", 10, 11, PaperLinear{10, 11});
   EvalRequest all;
   all.jacobian = all.time_derivative = true;

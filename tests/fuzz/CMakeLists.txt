@@ -7,3 +7,11 @@ foreach(target fuzz_disturbance_spec fuzz_config fuzz_backends fuzz_stepper fuzz
   target_link_libraries(${target} PRIVATE tvsolve_builtin tvsolve_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The TOML experiment-file parser, when the optional layer is built (toml++ found).
+if(TARGET tvsolve_experiment_file)
+  add_executable(fuzz_experiment_file fuzz_experiment_file.cpp)
+  target_include_directories(fuzz_experiment_file PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fuzz_experiment_file PRIVATE tvsolve_builtin tvsolve_experiment_file
+                                                     tvsolve_warnings)
+  target_link_options(fuzz_experiment_file PRIVATE -fsanitize=fuzzer)
+endif()

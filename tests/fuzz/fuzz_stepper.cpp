@@ -1,6 +1,8 @@
 // One run of a few samples of every rule on an arbitrary small linear problem
 // f = (A + tB) x − (b + tc), with gains inside and outside their validated
-// ranges (GainCheck::Unchecked), any backend, any Δ and disturbance term.
+// ranges (GainCheck::Unchecked), any backend, any Δ and disturbance term; and
+// the `ceres` solve-to-convergence stepper (when built) with its trust region
+// and linear solver picked from the bytes.
 // Properties: a rule is made or refused with std::invalid_argument; a step's
 // report is coherent (updated ⇔ Ok and no failed evaluation, and a message
 // exactly when not updated); the driver ends in one of its statuses and never
@@ -22,7 +24,18 @@ namespace {
 std::unique_ptr<Stepper> make_rule(int which, std::unique_ptr<PseudoInverse> backend, double g1,
                                    double g2, double limit) {
   const GainCheck unchecked = GainCheck::Unchecked;
-  switch (which % 5) {
+#ifdef TVSOLVE_HAVE_CERES
+  if (which % 6 == 5) {
+    const Plugins& plugins = builtin_plugins();
+    Config gains;
+    gains.set("linear_solver", (which / 6) % 2 ? "dense-qr" : "dense-normal-cholesky");
+    gains.set("trust_region", (which / 12) % 2 ? "dogleg" : "levenberg-marquardt");
+    gains.set("scaling", (which / 24) % 2 ? "jacobi" : "none");
+    gains.set("max_num_iterations", "20");
+    return plugins.steppers.create("ceres", gains, plugins.backend("cod"));
+  }
+#endif
+  switch (which % 6) {
     case 0: return std::make_unique<Nri>(std::move(backend));
     case 1: return std::make_unique<Znn>(std::move(backend), ZnnOptions{g1}, unchecked);
     case 2: return std::make_unique<Zdt>(std::move(backend), ZdtOptions{g1}, unchecked);
