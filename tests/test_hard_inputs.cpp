@@ -209,7 +209,13 @@ TEST_CASE("hard input: paths — missing folder, a directory, unwritable, not a 
         "cannot read checkpoint '" + places.path() + "/none': No such file"},
        {{"run", "--resume", places / "folder"},
         "cannot read checkpoint '" + places.path() + "/folder': it is a directory"},
-       {{"run", "--resume", places / "not-a-checkpoint.csv"}, "is cut off or not a checkpoint"}},
+       {{"run", "--resume", places / "not-a-checkpoint.csv"}, "is cut off or not a checkpoint"},
+       // The other outputs of a run are checked before it as well.
+       {{"run", "--json", places / "folder"}, "--json file '" + places.path() + "/folder' is a "
+                                                "directory; refusing to replace it"},
+       {{"run", "--json", places / "missing/s.json"}, "does not exist"},
+       {{"run", "--json", places / "link.csv"}, "is a symbolic link; refusing to replace it"},
+       {{"run", "--dump", places / "fifo"}, "is a FIFO; refusing to replace it"}},
       out);
   CHECK(only(places, {"folder", "file", "link.csv", "fifo", "not-a-checkpoint.csv"}));
   CHECK(read_text(places / "file") == "x");
@@ -233,6 +239,13 @@ TEST_CASE("hard input: a resumed run takes nothing but outputs beside its checkp
        {{"run", "--resume", checkpoint, "--set", "theta=0.5"},
         "--set cannot be given with --resume"},
        {{"run", "--resume", checkpoint, "--theta", "0.5"}, "--theta cannot be given with --resume"},
+       {{"run", std::string(TVSOLVE_SOURCE_DIR) + "/examples/table1-mni-constant.toml",
+         "--resume", checkpoint},
+        "an experiment file cannot be given with --resume"},
+       {{"run", "--resume", checkpoint, "--dump", places / "d.toml"},
+        "--dump cannot be given with --resume"},
+       {{"run", "--dump", places / "d.toml", "--checkpoint", places / "c2"},
+        "--dump writes the experiment file and does not run"},
        {{"run", "--resume", places / "damaged.ckpt"},
         "is damaged: its content does not match its hash"},
        {{"run", "--resume", checkpoint, "--trace", places / "missing/t.csv"}, "does not exist"}},
@@ -436,4 +449,25 @@ TEST_CASE("the work budget of a request refuses what is not sane, with its parts
   CHECK_THROWS_WITH(check_work_budget("x", nan), Catch::Contains("not a finite count"));
   CHECK(format_bytes(800) == "800 B");
   CHECK(format_bytes(1536) == "1.5 KiB");
+}
+
+TEST_CASE("hard input: a study's file stem and its total work, refused before any run",
+          "[cli][bad-input][hard-input][study]") {
+  ScratchFolder out;
+  const std::string reports = out / "reports";
+  // `--name` is a file stem inside --out, never a path out of it.
+  check_refused({{{"study", "order", "--no-plots", "--out", reports, "--name", "../x"},
+                  "--name '../x' contains '/'"},
+                 {{"study", "noise", "--no-plots", "--out", reports, "--name", ".."},
+                  "--name '..' starts with '.'"},
+                 // --count 60 halves dt 59 times: 1.4e21 samples over the five steppers.
+                 {{"study", "order", "--no-plots", "--out", reports, "--count", "60"},
+                  "order study asks for"},
+                 {{"study", "noise", "--no-plots", "--out", reports, "--count", "100", "--seeds",
+                   "100000000"},
+                  "noise study asks for 5e+13 samples (5e+10 runs of 1000), more than the limit "
+                  "of 1e+10"}},
+                out);
+  CHECK(only(out, {}));  // no report folder was made, nothing was written beside it
+  CHECK_FALSE(std::filesystem::exists(out.path() + "/../x.md"));
 }

@@ -1,11 +1,13 @@
 // The two studies' runs: one ladder, every stepper at every rung (and, for a
 // random noise, every seed), each run owning its stepper.
 #include "tvsolve/experiments/study.hpp"
+#include "tvsolve/work_budget.hpp"
 
 #include "tvsolve/experiments/claims.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,6 +58,22 @@ StudyResults start(const Plugins& plugins, const StudyOptions& o, const std::str
   return r;
 }
 
+// Samples of one run over [t0, tf) at `dt` (0 where the span or dt is invalid: the run's
+// own check names that).
+double samples_of(const StudyOptions& o, double dt) {
+  return dt > 0 ? std::max(0.0, std::ceil((o.tf - o.t0) / dt)) : 0.0;
+}
+
+// A study is refused up front when its runs together exceed the work budget
+// (work_budget.hpp), with the estimate: `--count 60` or `--seeds 1e6` is a slip.
+void check_study_work(const std::string& kind, const StudyOptions& o, double runs_per_stepper,
+                      double samples) {
+  WorkEstimate w;
+  w.runs = static_cast<double>(o.steppers.size()) * runs_per_stepper;
+  w.samples_per_run = runs_per_stepper > 0 ? samples / runs_per_stepper : 0.0;
+  check_work_budget(kind + " study", w);
+}
+
 }  // namespace
 
 const StudyOptions& StudyResults::common() const {
@@ -81,6 +99,11 @@ StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions
   if (!(o.ratio > 0 && o.ratio < 1))
     throw std::invalid_argument("ratio = " + number_text(o.ratio) +
                                 " must be in (0, 1): the ladder goes down from dt_max");
+  // Σ_i span / (dt_max ratio^i) in closed form, before the ladder is held in memory.
+  const double samples =
+      samples_of(o, o.dt_max) * (std::pow(o.ratio, -o.count) - 1.0) / (1.0 / o.ratio - 1.0);
+  check_study_work("order", o, o.count,
+                   std::isfinite(samples) ? samples : std::numeric_limits<double>::max());
   const auto dts = geometric_ladder(o.dt_max, o.ratio, o.count);
   std::unique_ptr<Problem> problem;
   StudyResults r = start(plugins, o, "order", problem);
@@ -113,6 +136,8 @@ StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions
   if (o.seeds < 1)
     throw std::invalid_argument("seeds = " + std::to_string(o.seeds) + " must be at least 1");
   instantiate_noise(o.noise_template, 1.0);  // refuses a template without {} before any run
+  check_study_work("noise", o, static_cast<double>(o.count) * o.seeds,
+                   static_cast<double>(o.count) * o.seeds * samples_of(o, o.dt));
   const auto magnitudes = geometric_ladder(o.magnitude_min, o.ratio, o.count);
   std::unique_ptr<Problem> problem;
   StudyResults r = start(plugins, o, "noise", problem);

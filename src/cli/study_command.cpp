@@ -7,6 +7,7 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/experiments/study.hpp"
 #include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/report/output_file.hpp"
 
 #include <iostream>
 #include <memory>
@@ -100,6 +101,8 @@ void run_study(Study<Options>& study, const std::string& flags, Compute compute,
   Options& o = study.options;
   const StudyArgs& a = study.args;
   resolve(plugins, o, a);
+  // Before any work: the report's file stem stays inside --out (the study checks its budget).
+  if (!o.name.empty()) report::checked_file_stem(o.name, "--name");
   o.command = flags + " --out " + a.out + (o.name.empty() ? "" : " --name " + o.name);
   if (a.plots && !report::gnuplot_available())
     throw std::runtime_error(
