@@ -20,12 +20,7 @@ namespace {
 // Only runs that take moments: small settings, at most 200 samples.
 bool small(const Checkpoint& c) {
   for (const Config* config : {&c.spec.problem_settings, &c.spec.gains, &c.spec.backend_settings})
-    for (const auto& [key, value] : config->entries()) {
-      try {
-        if (std::abs(parse_integer(value, key)) > 32) return false;
-      } catch (const std::invalid_argument&) {
-      }
-    }
+    if (!tvsolve_fuzz::small_sizes(*config, 32)) return false;
   std::string why;
   return c.spec.options.IsValid(&why) && c.spec.options.sample_count() <= 200;
 }

@@ -64,18 +64,6 @@ bool checked(const R& registry, const std::string& name, const Config& config) {
   return true;
 }
 
-// Plugins are made only when their integer settings are small (a 10⁶ × 10⁶
-// problem is refused by its own check, but a 1000 × 1000 one takes seconds).
-bool small(const Config& config) {
-  for (const auto& [key, value] : config.entries()) {
-    try {
-      if (std::abs(parse_integer(value, key)) > 64) return false;
-    } catch (const std::invalid_argument&) {
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -126,7 +114,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (checked(plugins.steppers, spec.stepper, spec.gains))
         plugins.steppers.create(spec.stepper, spec.gains, backend);
       if (checked(plugins.problems, spec.problem, spec.problem_settings) &&
-          small(spec.problem_settings))
+          tvsolve_fuzz::small_sizes(spec.problem_settings))
         plugins.problem(spec.problem, spec.problem_settings, backend);
     }
   } catch (const std::invalid_argument&) {

@@ -43,18 +43,6 @@ void check_same_run(const Experiment& a, const Experiment& b, const std::string&
   if (!same) violated("experiment_to_toml does not read back to the same run:\n" + text);
 }
 
-// Plugins are made only when their integer settings are small (a problem of
-// 4000 x 4000 is a legal request that takes seconds to build).
-bool small(const Config& config) {
-  for (const auto& [key, value] : config.entries()) {
-    try {
-      if (std::abs(parse_integer(value, key)) > 64) return false;
-    } catch (const std::invalid_argument&) {
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -78,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_same_run(e, again, written);
   if (experiment_to_toml(again, plugins) != written)
     violated("experiment_to_toml is not stable:\n" + written);
-  if (!small(e.spec.problem_settings)) return 0;
+  if (!tvsolve_fuzz::small_sizes(e.spec.problem_settings)) return 0;
   try {
     make_run(plugins, e.spec);
   } catch (const std::invalid_argument&) {

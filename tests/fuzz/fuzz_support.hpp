@@ -2,12 +2,15 @@
 // bytes, and the one way a target reports a broken property.
 #pragma once
 
+#include "tvsolve/config.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace tvsolve_fuzz {
@@ -16,6 +19,18 @@ namespace tvsolve_fuzz {
 [[noreturn]] inline void violated(const std::string& why) {
   std::fprintf(stderr, "fuzz property violated: %s\n", why.c_str());
   std::abort();
+}
+
+// True when no integer setting of `config` exceeds `limit`: plugins are made only
+// then (a 4000 x 4000 problem is a legal request that takes seconds to build).
+inline bool small_sizes(const tvsolve::Config& config, long limit = 64) {
+  for (const auto& [key, value] : config.entries()) {
+    try {
+      if (std::abs(tvsolve::parse_integer(value, key)) > limit) return false;
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  return true;
 }
 
 inline bool same_bits(double a, double b) {
