@@ -5,7 +5,8 @@
 # input that caused it is left in build-fuzz/findings/ (make it a regression
 # test in the normal suite).
 #
-#   bash scripts/fuzz.sh                 every target, FUZZ_SECONDS (default 60) each
+#   bash scripts/fuzz.sh                 every target, FUZZ_SECONDS (default 60) each,
+#                                        JOBS (default: nproc) of them at once
 #   bash scripts/fuzz.sh fuzz_backends   one target
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,25 +26,42 @@ export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export GLOG_minloglevel=3  # Ceres logs every failed step of fuzz_stepper's hostile problems
 mkdir -p build-fuzz/findings
+# One target: new inputs go to a scratch corpus, the committed seeds are only read.
+fuzz_one() {
+  local target=$1 work="build-fuzz/corpus/$1"
+  mkdir -p "$work"
+  if "build-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+       -max_len=4096 -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$target-" \
+       "$work" "tests/fuzz/$target" > "build-fuzz/$target.log" 2>&1; then
+    echo ok > "build-fuzz/$target.result"
+  else
+    echo FAILED > "build-fuzz/$target.result"
+  fi
+}
+# As many targets at once as there are jobs: each fuzzer is one process on one core.
+running=()
+for target in "${targets[@]}"; do
+  fuzz_one "$target" &
+  running+=($!)
+  if [ ${#running[@]} -ge "$jobs" ]; then
+    wait "${running[0]}"
+    running=("${running[@]:1}")
+  fi
+done
+wait
+
 status=0
 printf "%-24s %8s %10s %12s %8s\n" target seeds runs "execs/s" corpus
 for target in "${targets[@]}"; do
-  # New inputs go to a scratch corpus; the committed seeds are only read.
-  work="build-fuzz/corpus/$target"
-  mkdir -p "$work"
   log="build-fuzz/$target.log"
-  if "build-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-       -max_len=4096 -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$target-" \
-       "$work" "tests/fuzz/$target" > "$log" 2>&1; then
-    result=ok
-  else
-    result=FAILED
-    status=1
-  fi
+  result=$(cat "build-fuzz/$target.result")
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
   speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo ?)
   printf "%-24s %8s %10s %12s %8s %s\n" "$target" "$(ls "tests/fuzz/$target" | wc -l)" "$runs" \
-         "$speed" "$(ls "$work" | wc -l)" "$result"
-  [ "$result" = ok ] || tail -n 40 "$log"
+         "$speed" "$(ls "build-fuzz/corpus/$target" | wc -l)" "$result"
+  if [ "$result" != ok ]; then
+    status=1
+    tail -n 40 "$log"
+  fi
 done
 exit $status
