@@ -8,10 +8,14 @@ foreach(experiment table1 puma560 panda_clover serial_butterfly stewart study)
     ${experiment}/compute.cpp ${experiment}/assess.cpp ${experiment}/render.cpp)
 endforeach()
 target_sources(tvsolve_experiments PRIVATE
-  common/claims.cpp common/method.cpp common/reporting.cpp common/tracking.cpp study/sweeps.cpp
-  tune.cpp tune_objective.cpp tune_region.cpp)
+  common/baseline.cpp common/claims.cpp common/method.cpp common/reporting.cpp common/tracking.cpp
+  table1/baseline.cpp puma560/baseline.cpp study/sweeps.cpp tune.cpp tune_objective.cpp tune_region.cpp)
 # Gain tuning runs NLopt; without it tune() says it is not compiled in.
 if(TVSOLVE_WITH_NLOPT)
   target_link_libraries(tvsolve_experiments PRIVATE NLopt::nlopt)
   target_compile_definitions(tvsolve_experiments PRIVATE TVSOLVE_HAVE_NLOPT)
+endif()
+# The `ceres` row of Table I and PUMA 560 (common/baseline.cpp), where the stepper is built in.
+if(TVSOLVE_WITH_CERES)
+  target_compile_definitions(tvsolve_experiments PRIVATE TVSOLVE_HAVE_CERES)
 endif()

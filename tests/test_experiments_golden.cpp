@@ -40,7 +40,7 @@ constexpr double kValue = 1e-3;  // a deterministic error, pinned to 0.1 % (4 di
 TEST_CASE("Table I: the claims, their verdicts and numbers", "[golden][table1]") {
   const Table1Results r = compute_table1(builtin_plugins());
   const std::vector<Claim> c = assess_table1(r);
-  REQUIRE(c.size() == 9);
+  REQUIRE(claims_of(c, "").size() == 9);
   check_verdict(c, "nri-least-accurate", Verdict::Confirmed);
   check_verdict(c, "znn-most-accurate", Verdict::Confirmed);
   check_verdict(c, "mni-order-zero-noise", Verdict::Confirmed);
@@ -80,7 +80,7 @@ TEST_CASE("Table I: the claims, their verdicts and numbers", "[golden][table1]")
 TEST_CASE("PUMA 560: the claims, their verdicts and numbers", "[golden][puma560]") {
   const Puma560Results r = compute_puma560(builtin_plugins());
   const std::vector<Claim> c = assess_puma560(r);
-  REQUIRE(c.size() == 6);
+  REQUIRE(claims_of(c, "").size() == 6);
   check_verdict(c, "zero-noise", Verdict::Partly);
   check_verdict(c, "mni-bound", Verdict::NotConfirmed);
   check_verdict(c, "nri-znn-fail", Verdict::Confirmed);
@@ -97,6 +97,67 @@ TEST_CASE("PUMA 560: the claims, their verdicts and numbers", "[golden][puma560]
   CHECK(r.run(tvsolve::experiments::Level::Velocity, "ZNN", "constant").summary.status ==
         tvsolve::RunStatus::NonFinite);
 }
+
+#ifdef TVSOLVE_HAVE_CERES
+// The `ceres` row (docs/ceres.md): where solving each sample to convergence
+// wins and loses, on the same runs as the paper's rows.
+TEST_CASE("Table I: the ceres baseline's claims, verdicts and numbers", "[golden][table1][ceres]") {
+  const Table1Results r = compute_table1(builtin_plugins());
+  REQUIRE(r.has_baseline());
+  const std::vector<Claim> c = claims_of(assess_table1(r), kBaselineSource);
+  REQUIRE(c.size() == 6);
+  // Its own equation to Ceres' tolerances; MNI and ZNN leave a remainder, NRI's step is exact.
+  check_verdict(c, "ceres-own-equation", Verdict::Partly);
+  CHECK(find_claim(c, "ceres-own-equation").number("ceres_0") < 1e-10);
+  CHECK(find_claim(c, "ceres-own-equation").number("ceres_1") < 1e-10);
+  CHECK(find_claim(c, "ceres-own-equation").number("nri_0") < 1e-13);
+  check_number(c, "ceres-own-equation", "mni_0", 3.166e-2, kValue);
+  check_number(c, "ceres-own-equation", "znn_0", 3.129e-2, kValue);
+  // The lag: NRI's error and order, MNI and ZNN ahead.
+  check_verdict(c, "ceres-lag", Verdict::Confirmed);
+  CHECK(find_claim(c, "ceres-lag").number("order") == Approx(1.0).margin(0.01));
+  CHECK(find_claim(c, "ceres-lag").number("from_nri") < 1e-9);
+  // Near the singular episodes it wins at Δ = 0.01 only.
+  check_verdict(c, "ceres-near-singular", Verdict::Partly);
+  check_number(c, "ceres-near-singular", "ceres_0", 1.312, kValue);
+  check_number(c, "ceres-near-singular", "mni_0", 1.550, kValue);
+  check_number(c, "ceres-near-singular", "znn_0", 1.563, kValue);
+  check_number(c, "ceres-near-singular", "ceres_1", 1.658e-1, kValue);
+  check_number(c, "ceres-near-singular", "mni_1", 2.359e-2, kValue);
+  // It follows the noisy equation: the offset Δ·ω·√m, thousands of times MNI's.
+  check_verdict(c, "ceres-noise", Verdict::Confirmed);
+  check_number(c, "ceres-noise", "ceres_0", 6.377, kValue);
+  check_number(c, "ceres-noise", "ceres_1", 6.342e-1, kValue);
+  CHECK(find_claim(c, "ceres-noise").number("over_mni_0") > 1e3);
+  // Iterations are deterministic; time is machine-dependent (sense only).
+  check_verdict(c, "ceres-iterations", Verdict::Confirmed);
+  check_number(c, "ceres-iterations", "lowest", 2.68, 5e-3);
+  check_number(c, "ceres-iterations", "highest", 2.99, 5e-3);
+  check_number(c, "ceres-iterations", "zero_coarse", 2.96, 5e-3);
+  CHECK(find_claim(c, "ceres-time").number("over_nri") > 1.0);
+  CHECK(iterations_per_update(r.cell(0, "NRI", "zero").summary) == 0.0);
+}
+
+TEST_CASE("PUMA 560: the ceres baseline's claims, verdicts and numbers",
+          "[golden][puma560][ceres]") {
+  const Puma560Results r = compute_puma560(builtin_plugins());
+  const std::vector<Claim> c = claims_of(assess_puma560(r), kBaselineSource);
+  REQUIRE(c.size() == 5);
+  check_verdict(c, "ceres-lag", Verdict::Confirmed);
+  check_number(c, "ceres-lag", "ceres", 3.158e-3, kValue);
+  check_number(c, "ceres-lag", "lag", 3.158e-3, kValue);
+  check_verdict(c, "ceres-velocity-level", Verdict::Confirmed);
+  check_number(c, "ceres-velocity-level", "ceres", 2.319e-3, kValue);
+  check_verdict(c, "ceres-noise", Verdict::Confirmed);
+  check_number(c, "ceres-noise", "constant", 1.187, kValue);
+  check_number(c, "ceres-noise", "linear", 1.248, kValue);
+  check_number(c, "ceres-noise", "random", 1.189, kValue);
+  check_verdict(c, "ceres-iterations", Verdict::Confirmed);
+  check_number(c, "ceres-iterations", "zero", 2.93, 5e-3);
+  check_number(c, "ceres-iterations", "noisy", 17.2, 5e-3);
+  CHECK(find_claim(c, "ceres-time").number("over_nri") > 1.0);
+}
+#endif
 
 TEST_CASE("Panda clover: the claims, their verdicts and numbers", "[golden][panda-clover]") {
   const PandaCloverResults r = compute_panda_clover(builtin_plugins());

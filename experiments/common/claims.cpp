@@ -40,18 +40,22 @@ std::string verdict_lines(const std::vector<Claim>& claims) {
   return out;
 }
 
-std::string status_line(const std::vector<Claim>& claims) {
+std::string verdict_counts(const std::vector<Claim>& claims) {
   int counts[3] = {0, 0, 0};
   for (const Claim& c : claims) ++counts[static_cast<int>(c.verdict)];
   std::ostringstream line;
-  line << "**Status:** " << counts[0] << " of " << claims.size() << " claims confirmed, "
-       << counts[1] << " partly, " << counts[2] << " not confirmed.";
+  line << counts[0] << " of " << claims.size() << " claims confirmed, " << counts[1]
+       << " partly, " << counts[2] << " not confirmed";
   return line.str();
 }
 
-std::string claims_table(const std::vector<Claim>& claims) {
+std::string status_line(const std::vector<Claim>& claims) {
+  return "**Status:** " + verdict_counts(claims) + ".";
+}
+
+std::string claims_table(const std::vector<Claim>& claims, const std::string& said) {
   std::ostringstream md;
-  md << "| the paper says | we measure | verdict | why |\n|---|---|---|---|\n";
+  md << "| " << said << " | we measure | verdict | why |\n|---|---|---|---|\n";
   // A '|' inside a cell (|ṙ_d|) would end it.
   auto cell = [](const std::string& text) {
     std::string out;
@@ -65,6 +69,13 @@ std::string claims_table(const std::vector<Claim>& claims) {
        << " |\n";
   }
   return md.str();
+}
+
+std::vector<Claim> claims_of(const std::vector<Claim>& claims, const std::string& source) {
+  std::vector<Claim> out;
+  for (const Claim& c : claims)
+    if (c.source == source) out.push_back(c);
+  return out;
 }
 
 bool agrees(double a, double b, double tolerance) { return std::abs(a / b - 1.0) <= tolerance; }

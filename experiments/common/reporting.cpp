@@ -6,8 +6,13 @@ namespace tvsolve::experiments {
 
 std::string report_head(const std::string& reproduction, const std::string& title,
                         const std::vector<Claim>& claims) {
-  return report::generated_banner(reproduction) + "# " + title + "\n\n" + status_line(claims) +
-         "\n\n";
+  std::string head = report::generated_banner(reproduction) + "# " + title + "\n\n" +
+                     status_line(claims_of(claims, "")) + "\n\n";
+  const std::vector<Claim> baseline = claims_of(claims, kBaselineSource);
+  if (!baseline.empty())
+    head += "**The `ceres` baseline** (docs/ceres.md): " + verdict_counts(baseline) +
+            " — where solving each sample to convergence wins and where it loses, below.\n\n";
+  return head;
 }
 
 std::string figure_links(const std::vector<report::Figure>& figures) {

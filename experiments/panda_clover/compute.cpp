@@ -14,7 +14,8 @@ const TrackingRun& PandaCloverResults::run(Level level, const std::string& metho
       .at(with_ramp ? 1 : 0);
 }
 
-PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaCloverOptions& o) {
+PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaCloverOptions& o,
+                                        const Progress& progress) {
   for (const char* label : {"MNI", "NRI"}) method_index(o.methods, label, "panda-clover");
   const auto problem = plugins.problem("panda-clover", Config().set("T", o.duration));
   const auto& arm = dynamic_cast<const PositionTrackingProblem&>(*problem);
@@ -32,6 +33,7 @@ PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaClove
   r.runs.assign(
       2, std::vector<std::vector<TrackingRun>>(o.methods.size(), std::vector<TrackingRun>(2)));
   const Level levels[] = {Level::Position, Level::Velocity};
+  RunCounter ran(progress, static_cast<long>(2 * o.methods.size() * 2));
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)
       for (int n = 0; n < 2; ++n) {
@@ -43,6 +45,7 @@ PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaClove
         c.tf = o.duration;
         c.level = levels[f];
         r.runs[f][m][n] = run_tracking_case(plugins, *problem, arm.path(), c, o);
+        ran();
       }
   return r;
 }

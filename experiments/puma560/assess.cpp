@@ -2,6 +2,7 @@
 // decided on the maximum position error over t ∈ [0, T) with the tolerances below.
 #include "tvsolve/experiments/puma560.hpp"
 
+#include "baseline.hpp"
 #include "tvsolve/report/files.hpp"
 
 #include <algorithm>
@@ -202,6 +203,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
         "its ZNN runs";
     out.push_back(c);
   }
+  for (Claim& c : puma560::assess_baseline(r)) out.push_back(std::move(c));
   return out;
 }
 

@@ -77,7 +77,8 @@ TrackingRun run_puma560_case(const Plugins& plugins, const Problem& problem,
   return run_tracking_case(plugins, problem, arm.path(), c, options);
 }
 
-Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& o) {
+Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& o,
+                               const Progress& progress) {
   for (const char* label : kPaperMethods) method_index(o.methods, label, "puma560");
   for (const char* key : kNoiseKeys) noise_index(o, key);
   if (o.scales.empty()) throw std::invalid_argument("puma560: the sweep needs at least one scale");
@@ -92,11 +93,16 @@ Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& o) 
   r.joints = problem->cols();
   const std::size_t M = o.methods.size(), N = o.noises.size();
   r.runs.assign(2, std::vector<std::vector<TrackingRun>>(M, std::vector<TrackingRun>(N)));
+  const long noisy_count = static_cast<long>(N) - 1;  // every noise but "zero" is swept
+  RunCounter ran(progress, static_cast<long>(2 * M * N) + 2 * noisy_count *
+                                                              static_cast<long>(o.scales.size()));
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < M; ++m)
-      for (std::size_t n = 0; n < N; ++n)
+      for (std::size_t n = 0; n < N; ++n) {
         r.runs[f][m][n] =
             run_puma560_case(plugins, *problem, o, o.methods[m], o.noises[n], kPumaLevels[f]);
+        ran();
+      }
 
   const Method& mni = o.methods[method_index(o.methods, "MNI", "puma560")];
   std::vector<const PumaNoise*> noisy;
@@ -106,10 +112,12 @@ Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& o) 
       2, std::vector<std::vector<double>>(noisy.size(), std::vector<double>(o.scales.size())));
   for (std::size_t i = 0; i < o.scales.size(); ++i)
     for (int f = 0; f < 2; ++f)
-      for (std::size_t n = 0; n < noisy.size(); ++n)
+      for (std::size_t n = 0; n < noisy.size(); ++n) {
         r.sweep[f][n][i] = max_error(
             run_puma560_case(plugins, *problem, o, mni, *noisy[n], kPumaLevels[f], o.scales[i]),
             0.0, o.duration);
+        ran();
+      }
   r.omega_star.assign(2, std::vector<double>(noisy.size()));
   for (int f = 0; f < 2; ++f)
     for (std::size_t n = 0; n < noisy.size(); ++n)

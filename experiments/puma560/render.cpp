@@ -5,6 +5,8 @@
 
 #include "tvsolve/experiments/reporting.hpp"
 
+#include "baseline.hpp"
+
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/machine.hpp"
 
@@ -101,9 +103,10 @@ std::string timing_table(const View& v) {
       };
       md << " position " << 1e3 * total_update_seconds(p) << " ms (wall " << 1e3 * p.wall_seconds
          << " ms" << stopped(p) << ") · velocity " << 1e3 * total_update_seconds(q) << " ms (wall "
-         << 1e3 * q.wall_seconds << " ms" << stopped(q) << ") <br> paper " << std::setprecision(3)
-         << v.r.paper_seconds(v.o.methods[m].label, v.o.noises[n].key) << " s |"
-         << std::setprecision(2);
+         << 1e3 * q.wall_seconds << " ms" << stopped(q) << ")";
+      const double paper = v.r.paper_seconds(v.o.methods[m].label, v.o.noises[n].key);
+      if (!std::isnan(paper)) md << " <br> paper " << std::setprecision(3) << paper << " s";
+      md << " |" << std::setprecision(2);
     }
     md << "\n";
   }
@@ -405,7 +408,7 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
         "J(θ_k) θ̇ = ṙ_d(t_k) for θ̇ (MNI: θ̇_{k+1} = θ̇_k − J_k⁺(J_kθ̇_k − ṙ_k + ϑ Σ_i (J_iθ̇_i − "
         "ṙ_i))), and θ_{k+1} = θ_k + Δ θ̇_{k+1}; the arm starts at rest.\n\n"
      << "## The paper's claims\n\n"
-     << claims_table(claims) << "\n"
+     << claims_table(claims_of(claims, "")) << "\n"
      << "## Position error (m): max over " << span_text(0, T) << " in bold / max over "
      << span_text(o.settled, T) << "\n\n"
      << error_table(v) << "\n";
@@ -434,7 +437,7 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
      << " times smaller in ω.\n\n"
      << sweep_table(v) << "\n"
      << explanation(v) << "\n"
-     << "## Figures\n\nEach noise: rows ";
+     << puma560::baseline_section(r, claims) << "## Figures\n\nEach noise: rows ";
   std::vector<std::string> labels;
   for (const Method& m : o.methods) labels.push_back(m.label);
   for (std::size_t i = 0; i < labels.size(); ++i) md << (i ? ", " : "") << labels[i];
@@ -444,7 +447,7 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
 
   std::ostringstream csv, console;
   csv << "form,method,noise,max_error,max_error_settled,peak_joint_rate,limit_margin,"
-         "update_seconds,wall_seconds,paper_seconds,status\n";
+         "update_seconds,wall_seconds,paper_seconds,status,iterations_per_update\n";
   csv.precision(10);
   for (int f = 0; f < 2; ++f)
     for (std::size_t m = 0; m < o.methods.size(); ++m)
@@ -455,7 +458,7 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
             << run.limit_margin << ',' << total_update_seconds(run.summary) << ','
             << run.summary.wall_seconds << ','
             << r.paper_seconds(o.methods[m].label, o.noises[n].key) << ','
-            << to_string(run.summary.status) << '\n';
+            << to_string(run.summary.status) << ',' << iterations_per_update(run.summary) << '\n';
         console << std::setw(8) << key_of(kPumaLevels[f]) << ' ' << o.methods[m].label << ' '
                 << std::setw(8) << o.noises[n].key << "  max error " << error_text(run, 0, T)
                 << "  after " << o.settled << " s " << sci(v.settled(run)) << "  total "

@@ -12,7 +12,8 @@ const TrackingRun& SerialButterflyResults::run(int condition, const std::string&
 }
 
 SerialButterflyResults compute_serial_butterfly(const Plugins& plugins,
-                                                const SerialButterflyOptions& o) {
+                                                const SerialButterflyOptions& o,
+                                                const Progress& progress) {
   for (const char* label : {"DTNSNS", "NRIS", "ZDES", "ZDTS"})
     method_index(o.methods, label, "serial-butterfly");
   const auto problem = plugins.problem("serial-butterfly", Config().set("T", o.duration));
@@ -31,6 +32,7 @@ SerialButterflyResults compute_serial_butterfly(const Plugins& plugins,
   std::ostringstream bias;
   bias.precision(17);
   bias << "constant:" << o.bias;
+  RunCounter ran(progress, static_cast<long>(std::size(kButterflyConditions) * o.methods.size()));
   for (const ButterflyCondition& condition : kButterflyConditions) {
     std::vector<TrackingRun> row;
     for (const Method& method : o.methods) {
@@ -42,6 +44,7 @@ SerialButterflyResults compute_serial_butterfly(const Plugins& plugins,
       c.dt = o.dt;
       c.tf = o.duration;
       row.push_back(run_tracking_case(plugins, *problem, arm.path(), c, o));
+      ran();
     }
     r.runs.push_back(std::move(row));
   }

@@ -29,7 +29,8 @@ const TrackingRun& StewartResults::run(const std::string& experiment, std::size_
       .at(method_index(options.methods, method, "stewart"));
 }
 
-StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& o) {
+StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& o,
+                               const Progress& progress) {
   for (const char* label : {"DTNSNP", "NRIP", "ZDEP", "ZDTP"})
     method_index(o.methods, label, "stewart");
   for (const char* key : {"bias", "linear", "random"}) experiment_index(o, key);
@@ -52,6 +53,10 @@ StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& o) 
   r.home_height = geometry.home().position.z() - geometry.base_anchor(0).z();
   r.rows = problem->rows();
   r.legs = problem->cols();
+  long total = 0;
+  for (const StewartExperiment& e : o.experiments)
+    total += static_cast<long>(e.gaps.size() * std::size(kStewartInjections) * o.methods.size());
+  RunCounter ran(progress, total);
   for (const StewartExperiment& e : o.experiments) {
     std::vector<std::vector<std::vector<TrackingRun>>> by_gap;
     for (double gap : e.gaps) {
@@ -67,6 +72,7 @@ StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& o) 
           c.dt = gap;
           c.tf = o.duration;
           by_method.push_back(run_tracking_case(plugins, *problem, path, c, o));
+          ran();
         }
         by_injection.push_back(std::move(by_method));
       }

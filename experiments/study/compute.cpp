@@ -74,7 +74,8 @@ RunStatus StudyResults::first_failure() const {
   return RunStatus::Completed;
 }
 
-StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions& o) {
+StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions& o,
+                                 const Progress& progress) {
   if (o.count < 5)
     throw std::invalid_argument("count = " + std::to_string(o.count) +
                                 ": an order needs at least 5 values of dt");
@@ -88,6 +89,7 @@ StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions
   std::vector<StudyCase> cases;
   for (const auto& stepper : o.steppers) cases.push_back(study_case(plugins, o, stepper));
   r.window = cases.front().options.effective_window();
+  RunCounter ran(progress, static_cast<long>(cases.size() * dts.size()));
   for (const StudyCase& c : cases) {
     StudySeries s;
     s.stepper = c.stepper;
@@ -99,12 +101,14 @@ StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions
       s.mean.push_back(s.mssre.back());
       s.status.push_back(p.summary.status);
     }
+    ran(static_cast<long>(dts.size()));
     r.series.push_back(s);
   }
   return r;
 }
 
-StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions& o) {
+StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions& o,
+                                 const Progress& progress) {
   if (o.count < 2)
     throw std::invalid_argument("count = " + std::to_string(o.count) + " must be at least 2");
   if (!(o.ratio > 1))
@@ -123,6 +127,7 @@ StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions
     cases.back().options.dt = o.dt;
   }
   r.window = cases.front().options.effective_window();
+  RunCounter ran(progress, static_cast<long>(cases.size() * magnitudes.size()) * o.seeds);
   for (StudyCase& c : cases) {
     StudySeries s;
     s.stepper = c.stepper;
@@ -140,6 +145,7 @@ StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions
         s.mssre[i] = std::max(s.mssre[i], run.mssre);
         s.mean[i] += run.mssre / o.seeds;
       }
+      ran(static_cast<long>(magnitudes.size()));
     }
     for (std::size_t i = 0; i < magnitudes.size(); ++i)
       if (s.status[i] != RunStatus::Completed) s.mssre[i] = s.mean[i] = NAN;

@@ -3,6 +3,7 @@
 // size; render.cpp's explanation, item 1) with the tolerances named below.
 #include "tvsolve/experiments/table1.hpp"
 
+#include "baseline.hpp"
 #include "tolerances.hpp"
 #include "tvsolve/report/files.hpp"
 
@@ -243,6 +244,7 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     c.why = why;
     out.push_back(c);
   }
+  for (Claim& c : assess_baseline(r)) out.push_back(std::move(c));
   return out;
 }
 

@@ -104,12 +104,14 @@ Table1Cell run_table1_cell(const Plugins& plugins, const Problem& problem,
   simulate_options.dt = dt;
   simulate_options.window_set = true;
   simulate_options.window = options.steady_state;
+  SolvedResidualMeter solved(problem);
   Result result = simulate(problem, *stepper, *disturbance, Eigen::VectorXd::Zero(problem.cols()),
-                           simulate_options);
-  return Table1Cell{result.summary, std::move(result.trace)};
+                           simulate_options, {&solved});
+  return Table1Cell{result.summary, std::move(result.trace), solved.take()};
 }
 
-Table1Results compute_table1(const Plugins& plugins, const Table1Options& options) {
+Table1Results compute_table1(const Plugins& plugins, const Table1Options& options,
+                             const Progress& progress) {
   check(options);
   const auto problem =
       plugins.problem("paper-linear", Config().set("m", options.m).set("n", options.n));
@@ -122,15 +124,20 @@ Table1Results compute_table1(const Plugins& plugins, const Table1Options& option
   const std::size_t D = options.dts.size(), S = options.methods.size(), W = options.noises.size();
   r.cells.assign(D, std::vector<std::vector<Table1Cell>>(S, std::vector<Table1Cell>(W)));
   if (options.znn_unit_gain) r.znn_unit_gain.assign(D, std::vector<Table1Cell>(W));
+  RunCounter ran(progress, static_cast<long>(D * W * (S + (options.znn_unit_gain ? 1 : 0))));
   // Each cell makes its own stepper and disturbance; the problem is shared read-only.
   for (std::size_t d = 0; d < D; ++d)
     for (std::size_t w = 0; w < W; ++w) {
-      for (std::size_t s = 0; s < S; ++s)
+      for (std::size_t s = 0; s < S; ++s) {
         r.cells[d][s][w] = run_table1_cell(plugins, *problem, options, options.methods[s],
                                            options.gain, options.dts[d], options.noises[w]);
-      if (options.znn_unit_gain)
+        ran();
+      }
+      if (options.znn_unit_gain) {
         r.znn_unit_gain[d][w] = run_table1_cell(plugins, *problem, options, znn, 1.0,
                                                 options.dts[d], options.noises[w]);
+        ran();
+      }
     }
 
   const auto* linear = dynamic_cast<const LinearProblem*>(problem.get());

@@ -5,6 +5,7 @@
 
 #include "tvsolve/experiments/reporting.hpp"
 
+#include "baseline.hpp"
 #include "tolerances.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/machine.hpp"
@@ -15,16 +16,17 @@
 #include <sstream>
 
 namespace tvsolve::experiments {
-namespace {
 
-using report::sci;
-using namespace table1;
-
-std::string window_text(const Window& w) {
+std::string table1::window_text(const Window& w) {
   std::ostringstream s;
   s << "t ∈ [" << w.t_begin << ", " << w.t_end << ")";
   return s.str();
 }
+
+namespace {
+
+using report::sci;
+using namespace table1;
 
 std::size_t index_of(const Table1Options& o, const std::string& label) {
   return method_index(o.methods, label, "table1");
@@ -294,7 +296,7 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
 
   std::ostringstream csv, console;
   csv << "dt,stepper,noise,mssre_steady,mssre_well_conditioned,paper_mssre,actpu_s,paper_actpu_s,"
-         "status\n";
+         "status,iterations_per_update\n";
   csv.precision(10);
   for (std::size_t d = 0; d < o.dts.size(); ++d)
     for (std::size_t s = 0; s < o.methods.size(); ++s)
@@ -305,7 +307,7 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
         csv << o.dts[d] << ',' << o.methods[s].stepper << ',' << key << ',' << c.mssre(A) << ','
             << c.mssre(B) << ',' << table1_paper_mssre(label, o.dts[d], key) << ','
             << c.summary.actpu << ',' << table1_paper_actpu(label, o.dts[d], key) << ','
-            << to_string(c.summary.status) << '\n';
+            << to_string(c.summary.status) << ',' << iterations_per_update(c.summary) << '\n';
       }
 
   console << "Seed 000 Table I, theta = eta = " << o.gain << ": MSSRE over " << window_text(A)
@@ -338,7 +340,7 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
      << ". Regenerate with `tvsolve reproduce table1 --out docs/results`.\n\n"
      << "## The paper's claims\n\n"
      << "Decided on the MSSRE over " << window_text(B) << " (item 1 below).\n\n"
-     << claims_table(claims) << "\n"
+     << claims_table(claims_of(claims, "")) << "\n"
      << "## MSSRE over the whole steady state, " << window_text(A) << ", with ACTPU (s)\n\n"
      << table(r, A, true) << "\n"
      << "## MSSRE before P(t) nears singularity, " << window_text(B) << "\n\n"
@@ -370,7 +372,8 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
        << sci(dt * level * sqrt_m / o.gain) << " | " << sci(lambda * dt * dt * sqrt_m / o.gain)
        << " |\n";
   md << "\n"
-     << explanation(r) << "\n## Figures\n\n"
+     << explanation(r) << "\n"
+     << baseline_section(r, claims) << "## Figures\n\n"
      << "Smallest and largest singular value of P(t) — read the residual curves against it:\n\n"
      << figure_links(figs);
   return make_report("table1", md.str(), csv.str(), console.str(), claims, figs);

@@ -2,6 +2,7 @@
 // experiment (experiments/) computes, assesses and renders; the report layer
 // writes. Nothing here knows what an experiment measures.
 #include "commands.hpp"
+#include "experiment_progress.hpp"
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/experiments/panda_clover.hpp"
@@ -24,6 +25,7 @@ using namespace ::tvsolve::experiments;
 // What a reproduction's command fills: the experiment's options and where the report goes.
 template <class Options>
 struct Reproduction {
+  std::string name;  // the progress bar's label
   Options options;
   std::string out;
   bool plots = true;
@@ -35,6 +37,7 @@ template <class Options>
 CLI::App* add_flags(CLI::App& reproduce, const std::string& name, const std::string& description,
                     Reproduction<Options>& r) {
   CLI::App* cmd = reproduce.add_subcommand(name, description);
+  r.name = name;
   cmd->add_option("--out", r.out, "output folder")->capture_default_str();
   cmd->add_option("--backend", r.options.backend, "pseudo-inverse backend")->capture_default_str();
   cmd->add_option("--seed", r.options.seed, "seed of the random noise")->capture_default_str();
@@ -48,7 +51,9 @@ auto reproduce(const Reproduction<Options>& r, Compute compute, Assess assess, R
   if (r.plots && !report::gnuplot_available())
     throw std::runtime_error(
         "gnuplot is not installed (apt-get install gnuplot-nox), or pass --no-plots");
-  const auto results = compute(builtin_plugins(), r.options);
+  ExperimentProgress progress(r.name);
+  const auto results = compute(builtin_plugins(), r.options, progress.callback());
+  progress.finish();
   const report::Report rep = render(results, assess(results));
   std::cout << rep.console;
   report::write_report(rep, r.out, r.plots);

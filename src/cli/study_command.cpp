@@ -2,6 +2,7 @@
 // experiment, experiments/study/, does the rest), and the command line that
 // regenerates the report is written into it.
 #include "commands.hpp"
+#include "experiment_progress.hpp"
 #include "plugin_flags.hpp"
 
 #include "tvsolve/builtin.hpp"
@@ -104,7 +105,9 @@ void run_study(Study<Options>& study, const std::string& flags, Compute compute,
   if (a.plots && !report::gnuplot_available())
     throw std::runtime_error(
         "gnuplot is not installed (apt-get install gnuplot-nox), or pass --no-plots");
-  const StudyResults results = compute(plugins, o);
+  ExperimentProgress progress("study");
+  const StudyResults results = compute(plugins, o, progress.callback());
+  progress.finish();
   const report::Report rep = render_study(results, assess_study(results), a.plots);
   std::cout << rep.console;
   report::write_report(rep, a.out, a.plots);

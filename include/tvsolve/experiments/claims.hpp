@@ -11,6 +11,9 @@
 
 namespace tvsolve::experiments {
 
+// Claim::source of the claims about the `ceres` baseline (experiments/baseline.hpp).
+inline const char* const kBaselineSource = "baseline";
+
 enum class Verdict { Confirmed, Partly, NotConfirmed };
 // "confirmed", "partly", "not confirmed".
 const char* to_string(Verdict verdict);
@@ -22,6 +25,9 @@ struct Claim {
   Verdict verdict = Verdict::NotConfirmed;
   std::string why;  // the reason, when not confirmed (or what qualifies a confirmation)
   std::map<std::string, double> numbers;  // the numbers the verdict was decided on, by name
+  // Whose claim it is: empty for the paper's; kBaselineSource for what
+  // docs/ceres.md says of the solve-to-convergence row beside the paper's rules.
+  std::string source;
   // Throws std::out_of_range naming the claim and the number.
   double number(const std::string& name) const;
 };
@@ -31,10 +37,16 @@ const Claim& find_claim(const std::vector<Claim>& claims, const std::string& key
 
 // "confirmed: the paper's claim", one line a claim, for the console.
 std::string verdict_lines(const std::vector<Claim>& claims);
+// "2 of 4 claims confirmed, 1 partly, 1 not confirmed".
+std::string verdict_counts(const std::vector<Claim>& claims);
 // "**Status:** 2 of 4 claims confirmed, 1 partly, 1 not confirmed."
 std::string status_line(const std::vector<Claim>& claims);
-// A Markdown table of the claims: the paper says | we measure | verdict | why.
-std::string claims_table(const std::vector<Claim>& claims);
+// A Markdown table of the claims: the paper says | we measure | verdict | why
+// (`said` names the first column).
+std::string claims_table(const std::vector<Claim>& claims,
+                         const std::string& said = "the paper says");
+// The claims whose source is `source` ("": the paper's), in their order.
+std::vector<Claim> claims_of(const std::vector<Claim>& claims, const std::string& source);
 
 // What the numbers of a claim are compared with.
 // |a/b − 1| ≤ tolerance.

@@ -39,8 +39,10 @@ struct PandaCloverResults {
 inline const char* const kPandaNoiseKeys[] = {"zero", "ramp"};
 
 // Throws std::invalid_argument when the methods lack MNI or NRI.
+// `progress` is told after each run.
 PandaCloverResults compute_panda_clover(const Plugins& plugins,
-                                        const PandaCloverOptions& options = {});
+                                        const PandaCloverOptions& options = {},
+                                        const Progress& progress = {});
 std::vector<Claim> assess_panda_clover(const PandaCloverResults& results);
 report::Report render_panda_clover(const PandaCloverResults& results,
                                    const std::vector<Claim>& claims);

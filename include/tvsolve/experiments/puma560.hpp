@@ -2,13 +2,18 @@
 // path (T = 5 s, Δ = 0.01, ϑ = η = 0.25) with MNI, ZNN and NRI under four
 // noises, at position level and at the seed's velocity level (30); and the
 // noise at which each form's MNI keeps the error below the seed's 3 mm.
+// A row labelled Ceres (the `ceres` stepper, in the defaults where it is built
+// in) is the solve-to-convergence baseline: the assessment adds its claims
+// (Claim::source kBaselineSource) and the report a section of its own.
 //
 //   compute_puma560  options → every run and the sweep, in memory
 //   assess_puma560   results → the paper's claims with our numbers and verdicts
 //   render_puma560   results and claims → the report
 #pragma once
 
+#include "tvsolve/experiments/baseline.hpp"
 #include "tvsolve/experiments/claims.hpp"
+#include "tvsolve/experiments/progress.hpp"
 #include "tvsolve/experiments/tracking.hpp"
 
 #include "tvsolve/report/report.hpp"
@@ -34,7 +39,7 @@ struct Puma560Options : ReproductionOptions {
   double gain = 0.25;     // ϑ = η
   double bound = 3.0e-3;  // m: the seed's bound on MNI's error under noise
   double settled = 1.0;   // s: errors after this leave out the start-up
-  std::vector<Method> methods = {{"MNI", "mni"}, {"ZNN", "znn"}, {"NRI", "nri"}};
+  std::vector<Method> methods = seed000_methods();  // MNI, ZNN, NRI (and Ceres)
   std::vector<PumaNoise> noises = {
       {"zero", "zero ω = 0", "zero", 0.0, -1.0, "Fig. 7"},
       {"constant", "constant ω = 200", "constant", 200.0, -1.0, "Fig. 8"},
@@ -74,7 +79,9 @@ TrackingRun run_puma560_case(const Plugins& plugins, const Problem& problem,
                              const PumaNoise& noise, Level level, double scale = 1.0);
 
 // Throws std::invalid_argument when the methods lack MNI, ZNN or NRI or the noises a key.
-Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& options = {});
+// `progress` is told after each run.
+Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& options = {},
+                               const Progress& progress = {});
 std::vector<Claim> assess_puma560(const Puma560Results& results);
 report::Report render_puma560(const Puma560Results& results, const std::vector<Claim>& claims);
 

@@ -13,7 +13,8 @@
 
 namespace tvsolve::experiments {
 
-// The banner naming `reproduction`'s command and source, "# title", the status line.
+// The banner naming `reproduction`'s command and source, "# title", the status
+// line of the paper's claims and, when there are any, the baseline's.
 std::string report_head(const std::string& reproduction, const std::string& title,
                         const std::vector<Claim>& claims);
 // "![caption](file)", one a paragraph, ending in a newline.

@@ -51,8 +51,10 @@ struct SerialButterflyResults {
 };
 
 // Throws std::invalid_argument when the methods lack DTNSNS, NRIS, ZDES or ZDTS.
+// `progress` is told after each run.
 SerialButterflyResults compute_serial_butterfly(const Plugins& plugins,
-                                                const SerialButterflyOptions& options = {});
+                                                const SerialButterflyOptions& options = {},
+                                                const Progress& progress = {});
 std::vector<Claim> assess_serial_butterfly(const SerialButterflyResults& results);
 report::Report render_serial_butterfly(const SerialButterflyResults& results,
                                        const std::vector<Claim>& claims);

@@ -74,7 +74,9 @@ struct StewartResults {
 
 // Throws std::invalid_argument when the methods lack DTNSNP, NRIP, ZDEP or
 // ZDTP, or the experiments one of the keys.
-StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& options = {});
+// `progress` is told after each run.
+StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& options = {},
+                               const Progress& progress = {});
 std::vector<Claim> assess_stewart(const StewartResults& results);
 report::Report render_stewart(const StewartResults& results, const std::vector<Claim>& claims);
 

@@ -5,6 +5,7 @@
 // sweep (0: independent of the magnitude, 1: in proportion to it).
 #pragma once
 
+#include "tvsolve/experiments/progress.hpp"
 #include "tvsolve/plugins.hpp"
 #include "tvsolve/report/report.hpp"
 #include "tvsolve/simulate.hpp"
@@ -141,9 +142,12 @@ struct SlopeFinding {
 };
 
 // Throw std::invalid_argument, naming the option, on a ladder they cannot
-// make, an unknown plugin or bad gains — before any run.
-StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions& options);
-StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions& options);
+// make, an unknown plugin or bad gains — before any run. `progress` is told
+// after each sweep of the ladder, with the runs done so far.
+StudyResults compute_order_study(const Plugins& plugins, const OrderStudyOptions& options,
+                                 const Progress& progress = {});
+StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions& options,
+                                 const Progress& progress = {});
 std::vector<SlopeFinding> assess_study(const StudyResults& results);
 // The report; `with_figure` links the log-log plot from the Markdown (the
 // figure itself is always in the report; the writer may skip drawing it).

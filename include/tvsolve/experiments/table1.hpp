@@ -8,10 +8,15 @@
 // The rows are a list of methods, so that a stepper of the caller's (or a new
 // plugin, one line in `methods`) takes a row; the assessment needs rows
 // labelled MNI, ZNN and NRI, the paper's, and the four noises by their keys.
+// A row labelled Ceres (the `ceres` stepper, in the defaults where it is built
+// in) is the solve-to-convergence baseline: the assessment adds its claims
+// (Claim::source kBaselineSource) and the report a section of its own.
 #pragma once
 
+#include "tvsolve/experiments/baseline.hpp"
 #include "tvsolve/experiments/claims.hpp"
 #include "tvsolve/experiments/method.hpp"
+#include "tvsolve/experiments/progress.hpp"
 
 #include "tvsolve/report/report.hpp"
 #include "tvsolve/simulate.hpp"
@@ -36,7 +41,7 @@ struct Table1Options : ReproductionOptions {
   double gain = 0.25;                       // ϑ = η
   double tf = 10.0;                         // t ∈ [0, tf)
   std::vector<double> dts = {0.01, 0.001};  // the coarse Δ, then the fine one
-  std::vector<Method> methods = {{"MNI", "mni"}, {"ZNN", "znn"}, {"NRI", "nri"}};
+  std::vector<Method> methods = seed000_methods();  // MNI, ZNN, NRI (and Ceres)
   std::vector<Table1Noise> noises = {
       {"zero", "zero ω = 0", "zero", "Fig. 3", 0.0, 0.0},
       {"constant", "constant ω = 200", "constant:200", "Fig. 4", 200.0, 0.0},
@@ -59,7 +64,11 @@ double table1_paper_actpu(const std::string& label, double dt, const std::string
 struct Table1Cell {
   Summary summary;
   std::vector<Sample> trace;
+  std::vector<Sample> solved;  // ‖f(x_{k+1}, t_k)‖ after each update (SolvedResidualMeter)
   double mssre(const Window& window) const { return tvsolve::mssre(trace, window); }
+  // The largest ‖f(x_{k+1}, t_k)‖ over the updates at t_k in `window`: without
+  // noise, how well the updates solved their own samples' equations.
+  double solved_residual(const Window& window) const { return tvsolve::mssre(solved, window); }
 };
 
 struct Table1Results {
@@ -78,6 +87,7 @@ struct Table1Results {
   // The median ACTPU of the method labelled `label` over all its cells: a
   // timing that one slow cell on a busy machine does not move.
   double median_actpu(const std::string& label) const;
+  bool has_baseline() const { return has_method(options.methods, kBaselineLabel); }
   // The first status of a run that did not complete (Completed when all did).
   RunStatus first_failure() const;
 };
@@ -89,7 +99,9 @@ Table1Cell run_table1_cell(const Plugins& plugins, const Problem& problem,
 
 // Throws std::invalid_argument on options the assessment cannot read (two Δ,
 // the methods MNI, ZNN, NRI and the four noise keys are required) or a bad plugin.
-Table1Results compute_table1(const Plugins& plugins, const Table1Options& options = {});
+// `progress` is told after each run.
+Table1Results compute_table1(const Plugins& plugins, const Table1Options& options = {},
+                             const Progress& progress = {});
 std::vector<Claim> assess_table1(const Table1Results& results);
 report::Report render_table1(const Table1Results& results, const std::vector<Claim>& claims);
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "tvsolve/experiments/method.hpp"
+#include "tvsolve/experiments/progress.hpp"
 
 #include "tvsolve/problem.hpp"
 #include "tvsolve/problems/path.hpp"
