@@ -9,8 +9,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -209,6 +211,101 @@ TEST_CASE("each example experiment file runs and measures what its comment says"
     ++table1_rows;
   }
   CHECK(table1_rows >= 3);
+  fs::remove_all(dir);
+}
+#endif
+
+#ifdef TVSOLVE_HAVE_TOML
+namespace {
+
+// The cells of a CSV with a header row: one map per row, by column name.
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
+  std::istringstream in(read(path));
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// A JSON number or string after "key": in the summary --json writes.
+std::string json_field(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return "";
+  std::size_t begin = at + key.size() + 4, end = begin;
+  if (json[begin] == '"') return json.substr(begin + 1, json.find('"', begin + 1) - begin - 1);
+  while (end < json.size() && json[end] != ',' && json[end] != '\n' && json[end] != '}') ++end;
+  return json.substr(begin, end - begin);
+}
+
+}  // namespace
+
+TEST_CASE("each reproduction's run files give the reproduction's number for their cell",
+          "[cli][toml][examples][reproductions]") {
+  const fs::path root = fs::path(TVSOLVE_SOURCE_DIR);
+  const fs::path dir = scratch("reproductions");
+  std::map<std::string, int> checked;  // by reproduction folder
+  for (const auto& folder : fs::directory_iterator(root / "examples" / "reproductions")) {
+    if (!folder.is_directory()) continue;
+    for (const auto& entry : fs::directory_iterator(folder.path())) {
+      if (entry.path().extension() != ".toml") continue;
+      INFO(entry.path());
+      // "# checked against: table1.csv dt=0.01 stepper=mni noise=zero column=mssre_…"
+      std::istringstream text(read(entry.path()));
+      std::string line, csv, column;
+      std::map<std::string, std::string> keys;
+      while (std::getline(text, line))
+        if (line.rfind("# checked against: ", 0) == 0) {
+          std::istringstream words(line.substr(19));
+          words >> csv;
+          for (std::string word; words >> word;) {
+            const auto eq = word.find('=');
+            REQUIRE(eq != std::string::npos);
+            (word.substr(0, eq) == "column" ? column : keys[word.substr(0, eq)]) =
+                word.substr(eq + 1);
+          }
+        }
+      REQUIRE(!csv.empty());
+      REQUIRE(!column.empty());
+      std::vector<std::map<std::string, std::string>> cells;
+      for (const auto& row : read_csv(root / "docs" / "results" / csv)) {
+        bool match = true;
+        for (const auto& [key, value] : keys) match = match && row.count(key) && row.at(key) == value;
+        if (match) cells.push_back(row);
+      }
+      REQUIRE(cells.size() == 1);
+      const std::string json = (dir / "s.json").string();
+      const auto out = run_cli("run " + entry.path().string() + " --trace " +
+                               (dir / "t.csv").string() + " --json " + json);
+      INFO(out.text);
+      const std::string summary = read(json);
+      CHECK(json_field(summary, "status") == cells[0].at("status"));
+      if (cells[0].at("status") == "completed") {
+        CHECK(out.code == 0);
+        // The CSV holds 10 significant digits; the runs are deterministic.
+        CHECK(std::stod(json_field(summary, "mssre")) ==
+              Approx(std::stod(cells[0].at(column))).epsilon(1e-8));
+      }
+      ++checked[folder.path().filename().string()];
+    }
+  }
+  // Every reproduction has its files (generate.py writes them).
+  for (const char* name : {"table1", "puma560", "panda-clover", "serial-butterfly", "stewart"}) {
+    INFO(name);
+    CHECK(checked[name] >= 4);
+  }
   fs::remove_all(dir);
 }
 #endif
