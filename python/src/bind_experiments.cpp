@@ -1,6 +1,6 @@
 // The experiment functions: sweeps of Δ or of a noise magnitude, and the log–log fit
-// (tvsolve/experiments/study.hpp). The reproductions (table1, puma560, …) are still CLI code
-// (src/cli) on this branch; once they are library functions (issue 7) they are bound here too.
+// (tvsolve/experiments/study.hpp). The reproductions and the studies as a whole are in
+// bind_reproductions.cpp.
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "function_problem.hpp"

@@ -10,5 +10,6 @@ namespace py = pybind11;
 void bind_plugins(py::module_& m);      // registries, problems, steppers, disturbances
 void bind_run(py::module_& m);          // run, simulate, results, experiment files
 void bind_experiments(py::module_& m);  // sweeps and fits (the experiments layer)
+void bind_reproductions(py::module_& m);  // the reproductions and studies, with their claims
 
 }  // namespace tvsolve::python
