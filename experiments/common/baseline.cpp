@@ -1,6 +1,9 @@
 #include "tvsolve/experiments/baseline.hpp"
 
+#include "tvsolve/report/files.hpp"
+
 #include <limits>
+#include <sstream>
 
 namespace tvsolve::experiments {
 
@@ -31,6 +34,39 @@ void SolvedResidualMeter::on_sample(const Sample& sample, const Eigen::VectorXd&
   }
   started_ = true;
   previous_ = sample;
+}
+
+Claim baseline_claim(const std::string& key, const std::string& said) {
+  Claim c;
+  c.key = key;
+  c.paper = said;
+  c.source = kBaselineSource;
+  return c;
+}
+
+Verdict verdict_of_count(std::size_t holding, std::size_t of) {
+  return holding == of ? Verdict::Confirmed : holding > 0 ? Verdict::Partly : Verdict::NotConfirmed;
+}
+
+Claim baseline_time_claim(const std::string& measure, double baseline,
+                          const std::vector<std::pair<std::string, double>>& rules,
+                          double factor) {
+  Claim c = baseline_claim("ceres-time", "Time per sample: it costs several times a rule's update");
+  double slowest = 0.0, nri = std::numeric_limits<double>::quiet_NaN();
+  std::string slowest_rule;
+  for (const auto& [rule, seconds] : rules) {
+    if (seconds > slowest) slowest = seconds, slowest_rule = rule;
+    if (rule == "NRI") nri = seconds;
+  }
+  std::ostringstream ours;
+  ours << measure << " " << report::sci(baseline, 2) << " s: " << significant(baseline / nri, 2)
+       << " times NRI's, " << significant(baseline / slowest, 2) << " times the slowest rule's ("
+       << slowest_rule << ")";
+  c.ours = ours.str();
+  c.numbers = {{"over_nri", baseline / nri}, {"over_slowest", baseline / slowest}};
+  c.verdict = baseline > factor * slowest ? Verdict::Confirmed : Verdict::NotConfirmed;
+  c.why = "a machine-dependent claim; bench/bench_autodiff measures the step against a baseline";
+  return c;
 }
 
 double iterations_per_update(const Summary& summary) {

@@ -23,14 +23,6 @@ const char* const kRules[] = {"MNI", "ZNN", "NRI"};
 const char* const kNoisy[] = {"constant", "linear", "random"};
 const char* const kSaid = "docs/ceres.md says";
 
-Claim baseline_claim(const std::string& key, const std::string& said) {
-  Claim c;
-  c.key = key;
-  c.paper = said;
-  c.source = kBaselineSource;
-  return c;
-}
-
 struct Reader {
   const Puma560Results& r;
   double T() const { return r.options.duration; }
@@ -117,30 +109,14 @@ std::vector<Claim> assess_baseline(const Puma560Results& r) {
          << sci(kick) << " m a sample, the arm's links " << number_text(r.reach, 3) << " m)";
     c.ours = ours.str();
     c.numbers["smallest"] = smallest;
-    c.verdict = missed == std::size(kNoisy) ? Verdict::Confirmed
-                : missed > 0                ? Verdict::Partly
-                                            : Verdict::NotConfirmed;
+    c.verdict = verdict_of_count(missed, std::size(kNoisy));
     out.push_back(c);
   }
   {  // Loses: time per sample.
-    Claim c = baseline_claim("ceres-time",
-                             "Time per sample: it costs several times a rule's update");
-    double slowest = 0.0;
-    std::string slowest_rule;
-    for (const char* rule : kRules)
-      if (in.actpu(Level::Position, rule, "zero") > slowest)
-        slowest = in.actpu(Level::Position, rule, "zero"), slowest_rule = rule;
-    const double mine = in.actpu(Level::Position, ceres, "zero");
-    const double nri = in.actpu(Level::Position, "NRI", "zero");
-    std::ostringstream ours;
-    ours << "position level, zero noise, ACTPU " << sci(mine, 2) << " s: "
-         << significant(mine / nri, 2) << " times NRI's, " << significant(mine / slowest, 2)
-         << " times the slowest rule's (" << slowest_rule << ")";
-    c.ours = ours.str();
-    c.numbers = {{"over_nri", mine / nri}, {"over_slowest", mine / slowest}};
-    c.verdict = mine > kSlower * slowest ? Verdict::Confirmed : Verdict::NotConfirmed;
-    c.why = "a machine-dependent claim; bench/bench_autodiff measures the step against a baseline";
-    out.push_back(c);
+    std::vector<std::pair<std::string, double>> rules;
+    for (const char* rule : kRules) rules.emplace_back(rule, in.actpu(Level::Position, rule, "zero"));
+    out.push_back(baseline_time_claim("position level, zero noise, ACTPU",
+                                      in.actpu(Level::Position, ceres, "zero"), rules, kSlower));
   }
   {  // Loses: iterations per sample, most under noise.
     Claim c = baseline_claim("ceres-iterations",

@@ -57,18 +57,6 @@ struct Reader {
   }
 };
 
-Claim baseline_claim(const std::string& key, const std::string& said) {
-  Claim c;
-  c.key = key;
-  c.paper = said;
-  c.source = kBaselineSource;
-  return c;
-}
-
-Verdict of_count(std::size_t holding, std::size_t of) {
-  return holding == of ? Verdict::Confirmed : holding > 0 ? Verdict::Partly : Verdict::NotConfirmed;
-}
-
 }  // namespace
 
 std::vector<Claim> assess_baseline(const Table1Results& r) {
@@ -104,7 +92,7 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
       std::transform(key.begin(), key.end(), key.begin(), ::tolower);
       c.numbers[key + "_0"] = in.solved(0, rule);
     }
-    c.verdict = of_count(remainder, std::size(kRules));
+    c.verdict = verdict_of_count(remainder, std::size(kRules));
     if (!tied.empty())
       c.why = list_text(tied) + " solve" + (tied.size() == 1 ? "s" : "") +
               " it too: on a linear equation one NRI step x_k − P⁺(P x_k − q) is the exact "
@@ -170,7 +158,7 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
              ", ZNN " +
              in.per_step([&](std::size_t d) { return in.mssre(d, "ZNN", "zero", in.A); }) +
              " at " + in.steps_text();
-    c.verdict = of_count(wins, in.steps());
+    c.verdict = verdict_of_count(wins, in.steps());
     c.why = lost;
     out.push_back(c);
   }
@@ -195,26 +183,14 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
       c.numbers["over_mni_" + std::to_string(d)] = mine / mni;
     }
     c.ours = ours.str();
-    c.verdict = of_count(follows, in.steps());
+    c.verdict = verdict_of_count(follows, in.steps());
     out.push_back(c);
   }
   {  // Loses: time per sample.
-    Claim c = baseline_claim("ceres-time",
-                             "Time per sample: it costs several times a rule's update");
-    double slowest = 0.0;
-    std::string slowest_rule;
-    for (const char* rule : kRules)
-      if (r.median_actpu(rule) > slowest) slowest = r.median_actpu(rule), slowest_rule = rule;
-    const double mine = r.median_actpu(ceres), nri = r.median_actpu("NRI");
-    std::ostringstream ours;
-    ours << "median ACTPU over its cells " << sci(mine, 2) << " s: " << significant(mine / nri, 2)
-         << " times NRI's, " << significant(mine / slowest, 2) << " times the slowest rule's ("
-         << slowest_rule << ")";
-    c.ours = ours.str();
-    c.numbers = {{"over_nri", mine / nri}, {"over_slowest", mine / slowest}};
-    c.verdict = mine > kDistinctlyFaster * slowest ? Verdict::Confirmed : Verdict::NotConfirmed;
-    c.why = "a machine-dependent claim; bench/bench_autodiff measures the step against a baseline";
-    out.push_back(c);
+    std::vector<std::pair<std::string, double>> rules;
+    for (const char* rule : kRules) rules.emplace_back(rule, r.median_actpu(rule));
+    out.push_back(baseline_time_claim("median ACTPU over its cells", r.median_actpu(ceres), rules,
+                                      kDistinctlyFaster));
   }
   {  // Loses: iterations per sample.
     Claim c = baseline_claim("ceres-iterations",

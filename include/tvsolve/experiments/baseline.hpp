@@ -5,12 +5,14 @@
 // sample's equation, and how many solver iterations it took.
 #pragma once
 
+#include "tvsolve/experiments/claims.hpp"
 #include "tvsolve/experiments/method.hpp"
 
 #include "tvsolve/problem.hpp"
 #include "tvsolve/simulate.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tvsolve::experiments {
@@ -42,6 +44,18 @@ class SolvedResidualMeter final : public Observer {
   Sample previous_{0, 0.0, 0.0};
   std::vector<Sample> trace_;
 };
+
+// A claim of docs/ceres.md about the baseline (Claim::source kBaselineSource).
+Claim baseline_claim(const std::string& key, const std::string& said);
+// Confirmed when `holding` of `of` cases hold, partly when some do.
+Verdict verdict_of_count(std::size_t holding, std::size_t of);
+// "Time per sample: it costs several times a rule's update": the baseline's
+// `measure` (text, e.g. "median ACTPU over its cells") against the same
+// measure of each rule, by label (NRI among them), confirmed above
+// `factor` × the slowest rule's. Machine-dependent: the golden tests pin its
+// numbers' sense, not its verdict.
+Claim baseline_time_claim(const std::string& measure, double baseline,
+                          const std::vector<std::pair<std::string, double>>& rules, double factor);
 
 // Solver iterations per update (Summary::solver_iterations over the updates):
 // Ceres' iterations for the baseline; 0 for a rule with a direct backend, whose
