@@ -282,7 +282,8 @@ TEST_CASE("each reproduction's run files give the reproduction's number for thei
       std::vector<std::map<std::string, std::string>> cells;
       for (const auto& row : read_csv(root / "docs" / "results" / csv)) {
         bool match = true;
-        for (const auto& [key, value] : keys) match = match && row.count(key) && row.at(key) == value;
+        for (const auto& [key, value] : keys)
+          match = match && row.count(key) && row.at(key) == value;
         if (match) cells.push_back(row);
       }
       REQUIRE(cells.size() == 1);

@@ -111,8 +111,9 @@ def serial_butterfly():
 
 
 def stewart():
-    experiments = (("bias", "constant:1", (0.001,)), ("linear", "linear:1,200", (0.01, 0.001, 0.0001)),
-                   ("random", "uniform:500,0.3", (0.01, 0.001, 0.0001)))
+    gaps = (0.01, 0.001, 0.0001)
+    experiments = (("bias", "constant:1", (0.001,)), ("linear", "linear:1,200", gaps),
+                   ("random", "uniform:500,0.3", gaps))
     for key, spec, gaps in experiments:
         for gap in gaps:
             for injection in ("scaled", "raw"):

@@ -114,7 +114,8 @@ std::vector<Claim> assess_baseline(const Puma560Results& r) {
   }
   {  // Loses: time per sample.
     std::vector<std::pair<std::string, double>> rules;
-    for (const char* rule : kRules) rules.emplace_back(rule, in.actpu(Level::Position, rule, "zero"));
+    for (const char* rule : kRules)
+      rules.emplace_back(rule, in.actpu(Level::Position, rule, "zero"));
     out.push_back(baseline_time_claim("position level, zero noise, ACTPU",
                                       in.actpu(Level::Position, ceres, "zero"), rules, kSlower));
   }

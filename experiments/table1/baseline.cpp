@@ -176,8 +176,8 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
       const double offset = in.dt(d) * level * root;
       const double mni = in.mssre(d, "MNI", "constant", in.B);
       follows += agrees(mine, offset, kOffset) && mine > kMuchSmaller * mni;
-      ours << (d ? ";" : "") << " Δ = " << in.dt(d) << ": Ceres " << sci(mine) << " against Δ·ω·√m = "
-           << sci(offset) << " (NRI " << sci(in.mssre(d, "NRI", "constant", in.B)) << "), MNI "
+      ours << (d ? ";" : "") << " Δ = " << in.dt(d) << ": Ceres " << sci(mine)
+           << " against Δ·ω·√m = " << sci(offset) << " (NRI " << sci(in.mssre(d, "NRI", "constant", in.B)) << "), MNI "
            << sci(mni) << ", " << significant(mine / mni, 2) << " times smaller";
       c.numbers["ceres_" + std::to_string(d)] = mine;
       c.numbers["over_mni_" + std::to_string(d)] = mine / mni;
@@ -233,7 +233,8 @@ std::string baseline_section(const Table1Results& r, const std::vector<Claim>& c
      << window_text(in.B) << " and " << window_text(in.A) << "; ACTPU the median over the "
      << o.noises.size() << " noises; iterations: the solver's per update (a rule's update is one "
         "step, 0 iterations of an iterative solver), the range over the noises.\n\n"
-     << "| Δ (s) | algorithm | own equation | MSSRE ω = 0, " << window_text(in.B) << " | MSSRE ω = 0, "
+     << "| Δ (s) | algorithm | own equation | MSSRE ω = 0, " << window_text(in.B)
+     << " | MSSRE ω = 0, "
      << window_text(in.A) << " | MSSRE constant ω, " << window_text(in.B)
      << " | ACTPU (s) | iterations per update |\n"
      << "|---|---|---|---|---|---|---|---|\n";
