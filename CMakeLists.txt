@@ -31,7 +31,6 @@ tvsolve_feature(ceres "${TVSOLVE_WITH_CERES}")
 if(TVSOLVE_WITH_CERES)
   tvsolve_package_dependency(PUBLIC "Ceres 2.1 CONFIG")  # tvsolve::ceres links it publicly
 endif()
-tvsolve_feature(ceres "${TVSOLVE_WITH_CERES}")
 if(TVSOLVE_WITH_NLOPT)
   find_package(NLopt 2.7 CONFIG QUIET)  # libnlopt-dev's NLopt::nlopt; nlopt.hpp wraps its C API
   if(NOT NLopt_FOUND OR NOT EXISTS "${NLOPT_INCLUDE_DIRS}/nlopt.hpp")
@@ -43,7 +42,6 @@ tvsolve_feature(nlopt "${TVSOLVE_WITH_NLOPT}")
 if(TVSOLVE_WITH_NLOPT)
   tvsolve_package_dependency(PRIVATE "NLopt 2.7 CONFIG")  # a static tvsolve::experiments links it
 endif()
-tvsolve_feature(nlopt "${TVSOLVE_WITH_NLOPT}")
 
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)
