@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 namespace {
 
 using namespace tvsolve::experiments;
@@ -65,7 +67,8 @@ TEST_CASE("a study reports each sweep of its ladder", "[experiments][progress]")
 }
 
 TEST_CASE("reproduce draws no progress bar into a pipe", "[cli][progress]") {
-  const auto dir = std::filesystem::temp_directory_path() / "tvsolve_progress_pipe";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("tvsolve_progress_pipe_" + std::to_string(getpid()));
   const auto out =
       tvsolve_test::run_cli("reproduce table1 --no-plots --out " + dir.string());
   CHECK(out.code == 0);

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -26,9 +28,11 @@ std::string read(const fs::path& path) {
   return text.str();
 }
 
-// A fresh, empty folder under the temporary directory.
+// A fresh, empty folder under the temporary directory, of this process alone
+// (other checkouts' suites may run at the same time on the same machine).
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("tvsolve_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("tvsolve_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
