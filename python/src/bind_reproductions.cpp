@@ -3,7 +3,7 @@
 // assesses, and returns its data — runs with their summaries and traces as
 // numpy arrays, the claims with their verdicts decided in C++, and the report
 // `tvsolve reproduce` / `tvsolve study` would write (Markdown, CSV), without
-// writing it.
+// writing it. Each takes `progress`, a callable(done, total) told after each run.
 #include "bindings.hpp"
 #include "convert.hpp"
 
@@ -17,6 +17,8 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+
+#include <memory>
 
 namespace tvsolve::python {
 namespace {
@@ -80,20 +82,40 @@ py::dict tracking_run(const TrackingRun& run, double t_begin, double t_end) {
                   py::arg("trace") = trace_of(run.trace));
 }
 
-// Compute (without the GIL) and assess; `compute` returns the results.
+// Computes without the GIL. `progress` (a Python callable(done, total), or None) is called
+// after each run, with the GIL held; an exception it raises is raised once the computation is
+// over (a compute step does not stop midway), and it is not called again.
 template <class Results, class Compute>
-Results computed(Compute compute) {
-  py::gil_scoped_release release;
-  return compute();
+Results computed(const py::object& progress, Compute compute) {
+  std::unique_ptr<py::error_already_set> error;
+  Progress report;
+  if (!progress.is_none())
+    report = [&](long done, long total) {
+      py::gil_scoped_acquire gil;
+      if (error) return;
+      try {
+        progress(done, total);
+      } catch (py::error_already_set& e) {
+        error = std::make_unique<py::error_already_set>(std::move(e));
+      }
+    };
+  Results results = [&] {
+    py::gil_scoped_release release;
+    return compute(report);
+  }();
+  if (error) throw std::move(*error);
+  return results;
 }
 
 py::dict table1(double gain, const std::string& backend, std::uint64_t seed,
-                const py::object& methods) {
+                const py::object& methods, const py::object& progress) {
   Table1Options o;
   o.gain = gain;
   set_common(o, backend, seed);
   set_methods(methods, o.methods);
-  const auto r = computed<Table1Results>([&] { return compute_table1(builtin_plugins(), o); });
+  const auto r = computed<Table1Results>(progress, [&](const Progress& p) {
+    return compute_table1(builtin_plugins(), o, p);
+  });
   const std::vector<Claim> claims = assess_table1(r);
   py::list cells;
   for (std::size_t d = 0; d < o.dts.size(); ++d)
@@ -115,11 +137,14 @@ py::dict table1(double gain, const std::string& backend, std::uint64_t seed,
                   py::arg("report") = report_of(render_table1(r, claims)));
 }
 
-py::dict puma560(const std::string& backend, std::uint64_t seed, const py::object& methods) {
+py::dict puma560(const std::string& backend, std::uint64_t seed, const py::object& methods,
+                  const py::object& progress) {
   Puma560Options o;
   set_common(o, backend, seed);
   set_methods(methods, o.methods);
-  const auto r = computed<Puma560Results>([&] { return compute_puma560(builtin_plugins(), o); });
+  const auto r = computed<Puma560Results>(progress, [&](const Progress& p) {
+    return compute_puma560(builtin_plugins(), o, p);
+  });
   const std::vector<Claim> claims = assess_puma560(r);
   py::list runs;
   for (int f = 0; f < 2; ++f)
@@ -151,12 +176,14 @@ py::dict puma560(const std::string& backend, std::uint64_t seed, const py::objec
                   py::arg("report") = report_of(render_puma560(r, claims)));
 }
 
-py::dict panda_clover(const std::string& backend, std::uint64_t seed, const py::object& methods) {
+py::dict panda_clover(const std::string& backend, std::uint64_t seed, const py::object& methods,
+                  const py::object& progress) {
   PandaCloverOptions o;
   set_common(o, backend, seed);
   set_methods(methods, o.methods);
-  const auto r =
-      computed<PandaCloverResults>([&] { return compute_panda_clover(builtin_plugins(), o); });
+  const auto r = computed<PandaCloverResults>(progress, [&](const Progress& p) {
+    return compute_panda_clover(builtin_plugins(), o, p);
+  });
   const std::vector<Claim> claims = assess_panda_clover(r);
   const Level levels[] = {Level::Position, Level::Velocity};
   py::list runs;
@@ -176,12 +203,13 @@ py::dict panda_clover(const std::string& backend, std::uint64_t seed, const py::
 }
 
 py::dict serial_butterfly(const std::string& backend, std::uint64_t seed,
-                          const py::object& methods) {
+                          const py::object& methods, const py::object& progress) {
   SerialButterflyOptions o;
   set_common(o, backend, seed);
   set_methods(methods, o.methods);
-  const auto r = computed<SerialButterflyResults>(
-      [&] { return compute_serial_butterfly(builtin_plugins(), o); });
+  const auto r = computed<SerialButterflyResults>(progress, [&](const Progress& p) {
+    return compute_serial_butterfly(builtin_plugins(), o, p);
+  });
   const std::vector<Claim> claims = assess_serial_butterfly(r);
   py::list runs;
   for (std::size_t c = 0; c < r.runs.size(); ++c)
@@ -198,11 +226,14 @@ py::dict serial_butterfly(const std::string& backend, std::uint64_t seed,
                   py::arg("report") = report_of(render_serial_butterfly(r, claims)));
 }
 
-py::dict stewart(const std::string& backend, std::uint64_t seed, const py::object& methods) {
+py::dict stewart(const std::string& backend, std::uint64_t seed, const py::object& methods,
+                  const py::object& progress) {
   StewartOptions o;
   set_common(o, backend, seed);
   set_methods(methods, o.methods);
-  const auto r = computed<StewartResults>([&] { return compute_stewart(builtin_plugins(), o); });
+  const auto r = computed<StewartResults>(progress, [&](const Progress& p) {
+    return compute_stewart(builtin_plugins(), o, p);
+  });
   const std::vector<Claim> claims = assess_stewart(r);
   py::list runs;
   for (std::size_t e = 0; e < o.experiments.size(); ++e)
@@ -272,28 +303,28 @@ py::dict study_dict(const StudyResults& r) {
 void bind_reproductions(py::module_& m) {
   const char* methods_doc =
       "; methods: [(label, stepper), ...] (None: the reproduction's, the paper's rules and, "
-      "where it is built in, the ceres baseline)";
+      "where it is built in, the ceres baseline); progress: called (done, total) after each run";
   m.def("reproduce_table1", &table1, py::arg("gain") = 0.25, py::arg("backend") = "cod",
-        py::arg("seed") = 1, py::arg("methods") = py::none(),
+        py::arg("seed") = 1, py::arg("methods") = py::none(), py::arg("progress") = py::none(),
         (std::string("seed 000 Table I (`tvsolve reproduce table1`): {'cells', 'claims', "
                      "'report'}") +
          methods_doc)
             .c_str());
   m.def("reproduce_puma560", &puma560, py::arg("backend") = "cod", py::arg("seed") = 1,
-        py::arg("methods") = py::none(),
+        py::arg("methods") = py::none(), py::arg("progress") = py::none(),
         (std::string("seed 000 Section V-A, PUMA 560 (`tvsolve reproduce puma560`): {'runs', "
                      "'sweep', 'omega_star', 'claims', 'report'}") +
          methods_doc)
             .c_str());
   m.def("reproduce_panda_clover", &panda_clover, py::arg("backend") = "cod", py::arg("seed") = 1,
-        py::arg("methods") = py::none(),
+        py::arg("methods") = py::none(), py::arg("progress") = py::none(),
         "seed 000 Fig. 11 (`tvsolve reproduce panda-clover`): {'runs', 'ramp', 'claims', "
         "'report'}");
   m.def("reproduce_serial_butterfly", &serial_butterfly, py::arg("backend") = "cod",
-        py::arg("seed") = 1, py::arg("methods") = py::none(),
+        py::arg("seed") = 1, py::arg("methods") = py::none(), py::arg("progress") = py::none(),
         "seed 001 Figs. 1-2 (`tvsolve reproduce serial-butterfly`): {'runs', 'claims', 'report'}");
   m.def("reproduce_stewart", &stewart, py::arg("backend") = "cod", py::arg("seed") = 1,
-        py::arg("methods") = py::none(),
+        py::arg("methods") = py::none(), py::arg("progress") = py::none(),
         "seed 001 Figs. 3-5 (`tvsolve reproduce stewart`): {'runs', 'claims', 'report'}");
 
   m.def(
@@ -302,22 +333,23 @@ void bind_reproductions(py::module_& m) {
          const std::vector<std::string>& steppers, const py::object& gains,
          const std::string& backend, double t0, double tf, const py::object& window,
          const py::object& noise, std::uint64_t seed, const std::string& injection, double dt_max,
-         double ratio, int count) {
+         double ratio, int count, const py::object& progress) {
         OrderStudyOptions o;
         set_study(o, problem, settings, steppers, gains, backend, t0, tf, window, noise, seed,
                   injection);
         o.dt_max = dt_max;
         o.ratio = ratio;
         o.count = count;
-        return study_dict(
-            computed<StudyResults>([&] { return compute_order_study(builtin_plugins(), o); }));
+        return study_dict(computed<StudyResults>(progress, [&](const Progress& p) {
+          return compute_order_study(builtin_plugins(), o, p);
+        }));
       },
       py::arg("problem") = "rotation2x2", py::arg("settings") = py::none(),
       py::arg("steppers") = std::vector<std::string>{}, py::arg("gains") = py::none(),
       py::arg("backend") = "cod", py::arg("t0") = 0.0, py::arg("tf") = 10.0,
       py::arg("window") = py::none(), py::arg("noise") = py::none(), py::arg("seed") = 1,
       py::arg("injection") = "scaled", py::arg("dt_max") = 0.04, py::arg("ratio") = 0.5,
-      py::arg("count") = 6,
+      py::arg("count") = 6, py::arg("progress") = py::none(),
       "`tvsolve study order`: MSSRE against a ladder of dt and each stepper's fitted order: "
       "{'series', 'slopes', 'window', 'report'}");
   m.def(
@@ -327,7 +359,7 @@ void bind_reproductions(py::module_& m) {
          const std::string& backend, double t0, double tf, const py::object& window,
          const py::object& noise, std::uint64_t seed, const std::string& injection, double dt,
          const std::string& noise_template, double magnitude_min, double ratio, int count,
-         int seeds) {
+         int seeds, const py::object& progress) {
         NoiseStudyOptions o;
         set_study(o, problem, settings, steppers, gains, backend, t0, tf, window, noise, seed,
                   injection);
@@ -337,8 +369,9 @@ void bind_reproductions(py::module_& m) {
         o.ratio = ratio;
         o.count = count;
         o.seeds = seeds;
-        return study_dict(
-            computed<StudyResults>([&] { return compute_noise_study(builtin_plugins(), o); }));
+        return study_dict(computed<StudyResults>(progress, [&](const Progress& p) {
+          return compute_noise_study(builtin_plugins(), o, p);
+        }));
       },
       py::arg("problem") = "rotation2x2", py::arg("settings") = py::none(),
       py::arg("steppers") = std::vector<std::string>{}, py::arg("gains") = py::none(),
@@ -347,6 +380,7 @@ void bind_reproductions(py::module_& m) {
       py::arg("injection") = "scaled", py::arg("dt") = 0.01,
       py::arg("noise_template") = "constant:{}", py::arg("magnitude_min") = 2.0,
       py::arg("ratio") = 10.0, py::arg("count") = 5, py::arg("seeds") = 1,
+      py::arg("progress") = py::none(),
       "`tvsolve study noise`: MSSRE against a ladder of noise magnitudes and each stepper's "
       "fitted slope: {'series', 'slopes', 'window', 'report'}");
 }

@@ -180,3 +180,20 @@ def test_the_noise_study_matches_the_committed_study():
     for s in r["series"]:
         committed = np.array([float(row[s["stepper"]]) for row in rows])
         np.testing.assert_allclose(s["mssre"], committed, rtol=1e-8)
+
+
+def test_a_reproduction_tells_its_progress_and_raises_what_the_callback_raised():
+    calls = []
+    tvsolve.reproduce_serial_butterfly(progress=lambda done, total: calls.append((done, total)))
+    total = calls[0][1]
+    assert calls == [(i, total) for i in range(1, total + 1)]
+    study = []
+    tvsolve.order_study(steppers=["nri", "mni"], tf=2.0, count=5,
+                        progress=lambda done, total: study.append((done, total)))
+    assert study == [(5, 10), (10, 10)]  # one call per stepper's sweep of the ladder
+
+    def stop(done, total):
+        raise KeyError("stop here")
+
+    with pytest.raises(KeyError, match="stop here"):
+        tvsolve.reproduce_panda_clover(progress=stop)
