@@ -82,8 +82,9 @@ namespace {
 // Every point the search asks for, evaluated once; the best so far.
 class Search {
  public:
-  Search(const tune_detail::Region& region, tune_detail::Scorer& scorer)
-      : region_(region), scorer_(scorer) {}
+  Search(const tune_detail::Region& region, tune_detail::Scorer& scorer,
+         const experiments::Progress& progress, long max_calls)
+      : region_(region), scorer_(scorer), progress_(progress), max_calls_(max_calls) {}
 
   // The evaluation of x, or of its projection when x lies outside the region:
   // no run is made outside it. `terms`: the terms whose maximum is its objective.
@@ -101,6 +102,7 @@ class Search {
       interrupted = interrupted || e.status == RunStatus::Interrupted;
     }
     if (terms) *terms = &known->second.terms;
+    if (progress_) progress_(calls, std::max<long>(calls, max_calls_));
     return history[known->second.index];
   }
 
@@ -121,6 +123,8 @@ class Search {
   };
   const tune_detail::Region& region_;
   tune_detail::Scorer& scorer_;
+  const experiments::Progress& progress_;
+  long max_calls_;
   std::map<std::vector<double>, Entry> index_;
 };
 
@@ -336,7 +340,7 @@ TuneResult tune(const Plugins& plugins, const TuneOptions& options) {
   tune_detail::Scorer scorer(plugins, options, region.names, start);
   result.objective_text = scorer.describe();
 
-  Search search(region, scorer);
+  Search search(region, scorer, options.progress, options.max_evaluations + 1L);
   search.at(start);  // first, whatever the method: the baseline of the improvement
   result.algorithm = to_string(algorithm);
   if (search.interrupted) {

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -314,3 +316,21 @@ TEST_CASE("tune: a functor that returns NaN fails every run with its status", "[
   for (const auto& e : r.history) CHECK(e.objective == Approx(tvsolve::kFailedRunScore * 1.48));
 }
 #endif
+
+TEST_CASE("tune reports each call of the objective against its bound", "[tune][progress]") {
+  const tvsolve::Plugins plugins = plugins_with_constant_problem();
+  tvsolve::TuneOptions o = deadbeat_case("nsn");
+  o.max_evaluations = 30;
+  std::vector<std::pair<long, long>> seen;
+  o.progress = [&seen](long done, long total) { seen.emplace_back(done, total); };
+  const tvsolve::TuneResult r = tvsolve::tune(plugins, o);
+  // One call for the start and one per optimizer call, counted up by one, within the bound.
+  REQUIRE(static_cast<int>(seen.size()) == r.optimizer_calls + 1);
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    CHECK(seen[i].first == static_cast<long>(i + 1));
+    CHECK(seen[i].second == o.max_evaluations + 1);
+  }
+  // The callback changes nothing in the search.
+  o.progress = nullptr;
+  CHECK(tvsolve::tune(plugins, o).gains == r.gains);
+}

@@ -13,7 +13,8 @@ namespace tvsolve::cli {
 
 class ExperimentProgress {
  public:
-  explicit ExperimentProgress(std::string label) : bar_(std::move(label), 0, "runs") {}
+  explicit ExperimentProgress(std::string label, std::string unit = "runs")
+      : bar_(std::move(label), 0, std::move(unit)) {}
   // The callback to hand the compute step; valid while this object lives.
   experiments::Progress callback() {
     return [this](long done, long total) {

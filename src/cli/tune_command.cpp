@@ -1,6 +1,7 @@
 // `tvsolve tune`: the gains that minimize an objective of a run (docs/tuning.md),
 // with the flags of `run` for the run itself.
 #include "commands.hpp"
+#include "experiment_progress.hpp"
 #include "run_flags.hpp"
 
 #include "tvsolve/builtin.hpp"
@@ -137,7 +138,10 @@ void tune(TuneArgs& a, int& exit_code) {
   if (!a.plot.empty() && !gnuplot_available())
     throw std::invalid_argument("--plot needs gnuplot (Debian: gnuplot-nox), which cannot be run");
 
+  ExperimentProgress progress("tune", "evaluations");
+  o.progress = progress.callback();
   const TuneResult result = tvsolve::tune(plugins, o);  // bad input throws before any run
+  progress.finish();
   print(result, std::cout);
   if (!a.json.empty()) {
     write_file_atomically(a.json, tune_json(result));

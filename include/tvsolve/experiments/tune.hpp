@@ -13,6 +13,7 @@
 #pragma once
 
 #include "tvsolve/plugins.hpp"
+#include "tvsolve/experiments/progress.hpp"
 #include "tvsolve/run_spec.hpp"
 
 #include <cstdint>
@@ -69,6 +70,9 @@ struct TuneOptions {
   TuneAlgorithm algorithm = TuneAlgorithm::Auto;
   int max_evaluations = 200;  // calls of the objective by the optimizer
   double xtol_rel = 1e-6;     // stop when a step changes every gain by less than this, relatively
+  // After each call of the objective: the calls made and their bound
+  // (max_evaluations + 1, the start included; the search may stop sooner).
+  experiments::Progress progress;
 };
 
 // One point the tuner evaluated: all its scenarios were run.
