@@ -10,6 +10,7 @@ catch_discover_tests(tvsolve_core_tests TEST_PREFIX "core: ")
 # Everything else: one executable; each test_*.cpp adds its cases. Tests that need an optional
 # oracle (KDL) add their own sources below.
 file(GLOB TVSOLVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(FILTER TVSOLVE_TEST_SOURCES EXCLUDE REGEX "/test_allocations[^/]*$")
 add_executable(tvsolve_tests main.cpp ${TVSOLVE_TEST_SOURCES})
 target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvsolve_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
@@ -21,3 +22,9 @@ target_compile_definitions(tvsolve_tests PRIVATE
   TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>")
 add_dependencies(tvsolve_tests tvsolve_cli)
 catch_discover_tests(tvsolve_tests)
+
+# Heap allocations are counted by replacing malloc and operator new, in an executable of its own
+# so that the other tests run on the ordinary allocator.
+add_executable(tvsolve_allocation_tests main.cpp test_allocations.cpp test_allocations_counter.cpp)
+target_link_libraries(tvsolve_allocation_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
+catch_discover_tests(tvsolve_allocation_tests TEST_PREFIX "alloc: ")

@@ -17,9 +17,14 @@
 namespace tvsolve {
 namespace {
 
+// Room for the message, so that writing it allocates nothing.
+constexpr std::size_t kMessageCapacity = 160;
+
 class DampedPseudoInverse final : public detail::DenseBackend {
  public:
-  explicit DampedPseudoInverse(const PseudoInverseOptions& options) : DenseBackend(options) {}
+  explicit DampedPseudoInverse(const PseudoInverseOptions& options) : DenseBackend(options) {
+    message_.reserve(kMessageCapacity);
+  }
 
   std::string name() const override { return "dls"; }
   bool exact() const override { return false; }
@@ -29,7 +34,7 @@ class DampedPseudoInverse final : public detail::DenseBackend {
     normal_equations_.form(J);
     rank_ = rank_of_normal_matrix(J);
     if (!normal_equations_.factor(options_.damping * options_.damping)) {
-      char text[160];
+      char text[kMessageCapacity];
       std::snprintf(text, sizeof text,
                     "dls: the damped normal matrix is not positive definite (J is rank-deficient "
                     "and lambda = %g is too small), dx = 0",
@@ -49,17 +54,23 @@ class DampedPseudoInverse final : public detail::DenseBackend {
   // J its first "zero" pivot reached 1e6 times that floor).
   //
   // The eigenvalues cost about as much as a cod, so a Cholesky of G and its
-  // condition estimate go first: when the estimate of cond(J) is 100 times
-  // below 1 / √threshold, J has full rank beyond doubt and no eigenvalue is
-  // needed.
+  // condition check go first (the bound, then the estimate, as cholesky's):
+  // when cond(J) is 100 times below 1 / √threshold, J has full rank beyond
+  // doubt and no eigenvalue is needed.
   int rank_of_normal_matrix(const Eigen::MatrixXd& J) {
     const double tau = relative_rank_threshold();
     const double rounding_floor =
         static_cast<double>(J.rows() + J.cols()) * std::numeric_limits<double>::epsilon();
     const double squared_threshold = std::max(tau * tau, rounding_floor);
     const auto size = static_cast<int>(normal_equations_.normal().rows());
-    if (normal_equations_.factor(0.0) &&
-        100.0 * normal_equations_.condition_estimate() < 1.0 / std::sqrt(squared_threshold))
+    if (eigensolver_size_ != size) {
+      // Sized now, so that its first use in the middle of a run allocates nothing.
+      eigensolver_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(size);
+      eigensolver_size_ = size;
+    }
+    const double full_rank_below = 1.0 / (100.0 * std::sqrt(squared_threshold));
+    if (normal_equations_.factor(0.0) && (normal_equations_.condition_bound() < full_rank_below ||
+                                          normal_equations_.condition_estimate() < full_rank_below))
       return size;
 
     eigensolver_.compute(normal_equations_.normal(), Eigen::EigenvaluesOnly);
@@ -76,6 +87,7 @@ class DampedPseudoInverse final : public detail::DenseBackend {
 
   detail::NormalEquations normal_equations_;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigensolver_;
+  int eigensolver_size_ = -1;
 };
 
 }  // namespace

@@ -2,9 +2,14 @@
 // no shift), checked, with cod behind it. The normal matrix squares the
 // condition number, so its answer loses about cond(J)² · eps: this backend
 // answers only when J is safely conditioned and hands the step to cod otherwise.
+//
+// The check is in two stages (docs/backends.md). An upper bound on cond(J)
+// read off the factor costs O(k²) and no solve; when it is below the limit,
+// J is well conditioned for certain. Only when it is not does Hager's
+// estimate (a dozen solves with the factor) decide.
 #include "tvsolve/backends/dense.hpp"
 
-#include "dense_backend.hpp"
+#include "cod.hpp"
 #include "normal_equations.hpp"
 
 #include <algorithm>
@@ -13,51 +18,61 @@
 namespace tvsolve {
 namespace {
 
+// Room for the longest message, so that writing it allocates nothing.
+constexpr std::size_t kMessageCapacity = 160;
+
 class NormalCholeskyPseudoInverse final : public detail::DenseBackend {
  public:
   explicit NormalCholeskyPseudoInverse(const PseudoInverseOptions& options)
-      : DenseBackend(options), fallback_(make_cod_pseudo_inverse(options)) {}
+      : DenseBackend(options), fallback_(options) {
+    message_.reserve(kMessageCapacity);
+  }
 
   std::string name() const override { return "cholesky"; }
 
  private:
   FactorStatus factorize_finite(const Eigen::MatrixXd& J) override {
+    fallback_.reserve(J.rows(), J.cols());  // a first fallback mid-run then allocates nothing
     normal_equations_.form(J);
+    char text[kMessageCapacity];
     if (normal_equations_.factor(0.0)) {
-      const double estimate = normal_equations_.condition_estimate();
       // Above 1 / rank threshold J would not have full numerical rank.
       const double limit = std::min(options_.max_condition, 1.0 / relative_rank_threshold());
-      if (estimate <= limit) {
-        use_fallback_ = false;
-        rank_ = static_cast<int>(normal_equations_.normal().rows());
-        return FactorStatus::Ok;
-      }
-      char text[160];
+      if (normal_equations_.condition_bound() <= limit) return fast_path();
+      const double estimate = normal_equations_.condition_estimate();
+      if (estimate <= limit) return fast_path();
       std::snprintf(text, sizeof text,
                     "cholesky: J is ill-conditioned (estimated cond %.1e > %g), used cod",
                     estimate, limit);
-      message_ = text;
     } else {
-      message_ = std::string("cholesky: the normal matrix ") +
-                 (normal_equations_.wide() ? "J J^T" : "J^T J") +
-                 " is not positive definite (J is rank-deficient or nearly so), used cod";
+      std::snprintf(text, sizeof text,
+                    "cholesky: the normal matrix %s is not positive definite (J is "
+                    "rank-deficient or nearly so), used cod",
+                    normal_equations_.wide() ? "J J^T" : "J^T J");
     }
+    message_ = text;
     use_fallback_ = true;
-    fallback_->factorize(J);
-    rank_ = fallback_->rank();
+    fallback_.factorize(J);
+    rank_ = fallback_.rank();
+    return FactorStatus::Ok;
+  }
+
+  FactorStatus fast_path() {
+    use_fallback_ = false;
+    rank_ = static_cast<int>(normal_equations_.normal().rows());
     return FactorStatus::Ok;
   }
 
   void solve_factorized(const Eigen::Ref<const Eigen::VectorXd>& r,
                         Eigen::Ref<Eigen::VectorXd> dx) override {
     if (use_fallback_)
-      fallback_->solve(r, dx);
+      fallback_.solve(r, dx);
     else
       normal_equations_.solve(r, dx);
   }
 
   detail::NormalEquations normal_equations_;
-  std::unique_ptr<PseudoInverse> fallback_;
+  detail::CodPseudoInverse fallback_;
   bool use_fallback_ = false;
 };
 

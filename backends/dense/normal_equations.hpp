@@ -3,101 +3,59 @@
 //   m ≤ n:  dx = Jᵀ y,  (J Jᵀ + s I) y = r
 //   m > n:  dx = (Jᵀ J + s I)⁻¹ Jᵀ r
 // (the same dx for s > 0; for s = 0 both are J⁺ r when J has full rank).
-// All buffers are members: once sized, nothing here allocates.
+// All buffers are members and every product works on pieces small enough
+// for Eigen's stack buffers: once sized, nothing here allocates, at any size.
 #pragma once
 
 #include <Eigen/Dense>
-
-#include <algorithm>
-#include <cmath>
 
 namespace tvsolve::detail {
 
 class NormalEquations {
  public:
-  // Forms G and keeps a copy of J, which solve needs after the caller's J has
-  // changed. A full product, not a symmetric rank update: Eigen's rankUpdate
-  // measured 2–4× slower at 10 × 11 and 200 × 220.
-  void form(const Eigen::MatrixXd& J) {
-    wide_ = J.rows() <= J.cols();
-    jacobian_ = J;
-    if (wide_)
-      normal_.noalias() = J * J.transpose();
-    else
-      normal_.noalias() = J.transpose() * J;
-  }
+  // Forms the lower triangle of G and keeps a copy of J, which solve needs
+  // after the caller's J has changed.
+  void form(const Eigen::MatrixXd& J);
 
-  // G plus the shifts factored so far.
-  const Eigen::MatrixXd& normal() const { return normal_; }
+  // G (its lower triangle; the strict upper one is not kept).
+  const Eigen::MatrixXd& normal() const { return gram_; }
   bool wide() const { return wide_; }
 
-  // Adds shift·I to the matrix and factors it; false when that is not
-  // positive definite.
-  bool factor(double shift) {
-    normal_.diagonal().array() += shift;
-    llt_.compute(normal_);
-    return llt_.info() == Eigen::Success;
-  }
+  // Factors G + shift·I; false when that is not positive definite.
+  bool factor(double shift);
+
+  // After factor(0): an upper bound on cond₂(J), from the factor L alone.
+  // With M(L) the comparison matrix (|Lᵢᵢ| on the diagonal, −|Lᵢⱼ| off it),
+  // ‖L⁻¹‖ ≤ ‖M(L)⁻¹‖ in the 1- and ∞-norms (Higham, Accuracy and Stability,
+  // §8.3), each one triangular solve with M(L) on a vector of ones; then
+  // cond₂(J) = √λmax(G) ‖L⁻¹‖₂ ≤ √‖G‖₁ · √(‖M(L)⁻¹‖₁ ‖M(L)⁻¹‖∞). O(k²), no
+  // solve with L itself. It can exceed cond₂(J) by a factor exponential in k,
+  // but on the Jacobians here it stays within a small factor of it (within 3×
+  // on the paper's 10 × 11 system over t ∈ [0, 10), docs/backends.md).
+  double condition_bound();
 
   // After factor(0): an estimate of cond₂(J). For the symmetric G,
   // cond₂(J) = √cond₂(G) ≤ √cond₁(G), with ‖G⁻¹‖₁ estimated from a few solves
   // by the factor; the estimate is rarely low by more than a small factor.
   // The free alternative, max|Lᵢᵢ| / min|Lᵢᵢ| (a lower bound on cond(J)), is
   // not used: on exactly rank-deficient J it came out as low as 5e4.
-  double condition_estimate() {
-    const double norm1 = normal_.cwiseAbs().colwise().sum().maxCoeff();
-    return std::sqrt(norm1 * inverse_norm1_estimate());
-  }
+  double condition_estimate();
 
-  void solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> dx) {
-    if (wide_) {
-      y_ = r;
-      llt_.solveInPlace(y_);
-      dx.noalias() = jacobian_.transpose() * y_;
-    } else {
-      dx.noalias() = jacobian_.transpose() * r;
-      llt_.solveInPlace(dx);
-    }
-  }
+  void solve(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::Ref<Eigen::VectorXd> dx);
 
  private:
-  // Hager's ascent over the unit vectors with Higham's alternating-sign
-  // safeguard: the algorithm of LAPACK's dlacn2 and of Eigen's rcond(), which
-  // allocates. G⁻ᵀ = G⁻¹.
-  double inverse_norm1_estimate() {
-    const Eigen::Index size = llt_.rows();
-    probe_.setConstant(size, 1.0 / static_cast<double>(size));
-    llt_.solveInPlace(probe_);
-    double estimate = probe_.lpNorm<1>();
-    if (size == 1) return estimate;
-
-    Eigen::Index previous = -1;
-    for (int iteration = 0; iteration < 4; ++iteration) {
-      signs_ = (probe_.array() >= 0.0).select(Eigen::VectorXd::Ones(size), -1.0);
-      llt_.solveInPlace(signs_);
-      Eigen::Index next = 0;
-      signs_.cwiseAbs().maxCoeff(&next);
-      if (next == previous) break;
-      probe_.setUnit(size, next);
-      llt_.solveInPlace(probe_);
-      const double candidate = probe_.lpNorm<1>();
-      if (candidate <= estimate) break;
-      estimate = candidate;
-      previous = next;
-    }
-    for (Eigen::Index i = 0; i < size; ++i)
-      probe_(i) = (i % 2 ? -1.0 : 1.0) *
-                  (1.0 + static_cast<double>(i) / static_cast<double>(size - 1));
-    llt_.solveInPlace(probe_);
-    return std::max(estimate, 2.0 * probe_.lpNorm<1>() / (3.0 * static_cast<double>(size)));
-  }
+  // v ← (L Lᵀ)⁻¹ v with the factor of the last factor().
+  void solve_with_factor(Eigen::Ref<Eigen::VectorXd> v) const;
+  double inverse_norm1_estimate();
+  // ‖G‖₁ from its lower triangle.
+  double gram_norm1() const;
 
   bool wide_ = true;
   Eigen::MatrixXd jacobian_;
-  Eigen::MatrixXd normal_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd gram_;    // lower triangle of G
+  Eigen::MatrixXd factor_;  // lower triangle: L of G + shift·I
   Eigen::VectorXd y_;
-  Eigen::VectorXd probe_, signs_;  // condition estimator
+  Eigen::VectorXd probe_, signs_;  // condition estimator and bound
 };
 
 }  // namespace tvsolve::detail

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <typeinfo>
 
 namespace tvsolve {
 
@@ -75,5 +76,13 @@ class Problem {
 
 // Makes an Evaluation ready for `problem`: sizes its buffers and its workspace.
 void prepare_evaluation(const Problem& problem, Evaluation& eval);
+
+// `ws` as the exact type T that a problem's make_workspace made, or nullptr
+// when it is another (or null). One comparison of types, not dynamic_cast's
+// walk of the hierarchy: it runs at every evaluation.
+template <class T>
+T* workspace_as(ProblemWorkspace* ws) {
+  return ws != nullptr && typeid(*ws) == typeid(T) ? static_cast<T*>(ws) : nullptr;
+}
 
 }  // namespace tvsolve

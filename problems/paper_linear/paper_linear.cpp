@@ -1,6 +1,6 @@
 #include "tvsolve/problems/paper_linear.hpp"
 
-
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,15 +15,20 @@ int checked(int value, const char* what) {
 }
 
 // Fills out(a, b) = diag(a) · d + (a > b ? lower : upper) / (a − b), 1-based a, b.
+// Off the diagonal the entry depends on a − b only (a Toeplitz matrix): the
+// first column and row take the m + n − 2 divisions, every other entry is a
+// copy of its upper-left neighbour. The same quotients as one division per
+// entry, bit for bit, at a fraction of the cost (a division per entry was
+// most of an evaluation).
 void fill(double diagonal_value, double lower, double upper, Eigen::Ref<Eigen::MatrixXd> out,
           bool add_index_on_diagonal) {
-  for (Eigen::Index b = 0; b < out.cols(); ++b)
-    for (Eigen::Index a = 0; a < out.rows(); ++a) {
-      if (a == b)
-        out(a, b) = (add_index_on_diagonal ? static_cast<double>(a + 1) : 0.0) + diagonal_value;
-      else
-        out(a, b) = (a > b ? lower : upper) / static_cast<double>(a - b);
-    }
+  const Eigen::Index rows = out.rows(), cols = out.cols();
+  for (Eigen::Index a = 1; a < rows; ++a) out(a, 0) = lower / static_cast<double>(a);
+  for (Eigen::Index b = 1; b < cols; ++b) out(0, b) = upper / static_cast<double>(-b);
+  for (Eigen::Index b = 1; b < cols; ++b) out.col(b).tail(rows - 1) = out.col(b - 1).head(rows - 1);
+  const Eigen::Index diagonal = std::min(rows, cols);
+  for (Eigen::Index a = 0; a < diagonal; ++a)
+    out(a, a) = (add_index_on_diagonal ? static_cast<double>(a + 1) : 0.0) + diagonal_value;
 }
 
 }  // namespace
@@ -40,11 +45,13 @@ void PaperLinearSystem::P_dot(double t, Eigen::Ref<Eigen::MatrixXd> out) const {
 
 void PaperLinearSystem::q(double t, Eigen::Ref<Eigen::VectorXd> out) const {
   // a = i + 1 is odd when i is even.
-  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = i % 2 == 0 ? std::cos(t) : std::sin(t);
+  const double s = std::sin(t), c = std::cos(t);
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = i % 2 == 0 ? c : s;
 }
 
 void PaperLinearSystem::q_dot(double t, Eigen::Ref<Eigen::VectorXd> out) const {
-  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = i % 2 == 0 ? -std::sin(t) : std::cos(t);
+  const double s = std::sin(t), c = std::cos(t);
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = i % 2 == 0 ? -s : c;
 }
 
 Eigen::VectorXd PaperLinearSystem::exact_solution(double t) const {

@@ -5,10 +5,13 @@
 namespace tvsolve {
 namespace {
 
-// Ṗ and q̇ live here so that f_t costs no allocation per sample.
+// Ṗ, q̇ and the products J x, Ṗ x live here so that an evaluation makes no
+// allocation: `f = P x − q` as one expression would evaluate P x into a
+// temporary first.
 struct LinearWorkspace final : ProblemWorkspace {
   Eigen::MatrixXd P_dot;
   Eigen::VectorXd q_dot;
+  Eigen::VectorXd product;
 };
 
 std::string size_text(Eigen::Index rows, Eigen::Index cols) {
@@ -21,6 +24,7 @@ std::unique_ptr<ProblemWorkspace> LinearProblem::make_workspace() const {
   auto ws = std::make_unique<LinearWorkspace>();
   ws->P_dot.setZero(m_, n_);
   ws->q_dot.setZero(m_);
+  ws->product.setZero(m_);
   return ws;
 }
 
@@ -29,13 +33,23 @@ void LinearProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double 
   // J_f_x = P is needed for f anyway, so it is always filled.
   P(t, out.J_f_x);
   q(t, out.f);
-  out.f = out.J_f_x * x - out.f;
+  auto* ws = workspace_as<LinearWorkspace>(out.workspace.get());
+  if (ws == nullptr) {
+    // An Evaluation not made by prepare_evaluation: f is still right, with a temporary.
+    if (request.time_derivative)
+      throw std::logic_error(name() + ": evaluation was not prepared for it");
+    out.f = out.J_f_x * x - out.f;
+    return;
+  }
+  // The product into its buffer, then the difference: the same operations,
+  // in the same order, as the one expression, without its temporary.
+  ws->product.noalias() = out.J_f_x * x;
+  out.f = ws->product - out.f;
   if (request.time_derivative) {
-    auto* ws = dynamic_cast<LinearWorkspace*>(out.workspace.get());
-    if (ws == nullptr) throw std::logic_error(name() + ": evaluation was not prepared for it");
     P_dot(t, ws->P_dot);
     q_dot(t, ws->q_dot);
-    out.f_t = ws->P_dot * x - ws->q_dot;
+    ws->product.noalias() = ws->P_dot * x;
+    out.f_t = ws->product - ws->q_dot;
   }
 }
 

@@ -152,9 +152,9 @@ class Recorder {
   bool record(const Sample& sample, const Eigen::VectorXd& state) {
     Summary& s = result_.summary;
     if (options_.keep_trace) result_.trace.push_back(sample);
+    result_.x_final = state;  // sized at sample 0, before any observer sees a sample
     for (Observer* o : observers_) o->on_sample(sample, state);
     ++s.samples;
-    result_.x_final = state;
     const double r = sample.residual;
     if (std::isfinite(r) && sample.t >= window_.t_begin && sample.t < window_.t_end) {
       worst_ = std::max(worst_, r);

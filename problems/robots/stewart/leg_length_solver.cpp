@@ -42,7 +42,7 @@ struct Target final : ProblemWorkspace {
 };
 
 Target& target_of(ProblemWorkspace* ws) {
-  auto* t = dynamic_cast<Target*>(ws);
+  auto* t = workspace_as<Target>(ws);
   if (t == nullptr) throw std::logic_error("stewart-leg-lengths: evaluation was not prepared for it");
   return *t;
 }
@@ -63,7 +63,8 @@ void LegLengthEquation::aim(ProblemWorkspace& workspace, const Eigen::Ref<const 
   target.rotation = rotation;
 }
 
-PlatformPose LegLengthEquation::pose(const Eigen::VectorXd& x, const Eigen::Matrix3d& rotation) const {
+PlatformPose LegLengthEquation::pose(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                     const Eigen::Matrix3d& rotation) const {
   PlatformPose p;
   p.position = x.head<3>();
   p.rotation = unknowns_ == LegLengthUnknowns::Position ? rotation
@@ -89,14 +90,20 @@ LegLengthSolver::LegLengthSolver(const StewartPlatform& platform, LegLengthUnkno
     : equation_(platform, unknowns),
       newton_(std::make_unique<Nri>(backend ? std::move(backend) : make_cod_pseudo_inverse())),
       x_(Eigen::VectorXd::Zero(equation_.cols())),
-      no_disturbance_(Eigen::VectorXd::Zero(6)) {}
+      no_disturbance_(Eigen::VectorXd::Zero(6)) {
+  // Reset once; each solve then restores its warm start into the same
+  // evaluation and workspace (a reset would make them anew, at every sample).
+  newton_->reset(equation_, x_);
+  start_ = newton_->save();
+}
 
 ForwardKinematicsReport LegLengthSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b,
                                                PlatformPose& pose,
                                                const ForwardKinematicsOptions& options) {
   x_.setZero();
   x_.head<3>() = pose.position;  // φ = 0: the warm start's own rotation
-  newton_->reset(equation_, x_);
+  start_.x = x_;
+  newton_->restore(start_);
   equation_.aim(*newton_->problem_workspace(), b, pose.rotation);
   const bool held = equation_.cols() == 3;
   ForwardKinematicsReport report;

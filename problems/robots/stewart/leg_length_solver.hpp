@@ -27,7 +27,8 @@ class LegLengthEquation final : public Problem {
   // Sets the target of the evaluations that use `workspace`.
   void aim(ProblemWorkspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& b,
            const Eigen::Matrix3d& rotation) const;
-  PlatformPose pose(const Eigen::VectorXd& x, const Eigen::Matrix3d& rotation) const;
+  PlatformPose pose(const Eigen::Ref<const Eigen::VectorXd>& x,
+                    const Eigen::Matrix3d& rotation) const;
   std::unique_ptr<ProblemWorkspace> make_workspace() const override;
 
   std::string name() const override { return "stewart-leg-lengths"; }
@@ -56,6 +57,7 @@ class LegLengthSolver {
  private:
   LegLengthEquation equation_;
   std::unique_ptr<Stepper> newton_;
+  StepperState start_;  // x = the warm start, no updates made
   Eigen::VectorXd x_, no_disturbance_;
 };
 

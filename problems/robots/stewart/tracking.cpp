@@ -53,7 +53,7 @@ Eigen::VectorXd StewartTrackingProblem::default_initial_state() const {
 
 void StewartTrackingProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
                                       const EvalRequest& request, Evaluation& out) const {
-  auto* ws = dynamic_cast<StewartWorkspace*>(out.workspace.get());
+  auto* ws = workspace_as<StewartWorkspace>(out.workspace.get());
   if (ws == nullptr) throw std::logic_error(name_ + ": evaluation was not prepared for it");
   if (request.time_derivative) out.f_t = -path_->velocity(t);
   const bool held = options_.orientation == PlatformOrientation::HeldAtHome;

@@ -31,7 +31,7 @@ std::unique_ptr<ProblemWorkspace> PositionTrackingProblem::make_workspace() cons
 
 void PositionTrackingProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
                                        const EvalRequest& request, Evaluation& out) const {
-  auto* ws = dynamic_cast<TrackingWorkspace*>(out.workspace.get());
+  auto* ws = workspace_as<TrackingWorkspace>(out.workspace.get());
   if (ws == nullptr) throw std::logic_error(name_ + ": evaluation was not prepared for it");
   forward_kinematics(*chain_, x, ws->chain);
   out.f = ws->chain.end_effector.translation() - path_->position(t);

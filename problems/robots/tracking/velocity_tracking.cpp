@@ -19,9 +19,10 @@ struct VelocityWorkspace final : ProblemWorkspace {
   Eigen::MatrixXd J_plus, J_minus;
 };
 
-VelocityWorkspace& workspace_of(ProblemWorkspace* ws, const std::string& name) {
-  auto* v = dynamic_cast<VelocityWorkspace*>(ws);
-  if (v == nullptr) throw std::logic_error(name + ": evaluation was not prepared for it");
+// The name is made only for the error: it is longer than a short string's buffer.
+VelocityWorkspace& workspace_of(ProblemWorkspace* ws, const Problem& equation) {
+  auto* v = workspace_as<VelocityWorkspace>(ws);
+  if (v == nullptr) throw std::logic_error(equation.name() + ": evaluation was not prepared for it");
   return *v;
 }
 
@@ -39,17 +40,18 @@ std::unique_ptr<ProblemWorkspace> VelocityEquation::make_workspace() const {
 
 void VelocityEquation::set_joint_angles(ProblemWorkspace& workspace,
                                         const Eigen::Ref<const Eigen::VectorXd>& theta) const {
-  workspace_of(&workspace, name()).theta = theta;
+  workspace_of(&workspace, *this).theta = theta;
 }
 
 void VelocityEquation::evaluate(const Eigen::Ref<const Eigen::VectorXd>& theta_dot, double t,
                                 const EvalRequest& request, Evaluation& out) const {
-  VelocityWorkspace& ws = workspace_of(out.workspace.get(), name());
+  VelocityWorkspace& ws = workspace_of(out.workspace.get(), *this);
   const SerialChain& chain = problem_.chain();
   const Path& path = problem_.path();
   forward_kinematics(chain, ws.theta, ws.chain_ws);
   position_jacobian(chain, ws.chain_ws, out.J_f_x);
-  out.f = out.J_f_x * theta_dot - path.velocity(t);
+  out.f.noalias() = out.J_f_x * theta_dot;  // in place: the one expression would allocate
+  out.f -= path.velocity(t);
   if (!request.time_derivative) return;
   // J̇ = d/ds J(θ + s θ̇) at s = 0, and r̈_d, by central differences (error O(h²)).
   ws.shifted = ws.theta + h_ * theta_dot;

@@ -1,0 +1,162 @@
+// After the first sample, a dense step and a simulate() sample make no heap
+// allocation: for every built-in dense problem (at position and, for the
+// arms, velocity level), every dense backend and every rule, over whole runs
+// (so that a backend's first fallback in the middle of a run is covered too).
+// Counted by replacing malloc and operator new in this executable only
+// (test_allocations_counter.cpp).
+#include "test_allocations_counter.hpp"
+
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/problems/paper_linear.hpp"
+#include "tvsolve/problems/velocity_tracking.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace tvsolve;
+
+namespace {
+
+struct Case {
+  std::string problem;
+  Config settings;
+  bool velocity_level = false;
+  double tf = 0.0;  // 0: the problem's own span (its T, or 10 s)
+  double dt = 0.01;
+};
+
+std::string describe(const Case& c) {
+  std::string text = c.problem;
+  for (const auto& [key, value] : c.settings.entries()) text += " " + key + "=" + value;
+  return text + (c.velocity_level ? " (velocity level)" : "");
+}
+
+std::vector<Case> dense_cases() {
+  std::vector<Case> cases = {
+      {"paper-linear", {}, false},
+      {"paper-linear", Config().set("m", 7.0).set("n", 3.0), false},
+      {"paper-linear", Config().set("m", 6.0).set("n", 6.0), false},
+      {"paper-linear", Config().set("m", 200.0).set("n", 201.0), false, 0.05},
+      {"random-smooth", {}, false},
+      {"rotation2x2", {}, false},
+      {"stewart-cylinder", Config().set("orientation", "held"), false},
+      {"stewart-cylinder", Config().set("orientation", "free"), false},
+  };
+  for (const char* arm : {"puma560-tricuspid", "panda-clover", "serial-butterfly"})
+    for (const bool velocity : {false, true}) cases.push_back({arm, {}, velocity});
+  return cases;
+}
+
+// Watches the allocation counter from one sample to the next: counting
+// starts at sample 0, and the first later sample whose interval allocated is
+// remembered. It allocates nothing itself.
+// It stops at the last sample, before the run's closing summary text.
+class AllocationProbe final : public Observer {
+ public:
+  void on_start(const Problem&, const SimulateOptions& options) override {
+    last_sample_ = options.sample_count() - 1;
+  }
+  void on_sample(const Sample& sample, const Eigen::VectorXd&) override {
+    if (sample.k == 0) {
+      allocation_counter::start();
+      return;
+    }
+    const allocation_counter::Counts now = allocation_counter::peek();
+    if (first_allocating_sample < 0 && (now.allocations > 0 || now.deallocations > 0)) {
+      first_allocating_sample = sample.k;
+      counts = now;
+    }
+    ++intervals;
+    if (sample.k == last_sample_) allocation_counter::stop();
+  }
+  long intervals = 0;
+  long first_allocating_sample = -1;
+  allocation_counter::Counts counts;
+
+ private:
+  long last_sample_ = 0;
+};
+
+std::unique_ptr<Formulation> formulation_for(const Case& c, const Problem& problem) {
+  if (!c.velocity_level) return std::make_unique<PositionLevel>(problem);
+  return std::make_unique<VelocityLevel>(dynamic_cast<const PositionTrackingProblem&>(problem));
+}
+
+double span_of(const Case& c) {
+  if (c.tf > 0) return c.tf;
+  const Schema& schema = builtin_plugins().problems.schema(c.problem);
+  return schema.find("T") ? std::stod(schema.find("T")->default_text) : 10.0;
+}
+
+}  // namespace
+
+TEST_CASE("allocations: no simulate() sample after the first allocates, for every dense "
+          "problem, backend and rule") {
+  const Plugins& plugins = builtin_plugins();
+  for (const Case& c : dense_cases()) DYNAMIC_SECTION(describe(c)) {
+    for (const std::string& backend_name : plugins.backends.names()) {
+      const BackendMaker backend = plugins.backend(backend_name);
+      const auto problem = plugins.problem(c.problem, c.settings, backend);
+      for (const std::string& rule : plugins.steppers.names()) {
+        const auto stepper = plugins.steppers.create(rule, {}, backend);
+        const auto formulation = formulation_for(c, *problem);
+        // Random noise on top of a constant, so that the disturbance is exercised too.
+        const auto noise = plugins.disturbance_sum({"constant:0.5", "uniform:0,0.5"}, 7);
+        SimulateOptions options;
+        options.dt = c.dt;
+        options.tf = span_of(c);
+        AllocationProbe probe;
+        const Result result = simulate(*formulation, *stepper, *noise,
+                                       problem->default_initial_state(), options, {&probe});
+        allocation_counter::stop();
+        INFO(rule << ", backend " << backend_name << ": "
+                         << result.summary.brief_report());
+        // A run that stopped at once would prove nothing.
+        CHECK(probe.intervals >= std::min(10L, options.sample_count() - 1));
+        INFO("first allocating sample " << probe.first_allocating_sample << ": "
+                                        << probe.counts.allocations << " allocations, "
+                                        << probe.counts.deallocations << " frees");
+        CHECK(probe.first_allocating_sample == -1);
+      }
+    }
+  }
+}
+
+TEST_CASE("allocations: a dense step allocates nothing after the first, at any size") {
+  const Plugins& plugins = builtin_plugins();
+  struct Size {
+    int m, n;
+  };
+  for (const Size size : {Size{10, 11}, Size{3, 6}, Size{7, 3}, Size{200, 201}, Size{400, 401}}) {
+    const PaperLinearSystem problem(size.m, size.n);
+    const Eigen::VectorXd noise = Eigen::VectorXd::Constant(size.m, 0.1);
+    for (const std::string& backend : plugins.backends.names()) {
+      // svd at 400 x 401 takes seconds per step; 200 x 201 shows the same code.
+      if (backend == "svd" && size.m > 200) continue;
+      for (const std::string& rule : plugins.steppers.names()) {
+        const auto stepper = plugins.stepper(rule, {}, backend);
+        stepper->reset(problem, problem.default_initial_state());
+        stepper->step(problem, 0.5, 0.01, noise);
+        allocation_counter::start();
+        for (int k = 1; k <= 3; ++k) stepper->step(problem, 0.5 + 0.01 * k, 0.01, noise);
+        const allocation_counter::Counts counts = allocation_counter::stop();
+        INFO(size.m << " x " << size.n << ", " << rule << ", backend " << backend);
+        CHECK(counts.allocations == 0);
+        CHECK(counts.deallocations == 0);
+      }
+    }
+  }
+}
+
+TEST_CASE("allocations: the counter sees malloc and operator new") {
+  allocation_counter::start();
+  Eigen::VectorXd v(100);  // Eigen: malloc
+  v.setZero();
+  auto p = std::make_unique<double>(1.0);  // operator new
+  const allocation_counter::Counts counts = allocation_counter::stop();
+  CHECK(counts.allocations == 2);
+  CHECK(v.sum() + *p == 1.0);
+}
