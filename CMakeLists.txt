@@ -13,6 +13,8 @@ option(TVSOLVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# OpenMP runs the batches in parallel (experiments/batch.cpp); without it they run on one thread.
+find_package(OpenMP COMPONENTS CXX)
 
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)

@@ -1,5 +1,7 @@
 target_sources(tvsolve_cli PRIVATE
   main.cpp
+  batch_command.cpp
+  run_flags.cpp
   list_command.cpp
   panda_clover_command.cpp
   puma560_command.cpp

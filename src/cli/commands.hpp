@@ -16,6 +16,7 @@ constexpr int kExitBadInput = 2;
 int exit_code_for(RunStatus status);
 
 void add_run_command(CLI::App& app, int& exit_code);
+void add_batch_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);
 void add_table1_command(CLI::App& reproduce, int& exit_code);
 // The tracking reproductions: their runs that fail are results, not errors.

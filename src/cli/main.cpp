@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   add_run_command(app, exit_code);
+  add_batch_command(app, exit_code);
   add_list_command(app, exit_code);
   CLI::App* reproduce = app.add_subcommand("reproduce", "reproduce an experiment of the seed papers");
   reproduce->require_subcommand(1);

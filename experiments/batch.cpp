@@ -1,0 +1,325 @@
+#include "tvsolve/experiments/batch.hpp"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace tvsolve {
+namespace {
+
+// One grid point, made and checked before the parallel region.
+struct Point {
+  RunSpec spec;
+  std::vector<std::string> values;  // of the grid axes
+  const Problem* problem = nullptr;
+  BackendMaker backend;
+  Eigen::VectorXd x0;
+};
+
+// "noise.P" → (−1, P); "noiseN.P" → (N − 1, P); false for any other key.
+bool noise_key(const std::string& key, long& term, std::string& parameter) {
+  if (key.rfind("noise", 0) != 0) return false;
+  const auto dot = key.find('.');
+  if (dot == std::string::npos || dot + 1 == key.size()) return false;
+  parameter = key.substr(dot + 1);
+  const std::string number = key.substr(5, dot - 5);
+  term = number.empty() ? -1 : parse_integer(number, "--grid " + key) - 1;
+  if (!number.empty() && term < 0)
+    throw std::invalid_argument("--grid " + key + ": noise terms are counted from 1");
+  return true;
+}
+
+// Sets parameter P of one of spec's noise terms ("KIND:V1,V2" specs).
+void set_noise_parameter(const Plugins& plugins, RunSpec& spec, const std::string& key,
+                         const std::string& value) {
+  long term = -1;
+  std::string parameter;
+  noise_key(key, term, parameter);
+  // Where each term declares the parameter, and the term's values.
+  std::vector<long> declaring;
+  for (std::size_t i = 0; i < spec.noise.size(); ++i) {
+    const std::string kind = spec.noise[i].substr(0, spec.noise[i].find(':'));
+    if (plugins.disturbances.contains(kind) && plugins.disturbances.schema(kind).find(parameter))
+      declaring.push_back(static_cast<long>(i));
+  }
+  if (term < 0) {
+    if (declaring.size() != 1)
+      throw std::invalid_argument(
+          "--grid " + key + ": " +
+          (declaring.empty() ? "no --noise term has a parameter '" + parameter + "'"
+                             : "several --noise terms have '" + parameter +
+                                   "': name one, noise1." + parameter + " … noise" +
+                                   std::to_string(spec.noise.size()) + "." + parameter));
+    term = declaring.front();
+  } else if (std::find(declaring.begin(), declaring.end(), term) == declaring.end()) {
+    throw std::invalid_argument("--grid " + key + ": there is no --noise term " +
+                                std::to_string(term + 1) + " with a parameter '" + parameter +
+                                "' (" + std::to_string(spec.noise.size()) + " terms given)");
+  }
+  std::string& noise = spec.noise[static_cast<std::size_t>(term)];
+  const auto colon = noise.find(':');
+  const std::string kind = noise.substr(0, colon);
+  const auto& settings = plugins.disturbances.schema(kind).settings();
+  std::vector<double> values =
+      colon == std::string::npos ? std::vector<double>()
+                                 : parse_doubles(noise.substr(colon + 1), "noise '" + noise + "'");
+  values.resize(settings.size(), 0.0);  // a short spec is refused later, when it is made
+  for (std::size_t i = 0; i < settings.size(); ++i)
+    if (settings[i].key == parameter) values[i] = parse_double(value, "--grid " + key);
+  noise = kind;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    noise += (i == 0 ? ":" : ",") + format_number(values[i]);
+}
+
+bool names_plugin(const std::string& key) {
+  return key == "problem" || key == "stepper" || key == "backend";
+}
+
+// The point's spec: the plugins first, then what depends on their schemas.
+void apply(const Plugins& plugins, const BatchSpec& batch, const std::vector<std::string>& values,
+           RunSpec& spec) {
+  Config settings = batch.settings;
+  for (std::size_t a = 0; a < batch.grid.size(); ++a) {
+    const std::string& key = batch.grid[a].key;
+    const std::string& value = values[a];
+    if (key == "problem") spec.problem = value;
+    if (key == "stepper") spec.stepper = value;
+    if (key == "backend") spec.backend = value;
+  }
+  for (std::size_t a = 0; a < batch.grid.size(); ++a) {
+    const std::string& key = batch.grid[a].key;
+    const std::string& value = values[a];
+    long term = 0;
+    std::string parameter;
+    if (names_plugin(key)) continue;
+    if (key == "dt")
+      spec.options.dt = parse_double(value, "--grid dt");
+    else if (key == "t0")
+      spec.options.t0 = parse_double(value, "--grid t0");
+    else if (key == "tf")
+      spec.options.tf = parse_double(value, "--grid tf");
+    else if (noise_key(key, term, parameter))
+      set_noise_parameter(plugins, spec, key, value);
+    else
+      settings.set(key, value);
+  }
+  assign_settings(plugins, spec, settings);
+}
+
+std::string config_text(const Config& config) {
+  std::string out;
+  for (const auto& [key, value] : config.entries()) out += key + "=" + value + ";";
+  return out;
+}
+
+// What a problem instance depends on: its name and settings, and the backend
+// an inner solve (the Stewart platform's) makes.
+std::string problem_key(const RunSpec& spec) {
+  return spec.problem + "|" + config_text(spec.problem_settings) + "|" + spec.backend + "|" +
+         config_text(spec.backend_settings);
+}
+
+std::vector<Point> make_points(const Plugins& plugins, const BatchSpec& spec,
+                               std::map<std::string, std::unique_ptr<Problem>>& problems) {
+  std::size_t count = 1;
+  for (const GridAxis& axis : spec.grid) {
+    if (axis.values.empty()) throw std::invalid_argument("--grid " + axis.key + ": no values");
+    if (spec.settings.has(axis.key))
+      throw std::invalid_argument("--grid " + axis.key + " and the setting " + axis.key +
+                                  " are both given; give one");
+    for (const GridAxis& other : spec.grid)
+      if (&other != &axis && other.key == axis.key)
+        throw std::invalid_argument("--grid " + axis.key + " is given twice; give it once");
+    count *= axis.values.size();
+    if (count > 1000000) throw std::invalid_argument("--grid: more than 1e6 grid points");
+  }
+  std::vector<Point> points(count);
+  for (std::size_t p = 0; p < count; ++p) {
+    Point& point = points[p];
+    point.spec = spec.base;
+    // Row-major: the last axis varies fastest.
+    std::size_t rest = p;
+    point.values.resize(spec.grid.size());
+    for (std::size_t a = spec.grid.size(); a-- > 0;) {
+      const GridAxis& axis = spec.grid[a];
+      point.values[a] = axis.values[rest % axis.values.size()];
+      rest /= axis.values.size();
+    }
+    apply(plugins, spec, point.values, point.spec);
+    // Every check make_run makes, before any run; the problem is kept once per key.
+    RunParts parts = make_run(plugins, point.spec);
+    auto& shared = problems[problem_key(point.spec)];
+    if (!shared) shared = std::move(parts.problem);
+    point.problem = shared.get();
+    point.backend = plugins.backend(point.spec.backend, point.spec.backend_settings);
+    point.x0 = parts.x0;
+  }
+  return points;
+}
+
+int thread_count(int requested) {
+  if (requested < 0)
+    throw std::invalid_argument("--threads must be >= 0 (0: all cores), got " +
+                                std::to_string(requested));
+#ifdef _OPENMP
+  return requested > 0 ? requested : omp_get_max_threads();
+#else
+  return 1;  // built without OpenMP: one thread whatever was asked
+#endif
+}
+
+std::string number_text(double v, const char* format) {
+  if (std::isnan(v)) return "nan";
+  char text[40];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+}  // namespace
+
+GridAxis parse_grid_axis(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw std::invalid_argument("--grid '" + text + "': expected KEY=V1,V2,...");
+  GridAxis axis;
+  axis.key = text.substr(0, eq);
+  const std::string values = text.substr(eq + 1);
+  std::size_t start = 0;
+  for (;;) {
+    const auto comma = values.find(',', start);
+    const std::string value =
+        values.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (value.find_first_not_of(" \t") == std::string::npos)
+      throw std::invalid_argument("--grid '" + text + "': a value is blank");
+    axis.values.push_back(value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return axis;
+}
+
+BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
+  if (spec.runs < 1)
+    throw std::invalid_argument("--runs must be >= 1, got " + std::to_string(spec.runs));
+  const int threads = thread_count(spec.threads);
+  std::map<std::string, std::unique_ptr<Problem>> problems;
+  const std::vector<Point> points = make_points(plugins, spec, problems);
+  if (static_cast<double>(points.size()) * static_cast<double>(spec.runs) > 1e9)
+    throw std::invalid_argument("--runs times the grid points exceeds 1e9 runs");
+
+  BatchResult result;
+  for (const GridAxis& axis : spec.grid) result.keys.push_back(axis.key);
+  result.threads = threads;
+  const long total = static_cast<long>(points.size()) * spec.runs;
+  result.runs.resize(static_cast<std::size_t>(total));
+
+  const auto start = std::chrono::steady_clock::now();
+  std::exception_ptr failure;
+  std::mutex mutex;
+  long done = 0;
+  // The runs are the parallelism: Eigen's own threads stay off inside them.
+  const int eigen_threads = Eigen::nbThreads();
+  Eigen::setNbThreads(1);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long index = 0; index < total; ++index) {
+    try {
+      const Point& point = points[static_cast<std::size_t>(index / spec.runs)];
+      BatchRun& run = result.runs[static_cast<std::size_t>(index)];
+      run.index = index;
+      run.seed = spec.base.seed + static_cast<std::uint64_t>(index % spec.runs);
+      run.point = point.values;
+      const auto stepper = plugins.steppers.create(point.spec.stepper, point.spec.gains,
+                                                   point.backend);
+      const auto disturbance = plugins.disturbance_sum(point.spec.noise, run.seed);
+      SimulateOptions options = point.spec.options;
+      options.keep_trace = false;
+      options.interrupt = spec.interrupt;
+      run.summary = simulate(*point.problem, *stepper, *disturbance, point.x0, options).summary;
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+    }
+    if (spec.progress) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      spec.progress(++done, total);
+    }
+  }
+  Eigen::setNbThreads(eigen_threads);
+  if (failure) std::rethrow_exception(failure);
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+BatchStatistics statistics(const BatchResult& result) {
+  BatchStatistics s;
+  std::vector<double> mssre;
+  for (const BatchRun& run : result.runs) {
+    ++s.runs;
+    if (run.summary.status == RunStatus::Completed && std::isfinite(run.summary.mssre))
+      mssre.push_back(run.summary.mssre);
+    else
+      ++s.failures[to_string(run.summary.status)];
+  }
+  s.completed = static_cast<long>(mssre.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (mssre.empty()) {
+    s.mean = s.median = s.max = nan;
+    return s;
+  }
+  double sum = 0.0;
+  for (double v : mssre) sum += v;
+  s.mean = sum / static_cast<double>(mssre.size());
+  std::sort(mssre.begin(), mssre.end());
+  const std::size_t half = mssre.size() / 2;
+  s.median = mssre.size() % 2 ? mssre[half] : 0.5 * (mssre[half - 1] + mssre[half]);
+  s.max = mssre.back();
+  return s;
+}
+
+std::string batch_csv(const BatchResult& result) {
+  std::string out = "index,seed";
+  for (const std::string& key : result.keys) out += "," + key;
+  out += ",status,mssre,actpu\n";
+  for (const BatchRun& run : result.runs) {
+    out += std::to_string(run.index) + "," + std::to_string(run.seed);
+    for (const std::string& value : run.point) out += "," + value;
+    out += std::string(",") + to_string(run.summary.status) + "," +
+           number_text(run.summary.mssre, "%.17g") + "," +
+           number_text(run.summary.actpu, "%.3e") + "\n";
+  }
+  return out;
+}
+
+std::string batch_summary(const BatchResult& result) {
+  const BatchStatistics s = statistics(result);
+  std::string out = "tvsolve batch: " + std::to_string(s.runs) + " runs on " +
+                    std::to_string(result.threads) + " thread" +
+                    (result.threads == 1 ? "" : "s") + ", " +
+                    number_text(result.wall_seconds, "%.3g") + " s wall\n";
+  if (s.completed > 0)
+    out += "  MSSRE over the " + std::to_string(s.completed) + " completed runs: mean " +
+           number_text(s.mean, "%.4e") + ", median " + number_text(s.median, "%.4e") +
+           ", max " + number_text(s.max, "%.4e") + "\n";
+  else
+    out += "  no run completed\n";
+  std::string failures;
+  for (const auto& [status, count] : s.failures)
+    failures += (failures.empty() ? "" : ", ") + status + " " + std::to_string(count);
+  out += "  failures: " + (failures.empty() ? std::string("none") : failures);
+  return out;
+}
+
+}  // namespace tvsolve
