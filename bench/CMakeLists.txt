@@ -5,3 +5,18 @@ foreach(src ${TVSOLVE_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE tvsolve benchmark::benchmark tvsolve_warnings)
 endforeach()
+
+# Orocos KDL is a peer in bench_dense; without it the KDL rows are left out.
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  target_include_directories(bench_dense SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(bench_dense PRIVATE ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(bench_dense PRIVATE TVSOLVE_BENCH_HAVE_KDL)
+endif()
+
+# CI runs bench_dense at a reduced size, report included, so that the benchmarks and the report
+# writer keep working; its figures mean nothing on a busy test machine.
+if(TVSOLVE_BUILD_TESTS)
+  add_test(NAME "bench: bench_dense --quick" COMMAND bench_dense --quick --benchmark_min_time=0.01
+           --report ${CMAKE_CURRENT_BINARY_DIR}/quick-report)
+endif()

@@ -5,6 +5,10 @@
 // (the same dx for s > 0; for s = 0 both are J⁺ r when J has full rank).
 // All buffers are members and every product works on pieces small enough
 // for Eigen's stack buffers: once sized, nothing here allocates, at any size.
+// Up to k = kSmallSize the kernels are plain loops on the column-major data
+// (Eigen's blocked kernels pay fixed costs — packing, panels, the LLT's own
+// 1-norm — that dominate at the sizes of a paper system or an arm); above it,
+// Eigen's.
 #pragma once
 
 #include <Eigen/Dense>
@@ -13,6 +17,8 @@ namespace tvsolve::detail {
 
 class NormalEquations {
  public:
+  static constexpr Eigen::Index kSmallSize = 64;
+
   // Forms the lower triangle of G and keeps a copy of J, which solve needs
   // after the caller's J has changed.
   void form(const Eigen::MatrixXd& J);
@@ -28,8 +34,8 @@ class NormalEquations {
   // With M(L) the comparison matrix (|Lᵢᵢ| on the diagonal, −|Lᵢⱼ| off it),
   // ‖L⁻¹‖ ≤ ‖M(L)⁻¹‖ in the 1- and ∞-norms (Higham, Accuracy and Stability,
   // §8.3), each one triangular solve with M(L) on a vector of ones; then
-  // cond₂(J) = √λmax(G) ‖L⁻¹‖₂ ≤ √‖G‖₁ · √(‖M(L)⁻¹‖₁ ‖M(L)⁻¹‖∞). O(k²), no
-  // solve with L itself. It can exceed cond₂(J) by a factor exponential in k,
+  // cond₂(J) = √λmax(G) ‖L⁻¹‖₂ ≤ √trace(G) · √(‖M(L)⁻¹‖₁ ‖M(L)⁻¹‖∞). O(k²),
+  // no solve with L itself. It can exceed cond₂(J) by a factor exponential in k,
   // but on the Jacobians here it stays within a small factor of it (within 3×
   // on the paper's 10 × 11 system over t ∈ [0, 10), docs/backends.md).
   double condition_bound();
@@ -54,6 +60,7 @@ class NormalEquations {
   Eigen::MatrixXd jacobian_;
   Eigen::MatrixXd gram_;    // lower triangle of G
   Eigen::MatrixXd factor_;  // lower triangle: L of G + shift·I
+  Eigen::VectorXd inverse_diagonal_;  // 1 / Lᵢᵢ
   Eigen::VectorXd y_;
   Eigen::VectorXd probe_, signs_;  // condition estimator and bound
 };

@@ -74,7 +74,10 @@ struct Summary {
   Window window;
   long window_samples = 0; // samples inside the window (0: MSSRE undefined, NaN)
   double mssre = 0.0;      // max ‖e_k‖₂ over the window
-  double actpu = 0.0;      // average seconds per update (the update only, no observers)
+  // Average seconds per update: the sample loop's time (updates, their
+  // disturbance terms, the driver's bookkeeping) without the observers' and the
+  // last sample's measurement, divided by the updates.
+  double actpu = 0.0;
   double wall_seconds = 0.0;
   long solver_iterations = 0;  // Σ over the updates of the linear solver's iterations
   std::string brief_report() const;

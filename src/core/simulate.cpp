@@ -138,9 +138,14 @@ RunStatus status_of_failed_step(const StepReport& report) {
   }
 }
 
+// x − x is 0 for a finite x and NaN otherwise: one vectorized sum instead of
+// a test per entry (allFinite()).
+bool all_finite(const Eigen::VectorXd& v) { return (v.array() - v.array()).sum() == 0.0; }
+
 // The bookkeeping of one run: trace, observers, window maximum, stop reason.
 // Nothing here allocates per sample once the trace is reserved, and text is
-// made only when the run stops.
+// made only when the run stops. The observers' time is measured (to leave it
+// out of ACTPU) only when there are observers: a clock read costs tens of ns.
 class Recorder {
  public:
   Recorder(Result& result, const SimulateOptions& options, const std::vector<Observer*>& observers)
@@ -152,15 +157,18 @@ class Recorder {
   bool record(const Sample& sample, const Eigen::VectorXd& state) {
     Summary& s = result_.summary;
     if (options_.keep_trace) result_.trace.push_back(sample);
-    result_.x_final = state;  // sized at sample 0, before any observer sees a sample
-    for (Observer* o : observers_) o->on_sample(sample, state);
+    if (!observers_.empty()) {
+      const auto start = Clock::now();
+      for (Observer* o : observers_) o->on_sample(sample, state);
+      observer_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
+    }
     ++s.samples;
     const double r = sample.residual;
     if (std::isfinite(r) && sample.t >= window_.t_begin && sample.t < window_.t_end) {
       worst_ = std::max(worst_, r);
       ++s.window_samples;
     }
-    if (!std::isfinite(r) || !state.allFinite())
+    if (!std::isfinite(r) || !all_finite(state))
       return stop(RunStatus::NonFinite, "residual or state is not finite", sample);
     if (r > options_.divergence_threshold) {
       std::ostringstream why;
@@ -177,6 +185,8 @@ class Recorder {
     reason_ = text.str();
     return false;
   }
+
+  double observer_seconds() const { return observer_seconds_; }
 
   void finish(long steps, double update_seconds, const Clock::time_point& wall_start) {
     Summary& s = result_.summary;
@@ -201,6 +211,7 @@ class Recorder {
   const std::vector<Observer*>& observers_;
   const Window window_;
   double worst_ = -1.0;
+  double observer_seconds_ = 0.0;
   std::string reason_;
 };
 
@@ -229,7 +240,10 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
   const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
   const bool noisy = !disturbance.is_zero();
   Eigen::VectorXd term = Eigen::VectorXd::Zero(formulation.equation_rows());
-  double update_seconds = 0.0;
+  // ACTPU: the loop's time less the observers' and the last sample's (a
+  // measurement, not an update), so that no sample pays for two clock reads.
+  double not_updating_seconds = 0.0;
+  const auto loop_start = Clock::now();
 
   for (long k = 0; k < count; ++k) {
     const double t = options.t0 + static_cast<double>(k) * options.dt;  // from k: no drift
@@ -242,9 +256,9 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
       disturbance.evaluate(k, t, term);
       term *= scale;
     }
-    const auto start = Clock::now();
+    const auto last_start = last ? Clock::now() : loop_start;
     const StepReport report = formulation.advance(stepper, k, t, options.dt, term, last);
-    if (!last) update_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    if (last) not_updating_seconds += std::chrono::duration<double>(Clock::now() - last_start).count();
     s.solver_iterations += report.solve.iterations;
     const Sample sample{k, t, report.residual_norm, report.solve.iterations};
     if (!recorder.record(sample, formulation.state()) || last) break;
@@ -253,6 +267,11 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
       break;
     }
   }
+  const double loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  const double update_seconds =
+      std::max(0.0, loop_seconds - not_updating_seconds - recorder.observer_seconds());
+  // The state of the last sample measured (the formulation keeps it).
+  if (s.samples > 0) result.x_final = formulation.state();
   recorder.finish(stepper.steps(), update_seconds, wall_start);
   return result;
 }

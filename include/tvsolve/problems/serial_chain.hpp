@@ -51,6 +51,9 @@ class SerialChain {
   DHConvention convention() const { return convention_; }
   int dof() const { return static_cast<int>(joints_.size()); }
   const std::vector<DHJoint>& joints() const { return joints_; }
+  // cos α and sin α of row i, computed once: the kinematics needs them at every sample.
+  double cos_alpha(int i) const { return cos_alpha_[static_cast<std::size_t>(i)]; }
+  double sin_alpha(int i) const { return sin_alpha_[static_cast<std::size_t>(i)]; }
   // World ← link 0 (base) and last link → end effector (tool).
   const Eigen::Isometry3d& base() const { return base_; }
   const Eigen::Isometry3d& tool() const { return tool_; }
@@ -62,6 +65,7 @@ class SerialChain {
   std::string name_;
   DHConvention convention_;
   std::vector<DHJoint> joints_;
+  std::vector<double> cos_alpha_, sin_alpha_;
   Eigen::Isometry3d base_, tool_;
   Eigen::VectorXd home_;
 };

@@ -9,15 +9,17 @@
 namespace tvsolve {
 namespace {
 
-// The transform of one DH row at joint value q, in closed form.
-Eigen::Isometry3d link_transform(DHConvention convention, const DHJoint& joint, double q) {
+// The transform of DH row i at joint value q, in closed form; cos α and sin α
+// are the chain's, computed once.
+Eigen::Isometry3d link_transform(const SerialChain& chain, int i, double q) {
+  const DHJoint& joint = chain.joints()[static_cast<std::size_t>(i)];
   const bool revolute = joint.type == JointType::Revolute;
   const double theta = joint.theta + (revolute ? q : 0.0);
   const double d = joint.d + (revolute ? 0.0 : q);
   const double ct = std::cos(theta), st = std::sin(theta);
-  const double ca = std::cos(joint.alpha), sa = std::sin(joint.alpha);
+  const double ca = chain.cos_alpha(i), sa = chain.sin_alpha(i);
   Eigen::Isometry3d T;
-  if (convention == DHConvention::Standard) {
+  if (chain.convention() == DHConvention::Standard) {
     // Rz(θ) Tz(d) Tx(a) Rx(α)
     T.linear() << ct, -st * ca, st * sa,
                   st, ct * ca, -ct * sa,
@@ -70,7 +72,7 @@ void forward_kinematics(const SerialChain& chain, const Eigen::Ref<const Eigen::
       ws.joint_axes.col(i) = T.linear().col(2);
       ws.joint_origins.col(i) = T.translation();
     }
-    T = T * link_transform(chain.convention(), chain.joints()[i], q[i]);
+    T = T * link_transform(chain, i, q[i]);
     if (!standard) {
       ws.joint_axes.col(i) = T.linear().col(2);
       ws.joint_origins.col(i) = T.translation();
@@ -85,10 +87,12 @@ void position_jacobian(const SerialChain& chain, const ChainWorkspace& ws,
   check_jacobian_size(chain, J, 3, "position_jacobian");
   const Eigen::Vector3d p = ws.end_effector.translation();
   for (int i = 0; i < chain.dof(); ++i) {
+    // Column i as a fixed-size vector: the dynamic J.col(i) costs a loop per column.
+    Eigen::Map<Eigen::Vector3d> column(J.data() + i * J.outerStride());
     if (chain.joints()[i].type == JointType::Revolute)
-      J.col(i) = ws.joint_axes.col(i).cross(p - ws.joint_origins.col(i));
+      column = ws.joint_axes.col(i).cross(p - ws.joint_origins.col(i));
     else
-      J.col(i) = ws.joint_axes.col(i);
+      column = ws.joint_axes.col(i);
   }
 }
 

@@ -41,6 +41,10 @@ SerialChain::SerialChain(std::string name, DHConvention convention, std::vector<
   }
   if (!finite(base_) || !finite(tool_))
     throw std::invalid_argument(name_ + ": base and tool frames must be finite");
+  for (const DHJoint& j : joints_) {
+    cos_alpha_.push_back(std::cos(j.alpha));
+    sin_alpha_.push_back(std::sin(j.alpha));
+  }
   if (home_.size() == 0) home_ = Eigen::VectorXd::Zero(dof());
   if (home_.size() != dof())
     throw std::invalid_argument(name_ + ": home has " + std::to_string(home_.size()) +
