@@ -69,8 +69,10 @@ class DampedPseudoInverse final : public detail::DenseBackend {
       eigensolver_size_ = size;
     }
     const double full_rank_below = 1.0 / (100.0 * std::sqrt(squared_threshold));
-    if (normal_equations_.factor(0.0) && (normal_equations_.condition_bound() < full_rank_below ||
-                                          normal_equations_.condition_estimate() < full_rank_below))
+    if (normal_equations_.factor(0.0) &&
+        (normal_equations_.condition_bound() < full_rank_below ||
+         normal_equations_.sharper_condition_bound() < full_rank_below ||
+         normal_equations_.condition_estimate() < full_rank_below))
       return size;
 
     eigensolver_.compute(normal_equations_.normal(), Eigen::EigenvaluesOnly);

@@ -3,10 +3,11 @@
 // condition number, so its answer loses about cond(J)² · eps: this backend
 // answers only when J is safely conditioned and hands the step to cod otherwise.
 //
-// The check is in two stages (docs/backends.md). An upper bound on cond(J)
-// read off the factor costs O(k²) and no solve; when it is below the limit,
-// J is well conditioned for certain. Only when it is not does Hager's
-// estimate (a dozen solves with the factor) decide.
+// The check is in stages (docs/backends.md). An upper bound on cond(J) read
+// off the factor costs O(k) (its O(k²) part rides inside the factorization);
+// when it is below the limit, J is well conditioned for certain. When it is
+// not, a sharper bound (one O(k²) sweep), and only then Hager's estimate (a
+// dozen solves with the factor) decide.
 #include "tvsolve/backends/dense.hpp"
 
 #include "cod.hpp"
@@ -39,6 +40,7 @@ class NormalCholeskyPseudoInverse final : public detail::DenseBackend {
       // Above 1 / rank threshold J would not have full numerical rank.
       const double limit = std::min(options_.max_condition, 1.0 / relative_rank_threshold());
       if (normal_equations_.condition_bound() <= limit) return fast_path();
+      if (normal_equations_.sharper_condition_bound() <= limit) return fast_path();
       const double estimate = normal_equations_.condition_estimate();
       if (estimate <= limit) return fast_path();
       std::snprintf(text, sizeof text,

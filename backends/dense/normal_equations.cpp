@@ -89,17 +89,25 @@ void form_lower_gram(const X& x, Eigen::MatrixXd& gram) {
 // Column j is L(j:, j) = (A(j:, j) − L(j:, :j) L(j, :j)ᵀ) / L(j, j), four rows
 // at a time so that each L(j, p) is loaded once for four multiply-adds.
 // Measured against Eigen's LLT: 0.8× its time at 10 × 10, 0.6× at 32 × 32.
-bool small_cholesky_in_place(Eigen::MatrixXd& matrix) {
+// Beside the pivot's sum over row j of L, the same loop forms
+// z = M(L)⁻¹ e (the condition bound): zⱼ = (1 + Σ_p |L(j, p)| z_p) / L(j, j).
+bool small_cholesky_in_place(Eigen::MatrixXd& matrix, double* z) {
   const Index size = matrix.rows();
   double* a = matrix.data();
   for (Index j = 0; j < size; ++j) {
     double* column = a + j * size;
     double pivot = column[j];
-    for (Index p = 0; p < j; ++p) pivot -= a[p * size + j] * a[p * size + j];
+    double comparison = 1.0;
+    for (Index p = 0; p < j; ++p) {
+      const double l = a[p * size + j];
+      pivot -= l * l;
+      comparison += std::abs(l) * z[p];
+    }
     if (!(pivot > 0.0)) return false;
     pivot = std::sqrt(pivot);
     column[j] = pivot;
     const double inverse = 1.0 / pivot;
+    z[j] = comparison * inverse;
     Index i = j + 1;
     for (; i + 4 <= size; i += 4) {
       double s0 = column[i], s1 = column[i + 1], s2 = column[i + 2], s3 = column[i + 3];
@@ -130,7 +138,6 @@ bool small_cholesky_in_place(Eigen::MatrixXd& matrix) {
 // then at most 16 wide. Above: the same right-looking algorithm on tiles.
 bool cholesky_in_place(Eigen::MatrixXd& a) {
   const Index size = a.rows();
-  if (size <= NormalEquations::kSmallSize) return small_cholesky_in_place(a);
   if (size <= 2 * kTile) {
     const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(a);
     return llt.info() == Eigen::Success;
@@ -198,8 +205,28 @@ void NormalEquations::form(const Eigen::MatrixXd& J) {
 bool NormalEquations::factor(double shift) {
   factor_ = gram_;
   factor_.diagonal().array() += shift;
+  const Index size = factor_.rows();
+  // Every vector the checks use is sized here, with the factor: a check first
+  // needed mid-run (the sharper bound, the estimate) then allocates nothing.
+  comparison_.resize(size);
+  signs_.resize(size);
+  probe_.resize(size);
+  if (size <= kSmallSize) {
+    if (!small_cholesky_in_place(factor_, comparison_.data())) return false;
+    inverse_diagonal_ = factor_.diagonal().cwiseInverse();
+    return true;
+  }
   if (!cholesky_in_place(factor_)) return false;
   inverse_diagonal_ = factor_.diagonal().cwiseInverse();
+  // z = M(L)⁻¹ e by columns: every term is positive, no cancellation to fear.
+  double* z = comparison_.data();
+  const double* L = factor_.data();
+  for (Index i = 0; i < size; ++i) z[i] = 1.0;
+  for (Index j = 0; j < size; ++j) {
+    const double* column = L + j * size;
+    z[j] *= inverse_diagonal_[j];
+    for (Index i = j + 1; i < size; ++i) z[i] += std::abs(column[i]) * z[j];
+  }
   return true;
 }
 
@@ -215,22 +242,17 @@ double NormalEquations::gram_norm1() const {
   return largest;
 }
 
-double NormalEquations::condition_bound() {
+double NormalEquations::condition_bound() const {
+  const double trace = factor_.diagonal().squaredNorm();  // trace(G) = ‖L‖_F² ≥ ‖L‖₂²
+  return std::sqrt(trace * static_cast<double>(factor_.rows())) * comparison_.maxCoeff();
+}
+
+double NormalEquations::sharper_condition_bound() {
   const Index size = factor_.rows();
   const double* L = factor_.data();
   const double* inverse = inverse_diagonal_.data();
-  probe_.resize(size);
-  signs_.resize(size);
-  // z = M(L)⁻¹ e by columns (forward), w = M(L)⁻ᵀ e by dot products
-  // (backward); every term is positive, so there is no cancellation to fear.
-  double* z = probe_.data();
+  // w = M(L)⁻ᵀ e by dot products with the columns of L, backwards.
   double* w = signs_.data();
-  for (Index i = 0; i < size; ++i) z[i] = 1.0;
-  for (Index j = 0; j < size; ++j) {
-    const double* column = L + j * size;
-    z[j] *= inverse[j];
-    for (Index i = j + 1; i < size; ++i) z[i] += std::abs(column[i]) * z[j];
-  }
   for (Index i = size - 1; i >= 0; --i) {
     const double* column = L + i * size;
     double even = 1.0, odd = 0.0;  // two chains of additions, not one
@@ -242,9 +264,8 @@ double NormalEquations::condition_bound() {
     if (j < size) even += std::abs(column[j]) * w[j];
     w[i] = (even + odd) * inverse[i];
   }
-  // λmax(G) ≤ trace(G) = Σ Lᵢᵢ² (within a factor k; the 1-norm would cost O(k²)).
   const double trace = factor_.diagonal().squaredNorm();
-  return std::sqrt(trace * probe_.maxCoeff() * signs_.maxCoeff());
+  return std::sqrt(trace * comparison_.maxCoeff() * signs_.maxCoeff());
 }
 
 double NormalEquations::condition_estimate() {

@@ -32,13 +32,19 @@ class NormalEquations {
 
   // After factor(0): an upper bound on cond₂(J), from the factor L alone.
   // With M(L) the comparison matrix (|Lᵢᵢ| on the diagonal, −|Lᵢⱼ| off it),
-  // ‖L⁻¹‖ ≤ ‖M(L)⁻¹‖ in the 1- and ∞-norms (Higham, Accuracy and Stability,
-  // §8.3), each one triangular solve with M(L) on a vector of ones; then
-  // cond₂(J) = √λmax(G) ‖L⁻¹‖₂ ≤ √trace(G) · √(‖M(L)⁻¹‖₁ ‖M(L)⁻¹‖∞). O(k²),
-  // no solve with L itself. It can exceed cond₂(J) by a factor exponential in k,
-  // but on the Jacobians here it stays within a small factor of it (within 3×
-  // on the paper's 10 × 11 system over t ∈ [0, 10), docs/backends.md).
-  double condition_bound();
+  // ‖L⁻¹‖∞ ≤ ‖M(L)⁻¹‖∞ = max(M(L)⁻¹ e) (Higham, Accuracy and Stability, §8.3),
+  // so cond₂(J) = ‖L‖₂ ‖L⁻¹‖₂ ≤ √trace(G) · √k · max(M(L)⁻¹ e). The vector
+  // M(L)⁻¹ e is accumulated inside the factorization, beside the sums it
+  // makes anyway (for k ≤ kSmallSize; a separate O(k²) sweep above), so the
+  // bound costs O(k) here. It can exceed cond₂(J) by a factor exponential in
+  // k, but on the Jacobians here it stays within a small factor of it
+  // (docs/backends.md gives the measurements).
+  double condition_bound() const;
+  // A sharper bound for O(k²) more: ‖L⁻¹‖₂ ≤ √(‖L⁻¹‖₁ ‖L⁻¹‖∞), the 1-norm from
+  // a backward sweep with M(L)ᵀ, in place of √k ‖L⁻¹‖∞. For the J the cheap
+  // bound cannot certify (typically k ≳ 20, where the sweep is cheap beside
+  // the factorization).
+  double sharper_condition_bound();
 
   // After factor(0): an estimate of cond₂(J). For the symmetric G,
   // cond₂(J) = √cond₂(G) ≤ √cond₁(G), with ‖G⁻¹‖₁ estimated from a few solves
@@ -61,8 +67,9 @@ class NormalEquations {
   Eigen::MatrixXd gram_;    // lower triangle of G
   Eigen::MatrixXd factor_;  // lower triangle: L of G + shift·I
   Eigen::VectorXd inverse_diagonal_;  // 1 / Lᵢᵢ
+  Eigen::VectorXd comparison_;        // M(L)⁻¹ e, for the bound
   Eigen::VectorXd y_;
-  Eigen::VectorXd probe_, signs_;  // condition estimator and bound
+  Eigen::VectorXd probe_, signs_;  // condition estimator
 };
 
 }  // namespace tvsolve::detail
