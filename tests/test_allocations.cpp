@@ -9,9 +9,11 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 #include "tvsolve/problems/velocity_tracking.hpp"
+#include "tvsolve/steppers/common_form.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +82,19 @@ class AllocationProbe final : public Observer {
   long last_sample_ = 0;
 };
 
+// The rules of the common form (NRI, ZNN, ZDT, MNI, NSN and any other
+// CommonFormStepper registered): what the claim is about. A stepper that
+// hands the step to an outside solver (the `ceres` stepper: Ceres allocates
+// its problem and its workspaces inside every Solve) is not.
+std::vector<std::string> common_form_rules(const Plugins& plugins) {
+  std::vector<std::string> rules;
+  for (const std::string& name : plugins.steppers.names()) {
+    const auto stepper = plugins.stepper(name, {}, "cod");
+    if (dynamic_cast<const CommonFormStepper*>(stepper.get()) != nullptr) rules.push_back(name);
+  }
+  return rules;
+}
+
 std::unique_ptr<Formulation> formulation_for(const Case& c, const Problem& problem) {
   if (!c.velocity_level) return std::make_unique<PositionLevel>(problem);
   return std::make_unique<VelocityLevel>(dynamic_cast<const PositionTrackingProblem&>(problem));
@@ -100,7 +115,7 @@ TEST_CASE("allocations: no simulate() sample after the first allocates, for ever
     for (const std::string& backend_name : plugins.backends.names()) {
       const BackendMaker backend = plugins.backend(backend_name);
       const auto problem = plugins.problem(c.problem, c.settings, backend);
-      for (const std::string& rule : plugins.steppers.names()) {
+      for (const std::string& rule : common_form_rules(plugins)) {
         const auto stepper = plugins.steppers.create(rule, {}, backend);
         const auto formulation = formulation_for(c, *problem);
         // Random noise on top of a constant, so that the disturbance is exercised too.
@@ -136,7 +151,7 @@ TEST_CASE("allocations: a dense step allocates nothing after the first, at any s
     for (const std::string& backend : plugins.backends.names()) {
       // svd at 400 x 401 takes seconds per step; 200 x 201 shows the same code.
       if (backend == "svd" && size.m > 200) continue;
-      for (const std::string& rule : plugins.steppers.names()) {
+      for (const std::string& rule : common_form_rules(plugins)) {
         const auto stepper = plugins.stepper(rule, {}, backend);
         stepper->reset(problem, problem.default_initial_state());
         stepper->step(problem, 0.5, 0.01, noise);
@@ -149,6 +164,12 @@ TEST_CASE("allocations: a dense step allocates nothing after the first, at any s
       }
     }
   }
+}
+
+TEST_CASE("allocations: the five rules of the seeds are all checked") {
+  const std::vector<std::string> rules = common_form_rules(builtin_plugins());
+  for (const char* rule : {"nri", "znn", "zdt", "mni", "nsn"})
+    CHECK(std::find(rules.begin(), rules.end(), rule) != rules.end());
 }
 
 TEST_CASE("allocations: the counter sees malloc and operator new") {

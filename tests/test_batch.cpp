@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -172,7 +173,9 @@ TEST_CASE("tvsolve batch writes the same rows on 1 and 2 threads", "[batch][cli]
   const std::string args =
       "batch --problem random-smooth --set m=3 --set n=5 --noise gaussian:0,1 --tf 2 --runs 8 "
       "--grid theta=0.2,0.4 --seed 3";
-  const std::string one_csv = "test_batch_one.csv", two_csv = "test_batch_two.csv";
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string one_csv = dir + "/tvsolve_test_batch_one.csv";
+  const std::string two_csv = dir + "/tvsolve_test_batch_two.csv";
   std::remove(one_csv.c_str());
   std::remove(two_csv.c_str());
   const auto one = tvsolve_test::run_cli(args + " --threads 1 --out " + one_csv);
@@ -188,6 +191,8 @@ TEST_CASE("tvsolve batch writes the same rows on 1 and 2 threads", "[batch][cli]
   // The progress bar is for terminals only: none in a pipe.
   CHECK(one.text.find("runs\r") == std::string::npos);
   CHECK(one.text.find('[') == std::string::npos);
+  std::remove(one_csv.c_str());
+  std::remove(two_csv.c_str());
 }
 
 TEST_CASE("tvsolve batch refuses bad input with exit code 2", "[batch][cli][bad-input]") {

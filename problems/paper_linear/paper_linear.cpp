@@ -35,12 +35,16 @@ void fill(double diagonal_value, double lower, double upper, Eigen::Ref<Eigen::M
 
 PaperLinearSystem::PaperLinearSystem(int m, int n) : LinearProblem(checked(m, "m"), checked(n, "n")) {}
 
+// Each of P, Ṗ, q, q̇ takes sin t and cos t once (one sincos call after GCC
+// fuses the pair), not once per use: the same values, bit for bit.
 void PaperLinearSystem::P(double t, Eigen::Ref<Eigen::MatrixXd> out) const {
-  fill(std::sin(t), std::cos(t), std::sin(t), out, true);
+  const double s = std::sin(t), c = std::cos(t);
+  fill(s, c, s, out, true);
 }
 
 void PaperLinearSystem::P_dot(double t, Eigen::Ref<Eigen::MatrixXd> out) const {
-  fill(std::cos(t), -std::sin(t), std::cos(t), out, false);
+  const double s = std::sin(t), c = std::cos(t);
+  fill(c, -s, c, out, false);
 }
 
 void PaperLinearSystem::q(double t, Eigen::Ref<Eigen::VectorXd> out) const {
@@ -52,14 +56,6 @@ void PaperLinearSystem::q(double t, Eigen::Ref<Eigen::VectorXd> out) const {
 void PaperLinearSystem::q_dot(double t, Eigen::Ref<Eigen::VectorXd> out) const {
   const double s = std::sin(t), c = std::cos(t);
   for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = i % 2 == 0 ? -s : c;
-}
-
-Eigen::VectorXd PaperLinearSystem::exact_solution(double t) const {
-  Eigen::MatrixXd Pt(rows(), cols());
-  Eigen::VectorXd qt(rows());
-  P(t, Pt);
-  q(t, qt);
-  return Pt.completeOrthogonalDecomposition().solve(qt);
 }
 
 }  // namespace tvsolve

@@ -1,5 +1,6 @@
-// The flags that describe one run — `tvsolve run`'s — shared with the
-// commands that make many runs of it (`tvsolve batch`).
+// The flags that describe one run — problem, stepper, backend, Δ, span, x0,
+// noise, injection, seed, window and the plugins' settings — shared by the
+// commands that make runs (`run`, `tune`), so that they read alike.
 #pragma once
 
 #include "plugin_flags.hpp"
@@ -13,18 +14,17 @@
 namespace tvsolve::cli {
 
 struct RunFlags {
-  RunSpec spec;
+  RunSpec spec;  // filled by CLI11 where a flag maps onto it directly
   std::string x0, window, injection = "scaled";
   PluginFlags settings;
+
+  // Adds the run's flags to `cmd`. Add the plugin settings last, after the
+  // command's own options (settings.add_to skips a --KEY that clashes).
+  void add_to(CLI::App& cmd);
+  // `base` (a TOML file's run, or the defaults) with every flag given on `cmd`
+  // on top: texts parsed, settings placed with their plugins. Throws
+  // std::invalid_argument naming the flag.
+  RunSpec resolve(const Plugins& plugins, const CLI::App& cmd, RunSpec base = {}) const;
 };
-
-// --problem, --stepper, --backend, --dt, --t0, --tf, --x0, --noise,
-// --injection, --seed, --window. The plugin settings (--set, --KEY) are added
-// by flags.settings.add_to(), after the command's own flags.
-void add_run_flags(CLI::App& cmd, RunFlags& flags);
-
-// The spec's options from the text flags (injection, window, x0); throws
-// std::invalid_argument naming the flag. Plugin settings are not assigned.
-void read_run_flags(RunFlags& flags);
 
 }  // namespace tvsolve::cli

@@ -1,0 +1,66 @@
+"""The per-sample cost of a problem defined in Python against the same problem in C++.
+
+    PYTHONPATH=build/python python3 python/bench/callback_cost.py [--samples N] [--repeats R]
+
+Each pair runs the same stepper on the same equation, once as a built-in C++ problem and once
+as a tvsolve.FunctionProblem whose f, J and f_t are numpy code; it prints the median wall time
+per sample and ACTPU (the update alone, callbacks included) over the repeats, and their ratio.
+The numbers in docs/python.md come from this script.
+"""
+import argparse
+import platform
+import statistics
+
+import numpy as np
+
+import tvsolve
+from tvsolve.numpy_problems import paper_linear, rotation2x2
+
+
+def measure(problem, stepper, samples, repeats):
+    per_sample, actpu = [], []
+    for _ in range(repeats):
+        s = tvsolve.run(problem=problem, stepper=stepper, dt=0.01, tf=samples * 0.01).summary
+        assert s.status == "completed", s.message
+        per_sample.append(s.wall_seconds / s.samples)
+        actpu.append(s.actpu)
+    return statistics.median(per_sample), statistics.median(actpu)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--samples", type=int, default=5000)
+    parser.add_argument("--repeats", type=int, default=7)
+    args = parser.parse_args()
+    cpu = next(
+        (
+            line.split(":", 1)[1].strip()
+            for line in open("/proc/cpuinfo")
+            if line.startswith("model name")
+        ),
+        platform.processor(),
+    )
+    print(
+        f"machine: {cpu}; Python {platform.python_version()}, numpy {np.__version__}, "
+        f"tvsolve {tvsolve.__version__}; {args.samples} samples, median of {args.repeats}"
+    )
+    print(
+        "| problem | stepper | C++ s/sample | Python s/sample | ratio | C++ ACTPU | Python ACTPU |"
+    )
+    print("|---|---|---|---|---|---|---|")
+    cases = [
+        ("rotation2x2", "rotation2x2", rotation2x2()),
+        ("paper-linear", "paper-linear 10x11", paper_linear(10, 11)),
+    ]
+    for name, shown, python_problem in cases:
+        for stepper in ("nri", "mni", "znn"):
+            cpp_sample, cpp_actpu = measure(name, stepper, args.samples, args.repeats)
+            py_sample, py_actpu = measure(python_problem, stepper, args.samples, args.repeats)
+            print(
+                f"| {shown} | {stepper} | {cpp_sample:.2e} | {py_sample:.2e} | "
+                f"{py_sample / cpp_sample:.0f}x | {cpp_actpu:.2e} | {py_actpu:.2e} |"
+            )
+
+
+if __name__ == "__main__":
+    main()
