@@ -513,9 +513,13 @@ void write_performance_report(const Options& o, const std::map<std::string, doub
   md << "| 500-sample PUMA run (`simulate`, `cholesky`) | " << time_text(run_chol)
      << " | seed 000 Table II: 3.168 s (its machine) | " << fixed(3.168e9 / run_chol, 0)
      << "× faster | < 0.35 ms | " << verdict(run_chol, 0.35e6) << " |\n";
-  md << "| `simulate` overhead per sample | " << time_text(overhead)
+  // The difference of two runs of ≈ 0.3 ms: below zero it is noise, and says so.
+  const bool resolved = overhead > 0.0;
+  md << "| `simulate` overhead per sample | "
+     << (resolved ? time_text(overhead) : fixed(overhead, 0) + " ns (simulate ran faster)")
      << " | the same 500 steps in a bare loop: " << time_text(loop_chol) << " | — | < 50 ns | "
-     << verdict(overhead, 50.0) << " |\n";
+     << (resolved ? verdict(overhead, 50.0) : std::string("met, within the noise of this run"))
+     << " |\n";
   md << "| heap allocations per step and per sample | 0 | — | — | 0 | met "
         "(tests/test_allocations.cpp, every dense problem × backend × rule) |\n";
   md << "| batch, " << batch_runs(o.quick) << " runs of the 10×11 system, 2 threads | "
