@@ -16,6 +16,7 @@ int exit_code_for(RunStatus status);
 // `tvsolve --version`: the version, the library kind and the optional parts compiled in.
 std::string version_text();
 void add_run_command(CLI::App& app, int& exit_code);
+void add_batch_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);
 void add_tune_command(CLI::App& app, int& exit_code);
 // `reproduce table1|puma560|panda-clover|serial-butterfly|stewart`; the tracking
