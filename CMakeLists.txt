@@ -63,6 +63,13 @@ if(TVSOLVE_WITH_NLOPT)
   tvsolve_package_dependency(PRIVATE "NLopt 2.7 CONFIG")  # a static tvsolve::experiments links it
 endif()
 
+# OpenMP runs the batches in parallel (experiments/batch.cpp); without it they run on one thread.
+find_package(OpenMP COMPONENTS CXX)
+tvsolve_feature(openmp "${OpenMP_CXX_FOUND}")
+if(OpenMP_CXX_FOUND)
+  tvsolve_package_dependency(PRIVATE "OpenMP COMPONENTS CXX")  # a static tvsolve::experiments links it
+endif()
+
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)
 target_compile_options(tvsolve_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

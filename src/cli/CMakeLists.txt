@@ -1,5 +1,6 @@
 target_sources(tvsolve_cli PRIVATE
   main.cpp
+  batch_command.cpp
   list_command.cpp
   plugin_flags.cpp
   reproduce_command.cpp

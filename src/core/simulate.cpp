@@ -152,9 +152,14 @@ RunStatus status_of_failed_step(const StepReport& report) {
   }
 }
 
+// x − x is 0 for a finite x and NaN otherwise: one vectorized sum instead of
+// a test per entry (allFinite()).
+bool all_finite(const Eigen::VectorXd& v) { return (v.array() - v.array()).sum() == 0.0; }
+
 // The bookkeeping of one run: trace, observers, window maximum, stop reason.
 // Nothing here allocates per sample once the trace is reserved, and text is
-// made only when the run stops.
+// made only when the run stops. The observers' time is measured (to leave it
+// out of ACTPU) only when there are observers: a clock read costs tens of ns.
 class Recorder {
  public:
   // A resumed run starts from the summary so far.
@@ -182,15 +187,18 @@ class Recorder {
   bool record(const Sample& sample, const Eigen::VectorXd& state) {
     Summary& s = result_.summary;
     if (options_.keep_trace) result_.trace.push_back(sample);
-    for (Observer* o : observers_) o->on_sample(sample, state);
+    if (!observers_.empty()) {
+      const auto start = Clock::now();
+      for (Observer* o : observers_) o->on_sample(sample, state);
+      observer_seconds_ += std::chrono::duration<double>(Clock::now() - start).count();
+    }
     ++s.samples;
-    result_.x_final = state;
     const double r = sample.residual;
     if (std::isfinite(r) && sample.t >= window_.t_begin && sample.t < window_.t_end) {
       worst_ = std::max(worst_, r);
       ++s.window_samples;
     }
-    if (!std::isfinite(r) || !state.allFinite())
+    if (!std::isfinite(r) || !all_finite(state))
       return stop(RunStatus::NonFinite, "residual or state is not finite", sample);
     if (r > options_.divergence_threshold) {
       std::ostringstream why;
@@ -207,6 +215,8 @@ class Recorder {
     reason_ = text.str();
     return false;
   }
+
+  double observer_seconds() const { return observer_seconds_; }
 
   void finish(long steps, double update_seconds, double wall_seconds) {
     Summary& s = result_.summary;
@@ -233,12 +243,13 @@ class Recorder {
   const Window window_;
   double worst_ = -1.0;
   long resumed_at_ = 0;
+  double observer_seconds_ = 0.0;
   std::string reason_;
 };
 
 // The run's state before sample k, for a checkpoint.
 RunState progress_before(long k, Stepper& stepper, const Problem& problem, const Summary& s,
-                            double window_max, double update_seconds, double wall_seconds) {
+                         double window_max, double update_seconds, double wall_seconds) {
   RunState p;
   p.next_sample = k;
   p.stepper = stepper.save();
@@ -292,11 +303,21 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
   const bool noisy = !disturbance.is_zero();
   Eigen::VectorXd term = Eigen::VectorXd::Zero(formulation.equation_rows());
-  double update_seconds = from ? from->update_seconds : 0.0;
+  const double update_before = from ? from->update_seconds : 0.0;
   const double wall_before = from ? from->wall_seconds : 0.0;
+  // ACTPU: the loop's time less the observers', the checkpoints' and the last sample's (a
+  // measurement, not an update), so that no sample pays for two clock reads.
+  double not_updating_seconds = 0.0;
+  const auto loop_start = Clock::now();
+  auto update_seconds = [&] {
+    return update_before + std::max(0.0, seconds_since(loop_start) - not_updating_seconds -
+                                              recorder.observer_seconds());
+  };
   auto save = [&](long k) {
+    const auto save_start = Clock::now();
     options.checkpoint(progress_before(k, stepper, formulation.problem(), s, recorder.window_max(),
-                                       update_seconds, wall_before + seconds_since(wall_start)));
+                                       update_seconds(), wall_before + seconds_since(wall_start)));
+    not_updating_seconds += seconds_since(save_start);
   };
 
   for (long k = first; k < count; ++k) {
@@ -314,9 +335,9 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
       disturbance.evaluate(k, t, term);
       term *= scale;
     }
-    const auto start = Clock::now();
+    const auto last_start = last ? Clock::now() : loop_start;
     const StepReport report = formulation.advance(stepper, k, t, options.dt, term, last);
-    if (!last) update_seconds += seconds_since(start);
+    if (last) not_updating_seconds += seconds_since(last_start);
     s.solver_iterations += report.solve.iterations;
     const Sample sample{k, t, report.residual_norm, report.solve.iterations};
     if (!recorder.record(sample, formulation.state()) || last) break;
@@ -325,7 +346,10 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
       break;
     }
   }
-  recorder.finish(stepper.steps(), update_seconds, wall_before + seconds_since(wall_start));
+  const double updating = update_seconds();
+  // The state of the last sample measured (the formulation keeps it).
+  if (s.samples > 0) result.x_final = formulation.state();
+  recorder.finish(stepper.steps(), updating, wall_before + seconds_since(wall_start));
   return result;
 }
 
