@@ -7,6 +7,9 @@ packages=(
   libbenchmark-dev catch2 libcli11-dev gnuplot-nox liborocos-kdl-dev
   graphviz  # dot, for scripts/architecture-graph.sh
   libtomlplusplus-dev pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  # scripts/fuzz.sh (clang 15 with libFuzzer) and scripts/sanitize.sh thread (clang 14,
+  # whose libomp and Archer tool let ThreadSanitizer see OpenMP)
+  clang-15 libfuzzer-15-dev clang-14 libclang-rt-14-dev libomp-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

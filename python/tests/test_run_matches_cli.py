@@ -197,7 +197,8 @@ def test_errors_are_value_errors_with_the_cli_message(cli, kwargs, flags):
         # The CLI's flat --set is placed by assign_settings; gains= goes to the stepper alone.
         assert (
             message
-            == "stepper 'mni' has no setting 'thetaa' (did you mean 'theta'?); it takes: theta"
+            == "stepper 'mni' has no setting 'thetaa' (did you mean 'theta'?); it takes: theta, "
+            "accumulator_limit"
         )
         assert "did you mean 'theta'" in line
     else:

@@ -7,6 +7,7 @@ target_sources(tvsolve_cli PRIVATE
   run_command.cpp
   run_flags.cpp
   run_outputs.cpp
+  signals.cpp
   study_command.cpp
   tune_command.cpp
   version.cpp)
