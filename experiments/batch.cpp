@@ -1,4 +1,5 @@
 #include "tvsolve/experiments/batch.hpp"
+#include "tvsolve/work_budget.hpp"
 
 #include <Eigen/Core>
 
@@ -218,6 +219,15 @@ BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
   const std::vector<Point> points = make_points(plugins, spec, problems);
   if (static_cast<double>(points.size()) * static_cast<double>(spec.runs) > 1e9)
     throw std::invalid_argument("--runs times the grid points exceeds 1e9 runs");
+  // The samples of all the runs together, refused up front past the work budget
+  // (work_budget.hpp): `--runs 1e7` with `--tf 1e4` is a slip, not a batch.
+  WorkEstimate work;
+  work.runs = static_cast<double>(points.size()) * static_cast<double>(spec.runs);
+  double samples = 0;
+  for (const Point& point : points)
+    samples += static_cast<double>(point.spec.options.sample_count()) * spec.runs;
+  work.samples_per_run = samples / work.runs;
+  check_work_budget("batch", work);
 
   BatchResult result;
   for (const GridAxis& axis : spec.grid) result.keys.push_back(axis.key);

@@ -52,7 +52,8 @@ std::string read(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("batch: the results do not depend on the number of threads, bit for bit", "[batch]") {
+TEST_CASE("batch: the results do not depend on the number of threads, bit for bit",
+          "[batch][parallel]") {
   const BatchResult one = run_batch(builtin_plugins(), noisy_grid(1));
   const BatchResult two = run_batch(builtin_plugins(), noisy_grid(2));
   REQUIRE(one.runs.size() == 24);
@@ -167,6 +168,12 @@ TEST_CASE("batch: a bad grid is refused before any run, with one line", "[batch]
   spec.settings.set("theta", "0.1");
   spec.grid = {parse_grid_axis("theta=0.2")};
   CHECK_THROWS_WITH(run_batch(builtin_plugins(), spec), Catch::Contains("both given"));
+  // 10^5 runs of 10^6 samples each: past the work budget, refused before any run.
+  BatchSpec huge;
+  huge.runs = 100000;
+  huge.base.options.tf = 10000.0;
+  CHECK_THROWS_WITH(run_batch(builtin_plugins(), huge),
+                    Catch::Contains("batch") && Catch::Contains("samples"));
 }
 
 TEST_CASE("tvsolve batch writes the same rows on 1 and 2 threads", "[batch][cli]") {
