@@ -29,9 +29,12 @@ for kind in static shared; do
   "out/consumer-$kind/own_problem"
 done
 # The shared consumer loads the installed libraries; the static one none of them.
-ldd out/consumer-shared/first_run | grep -q "$prefix/lib/libtvsolve_core.so" \
+# ldd's output is kept first: with pipefail, `ldd | grep -q` fails when grep quits early (SIGPIPE).
+shared_libs="$(ldd out/consumer-shared/first_run)"
+static_libs="$(ldd out/consumer-static/first_run)"
+grep -qF "$prefix/lib/libtvsolve_core.so" <<< "$shared_libs" \
   || { echo "consumer: the shared consumer does not load $prefix/lib/libtvsolve_core.so" >&2; exit 1; }
-if ldd out/consumer-static/first_run | grep -q libtvsolve; then
+if grep -q libtvsolve <<< "$static_libs"; then
   echo "consumer: the static consumer loads a shared tvsolve library" >&2; exit 1
 fi
 
@@ -40,7 +43,7 @@ cd "$(mktemp -d)"
 "$prefix/bin/tvsolve" --version
 "$prefix/bin/tvsolve" run "$root/examples/table1-mni-constant.toml" --trace trace.csv --json s.json
 # The installed Python module, when the static build made one.
-site="$(find "$prefix" -type d -name tvsolve -path '*-packages/*' | head -1)"
+site="$(find "$prefix" -type d -name tvsolve -path '*-packages/*' -print -quit)"
 if [ -n "$site" ]; then
   PYTHONPATH="$(dirname "$site")" "$(grep -m1 '^Python3_EXECUTABLE:' "$root/build/CMakeCache.txt" | cut -d= -f2)" \
     -c 'import tvsolve, sys; print("python: tvsolve", tvsolve.__version__, "from", tvsolve.__file__)'
