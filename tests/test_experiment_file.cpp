@@ -123,6 +123,18 @@ TEST_CASE("experiment_to_toml reads back to the same experiment, exactly", "[tom
   CHECK(tvsolve::experiment_to_toml(back, tvsolve::builtin_plugins()) == text);
 }
 
+// A fuzz finding: a real setting written as a TOML integer beyond 2^53 is held as the
+// double it reads as, or the file experiment_to_toml writes would read back as other text.
+TEST_CASE("a real setting given as a long integer reads back as the same text", "[toml]") {
+  const Experiment e = parse(
+      "problem = \"paper-linear\"\nstepper = \"nsn\"\nbackend = \"dls\"\n"
+      "[gains]\naccumulator_limit = 52222222222222221\n");
+  CHECK(e.spec.gains.get_string("accumulator_limit", "") == "5.222222222222222e+16");
+  const std::string text = tvsolve::experiment_to_toml(e, tvsolve::builtin_plugins());
+  INFO(text);
+  check_same(e, parse(text));
+}
+
 TEST_CASE("an empty file is the default run", "[toml]") {
   check_same(parse(""), Experiment{});
   CHECK(parse("noise = \"zero\"").spec.noise == std::vector<std::string>{"zero"});

@@ -130,6 +130,11 @@ class Reader {
       } catch (const std::invalid_argument& e) {
         fail_at(schema.find(k) ? value.source() : key.source(), "[" + table + "] " + e.what());
       }
+      // A real given as a TOML integer beyond 2^53 (52222222222222221) is held as the
+      // double it reads as, so that the file experiment_to_toml writes reads back the same.
+      const Setting* setting = schema.find(k);
+      if (setting && setting->type == SettingType::Real && value.is_integer())
+        config.set(k, format_number(parse_double(config.get_string(k, ""), k)));
     }
     return config;
   }
