@@ -11,8 +11,36 @@ endif()
 option(TVSOLVE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TVSOLVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
+# SPQR and CHOLMOD's supernodal module are GPL: OFF builds tvsolve without them (README).
+option(TVSOLVE_WITH_SUITESPARSE "Build the SuiteSparse backends spqr and cholmod (GPL)" ON)
 
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# OpenMP parallelizes the large sparse problems and the batches; without it the
+# same code runs on one thread. Found once here for every layer that uses it.
+if(NOT TARGET OpenMP::OpenMP_CXX)
+  find_package(OpenMP COMPONENTS CXX)
+endif()
+# Links OpenMP privately into `target` when it was found. Our own loops are
+# the parallel ones: Eigen's threading stays off, so that every translation
+# unit compiles Eigen's templates alike (one definition of each) and no dense
+# result depends on the number of threads.
+function(tvsolve_use_openmp target)
+  if(TARGET OpenMP::OpenMP_CXX)
+    target_link_libraries(${target} PRIVATE OpenMP::OpenMP_CXX)
+    target_compile_definitions(${target} PRIVATE EIGEN_DONT_PARALLELIZE)
+  endif()
+endfunction()
+
+if(TVSOLVE_WITH_SUITESPARSE)
+  find_package(SuiteSparse 5 COMPONENTS CHOLMOD SPQR)
+  if(NOT SuiteSparse_FOUND)
+    message(WARNING "SuiteSparse (CHOLMOD, SPQR) not found: the spqr and cholmod backends are "
+                    "left out (install libsuitesparse-dev, or set TVSOLVE_WITH_SUITESPARSE=OFF)")
+  endif()
+endif()
+set(TVSOLVE_HAVE_SUITESPARSE ${SuiteSparse_FOUND})
 
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)
@@ -31,7 +59,7 @@ function(tvsolve_layer target alias)
 endfunction()
 
 add_subdirectory(src/core)         # tvsolve::core — Problem, Stepper, the rules, simulate, plugin sets
-add_subdirectory(backends)         # tvsolve::dense — the dense PseudoInverse backends
+add_subdirectory(backends)         # tvsolve::dense, ::sparse, ::suitesparse — the PseudoInverse backends
 add_subdirectory(problems)         # tvsolve::problems, tvsolve::robots
 add_subdirectory(src/builtin)      # tvsolve::builtin — builtin_plugins()
 add_subdirectory(src/report)       # tvsolve::report — files, CSV traces, figures

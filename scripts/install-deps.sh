@@ -5,6 +5,7 @@ packages=(
   cmake g++ make
   libeigen3-dev libsuitesparse-dev libceres-dev libnlopt-cxx-dev libomp-dev
   libbenchmark-dev catch2 libcli11-dev gnuplot-nox liborocos-kdl-dev
+  time
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -20,4 +20,9 @@ target_link_libraries(tvsolve_tests PRIVATE ${orocos_kdl_LIBRARIES})
 target_compile_definitions(tvsolve_tests PRIVATE
   TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>")
 add_dependencies(tvsolve_tests tvsolve_cli)
+if(TVSOLVE_HAVE_SUITESPARSE)
+  target_compile_definitions(tvsolve_tests PRIVATE TVSOLVE_HAVE_SUITESPARSE)
+endif()
+# The sparse tests set the thread count (omp_set_num_threads) to compare 1 and 2 threads.
+tvsolve_use_openmp(tvsolve_tests)
 catch_discover_tests(tvsolve_tests)

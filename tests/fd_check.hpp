@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <random>
@@ -27,6 +28,9 @@ struct DerivativeErrors {
   double time_derivative = 0.0;
 };
 
+// J_f_x column by column against central differences. A sparse J is read
+// in place, entry by entry (nothing dense of size m x n is formed), and the
+// differences outside its pattern count as errors too.
 inline DerivativeErrors derivative_errors(const tvsolve::Problem& problem, const Eigen::VectorXd& x,
                                           double t, double h = 1e-6) {
   using namespace tvsolve;
@@ -37,29 +41,65 @@ inline DerivativeErrors derivative_errors(const tvsolve::Problem& problem, const
   all.jacobian = true;
   all.time_derivative = true;
   problem.evaluate(x, t, all, eval);
-  Eigen::MatrixXd J = problem.storage() == JacobianStorage::Dense
-                          ? eval.J_f_x
-                          : Eigen::MatrixXd(eval.J_f_x_sparse);
+  const bool sparse = problem.storage() == JacobianStorage::Sparse;
+  const Eigen::SparseMatrix<double>& Js = eval.J_f_x_sparse;
+  const double scale =
+      std::max(1.0, sparse ? (Js.nonZeros() ? Eigen::Map<const Eigen::VectorXd>(Js.valuePtr(),
+                                                                                 Js.nonZeros())
+                                                  .cwiseAbs()
+                                                  .maxCoeff()
+                                            : 0.0)
+                           : eval.J_f_x.cwiseAbs().maxCoeff());
   const EvalRequest f_only;
-  Eigen::MatrixXd J_fd(problem.rows(), problem.cols());
+  double worst = 0.0;
+  Eigen::VectorXd column(problem.rows());
   for (int j = 0; j < problem.cols(); ++j) {
     Eigen::VectorXd xp = x, xm = x;
     xp[j] += h;
     xm[j] -= h;
     problem.evaluate(xp, t, f_only, probe);
-    Eigen::VectorXd fp = probe.f;
+    column = probe.f;
     problem.evaluate(xm, t, f_only, probe);
-    J_fd.col(j) = (fp - probe.f) / (2 * h);
+    column = (column - probe.f) / (2 * h);
+    if (sparse) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(Js, j); it; ++it)
+        column[it.row()] -= it.value();
+    } else {
+      column -= eval.J_f_x.col(j);
+    }
+    worst = std::max(worst, column.cwiseAbs().maxCoeff());
   }
   problem.evaluate(x, t + h, f_only, probe);
   Eigen::VectorXd fp = probe.f;
   problem.evaluate(x, t - h, f_only, probe);
   Eigen::VectorXd ft_fd = (fp - probe.f) / (2 * h);
   DerivativeErrors out;
-  out.jacobian = (J - J_fd).cwiseAbs().maxCoeff() / std::max(1.0, J.cwiseAbs().maxCoeff());
+  out.jacobian = worst / scale;
   out.time_derivative =
       (eval.f_t - ft_fd).cwiseAbs().maxCoeff() / std::max(1.0, eval.f_t.cwiseAbs().maxCoeff());
   return out;
+}
+
+// |J v − (f(x + h v) − f(x − h v)) / 2h|∞ relative to max(1, |J v|∞): the
+// check for sizes where n evaluations would be too many. J v comes from a
+// sparse J's entries directly.
+inline double directional_error(const tvsolve::Problem& problem, const Eigen::VectorXd& x,
+                                double t, const Eigen::VectorXd& v, double h = 1e-6) {
+  using namespace tvsolve;
+  Evaluation eval, probe;
+  prepare_evaluation(problem, eval);
+  prepare_evaluation(problem, probe);
+  EvalRequest jacobian;
+  jacobian.jacobian = true;
+  problem.evaluate(x, t, jacobian, eval);
+  const Eigen::VectorXd Jv = problem.storage() == JacobianStorage::Sparse
+                                 ? Eigen::VectorXd(eval.J_f_x_sparse * v)
+                                 : Eigen::VectorXd(eval.J_f_x * v);
+  problem.evaluate(x + h * v, t, EvalRequest{}, probe);
+  const Eigen::VectorXd fp = probe.f;
+  problem.evaluate(x - h * v, t, EvalRequest{}, probe);
+  const Eigen::VectorXd fd = (fp - probe.f) / (2 * h);
+  return (Jv - fd).cwiseAbs().maxCoeff() / std::max(1.0, Jv.cwiseAbs().maxCoeff());
 }
 
 }  // namespace tvsolve_test

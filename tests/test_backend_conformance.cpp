@@ -3,6 +3,14 @@
 // a line of its own. Exact backends must return J⁺ r; the others
 // (exact() == false: damped least squares) their closed form
 // Jᵀ (J Jᵀ + λ² I)⁻¹ r. References come from Eigen's JacobiSVD.
+//
+// What a backend promises decides what is asked of it: a rank-revealing one
+// (the dense backends) answers rank-deficient J with J⁺ r; one that is not
+// (spqr, cholmod, cg) must refuse such a J — a non-Ok status with a message,
+// or a solve that does not converge — or still answer it exactly, never
+// return a wrong step as right. Iterative backends (cg) are run at a tight
+// tolerance and report no rank. Every backend is also given sparse J, and
+// agrees with cod on them.
 #include "tvsolve/builtin.hpp"
 
 #include <catch2/catch.hpp>
@@ -35,12 +43,40 @@ struct Shape {
   int cols;
 };
 
-std::vector<std::string> backend_names() { return tvsolve::builtin_plugins().backends.names(); }
+const tvsolve::BackendRegistry& registry() { return tvsolve::builtin_plugins().backends; }
 
-std::unique_ptr<PseudoInverse> make_backend(const std::string& name, Config config = {}) {
-  // Every backend whose schema has a damping gets the same one.
-  if (tvsolve::builtin_plugins().backends.schema(name).find("damping")) config.set("damping", kDamping);
-  return tvsolve::builtin_plugins().backends.create(name, config);
+// Every registered backend; one whose damping is 0 by default (cholmod) a
+// second time, as "NAME:undamped", so that both its exact answer and its
+// damped closed form are checked.
+std::vector<std::string> backend_names() {
+  std::vector<std::string> out;
+  for (const std::string& name : registry().names()) {
+    out.push_back(name);
+    const tvsolve::Setting* damping = registry().schema(name).find("damping");
+    if (damping && tvsolve::parse_double(damping->default_text, "damping") == 0.0)
+      out.push_back(name + ":undamped");
+  }
+  return out;
+}
+
+std::string base_name(const std::string& label) { return label.substr(0, label.find(':')); }
+
+// The backends that take each setting: rank_tolerance is a dense backend's.
+bool has_setting(const std::string& label, const std::string& key) {
+  return registry().schema(base_name(label)).find(key) != nullptr;
+}
+
+std::unique_ptr<PseudoInverse> make_backend(const std::string& label, Config config = {}) {
+  // Every backend whose schema has a damping gets the same one (the
+  // undamped variants 0), and every iterative one a tolerance tight enough
+  // for kTight.
+  const bool undamped = label.find(":undamped") != std::string::npos;
+  if (has_setting(label, "damping") && !config.has("damping"))
+    config.set("damping", undamped ? 0.0 : kDamping);
+  if (has_setting(label, "tolerance") && !config.has("tolerance")) config.set("tolerance", 1e-14);
+  if (has_setting(label, "max_iterations") && !config.has("max_iterations"))
+    config.set("max_iterations", 2000);
+  return registry().create(base_name(label), config);
 }
 
 MatrixXd gaussian(int rows, int cols, std::mt19937_64& rng) {
@@ -117,16 +153,34 @@ double relative_error(const VectorXd& value, const VectorXd& expected) {
 // to the reference, orthogonal to null(J) (minimum norm for J⁺; in the row
 // space of J for damped backends), and for exact backends a least-squares
 // solution, Jᵀ (J dx − r) = 0. `rank` is where the reference J⁺ truncates.
-void check_solve(PseudoInverse& backend, const MatrixXd& J, int rank, std::mt19937_64& rng,
-                     double tolerance = kTight) {
+// A backend that is not rank-revealing may refuse a J it cannot answer
+// (rank-deficient, ill-conditioned): then factorize says so, or the
+// iteration does not converge, and check_solve returns false; it must never
+// return Ok with a wrong answer.
+bool check_solve(PseudoInverse& backend, const MatrixXd& J, int rank, std::mt19937_64& rng,
+                 double tolerance = kTight) {
   INFO(backend.name() << " on " << J.rows() << " x " << J.cols() << " of rank " << rank);
   const VectorXd r = random_vector(static_cast<int>(J.rows()), rng);
   const Reference expected = reference(J, r, rank, backend.exact());
 
-  REQUIRE(backend.factorize(J) == FactorStatus::Ok);
+  const FactorStatus status = backend.factorize(J);
+  if (status != FactorStatus::Ok && !backend.rank_revealing()) {
+    INFO(backend.message());
+    CHECK(status == FactorStatus::Singular);
+    CHECK(backend.status() == status);
+    CHECK_FALSE(backend.message().empty());
+    return false;
+  }
+  REQUIRE(status == FactorStatus::Ok);
   REQUIRE(backend.status() == FactorStatus::Ok);
   VectorXd dx = VectorXd::Constant(J.cols(), 7.0);  // solve must overwrite it
-  backend.solve(r, dx);
+  const tvsolve::SolveReport report = backend.solve(r, dx);
+  if (!report.converged) {
+    INFO(backend.message());
+    CHECK(backend.iterative());
+    CHECK_FALSE(backend.message().empty());
+    return false;
+  }
 
   CHECK(relative_error(dx, expected.dx) < tolerance);
   CHECK((expected.null_space.transpose() * dx).norm() <= tolerance * dx.norm());
@@ -134,6 +188,22 @@ void check_solve(PseudoInverse& backend, const MatrixXd& J, int rank, std::mt199
     const double scale = J.norm() * (J.norm() * dx.norm() + r.norm());
     CHECK((J.transpose() * (J * dx - r)).norm() <= tolerance * scale);
   }
+  return true;
+}
+
+// The rank a backend reports for a J it answered: -1 for iterative ones.
+void check_rank(const PseudoInverse& backend, int rank) {
+  if (backend.iterative())
+    CHECK(backend.rank() == -1);
+  else
+    CHECK(backend.rank() == rank);
+}
+
+// An empty message, or the note of a sparse backend that a J of a new
+// pattern was analyzed (every dense J given to it here has a new pattern).
+bool says_nothing_but_analysis(const PseudoInverse& backend) {
+  return backend.message().empty() ||
+         backend.message().find("the pattern of J changed") != std::string::npos;
 }
 
 }  // namespace
@@ -143,9 +213,9 @@ TEST_CASE("backends: each registered name makes a backend of that name") {
   REQUIRE_FALSE(names.empty());
   for (const std::string& name : names) {
     INFO(name);
-    CHECK_FALSE(tvsolve::builtin_plugins().backends.description(name).empty());
+    CHECK_FALSE(registry().description(base_name(name)).empty());
     const auto backend = make_backend(name);
-    CHECK(backend->name() == name);
+    CHECK(backend->name() == base_name(name));
     CHECK(backend->status() == FactorStatus::NotFactorized);
     CHECK(backend->rank() == 0);
   }
@@ -157,9 +227,9 @@ TEST_CASE("backends: full row rank underdetermined J, J dx = r with minimum norm
     const auto backend = make_backend(name);
     for (const Shape shape : {Shape{10, 11}, Shape{3, 6}, Shape{3, 7}}) {
       const MatrixXd J = well_conditioned(shape.rows, shape.cols, rng);
-      check_solve(*backend, J, shape.rows, rng);
-      CHECK(backend->rank() == shape.rows);
-      CHECK(backend->message().empty());
+      REQUIRE(check_solve(*backend, J, shape.rows, rng));
+      check_rank(*backend, shape.rows);
+      CHECK(says_nothing_but_analysis(*backend));
       if (backend->exact()) {
         // Full row rank: the least-squares solution solves J dx = r.
         const VectorXd r = random_vector(shape.rows, rng);
@@ -176,8 +246,8 @@ TEST_CASE("backends: square J") {
     std::mt19937_64 rng(202);
     const auto backend = make_backend(name);
     for (const Shape shape : {Shape{6, 6}, Shape{1, 1}}) {
-      check_solve(*backend, well_conditioned(shape.rows, shape.cols, rng), shape.rows, rng);
-      CHECK(backend->rank() == shape.rows);
+      REQUIRE(check_solve(*backend, well_conditioned(shape.rows, shape.cols, rng), shape.rows, rng));
+      check_rank(*backend, shape.rows);
     }
   }
 }
@@ -187,8 +257,8 @@ TEST_CASE("backends: overdetermined full column rank J gives the least-squares s
     std::mt19937_64 rng(303);
     const auto backend = make_backend(name);
     for (const Shape shape : {Shape{12, 5}, Shape{7, 3}}) {
-      check_solve(*backend, well_conditioned(shape.rows, shape.cols, rng), shape.cols, rng);
-      CHECK(backend->rank() == shape.cols);
+      REQUIRE(check_solve(*backend, well_conditioned(shape.rows, shape.cols, rng), shape.cols, rng));
+      check_rank(*backend, shape.cols);
     }
   }
 }
@@ -204,8 +274,12 @@ TEST_CASE("backends: rank-deficient J gives the minimum-norm least-squares solut
     for (const Case c : {Case{{8, 10}, 5}, Case{{10, 8}, 5}, Case{{6, 6}, 3}, Case{{12, 5}, 2},
                          Case{{3, 7}, 1}}) {
       const MatrixXd J = rank_deficient(c.shape.rows, c.shape.cols, c.rank, rng);
-      check_solve(*backend, J, c.rank, rng);
-      CHECK(backend->rank() == c.rank);
+      // A backend that is not rank-revealing refuses, or answers exactly.
+      const bool answered = check_solve(*backend, J, c.rank, rng);
+      if (backend->rank_revealing()) {
+        CHECK(answered);
+        CHECK(backend->rank() == c.rank);
+      }
     }
   }
 }
@@ -213,16 +287,20 @@ TEST_CASE("backends: rank-deficient J gives the minimum-norm least-squares solut
 TEST_CASE("backends: rank() is right on many random rank-deficient J") {
   // Rare J fool cheap checks (a Cholesky diagonal ratio passed about 1 in
   // 3000 of these), so many are tried; each takes microseconds.
+  // A direct backend that is not rank-revealing must refuse every one of them.
   for (const std::string& name : backend_names()) DYNAMIC_SECTION(name) {
     const auto backend = make_backend(name);
+    // An iterative backend's refusals are checked above, by solve; a damped
+    // one that is not rank-revealing answers its closed form, checked above too.
+    if (backend->iterative() || (!backend->rank_revealing() && !backend->exact())) continue;
     std::mt19937_64 rng(4242);
     std::uniform_int_distribution<int> size(2, 15);
     int wrong = 0;
     for (int trial = 0; trial < 3000; ++trial) {
       const int rows = size(rng), cols = size(rng);
       const int rank = std::uniform_int_distribution<int>(1, std::min(rows, cols) - 1)(rng);
-      backend->factorize(rank_deficient(rows, cols, rank, rng));
-      if (backend->rank() != rank) ++wrong;
+      const FactorStatus status = backend->factorize(rank_deficient(rows, cols, rank, rng));
+      if (backend->rank_revealing() ? backend->rank() != rank : status == FactorStatus::Ok) ++wrong;
     }
     CHECK(wrong == 0);
   }
@@ -233,6 +311,7 @@ TEST_CASE("backends: rank_tolerance decides which singular values count") {
   std::mt19937_64 rng(505);
   const MatrixXd J = with_singular_values(4, 6, (VectorXd(3) << 2.0, 0.5, 1e-5).finished(), rng);
   for (const std::string& name : backend_names()) DYNAMIC_SECTION(name) {
+    if (!has_setting(name, "rank_tolerance")) continue;  // the dense backends' setting
     const auto by_default = make_backend(name);
     REQUIRE(by_default->factorize(J) == FactorStatus::Ok);
     CHECK(by_default->rank() == 3);
@@ -254,12 +333,14 @@ TEST_CASE("backends: ill-conditioned J (singular values down to 1e-9)") {
     for (const Shape shape : {Shape{6, 8}, Shape{8, 6}}) {
       const MatrixXd J = with_singular_values(shape.rows, shape.cols, spread, rng);
       // A backward-stable solve loses about cond · eps = 1e-7 of J⁺ r; the
-      // normal equations alone would lose all of it (cond² · eps ≈ 100).
-      // The damped system has cond ≈ 1 / λ² and keeps kTight.
-      check_solve(*backend, J, 6, rng, backend->exact() ? 1e-5 : kTight);
+      // normal equations alone would lose all of it (cond² · eps ≈ 100),
+      // so those that are not rank-revealing must refuse such a J. The
+      // damped system has cond ≈ 1 / λ² and keeps kTight.
+      const bool answered = check_solve(*backend, J, 6, rng, backend->exact() ? 1e-5 : kTight);
       INFO(backend->message());
+      CHECK((answered || !backend->rank_revealing()));
       // The damped rank comes from J Jᵀ, which cannot see σ = 1e-9 (docs/backends.md).
-      if (backend->exact()) CHECK(backend->rank() == 6);
+      if (answered && backend->exact()) check_rank(*backend, 6);
       if (name == "cholesky") CHECK(backend->message().find("used cod") != std::string::npos);
     }
   }
@@ -299,7 +380,7 @@ TEST_CASE("backends: a non-finite J is refused with NonFinite") {
       CHECK(backend->factorize(J) == FactorStatus::NonFinite);
       CHECK(backend->status() == FactorStatus::NonFinite);
       CHECK(backend->rank() == 0);
-      CHECK(backend->message().find(name) != std::string::npos);
+      CHECK(backend->message().find(base_name(name)) != std::string::npos);
       CHECK(backend->message().find("non-finite") != std::string::npos);
       // There is no answer: solve says so with NaN instead of a plausible step.
       VectorXd dx = VectorXd::Zero(6);
@@ -324,25 +405,85 @@ TEST_CASE("backends: a zero J has rank 0, status Singular and dx = 0") {
   }
 }
 
-TEST_CASE("backends: a sparse J is solved or refused as Unsupported with a message") {
-  std::mt19937_64 rng(1010);
-  const MatrixXd J = well_conditioned(10, 11, rng);
-  const Eigen::SparseMatrix<double> sparse_J = J.sparseView();
+namespace {
+
+// Sparse, full rank and well conditioned: a diagonal of 3 to 4 plus a few
+// entries of at most 0.3 elsewhere (density `fill`), compressed.
+Eigen::SparseMatrix<double> sparse_well_conditioned(int rows, int cols, double fill,
+                                                    std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0), small(-0.3, 0.3);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int j = 0; j < cols; ++j)
+    for (int i = 0; i < rows; ++i) {
+      if (i == j)
+        entries.emplace_back(i, j, 3.0 + unit(rng));
+      else if (unit(rng) < fill)
+        entries.emplace_back(i, j, small(rng) / (fill * std::max(rows, cols)));
+    }
+  Eigen::SparseMatrix<double> J(rows, cols);
+  J.setFromTriplets(entries.begin(), entries.end());
+  J.makeCompressed();
+  return J;
+}
+
+}  // namespace
+
+TEST_CASE("backends: a sparse J is solved, and agrees with cod") {
+  const auto cod = make_backend("cod");
+  for (const std::string& name : backend_names()) DYNAMIC_SECTION(name) {
+    std::mt19937_64 rng(1010);
+    const auto backend = make_backend(name);
+    for (const Shape shape : {Shape{10, 11}, Shape{3, 7}, Shape{12, 5}, Shape{40, 40},
+                              Shape{30, 90}, Shape{90, 30}}) {
+      const Eigen::SparseMatrix<double> J = sparse_well_conditioned(shape.rows, shape.cols, 0.2, rng);
+      INFO(name << " on sparse " << shape.rows << " x " << shape.cols);
+      backend->analyze(J);
+      REQUIRE(backend->factorize(J) == FactorStatus::Ok);
+      REQUIRE(cod->factorize(J) == FactorStatus::Ok);
+      for (int rhs = 0; rhs < 2; ++rhs) {
+        const VectorXd r = random_vector(shape.rows, rng);
+        VectorXd dx(shape.cols), by_cod(shape.cols);
+        CHECK(backend->solve(r, dx).converged);
+        cod->solve(r, by_cod);
+        const MatrixXd dense(J);
+        CHECK(relative_error(dx, reference(dense, r, std::min(shape.rows, shape.cols),
+                                           backend->exact()).dx) < kTight);
+        if (backend->exact()) CHECK(relative_error(dx, by_cod) < kTight);
+      }
+    }
+  }
+}
+
+TEST_CASE("backends: a sparse J with stored zeros, or not compressed, is the same J") {
+  std::mt19937_64 rng(1313);
+  Eigen::SparseMatrix<double> J = sparse_well_conditioned(8, 12, 0.3, rng);
+  Eigen::SparseMatrix<double> with_zeros = J;
+  with_zeros.coeffRef(7, 0) = 0.0;  // a stored zero, and the matrix left uncompressed
+  REQUIRE_FALSE(with_zeros.isCompressed());
+  const VectorXd r = random_vector(8, rng);
   for (const std::string& name : backend_names()) DYNAMIC_SECTION(name) {
     const auto backend = make_backend(name);
-    backend->analyze(sparse_J);
-    const FactorStatus status = backend->factorize(sparse_J);
-    if (status == FactorStatus::Unsupported) {
-      CHECK(backend->status() == FactorStatus::Unsupported);
-      CHECK(backend->message().find(name) != std::string::npos);
-      CHECK(backend->rank() == 0);
-    } else {
-      REQUIRE(status == FactorStatus::Ok);
-      const VectorXd r = random_vector(10, rng);
-      VectorXd dx(11);
-      backend->solve(r, dx);
-      CHECK(relative_error(dx, reference(J, r, 10, backend->exact()).dx) < kTight);
-    }
+    VectorXd a(12), b(12);
+    REQUIRE(backend->factorize(J) == FactorStatus::Ok);
+    backend->solve(r, a);
+    REQUIRE(backend->factorize(with_zeros) == FactorStatus::Ok);
+    backend->solve(r, b);
+    CHECK(relative_error(b, a) < kTight);
+  }
+}
+
+TEST_CASE("backends: a sparse J with a non-finite entry is refused with NonFinite") {
+  std::mt19937_64 rng(1414);
+  Eigen::SparseMatrix<double> J = sparse_well_conditioned(6, 9, 0.3, rng);
+  J.coeffRef(4, 4) = std::numeric_limits<double>::infinity();
+  J.makeCompressed();
+  for (const std::string& name : backend_names()) DYNAMIC_SECTION(name) {
+    const auto backend = make_backend(name);
+    CHECK(backend->factorize(J) == FactorStatus::NonFinite);
+    CHECK(backend->message().find("non-finite") != std::string::npos);
+    VectorXd dx = VectorXd::Zero(9);
+    CHECK_FALSE(backend->solve(random_vector(6, rng), dx).converged);
+    CHECK(dx.array().isNaN().all());
   }
 }
 
@@ -359,7 +500,7 @@ TEST_CASE("backends: one object re-factorizes J of changing sizes and serves sev
       const MatrixXd J = c.rank == std::min(c.shape.rows, c.shape.cols)
                              ? well_conditioned(c.shape.rows, c.shape.cols, rng)
                              : rank_deficient(c.shape.rows, c.shape.cols, c.rank, rng);
-      check_solve(*backend, J, c.rank, rng);
+      if (!check_solve(*backend, J, c.rank, rng)) continue;  // refused: nothing to solve again
       // One factorization, a second right-hand side (the setup/solve split).
       const VectorXd r = random_vector(c.shape.rows, rng);
       VectorXd dx(c.shape.cols);
@@ -383,7 +524,12 @@ TEST_CASE("backends: solve refuses vectors of the wrong size") {
 TEST_CASE("backends: invalid options are refused when the backend is made") {
   for (const std::string& name : backend_names()) {
     INFO(name);
-    CHECK_THROWS_AS(make_backend(name, Config().set("rank_tolerance", 2.0)), std::invalid_argument);
+    for (const auto& [key, bad] : {std::pair<const char*, double>{"rank_tolerance", 2.0},
+                                   {"damping", -1.0}, {"max_condition", 0.5},
+                                   {"max_iterations", 0.0}, {"refresh_iterations", 0.0}})
+      if (has_setting(name, key))
+        CHECK_THROWS_AS(make_backend(name, Config().set(key, bad)), std::invalid_argument);
+    CHECK_THROWS_AS(make_backend(name, Config().set("no_such_setting", 1.0)), std::invalid_argument);
   }
 }
 
@@ -425,7 +571,7 @@ TEST_CASE("to_string(FactorStatus) names each status differently") {
   const std::vector<std::string> names = {
       tvsolve::to_string(FactorStatus::Ok), tvsolve::to_string(FactorStatus::NotFactorized),
       tvsolve::to_string(FactorStatus::Singular), tvsolve::to_string(FactorStatus::NonFinite),
-      tvsolve::to_string(FactorStatus::Unsupported)};
+      tvsolve::to_string(FactorStatus::Unsupported), tvsolve::to_string(FactorStatus::NotConverged)};
   for (std::size_t i = 0; i < names.size(); ++i)
     for (std::size_t j = i + 1; j < names.size(); ++j) CHECK(names[i] != names[j]);
 }

@@ -166,7 +166,7 @@ TEST_CASE("the CSV trace has one row per sample with 17 digits", "[simulate][csv
     std::ifstream in(path);
     std::string header, line;
     std::getline(in, header);
-    CHECK(header == "k,t,residual");
+    CHECK(header == "k,t,residual,iterations");
     std::size_t rows = 0;
     while (std::getline(in, line)) {
       std::stringstream cells(line);

@@ -1,6 +1,7 @@
 // What every dense backend does around its own factorization, so that each
 // backend file holds only its decomposition: refuse a non-finite J, keep the
-// rank, report a rank-0 J as Singular (dx = 0), check sizes in solve.
+// rank, report a rank-0 J as Singular (dx = 0), check sizes in solve, and
+// densify a small sparse J so that sparse problems can be checked against cod.
 #pragma once
 
 #include "tvsolve/pseudo_inverse.hpp"
@@ -21,9 +22,25 @@ inline const PseudoInverseOptions& validated(const PseudoInverseOptions& options
   return options;
 }
 
+// A sparse J is densified up to this many entries m·n (8 MB of doubles, e.g.
+// 1000 x 1000): enough to check a small sparse problem against cod, far below
+// where a dense decomposition of it would stop being a few seconds.
+constexpr double kMaxDensifiedEntries = 1e6;
+
 class DenseBackend : public PseudoInverse {
  public:
-  using PseudoInverse::factorize;  // keep the sparse overload (Unsupported) visible
+  // A sparse J (of at most kMaxDensifiedEntries) is copied into a dense
+  // buffer kept between calls, then factorized as a dense one.
+  FactorStatus factorize(const Eigen::SparseMatrix<double>& J) final {
+    std::string why;
+    if (!accepts(JacobianStorage::Sparse, J.rows(), J.cols(), &why)) {
+      status_ = FactorStatus::Unsupported;
+      message_ = why;
+      return status_;
+    }
+    densified_ = J;
+    return factorize(densified_);
+  }
 
   FactorStatus factorize(const Eigen::MatrixXd& J) final {
     rows_ = J.rows();
@@ -41,9 +58,15 @@ class DenseBackend : public PseudoInverse {
     return status_;
   }
 
-  bool accepts(JacobianStorage storage, Eigen::Index, Eigen::Index, std::string* why) const override {
-    if (storage == JacobianStorage::Dense) return true;
-    if (why) *why = name() + " is a dense backend: it cannot factorize a sparse Jacobian";
+  bool accepts(JacobianStorage storage, Eigen::Index rows, Eigen::Index cols,
+               std::string* why) const override {
+    const double entries = static_cast<double>(rows) * static_cast<double>(cols);
+    if (storage == JacobianStorage::Dense || entries <= kMaxDensifiedEntries) return true;
+    if (why)
+      *why = name() + " is a dense backend: it densifies a sparse J of at most 1e6 entries, and " +
+             std::to_string(rows) + " x " + std::to_string(cols) + " would be " +
+             std::to_string(static_cast<long long>(entries * 8 / 1e6)) +
+             " MB (use a sparse backend: spqr, cholmod or cg)";
     return false;
   }
 
@@ -99,6 +122,7 @@ class DenseBackend : public PseudoInverse {
 
   Eigen::Index rows_ = 0;
   Eigen::Index cols_ = 0;
+  Eigen::MatrixXd densified_;  // a sparse J as dense, kept so that its buffer is reused
 };
 
 }  // namespace tvsolve::detail

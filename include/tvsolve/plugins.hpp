@@ -36,9 +36,15 @@ struct Plugins {
   StepperRegistry steppers{"stepper"};
   BackendRegistry backends{"backend"};
   DisturbanceRegistry disturbances{"noise"};
+  // The pattern analyses of the sparse backends this set makes, shared by all
+  // of them: the runs of a study and the threads of a batch analyze a common
+  // pattern once. An analysis depends on the pattern alone, so no result
+  // depends on what is cached; the least recently used of the few kept goes first.
+  std::shared_ptr<AnalysisCache> analyses = std::make_shared<AnalysisCache>();
 
   // A maker of backends `name` with `settings`, whose settings are checked
-  // now (std::invalid_argument), not at the first call.
+  // now (std::invalid_argument), not at the first call. The backends share
+  // `analyses`.
   BackendMaker backend(const std::string& name, const Config& settings = {}) const;
   // Problem `name`; `inner` is the backend of an inner solve (none: the problem's own choice).
   std::unique_ptr<Problem> problem(const std::string& name, const Config& settings = {},

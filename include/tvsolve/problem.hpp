@@ -54,7 +54,10 @@ class Problem {
   virtual int cols() const = 0;  // n, the number of unknowns
 
   virtual JacobianStorage storage() const { return JacobianStorage::Dense; }
-  // The fixed sparsity pattern of J_f_x, announced once (sparse problems only).
+  // The sparsity pattern of J_f_x, compressed, announced once per run (sparse
+  // problems only); evaluate() then writes only its values. Should the
+  // pattern change between samples after all, the sparse backends notice and
+  // analyze the new one (docs/sparse.md): slower, never wrong.
   virtual Eigen::SparseMatrix<double> jacobian_pattern() const;
 
   // Per-run scratch space; nullptr when the problem needs none.
@@ -65,6 +68,11 @@ class Problem {
   virtual void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
                         const EvalRequest& request, Evaluation& out) const = 0;
 
+  // ‖f‖₂ of a vector of this problem's rows (a residual). The steppers measure
+  // residuals only through this, so that a problem whose rows are spread over
+  // processes can hold its own part and reduce over the processes.
+  virtual double norm(const Eigen::Ref<const Eigen::VectorXd>& f) const { return f.norm(); }
+
   // A starting point when the user gives none (default: the zero vector).
   virtual Eigen::VectorXd default_initial_state() const;
 
@@ -74,6 +82,7 @@ class Problem {
 };
 
 // Makes an Evaluation ready for `problem`: sizes its buffers and its workspace.
+// A sparse problem gets J_f_x_sparse with its pattern and no dense J.
 void prepare_evaluation(const Problem& problem, Evaluation& eval);
 
 }  // namespace tvsolve

@@ -3,12 +3,21 @@
 // Lifecycle (SUNDIALS' setup/solve split): analyze(pattern) once for sparse
 // backends, factorize(J) at each step, then solve(r, dx) as often as needed.
 // J⁺ is never formed as a matrix.
+//
+// Iterative backends (iterative() == true) solve to a tolerance relative to
+// ‖r‖ and start from their own previous solution: the initial guess is theirs
+// to keep, not the caller's to pass, because it lives in whatever space the
+// method iterates in (for cg, y of J Jᵀ y = r, with dx = Jᵀ y), and a
+// stepper's consecutive solves are the consecutive samples of one run.
+// reset (analyze) and a failed solve forget it. SolveReport says how far the
+// iteration got (docs/sparse.md).
 #pragma once
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
 #include "tvsolve/problem.hpp"
+#include "tvsolve/sparse_pattern.hpp"
 
 #include <memory>
 #include <string>
@@ -33,7 +42,9 @@ const char* to_string(FactorStatus status);
 // What one solve did. Direct backends report no iterations and converged.
 struct SolveReport {
   int iterations = 0;              // iterations of an iterative solver
-  double relative_residual = 0.0;  // achieved ‖r − J dx‖/‖r‖ where the solver measures it
+  // The residual the solver achieved, relative to ‖r‖, in the system it
+  // solves (cg: ‖r − J Jᵀ y‖ / ‖r‖); 0 where a direct solver does not measure it.
+  double relative_residual = 0.0;
   bool converged = true;           // false: the iteration stopped before its tolerance
 };
 
@@ -42,9 +53,18 @@ class PseudoInverse {
   virtual ~PseudoInverse() = default;
 
   virtual std::string name() const = 0;
-  // True when solve() gives exactly J⁺ r (up to rounding); false for
-  // regularized backends such as damped least squares.
+  // True when solve() gives exactly J⁺ r (up to rounding, or up to the
+  // tolerance of an iterative backend); false for regularized backends such
+  // as damped least squares.
   virtual bool exact() const { return true; }
+  // True when the backend finds the numerical rank and so returns J⁺ r for
+  // rank-deficient J too (the dense backends). False: it assumes full row
+  // rank (m ≤ n) or full column rank (m > n), and a J without it is reported
+  // — factorize returns Singular, or the iteration does not converge — never
+  // answered with a wrong step it calls right.
+  virtual bool rank_revealing() const { return true; }
+  // True when solve() iterates to a tolerance (see the top of this file).
+  virtual bool iterative() const { return false; }
 
   // Whether this backend can serve a Jacobian stored this way at this size;
   // asked once, when a run starts, so that a bad pair is an error before the
@@ -53,6 +73,8 @@ class PseudoInverse {
                        std::string* why) const;
 
   // Sparse backends analyze the fixed pattern once; dense ones ignore it.
+  // A pattern already analyzed (by this backend, or by one sharing its
+  // AnalysisCache) is not analyzed again.
   virtual void analyze(const Eigen::SparseMatrix<double>& pattern);
   // Each storage's factorization; the default refuses it (Unsupported).
   virtual FactorStatus factorize(const Eigen::MatrixXd& J);
@@ -68,9 +90,18 @@ class PseudoInverse {
   // One line saying what happened in the last factorize (empty when nothing to say).
   const std::string& message() const { return message_; }
 
+  // Pattern analyses go through this cache; backends given the same one (all
+  // those one Plugins::backend maker makes) share them. Without one, a
+  // backend makes its own on first use (it keeps two analyses).
+  void share_analyses(std::shared_ptr<AnalysisCache> cache) { cache_ = std::move(cache); }
+  AnalysisCache& analysis_cache();
+
  protected:
   FactorStatus status_ = FactorStatus::NotFactorized;
   std::string message_;
+
+ private:
+  std::shared_ptr<AnalysisCache> cache_;
 };
 
 }  // namespace tvsolve

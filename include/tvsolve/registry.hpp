@@ -31,11 +31,22 @@ class Registry {
   Registry& add(const std::string& name, const std::string& description, Schema schema,
                 Factory factory) {
     if (entries_.count(name)) throw std::logic_error(kind_ + " '" + name + "' registered twice");
+    absent_.erase(name);  // a plugin of one's own may fill a name this build left out
     entries_[name] = Entry{description, std::move(schema), std::move(factory)};
     return *this;
   }
 
   bool contains(const std::string& name) const { return entries_.count(name) != 0; }
+
+  // A plugin this build left out (an optional dependency not compiled in):
+  // asking for it by name is an error that says why, not "unknown".
+  Registry& add_absent(const std::string& name, const std::string& why) {
+    if (entries_.count(name)) throw std::logic_error(kind_ + " '" + name + "' registered twice");
+    absent_[name] = why;
+    return *this;
+  }
+  // The names left out, each with why.
+  const std::map<std::string, std::string>& absent() const { return absent_; }
 
   // Throws std::invalid_argument naming an unknown plugin (and the nearest
   // known one) or the first bad setting.
@@ -62,6 +73,8 @@ class Registry {
   };
   const Entry& entry(const std::string& name) const {
     auto it = entries_.find(name);
+    if (it == entries_.end() && absent_.count(name))
+      throw std::invalid_argument(kind_ + " '" + name + "' is not compiled in: " + absent_.at(name));
     if (it == entries_.end()) {
       std::string known;
       for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.first;
@@ -72,6 +85,7 @@ class Registry {
   }
   std::string kind_;
   std::map<std::string, Entry> entries_;
+  std::map<std::string, std::string> absent_;
 };
 
 }  // namespace tvsolve

@@ -77,6 +77,7 @@ struct Summary {
   double actpu = 0.0;      // average seconds per update (the update only, no observers)
   double wall_seconds = 0.0;
   long solver_iterations = 0;  // Σ over the updates of the linear solver's iterations
+  int max_solver_iterations = 0;  // the most in one update
   std::string brief_report() const;
 };
 

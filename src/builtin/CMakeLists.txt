@@ -1,3 +1,8 @@
 tvsolve_layer(tvsolve_builtin builtin)
-target_link_libraries(tvsolve_builtin PUBLIC tvsolve_core tvsolve_dense tvsolve_problems tvsolve_robots)
+target_link_libraries(tvsolve_builtin PUBLIC tvsolve_core tvsolve_dense tvsolve_sparse tvsolve_problems
+                      tvsolve_sparse_problems tvsolve_robots)
+if(TVSOLVE_HAVE_SUITESPARSE)
+  target_link_libraries(tvsolve_builtin PUBLIC tvsolve_suitesparse)
+  target_compile_definitions(tvsolve_builtin PRIVATE TVSOLVE_HAVE_SUITESPARSE)
+endif()
 target_sources(tvsolve_builtin PRIVATE builtin.cpp)

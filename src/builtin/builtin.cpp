@@ -1,7 +1,12 @@
 #include "tvsolve/builtin.hpp"
 
 #include "tvsolve/backends/dense.hpp"
+#include "tvsolve/backends/sparse.hpp"
 #include "tvsolve/problems/registration.hpp"
+#include "tvsolve/problems/sparse.hpp"
+#ifdef TVSOLVE_HAVE_SUITESPARSE
+#include "tvsolve/backends/suitesparse.hpp"
+#endif
 
 namespace tvsolve {
 
@@ -11,7 +16,18 @@ const Plugins& builtin_plugins() {
     register_core_steppers(p.steppers);
     register_core_disturbances(p.disturbances);
     register_dense_backends(p.backends);
+#ifdef TVSOLVE_HAVE_SUITESPARSE
+    register_suitesparse_backends(p.backends);
+    register_sparse_backends(p.backends, make_cholmod_normal_factor);
+#else
+    const std::string why =
+        "tvsolve was built without SuiteSparse (TVSOLVE_WITH_SUITESPARSE=OFF, or SuiteSparse "
+        "not found); the sparse backend cg, and the dense backends on small sparse J, remain";
+    p.backends.add_absent("spqr", why).add_absent("cholmod", why);
+    register_sparse_backends(p.backends, {});
+#endif
     register_linear_problems(p.problems);
+    register_sparse_problems(p.problems);
     register_robot_problems(p.problems);
     return p;
   }();

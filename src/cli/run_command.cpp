@@ -4,6 +4,7 @@
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/report/csv_trace.hpp"
+#include "tvsolve/report/progress.hpp"
 #include "tvsolve/run_spec.hpp"
 
 #include <iostream>
@@ -44,8 +45,10 @@ void run(RunArgs& a, int& exit_code) {
   assign_settings(plugins, spec, a.settings.collect());
 
   RunParts parts = make_run(plugins, spec);  // every check before any work
+  if (!a.trace.empty() && a.trace_state) CsvTraceWriter::check_state_columns(parts.problem->cols());
   std::unique_ptr<CsvTraceWriter> writer;
-  std::vector<Observer*> observers;
+  ProgressLine progress(std::cerr, ProgressLine::stderr_is_terminal());
+  std::vector<Observer*> observers{&progress};
   if (!a.trace.empty()) {
     writer = std::make_unique<CsvTraceWriter>(a.trace, a.trace_state);
     observers.push_back(writer.get());
@@ -79,7 +82,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--seed", spec.seed, "seed of the random noise")->capture_default_str();
   cmd->add_option("--window", args->window, "MSSRE window T0,T1 (default: second half of the run)");
-  cmd->add_option("--trace", args->trace, "write the trace as CSV (k,t,residual per sample)");
+  cmd->add_option("--trace", args->trace,
+                  "write the trace as CSV (k,t,residual,iterations per sample)");
   cmd->add_flag("--trace-state", args->trace_state, "also write x_k in the trace");
   args->settings.add_to(*cmd, builtin_plugins());
   cmd->callback([args, &exit_code] { run(*args, exit_code); });

@@ -1,5 +1,7 @@
 tvsolve_layer(tvsolve_core core)
 target_link_libraries(tvsolve_core PUBLIC Eigen3::Eigen)
+# The sparse products run over rows or columns in parallel.
+tvsolve_use_openmp(tvsolve_core)
 target_sources(tvsolve_core PRIVATE
   config.cpp
   disturbance.cpp
@@ -10,6 +12,9 @@ target_sources(tvsolve_core PRIVATE
   pseudo_inverse.cpp
   schema.cpp
   simulate.cpp
+  sparse_linear_problem.cpp
+  sparse_pattern.cpp
+  sparse_products.cpp
   steppers/common_form.cpp
   steppers/nri.cpp
   steppers/znn.cpp

@@ -7,7 +7,12 @@ namespace tvsolve {
 BackendMaker Plugins::backend(const std::string& name, const Config& settings) const {
   backends.create(name, settings);  // checks the name and the settings now
   const BackendRegistry* registry = &backends;
-  return [registry, name, settings] { return registry->create(name, settings); };
+  const std::shared_ptr<AnalysisCache> cache = analyses;
+  return [registry, name, settings, cache] {
+    std::unique_ptr<PseudoInverse> made = registry->create(name, settings);
+    made->share_analyses(cache);
+    return made;
+  };
 }
 
 std::unique_ptr<Problem> Plugins::problem(const std::string& name, const Config& settings,

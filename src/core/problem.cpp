@@ -1,6 +1,7 @@
 #include "tvsolve/problem.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace tvsolve {
 
@@ -20,8 +21,16 @@ void prepare_evaluation(const Problem& problem, Evaluation& eval) {
   eval.f_t.setZero(m);
   if (problem.storage() == JacobianStorage::Dense) {
     eval.J_f_x.setZero(m, n);
+    eval.J_f_x_sparse.resize(0, 0);
   } else {
+    eval.J_f_x.resize(0, 0);
     eval.J_f_x_sparse = problem.jacobian_pattern();
+    eval.J_f_x_sparse.makeCompressed();
+    if (eval.J_f_x_sparse.rows() != m || eval.J_f_x_sparse.cols() != n)
+      throw std::logic_error("problem '" + problem.name() + "' announces a " +
+                             std::to_string(eval.J_f_x_sparse.rows()) + " x " +
+                             std::to_string(eval.J_f_x_sparse.cols()) + " pattern for a " +
+                             std::to_string(m) + " x " + std::to_string(n) + " Jacobian");
   }
   eval.workspace = problem.make_workspace();
 }

@@ -48,6 +48,11 @@ bool PseudoInverse::accepts(JacobianStorage, Eigen::Index, Eigen::Index, std::st
 
 void PseudoInverse::analyze(const Eigen::SparseMatrix<double>& /*pattern*/) {}
 
+AnalysisCache& PseudoInverse::analysis_cache() {
+  if (!cache_) cache_ = std::make_shared<AnalysisCache>(2);  // a pattern and the one it toggles with
+  return *cache_;
+}
+
 FactorStatus PseudoInverse::factorize(const Eigen::MatrixXd& /*J*/) {
   status_ = FactorStatus::Unsupported;
   message_ = name() + " cannot factorize a dense Jacobian";

@@ -2,6 +2,7 @@
 
 #include "tvsolve/config.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -106,6 +107,10 @@ std::string Summary::brief_report() const {
   out << "  MSSRE " << std::scientific << mssre << std::defaultfloat << " over t in ["
       << window.t_begin << ", " << window.t_end << ") (" << window_samples << " samples)\n";
   out << "  ACTPU " << std::scientific << actpu << " s, wall " << wall_seconds << " s";
+  if (solver_iterations > 0)
+    out << std::defaultfloat << "\n  solver iterations " << solver_iterations << " ("
+        << static_cast<double>(solver_iterations) / static_cast<double>(std::max(steps, 1L))
+        << " per update, at most " << max_solver_iterations << ")";
   return out.str();
 }
 
@@ -246,6 +251,7 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
     const StepReport report = formulation.advance(stepper, k, t, options.dt, term, last);
     if (!last) update_seconds += std::chrono::duration<double>(Clock::now() - start).count();
     s.solver_iterations += report.solve.iterations;
+    s.max_solver_iterations = std::max(s.max_solver_iterations, report.solve.iterations);
     const Sample sample{k, t, report.residual_norm, report.solve.iterations};
     if (!recorder.record(sample, formulation.state()) || last) break;
     if (!report.updated) {

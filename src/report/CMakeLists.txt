@@ -1,6 +1,6 @@
 tvsolve_layer(tvsolve_report report)
 target_link_libraries(tvsolve_report PUBLIC tvsolve_core)
-target_sources(tvsolve_report PRIVATE csv_trace.cpp files.cpp gnuplot.cpp machine.cpp)
+target_sources(tvsolve_report PRIVATE csv_trace.cpp files.cpp gnuplot.cpp machine.cpp progress.cpp)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" TVSOLVE_BUILD_TYPE_UPPER)
 set_source_files_properties(machine.cpp PROPERTIES COMPILE_DEFINITIONS
   "TVSOLVE_BUILD_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${TVSOLVE_BUILD_TYPE_UPPER}}\"")

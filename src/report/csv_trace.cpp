@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace tvsolve {
 
@@ -19,15 +20,25 @@ CsvTraceWriter::~CsvTraceWriter() {
   }
 }
 
+void CsvTraceWriter::check_state_columns(long unknowns) {
+  if (unknowns > kMaxStateColumns)
+    throw std::invalid_argument("--trace-state writes the " + std::to_string(unknowns) +
+                                " entries of x_k on every row (about " +
+                                std::to_string(unknowns * 24 / 1000000) +
+                                " MB a row); the limit is " + std::to_string(kMaxStateColumns) +
+                                " unknowns");
+}
+
 void CsvTraceWriter::on_start(const Problem& problem, const SimulateOptions&) {
-  out_ << "k,t,residual";
+  if (with_state_) check_state_columns(problem.cols());
+  out_ << "k,t,residual,iterations";
   if (with_state_)
     for (int i = 0; i < problem.cols(); ++i) out_ << ",x" << i;
   out_ << '\n';
 }
 
 void CsvTraceWriter::on_sample(const Sample& sample, const Eigen::VectorXd& x_k) {
-  out_ << sample.k << ',' << sample.t << ',' << sample.residual;
+  out_ << sample.k << ',' << sample.t << ',' << sample.residual << ',' << sample.iterations;
   if (with_state_)
     for (Eigen::Index i = 0; i < x_k.size(); ++i) out_ << ',' << x_k[i];
   out_ << '\n';

@@ -40,14 +40,20 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
   problem.evaluate(x_, t_k, request, eval_);
 
   StepReport report;
-  report.residual_norm = eval_.f.norm();
+  report.residual_norm = problem.norm(eval_.f);
   if (eval_.failed) {
     report.evaluation_failed = true;
     report.message = problem.name() + ": " + eval_.failure;
     return report;
   }
-  report.status = storage_ == JacobianStorage::Dense ? backend_->factorize(eval_.J_f_x)
-                                                     : backend_->factorize(eval_.J_f_x_sparse);
+  if (storage_ == JacobianStorage::Dense) {
+    report.status = backend_->factorize(eval_.J_f_x);
+  } else {
+    // A problem that inserted entries leaves J uncompressed; the backends
+    // read the compressed arrays (and re-analyze if the pattern changed).
+    if (!eval_.J_f_x_sparse.isCompressed()) eval_.J_f_x_sparse.makeCompressed();
+    report.status = backend_->factorize(eval_.J_f_x_sparse);
+  }
   report.rank = backend_->rank();
   if (report.status != FactorStatus::Ok) {
     report.message = "backend " + backend_->name() + " could not factorize J (" +
@@ -79,7 +85,7 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
 double CommonFormStepper::residual_norm(const Problem& problem, double t) {
   eval_.failed = false;
   problem.evaluate(x_, t, EvalRequest{}, eval_);
-  return eval_.f.norm();
+  return problem.norm(eval_.f);
 }
 
 StepperState CommonFormStepper::save() const {

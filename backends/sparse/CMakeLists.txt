@@ -1,0 +1,4 @@
+target_sources(tvsolve_sparse PRIVATE
+  cg.cpp
+  register.cpp
+  sparse_backend.cpp)

@@ -1,0 +1,343 @@
+// `cg`: Eigen's ConjugateGradient on the normal equations, matrix-free.
+//   m ≤ n: J Jᵀ y = r, dx = Jᵀ y   (dx ∈ range(Jᵀ): the minimum-norm correction)
+//   m > n: Jᵀ J dx = Jᵀ r          (the least-squares solution)
+// G = J Jᵀ or Jᵀ J is applied as two products with J, never formed. The
+// previous sample's solution is the next one's initial guess.
+#include "tvsolve/backends/sparse.hpp"
+
+#include "tvsolve/config.hpp"
+#include "tvsolve/sparse_products.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tvsolve {
+namespace {
+class NormalOperator;
+}  // namespace
+}  // namespace tvsolve
+
+namespace Eigen::internal {
+template <>
+struct traits<tvsolve::NormalOperator> : public traits<Eigen::SparseMatrix<double>> {};
+}  // namespace Eigen::internal
+
+namespace tvsolve {
+namespace {
+
+// G as an operator Eigen's iterative solvers accept (Eigen's "matrix-free
+// solvers" recipe): an EigenBase whose product is ours.
+class NormalOperator : public Eigen::EigenBase<NormalOperator> {
+ public:
+  using Scalar = double;
+  using RealScalar = double;
+  using StorageIndex = int;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
+
+  Eigen::Index rows() const { return size_; }
+  Eigen::Index cols() const { return size_; }
+
+  template <typename Rhs>
+  Eigen::Product<NormalOperator, Rhs, Eigen::AliasFreeProduct> operator*(
+      const Eigen::MatrixBase<Rhs>& x) const {
+    return Eigen::Product<NormalOperator, Rhs, Eigen::AliasFreeProduct>(*this, x.derived());
+  }
+
+  void set(const Eigen::SparseMatrix<double>& J, const SparseRowView& rows) {
+    J_ = &J;
+    rows_ = &rows;
+    wide_ = J.rows() <= J.cols();
+    size_ = wide_ ? J.rows() : J.cols();
+    between_.setZero(wide_ ? J.cols() : J.rows());
+  }
+
+  // dst += alpha G v.
+  void apply_add(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> dst,
+                 double alpha) const {
+    ++products_;
+    if (wide_) {
+      multiply_transpose(*J_, v, between_);
+      rows_->multiply_add(*J_, between_, dst, alpha);
+    } else {
+      rows_->multiply(*J_, v, between_);
+      multiply_transpose_add(*J_, between_, dst, alpha);
+    }
+  }
+
+  long products() const { return products_; }
+
+ private:
+  const Eigen::SparseMatrix<double>* J_ = nullptr;
+  const SparseRowView* rows_ = nullptr;
+  bool wide_ = true;
+  Eigen::Index size_ = 0;
+  mutable Eigen::VectorXd between_;  // Jᵀ v (wide) or J v (tall)
+  mutable long products_ = 0;
+};
+
+// What Eigen's ConjugateGradient calls as its preconditioner: none, the
+// inverse diagonal of G, or a factor of an earlier G.
+class Preconditioning {
+ public:
+  using Scalar = double;
+  using StorageIndex = int;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
+
+  template <typename M>
+  Preconditioning& analyzePattern(const M&) { return *this; }
+  template <typename M>
+  Preconditioning& factorize(const M&) { return *this; }
+  template <typename M>
+  Preconditioning& compute(const M& m) {
+    size_ = m.rows();
+    return *this;
+  }
+  Eigen::Index rows() const { return size_; }
+  Eigen::Index cols() const { return size_; }
+  Eigen::ComputationInfo info() { return Eigen::Success; }
+
+  template <typename Rhs>
+  const Eigen::Solve<Preconditioning, Rhs> solve(const Eigen::MatrixBase<Rhs>& b) const {
+    return Eigen::Solve<Preconditioning, Rhs>(*this, b.derived());
+  }
+  template <typename Rhs, typename Dest>
+  void _solve_impl(const Rhs& b, Dest& x) const {
+    if (factor_)
+      factor_->solve(b, x);
+    else if (inverse_diagonal_)
+      x = inverse_diagonal_->cwiseProduct(b);
+    else
+      x = b;
+  }
+
+  void use(const Eigen::VectorXd* inverse_diagonal, NormalFactor* factor) {
+    inverse_diagonal_ = inverse_diagonal;
+    factor_ = factor;
+  }
+
+ private:
+  Eigen::Index size_ = 0;
+  const Eigen::VectorXd* inverse_diagonal_ = nullptr;
+  NormalFactor* factor_ = nullptr;
+};
+
+}  // namespace
+}  // namespace tvsolve
+
+namespace Eigen::internal {
+
+template <typename Rhs>
+struct generic_product_impl<tvsolve::NormalOperator, Rhs, SparseShape, DenseShape, GemvProduct>
+    : generic_product_impl_base<tvsolve::NormalOperator, Rhs,
+                                generic_product_impl<tvsolve::NormalOperator, Rhs>> {
+  using Scalar = typename Product<tvsolve::NormalOperator, Rhs>::Scalar;
+  template <typename Dest>
+  static void scaleAndAddTo(Dest& dst, const tvsolve::NormalOperator& lhs, const Rhs& rhs,
+                            const Scalar& alpha) {
+    lhs.apply_add(rhs, dst, alpha);
+  }
+};
+
+}  // namespace Eigen::internal
+
+namespace tvsolve {
+
+bool CgOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& text) {
+    if (why) *why = "CgOptions::" + text;
+    return false;
+  };
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    return fail("tolerance = " + format_number(tolerance) + " must be in (0, 1)");
+  if (max_iterations < 1)
+    return fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 1");
+  if (refresh_iterations < 1)
+    return fail("refresh_iterations = " + std::to_string(refresh_iterations) + " must be >= 1");
+  return true;
+}
+
+const char* to_string(CgPreconditioner preconditioner) {
+  switch (preconditioner) {
+    case CgPreconditioner::None: return "none";
+    case CgPreconditioner::Jacobi: return "jacobi";
+    case CgPreconditioner::Lagged: return "lagged";
+  }
+  return "?";
+}
+
+namespace {
+
+// What cg keeps of a pattern: its rows, for the products with J.
+struct RowsAnalysis final : PatternAnalysis {
+  explicit RowsAnalysis(const SparsityPattern& pattern) : rows(pattern) {}
+  SparseRowView rows;
+};
+
+class Cg final : public CgBackend {
+ public:
+  Cg(const CgOptions& options, NormalFactorMaker lagged_factor) : options_(options) {
+    std::string why;
+    if (!options.IsValid(&why)) throw std::invalid_argument(why);
+    if (options.preconditioner == CgPreconditioner::Lagged) {
+      if (!lagged_factor)
+        throw std::invalid_argument(
+            "cg: preconditioner 'lagged' needs CHOLMOD, which is not compiled in (tvsolve was "
+            "built without SuiteSparse); use jacobi or none");
+      factor_ = lagged_factor();
+    }
+    cg_.setTolerance(options.tolerance);
+    cg_.setMaxIterations(options.max_iterations);
+  }
+
+  std::string name() const override { return "cg"; }
+  bool iterative() const override { return true; }
+  const CgOptions& options() const override { return options_; }
+  long preconditioner_factorizations() const override { return factorizations_; }
+
+ private:
+  std::shared_ptr<const PatternAnalysis> make_analysis(const SparsityPattern& pattern) override {
+    return std::make_shared<RowsAnalysis>(pattern);
+  }
+
+  void adopt(const SparsityPattern& pattern,
+             const std::shared_ptr<const PatternAnalysis>& analysis) override {
+    rows_ = std::static_pointer_cast<const RowsAnalysis>(analysis);
+    wide_ = pattern.rows() <= pattern.cols();
+    const Eigen::Index size = wide_ ? pattern.rows() : pattern.cols();
+    y_.setZero(size);
+    rhs_.setZero(size);
+    inverse_diagonal_.setZero(size);
+    op_.set(jacobian(), rows_->rows);  // jacobian() keeps its address; its values change
+    cg_.compute(op_);
+    if (factor_) factor_->analyze(jacobian(), analysis_cache());
+    start_over();
+  }
+
+  // A run starts from zero and with a factor of its own: its results must
+  // not depend on what ran before it.
+  void start_over() override {
+    y_.setZero();
+    have_guess_ = false;
+    factor_stale_ = true;
+  }
+
+  FactorStatus factorize_values(const Eigen::SparseMatrix<double>& J) override {
+    rank_ = -1;  // an iteration does not reveal it
+    preconditioning().use(nullptr, nullptr);
+    // Tall J: no Jacobi scaling (see solve_factorized).
+    if (options_.preconditioner == CgPreconditioner::Jacobi && wide_) {
+      rows_->rows.row_squared_norms(J, inverse_diagonal_);
+      // A zero row (column) leaves G singular; its entry stays 1 and the
+      // iteration, not the preconditioner, reports the failure.
+      inverse_diagonal_ = inverse_diagonal_.unaryExpr([](double d) { return d > 0 ? 1.0 / d : 1.0; });
+      preconditioning().use(&inverse_diagonal_, nullptr);
+    }
+    factored_now_ = false;
+    if (factor_) {
+      if (factor_stale_) {
+        const FactorStatus status = refresh(J);
+        if (status != FactorStatus::Ok) return status;
+      }
+      preconditioning().use(nullptr, factor_.get());
+    }
+    return FactorStatus::Ok;
+  }
+
+  FactorStatus refresh(const Eigen::SparseMatrix<double>& J) {
+    const FactorStatus status = factor_->factorize(J, 0.0);
+    ++factorizations_;
+    factor_stale_ = status != FactorStatus::Ok;
+    factored_now_ = status == FactorStatus::Ok;
+    if (status != FactorStatus::Ok)
+      message_ = "cg: the lagged preconditioner could not factorize J J^T: " + factor_->message();
+    return status;
+  }
+
+  SolveReport solve_factorized(const Eigen::Ref<const Eigen::VectorXd>& r,
+                               Eigen::Ref<Eigen::VectorXd> dx) override {
+    const Eigen::SparseMatrix<double>& J = jacobian();
+    if (wide_)
+      rhs_ = r;
+    else
+      multiply_transpose(J, r, rhs_);
+    // For m > n the iterate is dx itself: from zero and unscaled it stays in
+    // range(Jᵀ), so that a rank-deficient J still gets the minimum-norm
+    // least-squares step; a warm start or a diagonal scaling would leave it
+    // (for m ≤ n, dx = Jᵀ y is in range(Jᵀ) whatever y is).
+    if (!options_.warm_start || !have_guess_ || !wide_) y_.setZero();
+    const bool may_retry = factor_ && !factored_now_;
+    if (may_retry) guess_ = y_;
+    SolveReport report = iterate();
+    if (!report.converged && may_retry) {
+      // A stale factor may be what failed: refresh it and try again.
+      if (refresh(J) == FactorStatus::Ok) {
+        preconditioning().use(nullptr, factor_.get());
+        y_ = guess_;
+        const SolveReport again = iterate();
+        report.iterations += again.iterations;
+        report.relative_residual = again.relative_residual;
+        report.converged = again.converged;
+      }
+    }
+    if (factor_ && report.iterations > options_.refresh_iterations) factor_stale_ = true;
+    have_guess_ = report.converged;
+    if (wide_)
+      multiply_transpose(J, y_, dx);
+    else
+      dx = y_;
+    return report;
+  }
+
+  SolveReport iterate() {
+    const long before = op_.products();
+    y_ = cg_.solveWithGuess(rhs_, y_);
+    SolveReport report;
+    // One product makes the initial residual; each iteration makes one more.
+    report.iterations = static_cast<int>(std::max(0L, op_.products() - before - 1));
+    // Eigen stops on the residual its recurrence updates; the true one, one
+    // product away, is what is reported and checked (on an ill-conditioned G
+    // the two part ways).
+    G_y_.setZero(rhs_.size());
+    op_.apply_add(y_, G_y_, 1.0);
+    const double rhs_norm = rhs_.norm();
+    report.relative_residual = rhs_norm > 0 ? (rhs_ - G_y_).norm() / rhs_norm : 0.0;
+    report.converged = cg_.info() == Eigen::Success &&
+                       report.relative_residual <= kTrueResidualSlack * options_.tolerance;
+    if (!report.converged)
+      message_ = "cg: " + std::to_string(report.iterations) + " iterations reached a relative " +
+                 "residual of " + format_number(report.relative_residual) +
+                 ", above the tolerance " + format_number(options_.tolerance) +
+                 " (preconditioner " + to_string(options_.preconditioner) + ")";
+    return report;
+  }
+
+  Preconditioning& preconditioning() { return cg_.preconditioner(); }
+
+  const CgOptions options_;
+  std::unique_ptr<NormalFactor> factor_;
+  std::shared_ptr<const RowsAnalysis> rows_;
+  NormalOperator op_;
+  Eigen::ConjugateGradient<NormalOperator, Eigen::Lower | Eigen::Upper, Preconditioning> cg_;
+  Eigen::VectorXd y_, rhs_, inverse_diagonal_;
+  Eigen::VectorXd guess_;  // the initial guess, kept for a retry with a fresh factor
+  Eigen::VectorXd G_y_;
+  // The true residual may exceed the recurrence's by rounding; beyond this
+  // factor of the tolerance the solve has not converged.
+  static constexpr double kTrueResidualSlack = 10.0;
+  bool wide_ = true;
+  bool have_guess_ = false;
+  bool factor_stale_ = true;   // refresh the lagged factor at the next factorize
+  bool factored_now_ = false;  // the lagged factor is of this sample's J
+  long factorizations_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<CgBackend> make_cg_pseudo_inverse(const CgOptions& options,
+                                                  NormalFactorMaker lagged_factor) {
+  return std::make_unique<Cg>(options, std::move(lagged_factor));
+}
+
+}  // namespace tvsolve

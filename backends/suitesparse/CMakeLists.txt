@@ -1,0 +1,5 @@
+target_sources(tvsolve_suitesparse PRIVATE
+  cholmod.cpp
+  cholmod_normal_factor.cpp
+  register.cpp
+  spqr.cpp)

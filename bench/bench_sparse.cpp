@@ -1,0 +1,502 @@
+// Per-sample cost of the sparse backends on grid-linear (kind=well and
+// kind=laplacian) from n = 10^3 to 10^6 unknowns (10^7 for cg on well), in
+// one binary and one run, beside the baselines a user would reach for:
+//   eigen-sparseqr   Eigen's SparseQR of Jᵀ (analyzePattern once, factorize each sample)
+//   eigen-ldlt       Eigen's SimplicialLDLT of J Jᵀ formed each sample (pattern analyzed once)
+//   cholmod-afresh   cholmod with its ordering and analysis redone every sample
+//   spqr-afresh      spqr likewise (what SuiteSparseQR_min2norm does at every call)
+// One benchmark iteration is one MNI sample (evaluation, factorization,
+// solve, update) at t_k = k Δ with constant noise; the analysis at reset is
+// timed apart (setup_s). Counters: iterations per sample, lagged
+// factorizations, peak RSS of the case (VmHWM, reset before each case).
+//
+//   bench_sparse [--max-n=N] [--report=DIR] [Google Benchmark flags]
+//
+// --report writes DIR/sparse-scaling.md, .csv and .png: the table, the fitted
+// exponent of time against nnz from 10^4 to 10^6, the targets of issue 12
+// with what was measured, the machine and the build (scripts/bench-sparse.sh).
+#include "tvsolve/backends/sparse.hpp"
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/experiments/study.hpp"
+#include "tvsolve/problems/sparse.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/report/machine.hpp"
+#include "tvsolve/sparse_products.hpp"
+#include "tvsolve/steppers/rules.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseQR>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace tvsolve;
+using Eigen::SparseMatrix;
+using Eigen::VectorXd;
+
+constexpr double kDt = 0.01;
+
+// ---------------------------------------------------------------- baselines
+
+// dx = J⁺ r by Eigen's SparseQR of Jᵀ: Jᵀ P = Q R, dx = Q R⁻ᵀ Pᵀ r.
+class EigenSparseQr final : public SparseBackend {
+ public:
+  std::string name() const override { return "eigen-sparseqr"; }
+
+ private:
+  struct None final : PatternAnalysis {};
+  std::shared_ptr<const PatternAnalysis> make_analysis(const SparsityPattern&) override {
+    return std::make_shared<None>();
+  }
+  void adopt(const SparsityPattern&, const std::shared_ptr<const PatternAnalysis>&) override {
+    transposed_ = jacobian().transpose();
+    qr_.analyzePattern(transposed_);
+  }
+  FactorStatus factorize_values(const SparseMatrix<double>& J) override {
+    transposed_ = J.transpose();
+    qr_.factorize(transposed_);
+    rank_ = static_cast<int>(qr_.rank());
+    return qr_.info() == Eigen::Success && rank_ == J.rows() ? FactorStatus::Ok
+                                                             : FactorStatus::Singular;
+  }
+  SolveReport solve_factorized(const Eigen::Ref<const VectorXd>& r,
+                               Eigen::Ref<VectorXd> dx) override {
+    const Eigen::Index m = r.size();
+    const VectorXd z = qr_.colsPermutation().transpose() * r;
+    const SparseMatrix<double> R = qr_.matrixR().topLeftCorner(m, m);
+    VectorXd w = VectorXd::Zero(dx.size());
+    w.head(m) = R.transpose().triangularView<Eigen::Lower>().solve(z);
+    const VectorXd q_w = qr_.matrixQ() * w;
+    dx = q_w;
+    return {};
+  }
+  SparseMatrix<double> transposed_;
+  Eigen::SparseQR<SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr_;
+};
+
+// dx = Jᵀ (J Jᵀ)⁻¹ r by Eigen's SimplicialLDLT of J Jᵀ, formed each sample.
+class EigenLdlt final : public SparseBackend {
+ public:
+  std::string name() const override { return "eigen-ldlt"; }
+
+ private:
+  struct None final : PatternAnalysis {};
+  std::shared_ptr<const PatternAnalysis> make_analysis(const SparsityPattern&) override {
+    return std::make_shared<None>();
+  }
+  void adopt(const SparsityPattern&, const std::shared_ptr<const PatternAnalysis>&) override {
+    normal_ = jacobian() * jacobian().transpose();
+    ldlt_.analyzePattern(normal_);
+    y_.setZero(jacobian().rows());
+  }
+  FactorStatus factorize_values(const SparseMatrix<double>& J) override {
+    normal_ = J * J.transpose();
+    ldlt_.factorize(normal_);
+    rank_ = static_cast<int>(J.rows());
+    return ldlt_.info() == Eigen::Success ? FactorStatus::Ok : FactorStatus::Singular;
+  }
+  SolveReport solve_factorized(const Eigen::Ref<const VectorXd>& r,
+                               Eigen::Ref<VectorXd> dx) override {
+    y_ = ldlt_.solve(r);
+    multiply_transpose(jacobian(), y_, dx);
+    return {};
+  }
+  SparseMatrix<double> normal_;
+  Eigen::SimplicialLDLT<SparseMatrix<double>> ldlt_;
+  VectorXd y_;
+};
+
+// A registered backend whose analysis is redone at every sample: a fresh
+// one, with a cache of its own, for each factorization.
+class Afresh final : public PseudoInverse {
+ public:
+  explicit Afresh(std::string backend) : backend_(std::move(backend)) {}
+  std::string name() const override { return backend_ + "-afresh"; }
+  using PseudoInverse::factorize;
+  FactorStatus factorize(const SparseMatrix<double>& J) override {
+    inner_ = builtin_plugins().backends.create(backend_, {});
+    inner_->analyze(J);
+    status_ = inner_->factorize(J);
+    message_ = inner_->message();
+    return status_;
+  }
+  SolveReport solve(const Eigen::Ref<const VectorXd>& r, Eigen::Ref<VectorXd> dx) override {
+    return inner_->solve(r, dx);
+  }
+
+ private:
+  std::string backend_;
+  std::unique_ptr<PseudoInverse> inner_;
+};
+
+// ---------------------------------------------------------------- the cases
+
+struct Solver {
+  std::string name;        // as reported
+  std::string backend;     // registered backend, or a baseline above
+  Config settings;
+  long max_well, max_laplacian;  // largest n run (the others would take minutes a sample)
+};
+
+const std::vector<Solver>& solvers() {
+  static const std::vector<Solver> all = {
+      {"cg", "cg", Config().set("preconditioner", "jacobi"), 10000000, 100000},
+      {"cg-none", "cg", Config().set("preconditioner", "none").set("max_iterations", 100000),
+       1000000, 100000},
+      {"cg-lagged", "cg", Config().set("preconditioner", "lagged"), 1000000, 1000000},
+      {"cholmod", "cholmod", {}, 1000000, 1000000},
+      {"spqr", "spqr", {}, 1000000, 1000000},
+      {"cholmod-afresh", "cholmod-afresh", {}, 1000000, 1000000},
+      {"spqr-afresh", "spqr-afresh", {}, 1000000, 1000000},
+      {"eigen-ldlt", "eigen-ldlt", {}, 100000, 100000},
+      {"eigen-sparseqr", "eigen-sparseqr", {}, 10000, 10000},
+  };
+  return all;
+}
+
+std::unique_ptr<PseudoInverse> make_backend(const Solver& s) {
+  if (s.backend == "eigen-sparseqr") return std::make_unique<EigenSparseQr>();
+  if (s.backend == "eigen-ldlt") return std::make_unique<EigenLdlt>();
+  if (s.backend == "cholmod-afresh") return std::make_unique<Afresh>("cholmod");
+  if (s.backend == "spqr-afresh") return std::make_unique<Afresh>("spqr");
+  return builtin_plugins().backends.create(s.backend, s.settings);
+}
+
+// Samples timed per case: enough for the lagged factor's refreshes to
+// amortize, few where one sample takes seconds.
+int samples_for(const Solver& s, long n) {
+  if (s.name == "cg-lagged") return 20;
+  if (s.name == "eigen-sparseqr" && n >= 10000) return 1;  // over 20 s a sample at 10^4
+  if (n >= 10000000) return 3;
+  if (n >= 1000000) return s.name.find("afresh") != std::string::npos ? 2 : 5;
+  return n >= 100000 ? 10 : 20;
+}
+
+// The peak resident set since the last reset, in MB (Linux: VmHWM, reset by
+// writing 5 to /proc/self/clear_refs); 0 where unavailable.
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0.0;
+}
+
+void sample_cost(benchmark::State& state, const Solver& solver, const std::string& kind, long n) {
+  reset_peak_memory();
+  const auto problem =
+      builtin_plugins().problem("grid-linear", Config().set("n", n).set("kind", kind));
+  Mni stepper(make_backend(solver));
+  const auto setup_start = std::chrono::steady_clock::now();
+  stepper.reset(*problem, problem->default_initial_state());
+  const double setup =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
+  const VectorXd d = VectorXd::Constant(problem->rows(), kDt * 1.0);  // Δ·ω, ω = constant:1
+  long k = 0, iterations = 0;
+  for (auto _ : state) {
+    const StepReport report = stepper.step(*problem, static_cast<double>(k) * kDt, kDt, d);
+    if (!report.updated) {
+      state.SkipWithError(report.message.c_str());
+      break;
+    }
+    iterations += report.solve.iterations;
+    ++k;
+  }
+  const auto* cg = dynamic_cast<const CgBackend*>(&stepper.backend());
+  state.counters["n"] = problem->cols();
+  state.counters["m"] = problem->rows();
+  state.counters["nnz"] = static_cast<double>(
+      static_cast<const GridLinearSystem&>(*problem).nonzeros());
+  state.counters["iterations"] = k > 0 ? static_cast<double>(iterations) / k : 0.0;
+  state.counters["factorizations"] = cg ? static_cast<double>(cg->preconditioner_factorizations()) : 0;
+  state.counters["setup_s"] = setup;
+  state.counters["peak_mb"] = peak_memory_mb();
+  state.counters["final_residual"] = stepper.residual_norm(*problem, static_cast<double>(k) * kDt);
+}
+
+// ------------------------------------------------------------- the report
+
+struct Measured {
+  std::string kind, solver;
+  double n = 0, m = 0, nnz = 0, seconds = 0, iterations = 0, factorizations = 0, setup = 0,
+         peak_mb = 0;
+  long samples = 0;
+  std::string error;
+};
+
+// The console output as usual, and every run kept for the report.
+class Collector final : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.run_type != Run::RT_Iteration) continue;
+      Measured m;
+      const std::string name = run.benchmark_name();
+      const auto slash = name.find('/');
+      m.kind = name.substr(0, slash);
+      m.solver = name.substr(slash + 1, name.find('/', slash + 1) - slash - 1);
+      m.error = run.error_occurred ? run.error_message : "";
+      m.samples = static_cast<long>(run.iterations);
+      m.seconds = run.iterations > 0 ? run.real_accumulated_time / static_cast<double>(run.iterations) : 0;
+      const auto counter = [&run](const char* key) {
+        const auto it = run.counters.find(key);
+        return it == run.counters.end() ? 0.0 : it->second.value;
+      };
+      m.n = counter("n");
+      m.m = counter("m");
+      m.nnz = counter("nnz");
+      m.iterations = counter("iterations");
+      m.factorizations = counter("factorizations");
+      m.setup = counter("setup_s");
+      m.peak_mb = counter("peak_mb");
+      measured.push_back(m);
+    }
+  }
+  std::vector<Measured> measured;
+};
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// "0.213 s", "41.7 ms", "380 µs".
+std::string duration(double seconds) {
+  if (seconds >= 1) return fixed(seconds, 2) + " s";
+  if (seconds >= 1e-3) return fixed(seconds * 1e3, seconds >= 0.1 ? 0 : 1) + " ms";
+  return fixed(seconds * 1e6, 0) + " µs";
+}
+
+std::string exponent_text(const LogLogFit& fit) {
+  return fit.points >= 2 ? fixed(fit.slope, 2) + " (" + std::to_string(fit.points) + " sizes)" : "n/a";
+}
+
+const Measured* find(const std::vector<Measured>& all, const std::string& kind,
+                     const std::string& solver, double n) {
+  for (const Measured& m : all)
+    if (m.kind == kind && m.solver == solver && m.error.empty() && m.n > 0 &&
+        std::abs(std::log10(m.n / n)) < 0.05)
+      return &m;
+  return nullptr;
+}
+
+// log time against log nnz over 1e4 ≤ n ≤ 1e6 (the sizes the targets name).
+LogLogFit growth(const std::vector<Measured>& all, const std::string& kind, const std::string& solver) {
+  std::vector<double> x, y;
+  for (const Measured& m : all)
+    if (m.kind == kind && m.solver == solver && m.error.empty() && m.n >= 0.9e4 && m.n <= 1.1e6) {
+      x.push_back(m.nnz);
+      y.push_back(m.seconds);
+    }
+  return fit_log_log(x, y);
+}
+
+// The fastest of our backends (not the baselines) at about n unknowns.
+const Measured* best_at(const std::vector<Measured>& all, const std::string& kind, double n) {
+  const Measured* best = nullptr;
+  for (const std::string solver : {"cg", "cg-none", "cg-lagged", "cholmod", "spqr"})
+    if (const Measured* m = find(all, kind, solver, n))
+      if (!best || m->seconds < best->seconds) best = m;
+  return best;
+}
+
+std::string verdict(bool met) { return met ? "**met**" : "**missed**"; }
+
+void write_report(const std::vector<Measured>& all, const std::string& out) {
+  report::make_directories(out);
+  const std::string data_dir = out + "/sparse-scaling-data";
+  report::make_directories(data_dir);
+  std::ostringstream csv, md;
+  csv << "kind,solver,n,m,nnz,seconds_per_sample,iterations_per_sample,lagged_factorizations,"
+         "setup_seconds,peak_rss_mb,samples,error\n";
+  csv.precision(6);
+  for (const Measured& m : all)
+    csv << m.kind << ',' << m.solver << ',' << m.n << ',' << m.m << ',' << m.nnz << ','
+        << m.seconds << ',' << m.iterations << ',' << m.factorizations << ',' << m.setup << ','
+        << m.peak_mb << ',' << m.samples << ",\"" << m.error << "\"\n";
+
+  std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  md << "<!-- generated by `bash scripts/bench-sparse.sh` (bench/bench_sparse.cpp --report); "
+        "edit bench/bench_sparse.cpp, not this file -->\n"
+     << "# Sparse scaling: per-sample cost on grid-linear\n\n"
+     << "One MNI sample (evaluate f and J, factorize or iterate, solve, update) on "
+        "`grid-linear` (2-D, m = n/2 for kind=well, one equation per node for "
+        "kind=laplacian), constant noise, Δ = 0.01, measured by Google Benchmark in one run "
+        "of `bench_sparse` on " << date << ".\n\n"
+     << "Machine and build: " << report::machine_text() << ", "
+     << "OpenMP threads: as the run's environment gave them (`OMP_NUM_THREADS` unset: all).\n\n"
+     << "The analysis at reset is timed apart (setup); `-afresh` redoes it at every sample. "
+        "Peak RSS is that of the case alone (VmHWM reset before it). Iterations are CG "
+        "iterations per sample; lagged factorizations, those of cg's lagged CHOLMOD factor "
+        "over the case's samples.\n\n";
+
+  // Targets, from the measurements.
+  const Measured* well = best_at(all, "well", 1e6);
+  const Measured* lap = best_at(all, "laplacian", 1e6);
+  md << "## The targets of issue 12\n\n| target | measured | verdict |\n|---|---|---|\n";
+  if (well)
+    md << "| kind=well, 10^6 unknowns: one MNI sample under 0.3 s amortized | " << well->solver
+       << ": " << duration(well->seconds) << " | " << verdict(well->seconds < 0.3) << " |\n";
+  if (lap)
+    md << "| kind=laplacian, 10^6 unknowns: under 1.5 s amortized | " << lap->solver << ": "
+       << duration(lap->seconds) << (lap->solver == "cg-lagged" ? " (lagged preconditioner, " +
+                                         fixed(lap->factorizations, 0) + " factorizations in " +
+                                         std::to_string(lap->samples) + " samples)" : "")
+       << " | " << verdict(lap->seconds < 1.5) << " |\n";
+  for (const Measured* best : {well, lap})
+    if (best) {
+      const LogLogFit fit = growth(all, best->kind, best->solver);
+      md << "| kind=" << best->kind << ": per-sample cost of the best backend (" << best->solver
+         << ") grows no faster than nnz^1.2 from 10^4 to 10^6 | exponent " << exponent_text(fit)
+         << " | " << verdict(fit.points >= 2 && fit.slope <= 1.2) << " |\n";
+    }
+  for (const std::string kind : {"well", "laplacian"})
+    for (const std::string backend : {"cholmod", "spqr"}) {
+      const Measured* reused = find(all, kind, backend, 1e6);
+      const Measured* fresh = find(all, kind, backend + "-afresh", 1e6);
+      if (reused && fresh)
+        md << "| kind=" << kind << ", 10^6: " << backend << " with its analysis reused at least "
+           << "1.5x faster per sample than afresh | " << duration(reused->seconds) << " vs "
+           << duration(fresh->seconds) << ": " << fixed(fresh->seconds / reused->seconds, 2)
+           << "x | " << verdict(fresh->seconds >= 1.5 * reused->seconds) << " |\n";
+    }
+  for (const std::string kind : {"well", "laplacian"}) {
+    // At the largest size where both Eigen baselines ran.
+    double n = 0;
+    for (const Measured& m : all)
+      if (m.kind == kind && m.solver == "eigen-sparseqr" && m.error.empty()) n = std::max(n, m.n);
+    const Measured* best = best_at(all, kind, n);
+    const Measured* qr = find(all, kind, "eigen-sparseqr", n);
+    const Measured* ldlt = find(all, kind, "eigen-ldlt", n);
+    if (best && qr && ldlt)
+      md << "| kind=" << kind << ": the best backend faster than Eigen's SparseQR and "
+         << "SimplicialLDLT (n = " << fixed(n, 0) << ", the largest both ran at) | " << best->solver
+         << " " << duration(best->seconds) << ", SparseQR " << duration(qr->seconds)
+         << ", LDLT " << duration(ldlt->seconds) << " | "
+         << verdict(best->seconds < qr->seconds && best->seconds < ldlt->seconds) << " |\n";
+  }
+  double peak = 0;
+  for (const Measured& m : all)
+    if (m.n >= 0.9e6 && m.n <= 1.1e6 && m.error.empty()) peak = std::max(peak, m.peak_mb);
+  if (peak > 0)
+    md << "| memory O(nnz): 10^6 unknowns within 4 GB | largest peak RSS of a 10^6 case: "
+       << fixed(peak / 1024, 2) << " GB | " << verdict(peak < 4096) << " |\n";
+  md << "\n";
+
+  // The table, per kind.
+  for (const std::string kind : {"well", "laplacian"}) {
+    md << "## kind=" << kind << "\n\n| solver | n | nnz(J) | per sample | iterations | "
+       << "lagged factorizations | setup | peak RSS | samples |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const Solver& s : solvers())
+      for (const Measured& m : all)
+        if (m.kind == kind && m.solver == s.name) {
+          md << "| " << m.solver << " | " << fixed(m.n, 0) << " | " << fixed(m.nnz, 0) << " | ";
+          if (!m.error.empty()) {
+            md << "failed: " << m.error << " | | | | | |\n";
+            continue;
+          }
+          md << duration(m.seconds) << " | " << (m.iterations > 0 ? fixed(m.iterations, 1) : "")
+             << " | " << (s.name == "cg-lagged" ? fixed(m.factorizations, 0) : "") << " | "
+             << duration(m.setup) << " | " << fixed(m.peak_mb, 0) << " MB | " << m.samples << " |\n";
+        }
+    md << "\nFitted exponent of per-sample time against nnz, 10^4 ≤ n ≤ 10^6:";
+    for (const Solver& s : solvers()) {
+      const LogLogFit fit = growth(all, kind, s.name);
+      if (fit.points >= 2) md << " " << s.name << " " << fixed(fit.slope, 2) << ";";
+    }
+    md << "\n\n";
+  }
+  md << "![per-sample time against nnz](sparse-scaling.png)\n";
+
+  // One data file per series, for the figure.
+  std::vector<report::Plot> plots;
+  for (const std::string kind : {"well", "laplacian"}) {
+    report::Plot plot;
+    plot.title = "grid-linear kind=" + kind;
+    plot.xlabel = "nnz(J)";
+    plot.ylabel = "seconds per MNI sample";
+    plot.log_x = plot.log_y = true;
+    plot.key = "top left";
+    for (const Solver& s : solvers()) {
+      std::ostringstream data;
+      data.precision(8);
+      int points = 0;
+      for (const Measured& m : all)
+        if (m.kind == kind && m.solver == s.name && m.error.empty()) {
+          data << m.nnz << ',' << m.seconds << '\n';
+          ++points;
+        }
+      if (points == 0) continue;
+      const std::string file = data_dir + "/" + kind + "-" + s.name + ".csv";
+      report::write_file_atomically(file, data.str());
+      plot.series.push_back({file, s.name, "1", "2", "", "linespoints lw 2 pt 7"});
+    }
+    plots.push_back(plot);
+  }
+  report::write_report(out, "sparse-scaling", csv.str(), md.str(), [&] {
+    if (report::gnuplot_available())
+      report::plot_grid(out + "/sparse-scaling.png", "Sparse scaling (bench_sparse)", plots, 2, 640, 480);
+    else
+      std::cout << "gnuplot not found: no figure\n";
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  long max_n = 10000000;
+  std::string report_dir;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--max-n=", 0) == 0) {
+      max_n = std::stol(arg.substr(8));
+    } else if (arg.rfind("--report=", 0) == 0) {
+      report_dir = arg.substr(9);
+    } else {
+      std::cerr << "bench_sparse: unknown argument '" << arg
+                << "' (known: --max-n=N, --report=DIR, and Google Benchmark's)\n";
+      return 2;
+    }
+  }
+  const BackendRegistry& backends = builtin_plugins().backends;
+  for (const std::string kind : {"well", "laplacian"})
+    for (const Solver& s : solvers()) {
+      // A backend this build left out (no SuiteSparse) is not run.
+      const std::string base = s.backend.substr(0, s.backend.find("-afresh"));
+      const bool available = s.backend.rfind("eigen-", 0) == 0 ||
+                             (backends.contains(base) &&
+                              (s.name != "cg-lagged" || backends.contains("cholmod")));
+      if (!available) continue;
+      for (const long n : {1000L, 10000L, 100000L, 1000000L, 10000000L}) {
+        if (n > max_n || n > (kind == "well" ? s.max_well : s.max_laplacian)) continue;
+        benchmark::RegisterBenchmark((kind + "/" + s.name + "/" + std::to_string(n)).c_str(),
+                                     sample_cost, s, kind, n)
+            ->Iterations(samples_for(s, n))
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
+      }
+    }
+  Collector collector;
+  benchmark::RunSpecifiedBenchmarks(&collector);
+  benchmark::Shutdown();
+  if (!report_dir.empty()) write_report(collector.measured, report_dir);
+  return 0;
+}

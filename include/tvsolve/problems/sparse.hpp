@@ -1,0 +1,109 @@
+// Large sparse problem families (problems/sparse/), each with its exact
+// solution built in, sized by unknowns, assembled in parallel (OpenMP) with
+// the same bits on any number of threads.
+//
+// grid-linear  P(t) x = q(t) on a 2-D or 3-D grid, q = P x*(t) for a smooth
+//              x*(t), m ≤ n equations. kind=well: P is the first m rows of
+//              D(t) + E(t), D diagonal in [2, 3] and E neighbor couplings with
+//              ‖E‖₂ ≤ 1, so σ_min(P) ≥ 1 for every t and size. kind=laplacian:
+//              P is the weighted node-to-edge incidence of the grid with its
+//              boundary tied to ground (unknowns on edges, equations on
+//              nodes), so P Pᵀ is a weighted Dirichlet 5-point (7-point in 3-D)
+//              Laplacian whose condition number grows like the number of nodes.
+// bratu        −Δu + λ(t) e^u = g(t) on the unit square, 5-point differences,
+//              g manufactured so that a known u*(t) is the exact discrete
+//              solution; square, nonlinear, J = L + λ(t) diag(e^u).
+#pragma once
+
+#include "tvsolve/plugins.hpp"
+#include "tvsolve/sparse_linear_problem.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace tvsolve {
+
+enum class GridKind { Well, Laplacian };
+
+struct GridLinearOptions {
+  long n = 10000;      // unknowns wanted; the grid rounds it
+  int dim = 2;         // 2 or 3
+  GridKind kind = GridKind::Well;
+  long m = 0;          // equations; 0: round(ratio · n), at most what the kind allows
+  double ratio = 0.5;  // m / n when m is 0
+  std::uint64_t seed = 1;  // of the coefficients and of x*
+};
+
+class GridLinearSystem final : public SparseLinearProblem {
+ public:
+  // Throws std::invalid_argument on a bad size, m beyond what the kind
+  // allows, or a size whose buffers would exceed the memory limit (the
+  // message gives the estimate).
+  explicit GridLinearSystem(const GridLinearOptions& options);
+
+  std::string name() const override;
+  Eigen::SparseMatrix<double> jacobian_pattern() const override;
+  void P_values(double t, Eigen::SparseMatrix<double>& out) const override;
+  void P_dot_values(double t, Eigen::SparseMatrix<double>& out) const override;
+  void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
+  void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
+  bool has_exact_solution() const override { return true; }
+  Eigen::VectorXd exact_solution(double t) const override;
+
+  int side() const { return side_; }  // grid points along each axis
+  long nonzeros() const { return nonzeros_; }
+
+ private:
+  struct Shape {
+    int side = 0;
+    long nodes = 0;
+    int rows = 0, cols = 0;
+  };
+  static Shape shape_of(const GridLinearOptions& options);  // checks the options
+  GridLinearSystem(const GridLinearOptions& options, const Shape& shape);
+  struct Entry;
+  template <class Value>
+  void fill(Eigen::SparseMatrix<double>& out, Value value) const;
+  void fill_exact(double t, bool derivative, Eigen::Ref<Eigen::VectorXd> out) const;
+
+  GridLinearOptions options_;
+  int side_ = 0;
+  long nodes_ = 0, nonzeros_ = 0;
+};
+
+struct BratuOptions {
+  long n = 10000;       // unknowns wanted: the interior points of an s x s grid, s = round(√n)
+  double lambda = 1.0;  // λ(t) = lambda · (1 + sin(t) / 2), ≥ 0 (a monotone problem)
+};
+
+class BratuProblem final : public Problem {
+ public:
+  explicit BratuProblem(const BratuOptions& options);
+
+  std::string name() const override;
+  int rows() const override { return static_cast<int>(nodes_); }
+  int cols() const override { return static_cast<int>(nodes_); }
+  JacobianStorage storage() const override { return JacobianStorage::Sparse; }
+  Eigen::SparseMatrix<double> jacobian_pattern() const override;
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
+                Evaluation& out) const override;
+  bool has_exact_solution() const override { return true; }
+  Eigen::VectorXd exact_solution(double t) const override;
+
+  int side() const { return side_; }
+
+ private:
+  struct Manufactured;
+  Manufactured manufactured(double t) const;
+
+  BratuOptions options_;
+  int side_ = 0;
+  long nodes_ = 0;
+  double h_ = 0.0;
+  Eigen::VectorXd sin1_, sin2_;  // sin(πx), sin(2πx) at the grid coordinates
+};
+
+// grid-linear and bratu.
+void register_sparse_problems(ProblemRegistry& registry);
+
+}  // namespace tvsolve

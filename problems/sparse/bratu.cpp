@@ -1,0 +1,130 @@
+// bratu: f(u, t) = L u + λ(t) e^u − g(t) = 0 on the s x s interior points of
+// the unit square (problems/sparse.hpp), L the 5-point −Δ with zero boundary
+// values, h = 1/(s + 1). g(t) = L u* + λ e^{u*} for
+//   u*(x, y, t) = (1 + sin(t)/2) sin(πx) sin(πy) + cos(t)/4 · sin(2πx) sin(πy),
+// so u*(t) solves the discrete problem exactly. f is formed as
+// L (u − u*) + λ (e^u − e^{u*}), which is exactly zero at u = u*.
+#include "tvsolve/problems/sparse.hpp"
+
+#include "sizing.hpp"
+#include "tvsolve/config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace tvsolve {
+
+// The time functions of one t: u* = A φ1 + B φ2 with their derivatives, and λ.
+struct BratuProblem::Manufactured {
+  double A, A_dot, B, B_dot, lambda, lambda_dot;
+};
+
+BratuProblem::Manufactured BratuProblem::manufactured(double t) const {
+  const double s = std::sin(t), c = std::cos(t), l = options_.lambda;
+  return {1.0 + 0.5 * s, 0.5 * c, 0.25 * c, -0.25 * s, l * (1.0 + 0.5 * s), 0.5 * l * c};
+}
+
+BratuProblem::BratuProblem(const BratuOptions& options) : options_(options) {
+  if (options.n < 4)
+    throw std::invalid_argument("bratu: n = " + std::to_string(options.n) + " must be at least 4");
+  if (!(options.lambda >= 0.0 && std::isfinite(options.lambda)))
+    throw std::invalid_argument("bratu: lambda must be finite and >= 0");
+  const double side = std::max(2.0, std::round(std::sqrt(static_cast<double>(options.n))));
+  const double nodes = side * side;
+  sparse_problems::check_size("bratu", "n = " + std::to_string(options.n), nodes, nodes, 5 * nodes);
+  side_ = static_cast<int>(side);
+  nodes_ = static_cast<long>(nodes);
+  h_ = 1.0 / (side + 1.0);
+  const double pi = 3.14159265358979323846;
+  sin1_.resize(side_);
+  sin2_.resize(side_);
+  for (int a = 0; a < side_; ++a) {
+    sin1_[a] = std::sin(pi * (a + 1) * h_);
+    sin2_[a] = std::sin(2 * pi * (a + 1) * h_);
+  }
+}
+
+std::string BratuProblem::name() const {
+  return "bratu (" + std::to_string(side_) + "^2 interior points, lambda " +
+         format_number(options_.lambda) + ")";
+}
+
+Eigen::SparseMatrix<double> BratuProblem::jacobian_pattern() const {
+  const long n = nodes_, s = side_;
+  Eigen::SparseMatrix<double> J(n, n);
+  long count = 0;
+  for (long j = 0; j < n; ++j) count += 1 + (j % s > 0) + (j % s < s - 1) + (j / s > 0) + (j / s < s - 1);
+  J.resizeNonZeros(static_cast<Eigen::Index>(count));
+  int* outer = J.outerIndexPtr();
+  int* inner = J.innerIndexPtr();
+  int k = 0;
+  for (long j = 0; j < n; ++j) {
+    outer[j] = k;
+    const long a = j % s, b = j / s;
+    if (b > 0) inner[k++] = static_cast<int>(j - s);
+    if (a > 0) inner[k++] = static_cast<int>(j - 1);
+    inner[k++] = static_cast<int>(j);
+    if (a < s - 1) inner[k++] = static_cast<int>(j + 1);
+    if (b < s - 1) inner[k++] = static_cast<int>(j + s);
+  }
+  outer[n] = k;
+  std::fill(J.valuePtr(), J.valuePtr() + k, 0.0);
+  return J;
+}
+
+void BratuProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
+                            const EvalRequest& request, Evaluation& out) const {
+  const Manufactured m = manufactured(t);
+  const long n = nodes_, s = side_;
+  const double inv_h2 = 1.0 / (h_ * h_);
+  const double* u = x.data();
+  const double* sin1 = sin1_.data();
+  const double* sin2 = sin2_.data();
+  // u*, or u̇* with (A_dot, B_dot), at node (a, b).
+  const auto star = [=](long a, long b, double A, double B) {
+    return (A * sin1[a] + B * sin2[a]) * sin1[b];
+  };
+  double* f = out.f.data();
+  double* f_t = request.time_derivative ? out.f_t.data() : nullptr;
+#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
+  for (long i = 0; i < n; ++i) {
+    const long a = i % s, b = i / s;
+    const double us = star(a, b, m.A, m.B);
+    const double eu = std::exp(u[i]), eus = std::exp(us);
+    // L (u − u*) over the neighbors inside the grid (the boundary values are 0 for both).
+    double lap = 4 * (u[i] - us), lap_dot = 4 * star(a, b, m.A_dot, m.B_dot);
+    const auto neighbor = [&](long j, long ja, long jb) {
+      lap -= u[j] - star(ja, jb, m.A, m.B);
+      lap_dot -= star(ja, jb, m.A_dot, m.B_dot);
+    };
+    if (a > 0) neighbor(i - 1, a - 1, b);
+    if (a < s - 1) neighbor(i + 1, a + 1, b);
+    if (b > 0) neighbor(i - s, a, b - 1);
+    if (b < s - 1) neighbor(i + s, a, b + 1);
+    f[i] = inv_h2 * lap + m.lambda * (eu - eus);
+    // f_t = λ̇ e^u − ġ, ġ = L u̇* + λ̇ e^{u*} + λ e^{u*} u̇*.
+    if (f_t)
+      f_t[i] = m.lambda_dot * (eu - eus) - inv_h2 * lap_dot -
+               m.lambda * eus * star(a, b, m.A_dot, m.B_dot);
+  }
+  if (!request.jacobian) return;
+  Eigen::SparseMatrix<double>& J = out.J_f_x_sparse;
+  const int* outer = J.outerIndexPtr();
+  const int* inner = J.innerIndexPtr();
+  double* values = J.valuePtr();
+#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
+  for (long j = 0; j < n; ++j)
+    for (int k = outer[j]; k < outer[j + 1]; ++k)
+      values[k] = inner[k] == j ? 4 * inv_h2 + m.lambda * std::exp(u[j]) : -inv_h2;
+}
+
+Eigen::VectorXd BratuProblem::exact_solution(double t) const {
+  const Manufactured m = manufactured(t);
+  Eigen::VectorXd x(nodes_);
+  for (long i = 0; i < nodes_; ++i)
+    x[i] = (m.A * sin1_[i % side_] + m.B * sin2_[i % side_]) * sin1_[i / side_];
+  return x;
+}
+
+}  // namespace tvsolve
