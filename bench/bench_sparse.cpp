@@ -32,6 +32,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
@@ -39,6 +40,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -161,7 +163,7 @@ const std::vector<Solver>& solvers() {
       {"spqr", "spqr", {}, 1000000, 1000000},
       {"cholmod-afresh", "cholmod-afresh", {}, 1000000, 1000000},
       {"spqr-afresh", "spqr-afresh", {}, 1000000, 1000000},
-      {"eigen-ldlt", "eigen-ldlt", {}, 100000, 100000},
+      {"eigen-ldlt", "eigen-ldlt", {}, 1000000, 1000000},
       {"eigen-sparseqr", "eigen-sparseqr", {}, 10000, 10000},
   };
   return all;
@@ -181,7 +183,8 @@ int samples_for(const Solver& s, long n) {
   if (s.name == "cg-lagged") return 20;
   if (s.name == "eigen-sparseqr" && n >= 10000) return 1;  // over 20 s a sample at 10^4
   if (n >= 10000000) return 3;
-  if (n >= 1000000) return s.name.find("afresh") != std::string::npos ? 2 : 5;
+  if (n >= 1000000)
+    return s.name.find("afresh") != std::string::npos || s.name.rfind("eigen-", 0) == 0 ? 2 : 5;
   return n >= 100000 ? 10 : 20;
 }
 
@@ -317,7 +320,30 @@ const Measured* best_at(const std::vector<Measured>& all, const std::string& kin
 
 std::string verdict(bool met) { return met ? "**met**" : "**missed**"; }
 
-void write_report(const std::vector<Measured>& all, const std::string& out) {
+// "1.23 1.05 0.98": the load averages, to say how busy the machine was.
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
+}
+
+// What the load says about the times, for a machine of this many cores.
+std::string busy_note(const std::string& load) {
+  const double first = std::atof(load.c_str());
+  const double cores = std::thread::hardware_concurrency();
+  return first > 0.5 * cores ? ": the machine was shared with other work, so the times are "
+                               "wall-clock times of a busy machine, higher than alone"
+                             : "";
+}
+
+std::string environment(const char* name) {
+  const char* value = std::getenv(name);
+  return value ? value : "unset";
+}
+
+void write_report(const std::vector<Measured>& all, const std::string& out,
+                  const std::string& load_before) {
   report::make_directories(out);
   const std::string data_dir = out + "/sparse-scaling-data";
   report::make_directories(data_dir);
@@ -340,8 +366,10 @@ void write_report(const std::vector<Measured>& all, const std::string& out) {
         "`grid-linear` (2-D, m = n/2 for kind=well, one equation per node for "
         "kind=laplacian), constant noise, Δ = 0.01, measured by Google Benchmark in one run "
         "of `bench_sparse` on " << date << ".\n\n"
-     << "Machine and build: " << report::machine_text() << ", "
-     << "OpenMP threads: as the run's environment gave them (`OMP_NUM_THREADS` unset: all).\n\n"
+     << "Machine and build: " << report::machine_text() << ". OpenMP: `OMP_NUM_THREADS` "
+     << environment("OMP_NUM_THREADS") << ", `OMP_WAIT_POLICY` " << environment("OMP_WAIT_POLICY")
+     << ". Load average (1, 5, 15 min) " << load_before << " at the start and " << load_average()
+     << " at the end" << busy_note(load_before) << ".\n\n"
      << "The analysis at reset is timed apart (setup); `-afresh` redoes it at every sample. "
         "Peak RSS is that of the case alone (VmHWM reset before it). Iterations are CG "
         "iterations per sample; lagged factorizations, those of cg's lagged CHOLMOD factor "
@@ -377,21 +405,21 @@ void write_report(const std::vector<Measured>& all, const std::string& out) {
            << duration(fresh->seconds) << ": " << fixed(fresh->seconds / reused->seconds, 2)
            << "x | " << verdict(fresh->seconds >= 1.5 * reused->seconds) << " |\n";
     }
-  for (const std::string kind : {"well", "laplacian"}) {
-    // At the largest size where both Eigen baselines ran.
-    double n = 0;
-    for (const Measured& m : all)
-      if (m.kind == kind && m.solver == "eigen-sparseqr" && m.error.empty()) n = std::max(n, m.n);
-    const Measured* best = best_at(all, kind, n);
-    const Measured* qr = find(all, kind, "eigen-sparseqr", n);
-    const Measured* ldlt = find(all, kind, "eigen-ldlt", n);
-    if (best && qr && ldlt)
-      md << "| kind=" << kind << ": the best backend faster than Eigen's SparseQR and "
-         << "SimplicialLDLT (n = " << fixed(n, 0) << ", the largest both ran at) | " << best->solver
-         << " " << duration(best->seconds) << ", SparseQR " << duration(qr->seconds)
-         << ", LDLT " << duration(ldlt->seconds) << " | "
-         << verdict(best->seconds < qr->seconds && best->seconds < ldlt->seconds) << " |\n";
-  }
+  for (const std::string kind : {"well", "laplacian"})
+    for (const std::string baseline : {"eigen-sparseqr", "eigen-ldlt"}) {
+      // At the largest size the baseline ran at.
+      double n = 0;
+      for (const Measured& m : all)
+        if (m.kind == kind && m.solver == baseline && m.error.empty()) n = std::max(n, m.n);
+      const Measured* best = best_at(all, kind, n);
+      const Measured* eigen = find(all, kind, baseline, n);
+      if (best && eigen)
+        md << "| kind=" << kind << ": the best backend faster than " << baseline
+           << " (n = " << fixed(n, 0) << ", the largest it ran at) | " << best->solver << " "
+           << duration(best->seconds) << " vs " << duration(eigen->seconds) << ": "
+           << fixed(eigen->seconds / best->seconds, 1) << "x | "
+           << verdict(best->seconds < eigen->seconds) << " |\n";
+    }
   double peak = 0;
   for (const Measured& m : all)
     if (m.n >= 0.9e6 && m.n <= 1.1e6 && m.error.empty()) peak = std::max(peak, m.peak_mb);
@@ -495,8 +523,9 @@ int main(int argc, char** argv) {
       }
     }
   Collector collector;
+  const std::string load_before = load_average();
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::Shutdown();
-  if (!report_dir.empty()) write_report(collector.measured, report_dir);
+  if (!report_dir.empty()) write_report(collector.measured, report_dir, load_before);
   return 0;
 }

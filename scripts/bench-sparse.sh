@@ -10,6 +10,10 @@ cd "$(dirname "$0")/.."
 out="${1:-docs/results}"
 max_n="${2:---max-n=10000000}"
 mkdir -p "$out"
+# Threads that wait for each other sleep instead of spinning: on a machine
+# shared with other work, spinning threads take the cores from the working
+# ones (docs/sparse.md, "Threads"). Set it yourself to measure otherwise.
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 ./build/bench/bench_sparse "$max_n" --report="$out"
 run=(./build/tvsolve run --problem grid-linear --set n=1000000 --set kind=well --backend cg
      --stepper mni --noise constant:1 --dt 0.01 --tf 0.5)
