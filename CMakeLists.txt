@@ -10,18 +10,49 @@ endif()
 
 option(TVSOLVE_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TVSOLVE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TVSOLVE_BUILD_EXAMPLES "Build the example programs (and run them as tests)" ON)
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
+option(TVSOLVE_WITH_CERES "Autodiff problems and the ceres stepper (tvsolve::ceres), when Ceres is found" ON)
+option(TVSOLVE_WITH_NLOPT "Gain tuning (tvsolve tune) with NLopt, when NLopt is found" ON)
 # SPQR and CHOLMOD's supernodal module are GPL: OFF builds tvsolve without them (README).
 option(TVSOLVE_WITH_SUITESPARSE "Build the SuiteSparse backends spqr and cholmod (GPL)" ON)
+option(BUILD_SHARED_LIBS "Build the layers as shared libraries (default: static)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+include(cmake/install.cmake)  # install rules, the package config, the version header
+
+# Optional dependencies: a layer whose dependency is missing is left out, and what needs it says so.
+if(TVSOLVE_WITH_CERES)
+  find_package(Ceres 2.1 CONFIG QUIET)
+  if(NOT Ceres_FOUND)
+    message(STATUS "tvsolve: Ceres not found: no autodiff problems, no ceres stepper")
+    set(TVSOLVE_WITH_CERES OFF)
+  endif()
+endif()
+if(TVSOLVE_WITH_CERES)
+  tvsolve_package_dependency(PUBLIC "Ceres 2.1 CONFIG")  # tvsolve::ceres links it publicly
+endif()
+if(TVSOLVE_WITH_NLOPT)
+  find_package(NLopt 2.7 CONFIG QUIET)  # libnlopt-dev's NLopt::nlopt; nlopt.hpp wraps its C API
+  if(NOT NLopt_FOUND OR NOT EXISTS "${NLOPT_INCLUDE_DIRS}/nlopt.hpp")
+    message(STATUS "tvsolve: NLopt (with nlopt.hpp) not found: no gain tuning")
+    set(TVSOLVE_WITH_NLOPT OFF)
+  endif()
+endif()
+if(TVSOLVE_WITH_NLOPT)
+  tvsolve_package_dependency(PRIVATE "NLopt 2.7 CONFIG")  # a static tvsolve::experiments links it
+endif()
 
 # OpenMP parallelizes the large sparse problems and the batches; without it the
 # same code runs on one thread. Found once here for every layer that uses it.
 if(NOT TARGET OpenMP::OpenMP_CXX)
   find_package(OpenMP COMPONENTS CXX)
 endif()
+if(TARGET OpenMP::OpenMP_CXX)
+  tvsolve_package_dependency(PRIVATE "OpenMP COMPONENTS CXX")  # static layers link it
+endif()
+tvsolve_feature(openmp "${OpenMP_CXX_FOUND}")
 # Links OpenMP privately into `target` when it was found. Our own loops are
 # the parallel ones: Eigen's threading stays off, so that every translation
 # unit compiles Eigen's templates alike (one definition of each) and no dense
@@ -41,6 +72,13 @@ if(TVSOLVE_WITH_SUITESPARSE)
   endif()
 endif()
 set(TVSOLVE_HAVE_SUITESPARSE ${SuiteSparse_FOUND})
+tvsolve_feature(suitesparse "${TVSOLVE_HAVE_SUITESPARSE}")
+set_property(GLOBAL APPEND PROPERTY TVSOLVE_HEADERS_OF_suitesparse suitesparse.hpp)
+if(TVSOLVE_HAVE_SUITESPARSE)
+  # Found again by the installed package through our module, installed beside its config.
+  tvsolve_package_dependency(PRIVATE "SuiteSparse 5 COMPONENTS CHOLMOD SPQR")
+  install(FILES cmake/FindSuiteSparse.cmake DESTINATION ${TVSOLVE_INSTALL_CMAKEDIR})
+endif()
 
 # Warnings for our own targets only.
 add_library(tvsolve_warnings INTERFACE)
@@ -53,14 +91,18 @@ function(tvsolve_layer target alias)
   add_library(${target})
   add_library(tvsolve::${alias} ALIAS ${target})
   target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>  # the generated tvsolve/version.hpp
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(${target} PRIVATE tvsolve_warnings)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:tvsolve_warnings>)
+  tvsolve_install_layer(${target} ${alias})  # cmake/install.cmake
 endfunction()
 
 add_subdirectory(src/core)         # tvsolve::core — Problem, Stepper, the rules, simulate, plugin sets
 add_subdirectory(backends)         # tvsolve::dense, ::sparse, ::suitesparse — the PseudoInverse backends
 add_subdirectory(problems)         # tvsolve::problems, tvsolve::robots
+add_subdirectory(solvers)          # tvsolve::ceres — autodiff problems, the ceres stepper (optional)
 add_subdirectory(src/builtin)      # tvsolve::builtin — builtin_plugins()
 add_subdirectory(src/report)       # tvsolve::report — files, CSV traces, figures
 add_subdirectory(experiments)      # tvsolve::experiments — reproductions and studies
@@ -69,17 +111,34 @@ add_subdirectory(experiments)      # tvsolve::experiments — reproductions and 
 add_library(tvsolve INTERFACE)
 add_library(tvsolve::tvsolve ALIAS tvsolve)
 target_link_libraries(tvsolve INTERFACE tvsolve_builtin tvsolve_report tvsolve_experiments)
+tvsolve_install_layer(tvsolve tvsolve)
+add_subdirectory(src/experiment_file)  # tvsolve::experiment_file — runs as TOML files (optional)
 
 find_package(CLI11 REQUIRED)
 add_executable(tvsolve_cli)
 set_target_properties(tvsolve_cli PROPERTIES OUTPUT_NAME tvsolve)
 add_subdirectory(src/cli)
 target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
+install(TARGETS tvsolve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TVSOLVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The library guide's C++ examples, built in-tree here (scripts/consumer.sh builds them
+  # against an installed tree) and run by the suite.
+  add_subdirectory(examples/consumer)
+  add_test(NAME "example: first_run" COMMAND first_run)
+  add_test(NAME "example: own_problem" COMMAND own_problem)
+endif()
+if(TVSOLVE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)  # the Python module `tvsolve` (optional: TVSOLVE_PYTHON), its tests
+
+
+# ---- Install and package (cmake/install.cmake): after every layer, so that the package
+# config and the version header know which optional layers were compiled in.
+tvsolve_write_package()

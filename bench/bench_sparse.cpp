@@ -21,15 +21,18 @@
 #include "tvsolve/problems/sparse.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/report/report.hpp"
 #include "tvsolve/report/machine.hpp"
 #include "tvsolve/sparse_products.hpp"
 #include "tvsolve/steppers/rules.hpp"
 
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseQR>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -180,17 +183,21 @@ std::unique_ptr<PseudoInverse> make_backend(const Solver& s) {
 // Samples timed per case: enough for the lagged factor's refreshes to
 // amortize, few where one sample takes seconds.
 int samples_for(const Solver& s, long n) {
-  if (s.name == "cg-lagged") return 20;
+  if (s.name == "cg-lagged") return n >= 1000000 ? 10 : 20;
   if (s.name == "eigen-sparseqr" && n >= 10000) return 1;  // over 20 s a sample at 10^4
   if (n >= 10000000) return 3;
-  if (n >= 1000000)
-    return s.name.find("afresh") != std::string::npos || s.name.rfind("eigen-", 0) == 0 ? 2 : 5;
+  if (n >= 1000000) return s.name.rfind("cg", 0) == 0 ? 5 : 2;  // a direct sample takes seconds
   return n >= 100000 ? 10 : 20;
 }
 
 // The peak resident set since the last reset, in MB (Linux: VmHWM, reset by
-// writing 5 to /proc/self/clear_refs); 0 where unavailable.
-void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+// writing 5 to /proc/self/clear_refs); 0 where unavailable. The heap the
+// earlier cases freed is handed back first (malloc_trim), or it would stay
+// resident and set a floor under every later case's peak.
+void reset_peak_memory() {
+  malloc_trim(0);
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
 double peak_memory_mb() {
   std::ifstream status("/proc/self/status");
   for (std::string line; std::getline(status, line);)
@@ -234,8 +241,8 @@ void sample_cost(benchmark::State& state, const Solver& solver, const std::strin
 
 struct Measured {
   std::string kind, solver;
-  double n = 0, m = 0, nnz = 0, seconds = 0, iterations = 0, factorizations = 0, setup = 0,
-         peak_mb = 0;
+  double n = 0, m = 0, nnz = 0, seconds = 0, cpu_seconds = 0, iterations = 0, factorizations = 0,
+         setup = 0, peak_mb = 0;
   long samples = 0;
   std::string error;
 };
@@ -254,7 +261,9 @@ class Collector final : public benchmark::ConsoleReporter {
       m.solver = name.substr(slash + 1, name.find('/', slash + 1) - slash - 1);
       m.error = run.error_occurred ? run.error_message : "";
       m.samples = static_cast<long>(run.iterations);
-      m.seconds = run.iterations > 0 ? run.real_accumulated_time / static_cast<double>(run.iterations) : 0;
+      const double samples = std::max(1.0, static_cast<double>(run.iterations));
+      m.seconds = run.real_accumulated_time / samples;
+      m.cpu_seconds = run.cpu_accumulated_time / samples;  // of every thread of the process
       const auto counter = [&run](const char* key) {
         const auto it = run.counters.find(key);
         return it == run.counters.end() ? 0.0 : it->second.value;
@@ -344,16 +353,13 @@ std::string environment(const char* name) {
 
 void write_report(const std::vector<Measured>& all, const std::string& out,
                   const std::string& load_before) {
-  report::make_directories(out);
-  const std::string data_dir = out + "/sparse-scaling-data";
-  report::make_directories(data_dir);
   std::ostringstream csv, md;
-  csv << "kind,solver,n,m,nnz,seconds_per_sample,iterations_per_sample,lagged_factorizations,"
-         "setup_seconds,peak_rss_mb,samples,error\n";
+  csv << "kind,solver,n,m,nnz,seconds_per_sample,cpu_seconds_per_sample,iterations_per_sample,"
+         "lagged_factorizations,setup_seconds,peak_rss_mb,samples,error\n";
   csv.precision(6);
   for (const Measured& m : all)
     csv << m.kind << ',' << m.solver << ',' << m.n << ',' << m.m << ',' << m.nnz << ','
-        << m.seconds << ',' << m.iterations << ',' << m.factorizations << ',' << m.setup << ','
+        << m.seconds << ',' << m.cpu_seconds << ',' << m.iterations << ',' << m.factorizations << ',' << m.setup << ','
         << m.peak_mb << ',' << m.samples << ",\"" << m.error << "\"\n";
 
   std::time_t now = std::time(nullptr);
@@ -371,7 +377,11 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
      << ". Load average (1, 5, 15 min) " << load_before << " at the start and " << load_average()
      << " at the end" << busy_note(load_before) << ".\n\n"
      << "The analysis at reset is timed apart (setup); `-afresh` redoes it at every sample. "
-        "Peak RSS is that of the case alone (VmHWM reset before it). Iterations are CG "
+        "Per sample is wall-clock time, which the verdicts use; CPU is the process's CPU "
+        "time per sample over all its threads, which other work on the machine inflates "
+        "less (alone on the machine, wall ≈ CPU / threads for the parallel parts). "
+        "Peak RSS is that of the case alone (freed heap trimmed and VmHWM reset before it). "
+        "Iterations are CG "
         "iterations per sample; lagged factorizations, those of cg's lagged CHOLMOD factor "
         "over the case's samples.\n\n";
 
@@ -381,10 +391,12 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
   md << "## The targets of issue 12\n\n| target | measured | verdict |\n|---|---|---|\n";
   if (well)
     md << "| kind=well, 10^6 unknowns: one MNI sample under 0.3 s amortized | " << well->solver
-       << ": " << duration(well->seconds) << " | " << verdict(well->seconds < 0.3) << " |\n";
+       << ": " << duration(well->seconds) << " (CPU " << duration(well->cpu_seconds) << ")"
+       << " | " << verdict(well->seconds < 0.3) << " |\n";
   if (lap)
     md << "| kind=laplacian, 10^6 unknowns: under 1.5 s amortized | " << lap->solver << ": "
-       << duration(lap->seconds) << (lap->solver == "cg-lagged" ? " (lagged preconditioner, " +
+       << duration(lap->seconds) << " (CPU " << duration(lap->cpu_seconds) << ")"
+       << (lap->solver == "cg-lagged" ? " (lagged preconditioner, " +
                                          fixed(lap->factorizations, 0) + " factorizations in " +
                                          std::to_string(lap->samples) + " samples)" : "")
        << " | " << verdict(lap->seconds < 1.5) << " |\n";
@@ -430,17 +442,19 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
 
   // The table, per kind.
   for (const std::string kind : {"well", "laplacian"}) {
-    md << "## kind=" << kind << "\n\n| solver | n | nnz(J) | per sample | iterations | "
-       << "lagged factorizations | setup | peak RSS | samples |\n|---|---|---|---|---|---|---|---|---|\n";
+    md << "## kind=" << kind << "\n\n| solver | n | nnz(J) | per sample | CPU | iterations | "
+       << "lagged factorizations | setup | peak RSS | samples |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Solver& s : solvers())
       for (const Measured& m : all)
         if (m.kind == kind && m.solver == s.name) {
           md << "| " << m.solver << " | " << fixed(m.n, 0) << " | " << fixed(m.nnz, 0) << " | ";
           if (!m.error.empty()) {
-            md << "failed: " << m.error << " | | | | | |\n";
+            md << "failed: " << m.error << " | | | | | | |\n";
             continue;
           }
-          md << duration(m.seconds) << " | " << (m.iterations > 0 ? fixed(m.iterations, 1) : "")
+          md << duration(m.seconds) << " | " << duration(m.cpu_seconds) << " | "
+             << (m.iterations > 0 ? fixed(m.iterations, 1) : "")
              << " | " << (s.name == "cg-lagged" ? fixed(m.factorizations, 0) : "") << " | "
              << duration(m.setup) << " | " << fixed(m.peak_mb, 0) << " MB | " << m.samples << " |\n";
         }
@@ -453,8 +467,9 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
   }
   md << "![per-sample time against nnz](sparse-scaling.png)\n";
 
-  // One data file per series, for the figure.
-  std::vector<report::Plot> plots;
+  // The figure holds its own data: one table per series.
+  report::Figure figure = report::make_figure("sparse-scaling.png", "Sparse scaling (bench_sparse)",
+                                              "per-sample time against nnz", 2, 640, 480);
   for (const std::string kind : {"well", "laplacian"}) {
     report::Plot plot;
     plot.title = "grid-linear kind=" + kind;
@@ -463,27 +478,22 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
     plot.log_x = plot.log_y = true;
     plot.key = "top left";
     for (const Solver& s : solvers()) {
-      std::ostringstream data;
-      data.precision(8);
-      int points = 0;
+      report::DataTable table{{"nnz", "seconds"}, {}};
       for (const Measured& m : all)
-        if (m.kind == kind && m.solver == s.name && m.error.empty()) {
-          data << m.nnz << ',' << m.seconds << '\n';
-          ++points;
-        }
-      if (points == 0) continue;
-      const std::string file = data_dir + "/" + kind + "-" + s.name + ".csv";
-      report::write_file_atomically(file, data.str());
-      plot.series.push_back({file, s.name, "1", "2", "", "linespoints lw 2 pt 7"});
+        if (m.kind == kind && m.solver == s.name && m.error.empty())
+          table.add_row({m.nnz, m.seconds});
+      if (table.rows.empty()) continue;
+      const std::string name = kind + "-" + s.name;
+      figure.data[name] = table;
+      plot.series.push_back({name, s.name, "1", "2", "", "linespoints lw 2 pt 7"});
     }
-    plots.push_back(plot);
+    figure.plots.push_back(plot);
   }
-  report::write_report(out, "sparse-scaling", csv.str(), md.str(), [&] {
-    if (report::gnuplot_available())
-      report::plot_grid(out + "/sparse-scaling.png", "Sparse scaling (bench_sparse)", plots, 2, 640, 480);
-    else
-      std::cout << "gnuplot not found: no figure\n";
-  });
+  report::Report result{"sparse-scaling", md.str(), csv.str(), {figure}, ""};
+  const bool figures = report::gnuplot_available();
+  if (!figures) std::cout << "gnuplot not found: no figure\n";
+  report::write_report(result, out, figures);
+  std::cout << report::written_text(result, out, figures) << "\n";
 }
 
 }  // namespace
@@ -519,6 +529,7 @@ int main(int argc, char** argv) {
                                      sample_cost, s, kind, n)
             ->Iterations(samples_for(s, n))
             ->UseRealTime()
+            ->MeasureProcessCPUTime()
             ->Unit(benchmark::kMillisecond);
       }
     }

@@ -8,7 +8,7 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
 #include "tvsolve/report/csv_trace.hpp"
-#include "tvsolve/report/progress.hpp"
+#include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/steppers/common_form.hpp"
 
 #include <catch2/catch.hpp>
@@ -198,12 +198,21 @@ TEST_CASE("tvsolve run refuses what the sparse path cannot do sanely", "[sparse]
   CHECK_FALSE(std::ifstream("x.csv").good());
 }
 
-TEST_CASE("the progress line is silent off a terminal", "[sparse][report]") {
-  std::ostringstream off, on;
+TEST_CASE("a run's progress line shows the residual and the iterations", "[sparse][report]") {
   const auto problem = plugins().problem("grid-linear", Config().set("n", 100));
-  ProgressLine silent(off, false), shown(on, true);
-  run(*problem, "mni", "cg", 0.1, {&silent, &shown});
-  CHECK(off.str().empty());
-  CHECK_THAT(on.str(), Catch::Contains("sample 10/10 (100%)") && Catch::Contains("iterations"));
-  CHECK(on.str().back() == '\n');
+  // Records each sample's detail, as RunProgress draws it after the count.
+  struct Details final : Observer {
+    std::vector<std::string> lines;
+    void on_sample(const Sample& sample, const Eigen::VectorXd&) override {
+      lines.push_back(report::run_progress_detail(sample));
+    }
+  } details;
+  report::RunProgress silent("run", /*enabled=*/false);  // off a terminal: draws nothing
+  const Result result = run(*problem, "mni", "cg", 0.1, {&details, &silent});
+  REQUIRE(details.lines.size() == 10);
+  CHECK_THAT(details.lines[3], Catch::StartsWith("t 0.03  residual ") &&
+                                   Catch::EndsWith(std::to_string(result.trace[3].iterations) +
+                                                   " iterations"));
+  const Sample dense_sample{7, 0.5, 0.25};  // a backend that reports no iterations shows none
+  CHECK(report::run_progress_detail(dense_sample) == "t 0.5  residual 2.50e-01");
 }

@@ -5,4 +5,7 @@ if(TVSOLVE_HAVE_SUITESPARSE)
   target_link_libraries(tvsolve_builtin PUBLIC tvsolve_suitesparse)
   target_compile_definitions(tvsolve_builtin PRIVATE TVSOLVE_HAVE_SUITESPARSE)
 endif()
+if(TARGET tvsolve_ceres)
+  target_link_libraries(tvsolve_builtin PUBLIC tvsolve_ceres)  # defines TVSOLVE_HAVE_CERES
+endif()
 target_sources(tvsolve_builtin PRIVATE builtin.cpp)
