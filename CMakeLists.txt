@@ -70,8 +70,11 @@ if(TVSOLVE_WITH_SUITESPARSE)
     message(WARNING "SuiteSparse (CHOLMOD, SPQR) not found: the spqr and cholmod backends are "
                     "left out (install libsuitesparse-dev, or set TVSOLVE_WITH_SUITESPARSE=OFF)")
   endif()
+  set(TVSOLVE_HAVE_SUITESPARSE ${SuiteSparse_FOUND})
+else()
+  # Not SuiteSparse_FOUND: Ceres' own find module may have set it, and OFF must mean off.
+  set(TVSOLVE_HAVE_SUITESPARSE OFF)
 endif()
-set(TVSOLVE_HAVE_SUITESPARSE ${SuiteSparse_FOUND})
 tvsolve_feature(suitesparse "${TVSOLVE_HAVE_SUITESPARSE}")
 set_property(GLOBAL APPEND PROPERTY TVSOLVE_HEADERS_OF_suitesparse suitesparse.hpp)
 if(TVSOLVE_HAVE_SUITESPARSE)
