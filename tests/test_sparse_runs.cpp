@@ -210,9 +210,9 @@ TEST_CASE("a run's progress line shows the residual and the iterations", "[spars
   report::RunProgress silent("run", /*enabled=*/false);  // off a terminal: draws nothing
   const Result result = run(*problem, "mni", "cg", 0.1, {&details, &silent});
   REQUIRE(details.lines.size() == 10);
-  CHECK_THAT(details.lines[3], Catch::StartsWith("t 0.03  residual ") &&
+  CHECK_THAT(details.lines[3], Catch::StartsWith("res ") &&
                                    Catch::EndsWith(std::to_string(result.trace[3].iterations) +
-                                                   " iterations"));
+                                                   " iter"));
   const Sample dense_sample{7, 0.5, 0.25};  // a backend that reports no iterations shows none
-  CHECK(report::run_progress_detail(dense_sample) == "t 0.5  residual 2.50e-01");
+  CHECK(report::run_progress_detail(dense_sample) == "res 2.50e-01");
 }

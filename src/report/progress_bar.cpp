@@ -98,10 +98,11 @@ void ProgressBar::advance(long n) {
 void ProgressBar::draw(std::chrono::steady_clock::time_point now) {
   const double seconds = std::chrono::duration<double>(now - start_).count();
   // The last column stays empty: writing into it makes some terminals wrap.
-  std::string line = progress_line(label_, done_.load(), total_.load(), unit_, seconds);
-  if (!detail_.empty()) line += "  " + detail_;
   const int width = terminal_columns() - 1;
-  if (static_cast<int>(line.size()) > width) line.resize(static_cast<std::size_t>(width));
+  std::string line = progress_line(label_, done_.load(), total_.load(), unit_, seconds, width);
+  // The detail only where it fits whole: a number cut in half would mislead.
+  if (!detail_.empty() && static_cast<int>(line.size() + 2 + detail_.size()) <= width)
+    line += "  " + detail_;
   std::fprintf(stderr, "\r%s\x1b[K", line.c_str());
   std::fflush(stderr);
   drawn_ = true;
@@ -119,10 +120,11 @@ void ProgressBar::finish() {
 }
 
 std::string run_progress_detail(const Sample& sample) {
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "t %.4g  residual %.2e", sample.t, sample.residual);
+  // Short, so that the bar and this fit 80 columns.
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "res %.2e", sample.residual);
   std::string detail = buffer;
-  if (sample.iterations > 0) detail += "  " + std::to_string(sample.iterations) + " iterations";
+  if (sample.iterations > 0) detail += "  " + std::to_string(sample.iterations) + " iter";
   return detail;
 }
 

@@ -33,7 +33,8 @@ class ProgressBar {
   // Safe to call from several threads; redraws at most ten times a second.
   void advance(long n = 1);
   void set_total(long total);
-  // Text drawn after the rate and the time left (e.g. a run's residual and iterations).
+  // Text drawn after the rate and the time left (e.g. a run's residual and iterations), when
+  // the terminal is wide enough for all of it.
   void set_detail(std::string detail);
   // Erases the line, if one was drawn. Further advances draw nothing.
   void finish();
@@ -52,8 +53,8 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-// What a run's bar shows after the count: "t 0.11  residual 3.1e-02  27 iterations" (the
-// iterations of an iterative backend, when it reports them).
+// What a run's bar shows after the time left: "res 3.10e-02  27 iter", the residual of the
+// last sample and the iterations of its linear solve (iterative backends).
 std::string run_progress_detail(const Sample& sample);
 
 // Shows the samples of one run on a ProgressBar labelled `label`, with run_progress_detail.
