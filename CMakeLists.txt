@@ -46,8 +46,8 @@ if(TVSOLVE_WITH_NLOPT)
   tvsolve_package_dependency(PRIVATE "NLopt 2.7 CONFIG")  # a static tvsolve::experiments links it
 endif()
 
-# OpenMP parallelizes the large sparse problems and the batches; without it the
-# same code runs on one thread. Found once here for every layer that uses it.
+# OpenMP parallelizes the large sparse problems and the batches (experiments/batch.cpp);
+# without it the same code runs on one thread. Found once here for every layer that uses it.
 if(NOT TARGET OpenMP::OpenMP_CXX)
   find_package(OpenMP COMPONENTS CXX)
 endif()

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", version_text(), "the version and the options built in");
   int exit_code = 0;
   add_run_command(app, exit_code);
+  add_batch_command(app, exit_code);
   add_list_command(app, exit_code);
   add_tune_command(app, exit_code);
   add_plot_command(app, exit_code);
