@@ -17,6 +17,26 @@ option(TVSOLVE_WITH_NLOPT "Gain tuning (tvsolve tune) with NLopt, when NLopt is 
 # SPQR and CHOLMOD's supernodal module are GPL: OFF builds tvsolve without them (README).
 option(TVSOLVE_WITH_SUITESPARSE "Build the SuiteSparse backends spqr and cholmod (GPL)" ON)
 option(BUILD_SHARED_LIBS "Build the layers as shared libraries (default: static)" OFF)
+# Sanitized builds (scripts/sanitize.sh): every target, the tests included, is
+# instrumented, and the first report aborts the program (docs/reliability.md).
+set(TVSOLVE_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined or thread (empty: none)")
+# libFuzzer targets fuzz_* (tests/fuzz, scripts/fuzz.sh); needs clang (CXX=clang++-15).
+option(TVSOLVE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(TVSOLVE_SANITIZE)
+  add_compile_options(-fsanitize=${TVSOLVE_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TVSOLVE_SANITIZE})
+endif()
+if(TVSOLVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TVSOLVE_FUZZ needs clang with libFuzzer: configure with CXX=clang++-15")
+  endif()
+  # Coverage for the fuzzer in every library; the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -137,6 +157,9 @@ if(TVSOLVE_BUILD_TESTS)
 endif()
 if(TVSOLVE_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(TVSOLVE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -11,6 +11,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace tvsolve {
@@ -215,6 +216,17 @@ class Cg final : public CgBackend {
     start_over();
   }
 
+  // The warm start, so that a resumed run continues bit for bit (a lagged
+  // factor is not saved: a resumed run makes a fresh one at its first sample).
+  void save_state(std::map<std::string, Eigen::VectorXd>& parts) const override {
+    if (have_guess_) parts["y"] = y_;
+  }
+  void restore_state(const std::map<std::string, Eigen::VectorXd>& parts) override {
+    const auto it = parts.find("y");
+    // Taken up at the next solve: a dense J is analyzed only at its first factorize.
+    restored_ = it == parts.end() ? Eigen::VectorXd() : it->second;
+  }
+
   // A run starts from zero and with a factor of its own: its results must
   // not depend on what ran before it.
   void start_over() override {
@@ -266,6 +278,15 @@ class Cg final : public CgBackend {
     // range(Jᵀ), so that a rank-deficient J still gets the minimum-norm
     // least-squares step; a warm start or a diagonal scaling would leave it
     // (for m ≤ n, dx = Jᵀ y is in range(Jᵀ) whatever y is).
+    if (restored_.size() > 0) {  // a warm start saved by a checkpoint
+      if (restored_.size() != y_.size())
+        throw std::invalid_argument(name() + ": the saved warm start has " +
+                                    std::to_string(restored_.size()) + " entries, the system " +
+                                    std::to_string(y_.size()));
+      y_ = restored_;
+      have_guess_ = true;
+      restored_.resize(0);
+    }
     if (!options_.warm_start || !have_guess_ || !wide_) y_.setZero();
     const bool may_retry = factor_ && !factored_now_;
     if (may_retry) guess_ = y_;
@@ -328,6 +349,7 @@ class Cg final : public CgBackend {
   static constexpr double kTrueResidualSlack = 10.0;
   bool wide_ = true;
   bool have_guess_ = false;
+  Eigen::VectorXd restored_;  // a checkpoint's warm start, until the next solve
   bool factor_stale_ = true;   // refresh the lagged factor at the next factorize
   bool factored_now_ = false;  // the lagged factor is of this sample's J
   long factorizations_ = 0;

@@ -84,7 +84,19 @@ FactorStatus SparseBackend::factorize(const Eigen::SparseMatrix<double>& J) {
     start_over();
     take(*a);
   }
-  std::copy(values, values + nnz, J_.valuePtr());
+  // Entries whose squares would overflow or underflow (in J Jᵀ, in Householder
+  // norms) are first brought near 1 by a power of two, exact both ways, as the
+  // dense backends do: J = Ĵ / scale_, so J⁺ r = scale_ · Ĵ⁺ r.
+  double largest = 0.0;
+  for (Eigen::Index k = 0; k < nnz; ++k) largest = std::max(largest, std::abs(values[k]));
+  scale_ = 1.0;
+  if (largest > 0x1p400 || largest < 0x1p-400)
+    scale_ = std::ldexp(1.0, std::min(-std::ilogb(largest), 1000));
+  double* kept = J_.valuePtr();
+  if (scale_ == 1.0)
+    std::copy(values, values + nnz, kept);
+  else
+    for (Eigen::Index k = 0; k < nnz; ++k) kept[k] = values[k] * scale_;
   status_ = factorize_values(J_);
   if (!note.empty()) message_ = message_.empty() ? note : note + "; " + message_;
   return status_;
@@ -106,7 +118,27 @@ SolveReport SparseBackend::solve(const Eigen::Ref<const Eigen::VectorXd>& r,
     dx.setZero();
     return SolveReport{};
   }
-  return solve_factorized(r, dx);
+  // r too is brought near 1 by a power of two where its squares would under- or
+  // overflow (Eigen's CG takes an r whose squared norm is 0 for r = 0): dx is linear in r.
+  const double top = r.size() == 0 ? 0.0 : r.cwiseAbs().maxCoeff();
+  double r_scale = 1.0;
+  if (top > 0.0 && std::isfinite(top) && (top > 0x1p400 || top < 0x1p-400))
+    r_scale = std::ldexp(1.0, std::min(-std::ilogb(top), 1000));
+  SolveReport report;
+  if (r_scale == 1.0) {
+    report = solve_factorized(r, dx);
+  } else {
+    scaled_r_ = r * r_scale;
+    report = solve_factorized(scaled_r_, dx);
+    dx /= r_scale;
+  }
+  if (scale_ != 1.0) dx *= scale_;
+  // ‖J⁺ r‖ can exceed the doubles when ‖r‖/σ_min does: no converged answer then.
+  if (report.converged && !dx.allFinite() && r.allFinite()) {
+    report.converged = false;
+    report.relative_residual = std::numeric_limits<double>::infinity();
+  }
+  return report;
 }
 
 int SparseBackend::rank() const {

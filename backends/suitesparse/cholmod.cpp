@@ -53,7 +53,8 @@ class Cholmod final : public SparseBackend {
   }
 
   FactorStatus factorize_values(const Eigen::SparseMatrix<double>& J) override {
-    const double lambda = options_.damping;
+    // J here is scale() times the caller's J, so the damping scales with it.
+    const double lambda = options_.damping * scale();
     const FactorStatus status = factor_->factorize(J, lambda * lambda);
     if (status != FactorStatus::Ok) {
       message_ = name() + ": " + factor_->message();

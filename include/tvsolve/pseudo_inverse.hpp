@@ -19,6 +19,7 @@
 #include "tvsolve/problem.hpp"
 #include "tvsolve/sparse_pattern.hpp"
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -39,13 +40,15 @@ struct PseudoInverseOptions {
 enum class FactorStatus { Ok, NotFactorized, Singular, NonFinite, Unsupported, NotConverged };
 const char* to_string(FactorStatus status);
 
-// What one solve did. Direct backends report no iterations and converged.
+// What one solve did. Direct backends report no iterations and converged,
+// unless dx came out non-finite from a finite r (the solve overflowed).
 struct SolveReport {
   int iterations = 0;              // iterations of an iterative solver
   // The residual the solver achieved, relative to ‖r‖, in the system it
   // solves (cg: ‖r − J Jᵀ y‖ / ‖r‖); 0 where a direct solver does not measure it.
   double relative_residual = 0.0;
-  bool converged = true;           // false: the iteration stopped before its tolerance
+  bool converged = true;           // false: the iteration stopped before its tolerance,
+                                   // or dx is not finite: no usable dx either way
 };
 
 class PseudoInverse {
@@ -86,6 +89,13 @@ class PseudoInverse {
   // Numerical rank of the last factorized J; -1 where the backend does not
   // know it (iterative solvers).
   virtual int rank() const { return -1; }
+
+  // What the backend carries from one solve to the next (an iterative
+  // backend's warm start), as named vectors, so that a checkpoint continues a
+  // run bit for bit. restore_state comes after analyze() (the run's reset) and
+  // throws std::invalid_argument on a part of the wrong size. Default: none.
+  virtual void save_state(std::map<std::string, Eigen::VectorXd>& /*parts*/) const {}
+  virtual void restore_state(const std::map<std::string, Eigen::VectorXd>& /*parts*/) {}
   FactorStatus status() const { return status_; }
   // One line saying what happened in the last factorize (empty when nothing to say).
   const std::string& message() const { return message_; }

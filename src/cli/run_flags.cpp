@@ -9,17 +9,25 @@ void RunFlags::add_to(CLI::App& cmd) {
       ->capture_default_str();
   cmd.add_option("--backend", spec.backend, "pseudo-inverse backend (see `tvsolve list`)")
       ->capture_default_str();
-  cmd.add_option("--dt", spec.options.dt, "sampling period Delta (s)")->capture_default_str();
-  cmd.add_option("--t0", spec.options.t0, "first sample time")->capture_default_str();
+  // The numbers are judged by the library's strict parsers before CLI11 converts them.
+  cmd.add_option("--dt", spec.options.dt, "sampling period Delta (s)")
+      ->capture_default_str()
+      ->check(finite_number());
+  cmd.add_option("--t0", spec.options.t0, "first sample time")
+      ->capture_default_str()
+      ->check(finite_number());
   cmd.add_option("--tf", spec.options.tf, "samples k = 0, 1, ... while t_k < tf")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_number());
   cmd.add_option("--x0", x0, "initial state, comma-separated (default: the problem's)");
   cmd.add_option("--noise", spec.noise,
                  "disturbance spec, repeatable and summed, e.g. constant:200 (see `tvsolve list`)");
   cmd.add_option("--injection", injection,
                  "how noise enters the update: scaled (Delta*omega, default) | raw (omega)")
       ->capture_default_str();
-  cmd.add_option("--seed", spec.seed, "seed of the random noise")->capture_default_str();
+  cmd.add_option("--seed", spec.seed, "seed of the random noise")
+      ->capture_default_str()
+      ->check(unsigned_integer());
   cmd.add_option("--window", window, "MSSRE window T0,T1 (default: second half of the run)");
 }
 

@@ -3,6 +3,7 @@ target_link_libraries(tvsolve_core PUBLIC Eigen3::Eigen)
 # The sparse products run over rows or columns in parallel.
 tvsolve_use_openmp(tvsolve_core)
 target_sources(tvsolve_core PRIVATE
+  checkpoint.cpp
   config.cpp
   disturbance.cpp
   linear_problem.cpp
@@ -20,4 +21,5 @@ target_sources(tvsolve_core PRIVATE
   steppers/znn.cpp
   steppers/zdt.cpp
   steppers/integral.cpp
-  steppers/register.cpp)
+  steppers/register.cpp
+  work_budget.cpp)

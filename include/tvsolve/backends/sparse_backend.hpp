@@ -1,7 +1,8 @@
 // What every sparse backend does around its own factorization, so that each
 // backend holds only its method: refuse a non-finite J, answer a zero J with
 // dx = 0, analyze each pattern once through the analysis cache and again
-// when J's pattern changes, keep J for the solve, check sizes, and fill dx
+// when J's pattern changes, keep J for the solve (scaled by a power of two when
+// its entries are near the ends of the doubles), check sizes, and fill dx
 // with NaN when there is nothing to solve with. A backend of one's own (a
 // distributed one, say) derives from it too (docs/extending.md, docs/sparse.md).
 #pragma once
@@ -56,9 +57,12 @@ class SparseBackend : public PseudoInverse {
   virtual SolveReport solve_factorized(const Eigen::Ref<const Eigen::VectorXd>& r,
                                        Eigen::Ref<Eigen::VectorXd> dx) = 0;
 
-  // The last J given to factorize (its pattern and values).
+  // The last J given to factorize (its pattern, and its values times scale()).
   const Eigen::SparseMatrix<double>& jacobian() const { return J_; }
   const SparsityPattern& pattern() const { return *entry_.pattern; }
+  // The power of two jacobian() holds J times (1 for ordinary entries); solve
+  // multiplies dx by it, so only a setting in J's units (a damping) must follow it.
+  double scale() const { return scale_; }
 
   int rank_ = 0;
 
@@ -69,6 +73,8 @@ class SparseBackend : public PseudoInverse {
   Eigen::SparseMatrix<double> J_;    // a copy of the last J
   Eigen::SparseMatrix<double> converted_;  // a dense or uncompressed J, made sparse and compressed
   bool zero_ = false;                // the last J was all zeros: J⁺ r = 0
+  double scale_ = 1.0;               // a power of two: jacobian() = scale_ · J
+  Eigen::VectorXd scaled_r_;         // r times a power of two, when its entries are extreme
   Eigen::Index rows_ = 0, cols_ = 0; // of the last J
   long analyses_ = 0;
 };

@@ -1,6 +1,13 @@
 #include "tvsolve/steppers/common_form.hpp"
 
+#include <map>
 #include <stdexcept>
+#include <string>
+
+namespace {
+// The backend's parts of a saved state (cg's warm start "backend.y").
+const std::string kBackendPrefix = "backend.";
+}  // namespace
 
 namespace tvsolve {
 
@@ -67,6 +74,11 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
   u_ += disturbance_term;
   form_base(base_);
   report.solve = backend_->solve(u_, dx_);
+  if (!dx_.allFinite()) {  // J⁺u overflowed, or u was not finite: no update, a clear reason
+    report.status = FactorStatus::NonFinite;
+    report.message = "backend " + backend_->name() + ": the correction J^+ u is not finite";
+    return report;
+  }
   if (!report.solve.converged) {
     // The correction is what the iteration reached; the run stops here, as on a failed factorization.
     report.status = FactorStatus::NotConverged;
@@ -94,6 +106,9 @@ StepperState CommonFormStepper::save() const {
   state.x = x_;
   state.steps = steps_;
   save_state(state);
+  std::map<std::string, Eigen::VectorXd> backend_parts;
+  backend_->save_state(backend_parts);
+  for (auto& [key, value] : backend_parts) state.parts[kBackendPrefix + key] = std::move(value);
   return state;
 }
 
@@ -106,6 +121,10 @@ void CommonFormStepper::restore(const StepperState& state) {
                                 " unknowns, the stepper was reset with " +
                                 std::to_string(x_.size()));
   restore_state(state);  // first: it throws before anything changed
+  std::map<std::string, Eigen::VectorXd> backend_parts;
+  for (const auto& [key, value] : state.parts)
+    if (key.rfind(kBackendPrefix, 0) == 0) backend_parts[key.substr(kBackendPrefix.size())] = value;
+  backend_->restore_state(backend_parts);
   x_ = state.x;
   steps_ = state.steps;
 }
