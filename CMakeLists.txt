@@ -14,6 +14,8 @@ option(TVSOLVE_BUILD_EXAMPLES "Build the example programs (and run them as tests
 option(TVSOLVE_WERROR "Treat warnings in our own code as errors" OFF)
 option(TVSOLVE_WITH_CERES "Autodiff problems and the ceres stepper (tvsolve::ceres), when Ceres is found" ON)
 option(TVSOLVE_WITH_NLOPT "Gain tuning (tvsolve tune) with NLopt, when NLopt is found" ON)
+# SPQR and CHOLMOD's supernodal module are GPL: OFF builds tvsolve without them (README).
+option(TVSOLVE_WITH_SUITESPARSE "Build the SuiteSparse backends spqr and cholmod (GPL)" ON)
 option(BUILD_SHARED_LIBS "Build the layers as shared libraries (default: static)" OFF)
 # Sanitized builds (scripts/sanitize.sh): every target, the tests included, is
 # instrumented, and the first report aborts the program (docs/reliability.md).
@@ -36,6 +38,7 @@ if(TVSOLVE_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(cmake/install.cmake)  # install rules, the package config, the version header
 
@@ -63,11 +66,43 @@ if(TVSOLVE_WITH_NLOPT)
   tvsolve_package_dependency(PRIVATE "NLopt 2.7 CONFIG")  # a static tvsolve::experiments links it
 endif()
 
-# OpenMP runs the batches in parallel (experiments/batch.cpp); without it they run on one thread.
-find_package(OpenMP COMPONENTS CXX)
+# OpenMP parallelizes the large sparse problems and the batches (experiments/batch.cpp);
+# without it the same code runs on one thread. Found once here for every layer that uses it.
+if(NOT TARGET OpenMP::OpenMP_CXX)
+  find_package(OpenMP COMPONENTS CXX)
+endif()
+if(TARGET OpenMP::OpenMP_CXX)
+  tvsolve_package_dependency(PRIVATE "OpenMP COMPONENTS CXX")  # static layers link it
+endif()
 tvsolve_feature(openmp "${OpenMP_CXX_FOUND}")
-if(OpenMP_CXX_FOUND)
-  tvsolve_package_dependency(PRIVATE "OpenMP COMPONENTS CXX")  # a static tvsolve::experiments links it
+# Links OpenMP privately into `target` when it was found. Our own loops are
+# the parallel ones: Eigen's threading stays off, so that every translation
+# unit compiles Eigen's templates alike (one definition of each) and no dense
+# result depends on the number of threads.
+function(tvsolve_use_openmp target)
+  if(TARGET OpenMP::OpenMP_CXX)
+    target_link_libraries(${target} PRIVATE OpenMP::OpenMP_CXX)
+    target_compile_definitions(${target} PRIVATE EIGEN_DONT_PARALLELIZE)
+  endif()
+endfunction()
+
+if(TVSOLVE_WITH_SUITESPARSE)
+  find_package(SuiteSparse 5 COMPONENTS CHOLMOD SPQR)
+  if(NOT SuiteSparse_FOUND)
+    message(WARNING "SuiteSparse (CHOLMOD, SPQR) not found: the spqr and cholmod backends are "
+                    "left out (install libsuitesparse-dev, or set TVSOLVE_WITH_SUITESPARSE=OFF)")
+  endif()
+  set(TVSOLVE_HAVE_SUITESPARSE ${SuiteSparse_FOUND})
+else()
+  # Not SuiteSparse_FOUND: Ceres' own find module may have set it, and OFF must mean off.
+  set(TVSOLVE_HAVE_SUITESPARSE OFF)
+endif()
+tvsolve_feature(suitesparse "${TVSOLVE_HAVE_SUITESPARSE}")
+set_property(GLOBAL APPEND PROPERTY TVSOLVE_HEADERS_OF_suitesparse suitesparse.hpp)
+if(TVSOLVE_HAVE_SUITESPARSE)
+  # Found again by the installed package through our module, installed beside its config.
+  tvsolve_package_dependency(PRIVATE "SuiteSparse 5 COMPONENTS CHOLMOD SPQR")
+  install(FILES cmake/FindSuiteSparse.cmake DESTINATION ${TVSOLVE_INSTALL_CMAKEDIR})
 endif()
 
 # Warnings for our own targets only.
@@ -90,7 +125,7 @@ function(tvsolve_layer target alias)
 endfunction()
 
 add_subdirectory(src/core)         # tvsolve::core — Problem, Stepper, the rules, simulate, plugin sets
-add_subdirectory(backends)         # tvsolve::dense — the dense PseudoInverse backends
+add_subdirectory(backends)         # tvsolve::dense, ::sparse, ::suitesparse — the PseudoInverse backends
 add_subdirectory(problems)         # tvsolve::problems, tvsolve::robots
 add_subdirectory(solvers)          # tvsolve::ceres — autodiff problems, the ceres stepper (optional)
 add_subdirectory(src/builtin)      # tvsolve::builtin — builtin_plugins()

@@ -23,3 +23,11 @@ if(TVSOLVE_BUILD_TESTS)
   add_test(NAME "bench: bench_dense --quick" COMMAND bench_dense --quick --benchmark_min_time=0.01
            --report ${CMAKE_CURRENT_BINARY_DIR}/quick-report)
 endif()
+
+# The sparse scaling benchmark at small sizes, report and figure included, in
+# the default test suite; the full sweep is scripts/bench-sparse.sh.
+if(TVSOLVE_BUILD_TESTS)
+  add_test(NAME bench_sparse_small
+           COMMAND bench_sparse --max-n=1000 --report=${CMAKE_BINARY_DIR}/bench-sparse-small)
+  set_tests_properties(bench_sparse_small PROPERTIES TIMEOUT 600)
+endif()

@@ -10,6 +10,7 @@ packages=(
   # scripts/fuzz.sh (clang 15 with libFuzzer) and scripts/sanitize.sh thread (clang 14,
   # whose libomp and Archer tool let ThreadSanitizer see OpenMP)
   clang-15 libfuzzer-15-dev clang-14 libclang-rt-14-dev libomp-14-dev
+  time  # /usr/bin/time -v, the peak memory of scripts/bench-sparse.sh
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -6,6 +6,7 @@
 // (test_allocations_counter.cpp).
 #include "test_allocations_counter.hpp"
 
+#include "tvsolve/backends/dense.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 #include "tvsolve/problems/velocity_tracking.hpp"
@@ -100,6 +101,14 @@ std::unique_ptr<Formulation> formulation_for(const Case& c, const Problem& probl
   return std::make_unique<VelocityLevel>(dynamic_cast<const PositionTrackingProblem&>(problem));
 }
 
+// The dense backends: the hot path this checks. The sparse ones (cg, cholmod, spqr) take a
+// dense J by making it sparse, and CHOLMOD and SPQR allocate their factors, at every sample.
+std::vector<std::string> dense_backend_names() {
+  BackendRegistry dense{"backend"};
+  register_dense_backends(dense);
+  return dense.names();
+}
+
 double span_of(const Case& c) {
   if (c.tf > 0) return c.tf;
   const Schema& schema = builtin_plugins().problems.schema(c.problem);
@@ -112,7 +121,7 @@ TEST_CASE("allocations: no simulate() sample after the first allocates, for ever
           "problem, backend and rule") {
   const Plugins& plugins = builtin_plugins();
   for (const Case& c : dense_cases()) DYNAMIC_SECTION(describe(c)) {
-    for (const std::string& backend_name : plugins.backends.names()) {
+    for (const std::string& backend_name : dense_backend_names()) {
       const BackendMaker backend = plugins.backend(backend_name);
       const auto problem = plugins.problem(c.problem, c.settings, backend);
       for (const std::string& rule : common_form_rules(plugins)) {
@@ -148,7 +157,7 @@ TEST_CASE("allocations: a dense step allocates nothing after the first, at any s
   for (const Size size : {Size{10, 11}, Size{3, 6}, Size{7, 3}, Size{200, 201}, Size{400, 401}}) {
     const PaperLinearSystem problem(size.m, size.n);
     const Eigen::VectorXd noise = Eigen::VectorXd::Constant(size.m, 0.1);
-    for (const std::string& backend : plugins.backends.names()) {
+    for (const std::string& backend : dense_backend_names()) {
       // svd at 400 x 401 takes seconds per step; 200 x 201 shows the same code.
       if (backend == "svd" && size.m > 200) continue;
       for (const std::string& rule : common_form_rules(plugins)) {

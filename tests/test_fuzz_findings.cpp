@@ -36,6 +36,7 @@ TEST_CASE("fuzz_backends: J with entries near the ends of the double range is so
   wide_huge << 1e200, 2e200, -1e200, 3e199, 0, 1e200;
   const Plugins& plugins = builtin_plugins();
   for (const Eigen::MatrixXd& J : {huge, tiny, wide_huge}) {
+    const bool rank_deficient = J(1, 0) == huge(1, 0);  // numerically, at the doubles' precision
     for (const Eigen::VectorXd& r :
          {Eigen::VectorXd(Eigen::VectorXd::Zero(J.rows())),
           Eigen::VectorXd(Eigen::VectorXd::LinSpaced(J.rows(), 1.0, 2.0))}) {
@@ -46,10 +47,19 @@ TEST_CASE("fuzz_backends: J with entries near the ends of the double range is so
         if (!backend->accepts(JacobianStorage::Dense, J.rows(), J.cols(), &why)) continue;
         INFO(name << "\nJ =\n" << J << "\nr = " << r.transpose());
         const FactorStatus status = backend->factorize(J);
-        // dls may call a J singular whose damping λ is negligible beside it (dx = 0).
-        REQUIRE((status == FactorStatus::Ok || (!backend->exact() && status == FactorStatus::Singular)));
         Eigen::VectorXd dx(J.cols());
-        REQUIRE(backend->solve(r, dx).converged);
+        if (!backend->rank_revealing() && rank_deficient) {
+          // The sparse backends assume full rank; `huge` is numerically rank-deficient (a row
+          // 1e-477 of the other), which they refuse — Singular, or a solve that does not
+          // converge — never a wrong step called right (docs/sparse.md).
+          REQUIRE((status == FactorStatus::Ok || status == FactorStatus::Singular));
+          if (status != FactorStatus::Ok || !backend->solve(r, dx).converged) continue;
+        } else {
+          // dls may call a J singular whose damping λ is negligible beside it (dx = 0).
+          REQUIRE((status == FactorStatus::Ok ||
+                   (!backend->exact() && status == FactorStatus::Singular)));
+          REQUIRE(backend->solve(r, dx).converged);
+        }
         REQUIRE(dx.allFinite());
         if (backend->exact()) {
           const double size = std::max(expected.norm(), std::numeric_limits<double>::min());

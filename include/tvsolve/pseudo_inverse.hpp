@@ -3,13 +3,23 @@
 // Lifecycle (SUNDIALS' setup/solve split): analyze(pattern) once for sparse
 // backends, factorize(J) at each step, then solve(r, dx) as often as needed.
 // J⁺ is never formed as a matrix.
+//
+// Iterative backends (iterative() == true) solve to a tolerance relative to
+// ‖r‖ and start from their own previous solution: the initial guess is theirs
+// to keep, not the caller's to pass, because it lives in whatever space the
+// method iterates in (for cg, y of J Jᵀ y = r, with dx = Jᵀ y), and a
+// stepper's consecutive solves are the consecutive samples of one run.
+// reset (analyze) and a failed solve forget it. SolveReport says how far the
+// iteration got (docs/sparse.md).
 #pragma once
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
 #include "tvsolve/problem.hpp"
+#include "tvsolve/sparse_pattern.hpp"
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -34,7 +44,9 @@ const char* to_string(FactorStatus status);
 // unless dx came out non-finite from a finite r (the solve overflowed).
 struct SolveReport {
   int iterations = 0;              // iterations of an iterative solver
-  double relative_residual = 0.0;  // achieved ‖r − J dx‖/‖r‖ where the solver measures it
+  // The residual the solver achieved, relative to ‖r‖, in the system it
+  // solves (cg: ‖r − J Jᵀ y‖ / ‖r‖); 0 where a direct solver does not measure it.
+  double relative_residual = 0.0;
   bool converged = true;           // false: the iteration stopped before its tolerance,
                                    // or dx is not finite: no usable dx either way
 };
@@ -44,9 +56,18 @@ class PseudoInverse {
   virtual ~PseudoInverse() = default;
 
   virtual std::string name() const = 0;
-  // True when solve() gives exactly J⁺ r (up to rounding); false for
-  // regularized backends such as damped least squares.
+  // True when solve() gives exactly J⁺ r (up to rounding, or up to the
+  // tolerance of an iterative backend); false for regularized backends such
+  // as damped least squares.
   virtual bool exact() const { return true; }
+  // True when the backend finds the numerical rank and so returns J⁺ r for
+  // rank-deficient J too (the dense backends). False: it assumes full row
+  // rank (m ≤ n) or full column rank (m > n), and a J without it is reported
+  // — factorize returns Singular, or the iteration does not converge — never
+  // answered with a wrong step it calls right.
+  virtual bool rank_revealing() const { return true; }
+  // True when solve() iterates to a tolerance (see the top of this file).
+  virtual bool iterative() const { return false; }
 
   // Whether this backend can serve a Jacobian stored this way at this size;
   // asked once, when a run starts, so that a bad pair is an error before the
@@ -55,6 +76,8 @@ class PseudoInverse {
                        std::string* why) const;
 
   // Sparse backends analyze the fixed pattern once; dense ones ignore it.
+  // A pattern already analyzed (by this backend, or by one sharing its
+  // AnalysisCache) is not analyzed again.
   virtual void analyze(const Eigen::SparseMatrix<double>& pattern);
   // Each storage's factorization; the default refuses it (Unsupported).
   virtual FactorStatus factorize(const Eigen::MatrixXd& J);
@@ -66,13 +89,29 @@ class PseudoInverse {
   // Numerical rank of the last factorized J; -1 where the backend does not
   // know it (iterative solvers).
   virtual int rank() const { return -1; }
+
+  // What the backend carries from one solve to the next (an iterative
+  // backend's warm start), as named vectors, so that a checkpoint continues a
+  // run bit for bit. restore_state comes after analyze() (the run's reset) and
+  // throws std::invalid_argument on a part of the wrong size. Default: none.
+  virtual void save_state(std::map<std::string, Eigen::VectorXd>& /*parts*/) const {}
+  virtual void restore_state(const std::map<std::string, Eigen::VectorXd>& /*parts*/) {}
   FactorStatus status() const { return status_; }
   // One line saying what happened in the last factorize (empty when nothing to say).
   const std::string& message() const { return message_; }
 
+  // Pattern analyses go through this cache; backends given the same one (all
+  // those one Plugins::backend maker makes) share them. Without one, a
+  // backend makes its own on first use (it keeps two analyses).
+  void share_analyses(std::shared_ptr<AnalysisCache> cache) { cache_ = std::move(cache); }
+  AnalysisCache& analysis_cache();
+
  protected:
   FactorStatus status_ = FactorStatus::NotFactorized;
   std::string message_;
+
+ private:
+  std::shared_ptr<AnalysisCache> cache_;
 };
 
 }  // namespace tvsolve

@@ -16,8 +16,6 @@
 #include "tvsolve/run_spec.hpp"
 #include "tvsolve/work_budget.hpp"
 
-#include <algorithm>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -95,7 +93,7 @@ Experiment experiment_of(const RunArgs& a, const Plugins& plugins) {
 void check_trace_size(const RunOutputs& out, const SimulateOptions& options,
                       const Problem& problem, long first) {
   const long rows = options.sample_count() - first;
-  const long columns = 3 + (out.trace_state ? problem.cols() : 0);
+  const long columns = 4 + (out.trace_state ? problem.cols() : 0);
   WorkEstimate trace;
   trace.samples_per_run = static_cast<double>(rows);
   trace.output_bytes = static_cast<double>(rows) * CsvTraceWriter::row_bytes(columns);
@@ -143,6 +141,8 @@ void run(RunArgs& a, int& exit_code) {
   // Every check before any work: the output paths, the pieces, the sizes.
   if (!outputs.plot.empty()) check_figure_path(outputs.plot, "--plot");
   RunParts parts = make_run(plugins, e.spec);
+  if (!outputs.trace.empty() && outputs.trace_state)
+    CsvTraceWriter::check_state_columns(parts.problem->cols());  // a 10^6 state per row is refused
   if (!a.dump.empty()) {  // the file this command corresponds to; it runs with `tvsolve run FILE`
     write_file_atomically(a.dump, experiment_toml(e, plugins), "--dump file");
     std::cout << "wrote " << a.dump << " (not run; run it with `tvsolve run " << a.dump << "`)\n";
@@ -195,11 +195,7 @@ void run(RunArgs& a, int& exit_code) {
                           observers);
   const Summary& s = result.summary;
   std::cout << s.brief_report() << "\n";
-  if (s.solver_iterations > 0)  // iterative backends and the ceres stepper
-    std::cout << "  solver iterations " << s.solver_iterations << ", " << std::setprecision(3)
-              << static_cast<double>(s.solver_iterations) /
-                     static_cast<double>(std::max(1L, s.steps))
-              << " per update\n";
+  // (brief_report has the solver's iterations, for iterative backends and the ceres stepper)
   if (writer)
     std::cout << "  trace written to " << outputs.trace << " (" << writer->rows()
               << " rows from k = " << first
@@ -237,7 +233,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   args->run.add_to(*cmd);
   RunOutputs& outputs = args->outputs;
-  cmd->add_option("--trace", outputs.trace, "write the trace as CSV (k,t,residual per sample)");
+  cmd->add_option("--trace", outputs.trace,
+                  "write the trace as CSV (k,t,residual,iterations per sample)");
   cmd->add_flag("--trace-state", outputs.trace_state, "also write x_k in the trace");
   cmd->add_option("--json", outputs.json, "write the summary and the parameters as JSON");
   cmd->add_option("--plot", outputs.plot,

@@ -1,6 +1,8 @@
 #include "tvsolve/report/csv_trace.hpp"
 
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 namespace tvsolve {
 namespace {
@@ -20,8 +22,18 @@ CsvTraceWriter::CsvTraceWriter(std::string path, bool with_state)
 
 CsvTraceWriter::~CsvTraceWriter() = default;
 
+void CsvTraceWriter::check_state_columns(long unknowns) {
+  if (unknowns > kMaxStateColumns)
+    throw std::invalid_argument("--trace-state writes the " + std::to_string(unknowns) +
+                                " entries of x_k on every row (about " +
+                                std::to_string(unknowns * 24 / 1000000) +
+                                " MB a row); the limit is " + std::to_string(kMaxStateColumns) +
+                                " unknowns");
+}
+
 void CsvTraceWriter::on_start(const Problem& problem, const SimulateOptions&) {
-  line_ = "k,t,residual";
+  if (with_state_) check_state_columns(problem.cols());
+  line_ = "k,t,residual,iterations";
   if (with_state_)
     for (int i = 0; i < problem.cols(); ++i) line_ += ",x" + std::to_string(i);
   line_ += '\n';
@@ -34,6 +46,8 @@ void CsvTraceWriter::on_sample(const Sample& sample, const Eigen::VectorXd& x_k)
   append(line_, sample.t);
   line_ += ',';
   append(line_, sample.residual);
+  line_ += ',';
+  line_ += std::to_string(sample.iterations);
   if (with_state_)
     for (Eigen::Index i = 0; i < x_k.size(); ++i) {
       line_ += ',';

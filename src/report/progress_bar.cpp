@@ -81,6 +81,11 @@ ProgressBar::~ProgressBar() { finish(); }
 
 void ProgressBar::set_total(long total) { total_ = total; }
 
+void ProgressBar::set_detail(std::string detail) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  detail_ = std::move(detail);
+}
+
 void ProgressBar::advance(long n) {
   done_ += n;
   if (!enabled_) return;
@@ -93,8 +98,11 @@ void ProgressBar::advance(long n) {
 void ProgressBar::draw(std::chrono::steady_clock::time_point now) {
   const double seconds = std::chrono::duration<double>(now - start_).count();
   // The last column stays empty: writing into it makes some terminals wrap.
-  const std::string line =
-      progress_line(label_, done_.load(), total_.load(), unit_, seconds, terminal_columns() - 1);
+  const int width = terminal_columns() - 1;
+  std::string line = progress_line(label_, done_.load(), total_.load(), unit_, seconds, width);
+  // The detail only where it fits whole: a number cut in half would mislead.
+  if (!detail_.empty() && static_cast<int>(line.size() + 2 + detail_.size()) <= width)
+    line += "  " + detail_;
   std::fprintf(stderr, "\r%s\x1b[K", line.c_str());
   std::fflush(stderr);
   drawn_ = true;
@@ -111,6 +119,15 @@ void ProgressBar::finish() {
   }
 }
 
+std::string run_progress_detail(const Sample& sample) {
+  // Short, so that the bar and this fit 80 columns.
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "res %.2e", sample.residual);
+  std::string detail = buffer;
+  if (sample.iterations > 0) detail += "  " + std::to_string(sample.iterations) + " iter";
+  return detail;
+}
+
 RunProgress::RunProgress(std::string label, bool enabled)
     : label_(std::move(label)), enabled_(enabled) {}
 
@@ -118,8 +135,10 @@ void RunProgress::on_start(const Problem&, const SimulateOptions& options) {
   bar_ = std::make_unique<ProgressBar>(label_, options.sample_count(), "samples", enabled_);
 }
 
-void RunProgress::on_sample(const Sample&, const Eigen::VectorXd&) {
-  if (bar_) bar_->advance();
+void RunProgress::on_sample(const Sample& sample, const Eigen::VectorXd&) {
+  if (!bar_) return;
+  if (enabled_) bar_->set_detail(run_progress_detail(sample));
+  bar_->advance();
 }
 
 void RunProgress::on_finish(const Summary&) {

@@ -33,6 +33,9 @@ class ProgressBar {
   // Safe to call from several threads; redraws at most ten times a second.
   void advance(long n = 1);
   void set_total(long total);
+  // Text drawn after the rate and the time left (e.g. a run's residual and iterations), when
+  // the terminal is wide enough for all of it.
+  void set_detail(std::string detail);
   // Erases the line, if one was drawn. Further advances draw nothing.
   void finish();
   bool enabled() const { return enabled_; }
@@ -40,7 +43,7 @@ class ProgressBar {
 
  private:
   void draw(std::chrono::steady_clock::time_point now);
-  std::string label_, unit_;
+  std::string label_, unit_, detail_;
   std::atomic<long> total_;
   std::atomic<long> done_{0};
   bool enabled_;
@@ -50,7 +53,11 @@ class ProgressBar {
   std::mutex mutex_;
 };
 
-// Shows the samples of one run on a ProgressBar labelled `label`.
+// What a run's bar shows after the time left: "res 3.10e-02  27 iter", the residual of the
+// last sample and the iterations of its linear solve (iterative backends).
+std::string run_progress_detail(const Sample& sample);
+
+// Shows the samples of one run on a ProgressBar labelled `label`, with run_progress_detail.
 class RunProgress final : public Observer {
  public:
   explicit RunProgress(std::string label = "run", bool enabled = stderr_is_terminal());

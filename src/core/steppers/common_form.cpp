@@ -1,6 +1,13 @@
 #include "tvsolve/steppers/common_form.hpp"
 
+#include <map>
 #include <stdexcept>
+#include <string>
+
+namespace {
+// The backend's parts of a saved state (cg's warm start "backend.y").
+const std::string kBackendPrefix = "backend.";
+}  // namespace
 
 namespace tvsolve {
 
@@ -40,14 +47,20 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
   problem.evaluate(x_, t_k, request, eval_);
 
   StepReport report;
-  report.residual_norm = eval_.f.norm();
+  report.residual_norm = problem.norm(eval_.f);
   if (eval_.failed) {
     report.evaluation_failed = true;
     report.message = problem.name() + ": " + eval_.failure;
     return report;
   }
-  report.status = storage_ == JacobianStorage::Dense ? backend_->factorize(eval_.J_f_x)
-                                                     : backend_->factorize(eval_.J_f_x_sparse);
+  if (storage_ == JacobianStorage::Dense) {
+    report.status = backend_->factorize(eval_.J_f_x);
+  } else {
+    // A problem that inserted entries leaves J uncompressed; the backends
+    // read the compressed arrays (and re-analyze if the pattern changed).
+    if (!eval_.J_f_x_sparse.isCompressed()) eval_.J_f_x_sparse.makeCompressed();
+    report.status = backend_->factorize(eval_.J_f_x_sparse);
+  }
   report.rank = backend_->rank();
   if (report.status != FactorStatus::Ok) {
     report.message = "backend " + backend_->name() + " could not factorize J (" +
@@ -84,7 +97,7 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
 double CommonFormStepper::residual_norm(const Problem& problem, double t) {
   eval_.failed = false;
   problem.evaluate(x_, t, EvalRequest{}, eval_);
-  return eval_.f.norm();
+  return problem.norm(eval_.f);
 }
 
 StepperState CommonFormStepper::save() const {
@@ -93,6 +106,9 @@ StepperState CommonFormStepper::save() const {
   state.x = x_;
   state.steps = steps_;
   save_state(state);
+  std::map<std::string, Eigen::VectorXd> backend_parts;
+  backend_->save_state(backend_parts);
+  for (auto& [key, value] : backend_parts) state.parts[kBackendPrefix + key] = std::move(value);
   return state;
 }
 
@@ -105,6 +121,10 @@ void CommonFormStepper::restore(const StepperState& state) {
                                 " unknowns, the stepper was reset with " +
                                 std::to_string(x_.size()));
   restore_state(state);  // first: it throws before anything changed
+  std::map<std::string, Eigen::VectorXd> backend_parts;
+  for (const auto& [key, value] : state.parts)
+    if (key.rfind(kBackendPrefix, 0) == 0) backend_parts[key.substr(kBackendPrefix.size())] = value;
+  backend_->restore_state(backend_parts);
   x_ = state.x;
   steps_ = state.steps;
 }
