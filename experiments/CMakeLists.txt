@@ -20,6 +20,4 @@ endif()
 if(TVSOLVE_WITH_CERES)
   target_compile_definitions(tvsolve_experiments PRIVATE TVSOLVE_HAVE_CERES)
 endif()
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(tvsolve_experiments PRIVATE OpenMP::OpenMP_CXX)  # batch runs
-endif()
+tvsolve_use_openmp(tvsolve_experiments)  # batch runs

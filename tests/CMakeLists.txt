@@ -60,5 +60,6 @@ target_include_directories(tvsolve_parallel_tests PRIVATE ${CMAKE_CURRENT_SOURCE
 target_include_directories(tvsolve_parallel_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(tvsolve_parallel_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings
                                                      ${orocos_kdl_LIBRARIES})
+tvsolve_use_openmp(tvsolve_parallel_tests)
 target_compile_definitions(tvsolve_parallel_tests PRIVATE
   TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>" TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

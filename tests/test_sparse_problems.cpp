@@ -179,7 +179,7 @@ TEST_CASE("sparse families: sizes beyond memory or the kind are refused with the
 }
 
 TEST_CASE("sparse families: the evaluation is the same, bit for bit, on 1 and 2 threads",
-          "[sparse][problem][openmp]") {
+          "[sparse][problem][openmp][parallel]") {
 #ifdef _OPENMP
   const int threads = omp_get_max_threads();
   for (const auto& [name, config] :

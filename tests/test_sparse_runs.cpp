@@ -140,7 +140,7 @@ TEST_CASE("bratu runs to its manufactured solution with the sparse backends", "[
   }
 }
 
-TEST_CASE("a sparse run is the same, bit for bit, on 1 and 2 threads", "[sparse][simulate][openmp]") {
+TEST_CASE("a sparse run is the same, bit for bit, on 1 and 2 threads", "[sparse][simulate][openmp][parallel]") {
 #ifdef _OPENMP
   const int threads = omp_get_max_threads();
   const auto problem = plugins().problem("grid-linear", Config().set("n", 40000));
