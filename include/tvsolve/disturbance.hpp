@@ -19,6 +19,12 @@ class Disturbance {
   virtual ~Disturbance() = default;
   // Adds ω(t_k) to `omega` (size m), component by component.
   virtual void accumulate(long k, double t, Eigen::Ref<Eigen::VectorXd> omega) const = 0;
+  // Adds ω(t_k)'s components first_row, first_row + 1, … to `omega`: a rank's
+  // block of the rows of a distributed problem (distribution.hpp). The default
+  // serves first_row = 0 only and throws std::invalid_argument otherwise; the
+  // models here serve any block, with the values the whole vector has there.
+  virtual void accumulate_rows(long k, double t, Eigen::Index first_row,
+                               Eigen::Ref<Eigen::VectorXd> omega) const;
   // A short text such as "constant:200" that parse_disturbance reads back.
   virtual std::string describe() const = 0;
   // True when ω is zero at every sample (lets callers skip the work).
@@ -28,6 +34,12 @@ class Disturbance {
   void evaluate(long k, double t, Eigen::Ref<Eigen::VectorXd> omega) const {
     omega.setZero();
     accumulate(k, t, omega);
+  }
+  // omega = rows first_row, first_row + 1, … of ω(t_k).
+  void evaluate_rows(long k, double t, Eigen::Index first_row,
+                     Eigen::Ref<Eigen::VectorXd> omega) const {
+    omega.setZero();
+    accumulate_rows(k, t, first_row, omega);
   }
 };
 

@@ -4,6 +4,8 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
+#include "tvsolve/distribution.hpp"
+
 #include <map>
 #include <memory>
 #include <string>
@@ -73,7 +75,14 @@ class Problem {
   // ‖f‖₂ of a vector of this problem's rows (a residual). The steppers measure
   // residuals only through this, so that a problem whose rows are spread over
   // processes can hold its own part and reduce over the processes.
-  virtual double norm(const Eigen::Ref<const Eigen::VectorXd>& f) const { return f.norm(); }
+  // The default is f.norm() in one process, and the reduction over the ranks of
+  // a distributed problem's parts.
+  virtual double norm(const Eigen::Ref<const Eigen::VectorXd>& f) const;
+
+  // How the problem is spread over processes; nullptr (the default): it is
+  // whole in this one. A distributed problem's rows() and cols() are its
+  // rank's blocks (distribution.hpp, docs/distributed.md).
+  virtual const Distribution* distribution() const { return nullptr; }
 
   // The part of a run's workspace that carries over from one sample to the
   // next (a warm start), as named vectors, so that a checkpoint continues the
@@ -91,6 +100,10 @@ class Problem {
   virtual bool has_exact_solution() const { return false; }
   virtual Eigen::VectorXd exact_solution(double t) const;
 };
+
+// `local` on every rank of the problem's distribution (`local` itself in one
+// process): how the steppers and the driver agree on each decision to stop.
+bool on_all_ranks(const Problem& problem, bool local);
 
 // Makes an Evaluation ready for `problem`: sizes its buffers and its workspace.
 // A sparse problem gets J_f_x_sparse with its pattern and no dense J.

@@ -75,6 +75,17 @@ class PseudoInverse {
   virtual bool accepts(JacobianStorage storage, Eigen::Index rows, Eigen::Index cols,
                        std::string* why) const;
 
+  // True when the backend solves the global J⁺ r of a distributed problem
+  // (distribution.hpp) with each rank's blocks in and out (the petsc backend).
+  // The others serve a problem whole in one process, or spread over one rank.
+  virtual bool distributed() const { return false; }
+  // Told at each reset, before analyze: the problem's distribution, or nullptr.
+  // The local pattern and J then have the layout's ghost columns after the
+  // rank's own, r is the rank's rows and dx its unknowns. Collective calls of
+  // a distributed backend (analyze, factorize, solve) return the same status
+  // on every rank.
+  virtual void set_distribution(const Distribution* /*distribution*/) {}
+
   // Sparse backends analyze the fixed pattern once; dense ones ignore it.
   // A pattern already analyzed (by this backend, or by one sharing its
   // AnalysisCache) is not analyzed again.

@@ -28,14 +28,23 @@ std::string number(double v) {
   return s.str();
 }
 
-class Zero final : public Disturbance {
+// The models whose components are all alike serve any block of rows as they are.
+class Alike : public Disturbance {
+ public:
+  void accumulate_rows(long k, double t, Eigen::Index,
+                       Eigen::Ref<Eigen::VectorXd> omega) const final {
+    accumulate(k, t, omega);
+  }
+};
+
+class Zero final : public Alike {
  public:
   void accumulate(long, double, Eigen::Ref<Eigen::VectorXd>) const override {}
   std::string describe() const override { return "zero"; }
   bool is_zero() const override { return true; }
 };
 
-class Constant final : public Disturbance {
+class Constant final : public Alike {
  public:
   explicit Constant(double c) : c_(c) {}
   void accumulate(long, double, Eigen::Ref<Eigen::VectorXd> omega) const override {
@@ -48,7 +57,7 @@ class Constant final : public Disturbance {
   double c_;
 };
 
-class Linear final : public Disturbance {
+class Linear final : public Alike {
  public:
   Linear(double lambda, double v) : lambda_(lambda), v_(v) {}
   void accumulate(long, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
@@ -65,9 +74,13 @@ class Uniform final : public Disturbance {
  public:
   Uniform(double center, double half_width, std::uint64_t seed)
       : center_(center), half_width_(half_width), seed_(seed) {}
-  void accumulate(long k, double, Eigen::Ref<Eigen::VectorXd> omega) const override {
+  void accumulate(long k, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    accumulate_rows(k, t, 0, omega);
+  }
+  void accumulate_rows(long k, double, Eigen::Index first,
+                       Eigen::Ref<Eigen::VectorXd> omega) const override {
     for (Eigen::Index i = 0; i < omega.size(); ++i)
-      omega[i] += center_ + half_width_ * (2.0 * counter_uniform(seed_, k, i) - 1.0);
+      omega[i] += center_ + half_width_ * (2.0 * counter_uniform(seed_, k, first + i) - 1.0);
   }
   std::string describe() const override {
     return "uniform:" + number(center_) + "," + number(half_width_);
@@ -81,9 +94,13 @@ class Uniform final : public Disturbance {
 class Gaussian final : public Disturbance {
  public:
   Gaussian(double mean, double sigma, std::uint64_t seed) : mean_(mean), sigma_(sigma), seed_(seed) {}
-  void accumulate(long k, double, Eigen::Ref<Eigen::VectorXd> omega) const override {
+  void accumulate(long k, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
+    accumulate_rows(k, t, 0, omega);
+  }
+  void accumulate_rows(long k, double, Eigen::Index first,
+                       Eigen::Ref<Eigen::VectorXd> omega) const override {
     for (Eigen::Index i = 0; i < omega.size(); ++i)
-      omega[i] += mean_ + sigma_ * counter_normal(seed_, k, i);
+      omega[i] += mean_ + sigma_ * counter_normal(seed_, k, first + i);
   }
   std::string describe() const override {
     return "gaussian:" + number(mean_) + "," + number(sigma_);
@@ -94,7 +111,7 @@ class Gaussian final : public Disturbance {
   std::uint64_t seed_;
 };
 
-class Harmonic final : public Disturbance {
+class Harmonic final : public Alike {
  public:
   Harmonic(double amplitude, double frequency) : amplitude_(amplitude), frequency_(frequency) {}
   void accumulate(long, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
@@ -115,6 +132,10 @@ class Sum final : public Disturbance {
   void accumulate(long k, double t, Eigen::Ref<Eigen::VectorXd> omega) const override {
     for (const auto& term : terms_) term->accumulate(k, t, omega);
   }
+  void accumulate_rows(long k, double t, Eigen::Index first,
+                       Eigen::Ref<Eigen::VectorXd> omega) const override {
+    for (const auto& term : terms_) term->accumulate_rows(k, t, first, omega);
+  }
   std::string describe() const override {
     if (terms_.empty()) return "zero";
     std::string out;
@@ -132,6 +153,14 @@ class Sum final : public Disturbance {
 };
 
 }  // namespace
+
+void Disturbance::accumulate_rows(long k, double t, Eigen::Index first_row,
+                                  Eigen::Ref<Eigen::VectorXd> omega) const {
+  if (first_row != 0)
+    throw std::invalid_argument("disturbance " + describe() +
+                                " gives no block of rows: it cannot drive a distributed run");
+  accumulate(k, t, omega);
+}
 
 double counter_uniform(std::uint64_t seed, std::uint64_t k, std::uint64_t i) {
   // The top 53 bits give a double in [0, 1) with every value equally likely.

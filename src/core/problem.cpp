@@ -1,5 +1,6 @@
 #include "tvsolve/problem.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,8 +26,22 @@ Eigen::VectorXd Problem::exact_solution(double /*t*/) const {
   throw std::logic_error("problem '" + name() + "' does not know its exact solution");
 }
 
+double Problem::norm(const Eigen::Ref<const Eigen::VectorXd>& f) const {
+  const Distribution* d = distribution();
+  return d ? std::sqrt(d->sum(f.squaredNorm())) : f.norm();
+}
+
+bool on_all_ranks(const Problem& problem, bool local) {
+  const Distribution* d = problem.distribution();
+  return d ? d->all(local) : local;
+}
+
 void prepare_evaluation(const Problem& problem, Evaluation& eval) {
   const int m = problem.rows(), n = problem.cols();
+  // A rank's Jacobian has its own columns, then the ghosts its rows read.
+  const Distribution* d = problem.distribution();
+  const Eigen::Index pattern_cols =
+      n + (d ? static_cast<Eigen::Index>(d->layout().ghost_cols.size()) : 0);
   eval.f.setZero(m);
   eval.f_t.setZero(m);
   if (problem.storage() == JacobianStorage::Dense) {
@@ -36,11 +51,12 @@ void prepare_evaluation(const Problem& problem, Evaluation& eval) {
     eval.J_f_x.resize(0, 0);
     eval.J_f_x_sparse = problem.jacobian_pattern();
     eval.J_f_x_sparse.makeCompressed();
-    if (eval.J_f_x_sparse.rows() != m || eval.J_f_x_sparse.cols() != n)
+    if (eval.J_f_x_sparse.rows() != m || eval.J_f_x_sparse.cols() != pattern_cols)
       throw std::logic_error("problem '" + problem.name() + "' announces a " +
                              std::to_string(eval.J_f_x_sparse.rows()) + " x " +
                              std::to_string(eval.J_f_x_sparse.cols()) + " pattern for a " +
-                             std::to_string(m) + " x " + std::to_string(n) + " Jacobian");
+                             std::to_string(m) + " x " + std::to_string(pattern_cols) +
+                             " Jacobian");
   }
   eval.workspace = problem.make_workspace();
 }

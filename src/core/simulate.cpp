@@ -169,9 +169,10 @@ class Recorder {
  public:
   // A resumed run starts from the summary so far.
   Recorder(Result& result, const SimulateOptions& options, const std::vector<Observer*>& observers,
-           const RunState* from)
+           const RunState* from, const Problem& problem)
       : result_(result),
         options_(options),
+        problem_(problem),
         observers_(observers),
         window_(options.effective_window()) {
     const long first = from ? from->next_sample : 0;
@@ -203,7 +204,8 @@ class Recorder {
       worst_ = std::max(worst_, r);
       ++s.window_samples;
     }
-    if (!std::isfinite(r) || !all_finite(state))
+    // r is global already; the state's finiteness is agreed on by every rank.
+    if (!std::isfinite(r) || !on_all_ranks(problem_, all_finite(state)))
       return stop(RunStatus::NonFinite, "residual or state is not finite", sample);
     if (r > options_.divergence_threshold) {
       std::ostringstream why;
@@ -244,6 +246,7 @@ class Recorder {
  private:
   Result& result_;
   const SimulateOptions& options_;
+  const Problem& problem_;
   const std::vector<Observer*>& observers_;
   const Window window_;
   double worst_ = -1.0;
@@ -282,6 +285,13 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   if ((options.checkpoint || from) && !formulation.resumable())
     throw std::invalid_argument("simulate: the formulation of " + formulation.describe() +
                                 " keeps state outside the stepper and cannot be checkpointed");
+  // Each rank holds only its block: a checkpoint file would need every rank's.
+  const Distribution* distribution = formulation.problem().distribution();
+  if ((options.checkpoint || from) && distribution && distribution->ranks() > 1)
+    throw std::invalid_argument("simulate: a run spread over " +
+                                std::to_string(distribution->ranks()) +
+                                " processes cannot be checkpointed or resumed");
+  const Eigen::Index first_row = distribution ? distribution->layout().first_row : 0;
   const long count = options.sample_count();
   const long first = from ? from->next_sample : 0;
   const auto wall_start = Clock::now();
@@ -303,7 +313,7 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   s.dt = options.dt;
   s.window = options.effective_window();
   for (Observer* o : observers) o->on_start(formulation.problem(), options);
-  Recorder recorder(result, options, observers, from);
+  Recorder recorder(result, options, observers, from, formulation.problem());
 
   const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
   const bool noisy = !disturbance.is_zero();
@@ -328,7 +338,10 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   for (long k = first; k < count; ++k) {
     const double t = options.t0 + static_cast<double>(k) * options.dt;  // from k: no drift
     const bool last = k + 1 == count;
-    if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
+    bool interrupted = options.interrupt && options.interrupt->load(std::memory_order_relaxed);
+    // A signal reaches the ranks at different samples: they stop at the same one.
+    if (options.interrupt && distribution) interrupted = !distribution->all(!interrupted);
+    if (interrupted) {
       if (options.checkpoint) save(k);
       recorder.stop(RunStatus::Interrupted, "interrupted before the sample", Sample{k, t, 0.0});
       break;
@@ -337,7 +350,7 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
         k % options.checkpoint_every == 0)
       save(k);
     if (noisy && !last) {
-      disturbance.evaluate(k, t, term);
+      disturbance.evaluate_rows(k, t, first_row, term);  // this rank's rows of ω
       term *= scale;
     }
     const auto last_start = last ? Clock::now() : loop_start;

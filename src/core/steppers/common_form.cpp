@@ -26,6 +26,13 @@ void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0)
   if (!backend_->accepts(storage_, m, n, &why))
     throw std::invalid_argument("backend " + backend_->name() + " cannot serve problem '" +
                                 problem.name() + "': " + why);
+  const Distribution* distribution = problem.distribution();
+  if (distribution && distribution->ranks() > 1 && !backend_->distributed())
+    throw std::invalid_argument("backend " + backend_->name() + " cannot serve problem '" +
+                                problem.name() + "' spread over " +
+                                std::to_string(distribution->ranks()) +
+                                " processes: it solves in one process (use --backend petsc)");
+  backend_->set_distribution(distribution);
   prepare_evaluation(problem, eval_);
   if (storage_ == JacobianStorage::Sparse) backend_->analyze(eval_.J_f_x_sparse);
   x_ = x0;
@@ -48,9 +55,11 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
 
   StepReport report;
   report.residual_norm = problem.norm(eval_.f);
-  if (eval_.failed) {
+  // Each decision to stop is taken by all ranks of a distributed problem together.
+  if (!on_all_ranks(problem, !eval_.failed)) {
     report.evaluation_failed = true;
-    report.message = problem.name() + ": " + eval_.failure;
+    report.message = problem.name() + ": " +
+                     (eval_.failed ? eval_.failure : "the evaluation failed on another rank");
     return report;
   }
   if (storage_ == JacobianStorage::Dense) {
@@ -62,6 +71,9 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
     report.status = backend_->factorize(eval_.J_f_x_sparse);
   }
   report.rank = backend_->rank();
+  if (!on_all_ranks(problem, report.status == FactorStatus::Ok) &&
+      report.status == FactorStatus::Ok)
+    report.status = FactorStatus::Singular;  // another rank's factorization failed
   if (report.status != FactorStatus::Ok) {
     report.message = "backend " + backend_->name() + " could not factorize J (" +
                      to_string(report.status) + ")";
@@ -74,7 +86,7 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
   u_ += disturbance_term;
   form_base(base_);
   report.solve = backend_->solve(u_, dx_);
-  if (!dx_.allFinite()) {  // J⁺u overflowed, or u was not finite: no update, a clear reason
+  if (!on_all_ranks(problem, dx_.allFinite())) {  // J⁺u overflowed, or u was not finite: no update, a clear reason
     report.status = FactorStatus::NonFinite;
     report.message = "backend " + backend_->name() + ": the correction J^+ u is not finite";
     return report;
