@@ -16,6 +16,8 @@ option(TVSOLVE_WITH_CERES "Autodiff problems and the ceres stepper (tvsolve::cer
 option(TVSOLVE_WITH_NLOPT "Gain tuning (tvsolve tune) with NLopt, when NLopt is found" ON)
 # SPQR and CHOLMOD's supernodal module are GPL: OFF builds tvsolve without them (README).
 option(TVSOLVE_WITH_SUITESPARSE "Build the SuiteSparse backends spqr and cholmod (GPL)" ON)
+# Distributed runs (mpirun) and the petsc backend: PETSc 3.18 (pkg-config) with MPI.
+option(TVSOLVE_WITH_PETSC "Build the PETSc layer (tvsolve::petsc: the petsc backend, MPI runs)" ON)
 option(BUILD_SHARED_LIBS "Build the layers as shared libraries (default: static)" OFF)
 # Sanitized builds (scripts/sanitize.sh): every target, the tests included, is
 # instrumented, and the first report aborts the program (docs/reliability.md).
@@ -103,6 +105,32 @@ if(TVSOLVE_HAVE_SUITESPARSE)
   # Found again by the installed package through our module, installed beside its config.
   tvsolve_package_dependency(PRIVATE "SuiteSparse 5 COMPONENTS CHOLMOD SPQR")
   install(FILES cmake/FindSuiteSparse.cmake DESTINATION ${TVSOLVE_INSTALL_CMAKEDIR})
+endif()
+
+if(TVSOLVE_WITH_PETSC)
+  find_package(PETSc 3.18)
+  # MPI's C API through the CXX component (the project enables no C), without the C++ bindings.
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT PETSc_FOUND OR NOT MPI_CXX_FOUND)
+    message(STATUS "tvsolve: PETSc or MPI not found: no petsc backend, no distributed runs "
+                   "(install libpetsc-real-dev libopenmpi-dev openmpi-bin)")
+  endif()
+  if(PETSc_FOUND AND MPI_CXX_FOUND)
+    set(TVSOLVE_HAVE_PETSC ON)
+  else()
+    set(TVSOLVE_HAVE_PETSC OFF)
+  endif()
+else()
+  set(TVSOLVE_HAVE_PETSC OFF)
+endif()
+tvsolve_feature(petsc "${TVSOLVE_HAVE_PETSC}")
+set_property(GLOBAL APPEND PROPERTY TVSOLVE_HEADERS_OF_petsc petsc.hpp)
+if(TVSOLVE_HAVE_PETSC)
+  # Private: the layer's header names neither PETSc nor MPI; a static build's consumer links them.
+  tvsolve_package_dependency(PRIVATE "PETSc 3.18")
+  tvsolve_package_dependency(PRIVATE "MPI COMPONENTS CXX")
+  install(FILES cmake/FindPETSc.cmake DESTINATION ${TVSOLVE_INSTALL_CMAKEDIR})
 endif()
 
 # Warnings for our own targets only.

@@ -16,3 +16,11 @@ if(TVSOLVE_HAVE_SUITESPARSE)
   tvsolve_use_openmp(tvsolve_suitesparse)
   add_subdirectory(suitesparse)
 endif()
+
+# PETSc and MPI (optional): the petsc backend and the distributed problems.
+if(TVSOLVE_HAVE_PETSC)
+  tvsolve_layer(tvsolve_petsc petsc)
+  target_link_libraries(tvsolve_petsc PUBLIC tvsolve_core tvsolve_sparse_problems
+                        PRIVATE PETSc::PETSc MPI::MPI_CXX)
+  add_subdirectory(petsc)
+endif()

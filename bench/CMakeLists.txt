@@ -31,3 +31,9 @@ if(TVSOLVE_BUILD_TESTS)
            COMMAND bench_sparse --max-n=1000 --report=${CMAKE_BINARY_DIR}/bench-sparse-small)
   set_tests_properties(bench_sparse_small PROPERTIES TIMEOUT 600)
 endif()
+
+# Strong scaling across MPI ranks (scripts/bench-distributed.sh): a program started by mpirun.
+if(TARGET tvsolve_petsc)
+  add_executable(petsc_scaling petsc_scaling.cpp)
+  target_link_libraries(petsc_scaling PRIVATE tvsolve MPI::MPI_CXX tvsolve_warnings)
+endif()

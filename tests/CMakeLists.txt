@@ -18,6 +18,9 @@ endif()
 if(NOT TVSOLVE_WITH_NLOPT)
   list(FILTER TVSOLVE_TEST_SOURCES EXCLUDE REGEX "/test_tune[^/]*\\.cpp$")
 endif()
+if(NOT TARGET tvsolve_petsc)
+  list(FILTER TVSOLVE_TEST_SOURCES EXCLUDE REGEX "/test_petsc[^/]*\\.cpp$")
+endif()
 add_executable(tvsolve_tests main.cpp ${TVSOLVE_TEST_SOURCES})
 target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvsolve_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
@@ -34,6 +37,11 @@ endif()
 # The sparse tests set the thread count (omp_set_num_threads) to compare 1 and 2 threads.
 tvsolve_use_openmp(tvsolve_tests)
 catch_discover_tests(tvsolve_tests)
+
+# The runs across MPI ranks (tests/mpi): their own program, run by ctest under mpirun.
+if(TARGET tvsolve_petsc)
+  add_subdirectory(mpi)
+endif()
 
 # Heap allocations are counted by replacing malloc and operator new, in an executable of its own
 # so that the other tests run on the ordinary allocator.

@@ -3,10 +3,15 @@
 // read-only afterwards; copy it to add plugins of your own (plugins.hpp).
 #pragma once
 
+#include "tvsolve/distribution.hpp"
 #include "tvsolve/plugins.hpp"
 
 namespace tvsolve {
 
 const Plugins& builtin_plugins();
+
+// This process's place in an MPI run (mpirun, srun) when the PETSc layer is
+// built in and an MPI launcher started it; {0, 1} otherwise (docs/distributed.md).
+ProcessGroup run_processes();
 
 }  // namespace tvsolve

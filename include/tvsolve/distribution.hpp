@@ -40,4 +40,9 @@ class Distribution {
   virtual bool all(bool local) const = 0;      // true where every rank's is
 };
 
+// The processes of a run: this one's rank among `size` (an MPI run's, or {0, 1}).
+struct ProcessGroup {
+  int rank = 0, size = 1;
+};
+
 }  // namespace tvsolve

@@ -214,16 +214,97 @@ void GridLinearSystem::P_dot_values(double t, Eigen::SparseMatrix<double>& out) 
 }
 
 // x*_j(t) = a + (b sin t + c cos t) / 2, or its derivative.
+double GridLinearSystem::exact(long j, double s, double c, bool derivative) const {
+  const auto w = draw(options_.seed, 4, static_cast<std::uint64_t>(j));
+  return derivative ? 0.5 * (w.b * c - w.c * s) : w.a + 0.5 * (w.b * s + w.c * c);
+}
+
 void GridLinearSystem::fill_exact(double t, bool derivative, Eigen::Ref<Eigen::VectorXd> out) const {
   const double s = std::sin(t), c = std::cos(t);
-  const std::uint64_t seed = options_.seed;
   double* x = out.data();
   const long n = out.size();
 #pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long j = 0; j < n; ++j) {
-    const auto w = draw(seed, 4, static_cast<std::uint64_t>(j));
-    x[j] = derivative ? 0.5 * (w.b * c - w.c * s) : w.a + 0.5 * (w.b * s + w.c * c);
+  for (long j = 0; j < n; ++j) x[j] = exact(j, s, c, derivative);
+}
+
+double GridLinearSystem::coefficient(long i, long j, double s, double c, bool derivative) const {
+  const Entry entry{options_, Geometry(side_, options_.dim), rows()};
+  return entry.value(i, j, s, c, derivative);
+}
+
+// Node-major numbering (kind=laplacian): node i has its dim forward edges, then
+// one edge to ground per axis on whose low face it lies. Nodes before i on the
+// low face of axis d: whole periods of s·stride hold stride each.
+long GridLinearSystem::node_major_first(long node) const {
+  if (options_.kind == GridKind::Well) return node;
+  const Geometry g(side_, options_.dim);
+  long first = g.dim * node;
+  for (int d = 0; d < g.dim; ++d) {
+    const long period = g.stride[d] * g.s;
+    first += (node / period) * g.stride[d] + std::min(node % period, g.stride[d]);
   }
+  return first;
+}
+
+namespace {
+
+// The index of `node` among the nodes of the low face of axis d (Geometry::low_face_node's inverse).
+long face_index(const Geometry& g, long node, int d) {
+  long f = 0, place = 1;
+  for (int a = 0; a < g.dim; ++a) {
+    if (a == d) continue;
+    f += g.coord(node, a) * place;
+    place *= g.s;
+  }
+  return f;
+}
+
+}  // namespace
+
+long GridLinearSystem::to_node_major(long column) const {
+  if (options_.kind == GridKind::Well) return column;
+  const Geometry g(side_, options_.dim);
+  const long forward = g.dim * g.nodes;
+  if (column < forward) return node_major_first(column % g.nodes) + column / g.nodes;
+  const long e = column - forward;
+  const int d = static_cast<int>(e / g.face());
+  const long node = g.low_face_node(d, e % g.face());
+  long slot = g.dim;
+  for (int a = 0; a < d; ++a) slot += g.coord(node, a) == 0 ? 1 : 0;
+  return node_major_first(node) + slot;
+}
+
+long GridLinearSystem::from_node_major(long unknown) const {
+  if (options_.kind == GridKind::Well) return unknown;
+  const Geometry g(side_, options_.dim);
+  long lo = 0, hi = g.nodes;  // the node with node_major_first(node) <= unknown < next one's
+  while (hi - lo > 1) {
+    const long mid = lo + (hi - lo) / 2;
+    (node_major_first(mid) <= unknown ? lo : hi) = mid;
+  }
+  long slot = unknown - node_major_first(lo);
+  if (slot < g.dim) return slot * g.nodes + lo;
+  slot -= g.dim;
+  for (int d = 0; d < g.dim; ++d)
+    if (g.coord(lo, d) == 0 && slot-- == 0) return g.dim * g.nodes + d * g.face() + face_index(g, lo, d);
+  throw std::logic_error("grid-linear: unknown " + std::to_string(unknown) + " is past the grid");
+}
+
+void GridLinearSystem::row_columns(long i, std::vector<long>& out) const {
+  out.clear();
+  const Geometry g(side_, options_.dim);
+  for (int d = 0; d < g.dim; ++d) {
+    const int at = g.coord(i, d);
+    if (options_.kind == GridKind::Well) {  // the neighbors the coupling reaches, and i
+      if (at > 0) out.push_back(i - g.stride[d]);
+      if (at < g.s - 1) out.push_back(i + g.stride[d]);
+      continue;
+    }
+    out.push_back(d * g.nodes + i);                               // i's forward edge
+    if (at > 0) out.push_back(d * g.nodes + i - g.stride[d]);     // the edge that ends at i
+    else out.push_back(g.dim * g.nodes + d * g.face() + face_index(g, i, d));  // i to ground
+  }
+  if (options_.kind == GridKind::Well) out.push_back(i);
 }
 
 void GridLinearSystem::q(double t, const SparseLinearTerms& terms,

@@ -3,7 +3,7 @@
 
 namespace tvsolve {
 
-void register_sparse_problems(ProblemRegistry& registry) {
+void register_sparse_problems(ProblemRegistry& registry, DistributedGridMaker distributed) {
   using S = const Settings&;
   using M = const BackendMaker&;
   const GridLinearOptions grid;
@@ -22,7 +22,7 @@ void register_sparse_problems(ProblemRegistry& registry) {
           .real("ratio", grid.ratio, "m / n when m = 0", Range{0.0, 1.0, true, false})
           .integer("seed", static_cast<long>(grid.seed), "seed of the coefficients and of x*",
                    Range::at_least(0)),
-      [](S s, M) -> std::unique_ptr<Problem> {
+      [distributed](S s, M) -> std::unique_ptr<Problem> {
         GridLinearOptions o;
         o.n = s.integer("n");
         o.dim = static_cast<int>(s.integer("dim"));
@@ -30,6 +30,8 @@ void register_sparse_problems(ProblemRegistry& registry) {
         o.m = s.integer("m");
         o.ratio = s.real("ratio");
         o.seed = static_cast<std::uint64_t>(s.integer("seed"));
+        if (distributed)
+          if (auto spread = distributed(o)) return spread;
         return std::make_unique<GridLinearSystem>(o);
       });
   registry.add(

@@ -8,4 +8,8 @@ endif()
 if(TARGET tvsolve_ceres)
   target_link_libraries(tvsolve_builtin PUBLIC tvsolve_ceres)  # defines TVSOLVE_HAVE_CERES
 endif()
+if(TVSOLVE_HAVE_PETSC)
+  target_link_libraries(tvsolve_builtin PUBLIC tvsolve_petsc)
+  target_compile_definitions(tvsolve_builtin PRIVATE TVSOLVE_HAVE_PETSC)
+endif()
 target_sources(tvsolve_builtin PRIVATE builtin.cpp)

@@ -10,6 +10,9 @@
 #ifdef TVSOLVE_HAVE_CERES
 #include "tvsolve/solvers/ceres.hpp"
 #endif
+#ifdef TVSOLVE_HAVE_PETSC
+#include "tvsolve/backends/petsc.hpp"
+#endif
 
 #include <stdexcept>
 #include <string>
@@ -33,7 +36,17 @@ const Plugins& builtin_plugins() {
     register_sparse_backends(p.backends, {});
 #endif
     register_linear_problems(p.problems);
+#ifdef TVSOLVE_HAVE_PETSC
+    register_petsc_backends(p.backends);
+    // Under mpirun with several ranks, grid-linear is spread over them.
+    register_sparse_problems(p.problems, [](const GridLinearOptions& o) -> std::unique_ptr<Problem> {
+      return mpi_processes().size > 1 ? make_distributed_grid_linear(o) : nullptr;
+    });
+#else
+    p.backends.add_absent("petsc", "tvsolve was built without PETSc (TVSOLVE_WITH_PETSC=OFF, or "
+                                   "PETSc/MPI not found: libpetsc-real-dev, libopenmpi-dev)");
     register_sparse_problems(p.problems);
+#endif
     register_robot_problems(p.problems);
 #ifdef TVSOLVE_HAVE_CERES
     register_ceres_steppers(p.steppers);
@@ -49,6 +62,14 @@ const Plugins& builtin_plugins() {
     return p;
   }();
   return plugins;
+}
+
+ProcessGroup run_processes() {
+#ifdef TVSOLVE_HAVE_PETSC
+  return mpi_processes();
+#else
+  return {};
+#endif
 }
 
 }  // namespace tvsolve

@@ -19,6 +19,7 @@
 #include <iostream>
 #include <memory>
 #include <set>
+#include <streambuf>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -109,6 +110,31 @@ void check_trace_size(const RunOutputs& out, const SimulateOptions& options,
                                 format_bytes(free) + " free");
 }
 
+// What a run spread over several MPI ranks cannot do (docs/distributed.md).
+void distributed_run_checks(const Problem& problem, const ProcessGroup& processes,
+                            const RunOutputs& outputs, const RunArgs& a) {
+  const std::string ranks = std::to_string(processes.size) + " MPI ranks";
+  if (problem.distribution() == nullptr)
+    throw std::invalid_argument("problem '" + problem.name() + "' runs in one process; of the " +
+                                "problems, grid-linear is spread over the " + ranks +
+                                " (run the others without mpirun)");
+  if (outputs.trace_state)
+    throw std::invalid_argument("--trace-state: each of the " + ranks +
+                                " holds only its block of x");
+  if (!a.checkpoint.empty() || !a.resume.empty())
+    throw std::invalid_argument("--checkpoint and --resume: each of the " + ranks +
+                                " holds only its block of the state");
+}
+
+// The ranks past 0 print nothing: their stdout goes nowhere (errors still reach stderr).
+void silence_standard_output() {
+  struct Discard final : std::streambuf {
+    int overflow(int c) override { return traits_type::not_eof(c); }
+  };
+  static Discard* const discard = new Discard;  // never destroyed: cout may flush at exit
+  std::cout.rdbuf(discard);
+}
+
 void run(RunArgs& a, int& exit_code) {
   handle_signals(true);
   const Plugins& plugins = builtin_plugins();
@@ -141,6 +167,11 @@ void run(RunArgs& a, int& exit_code) {
   // Every check before any work: the output paths, the pieces, the sizes.
   if (!outputs.plot.empty()) check_figure_path(outputs.plot, "--plot");
   RunParts parts = make_run(plugins, e.spec);
+  // Under mpirun: a problem spread over the ranks, and rank 0 alone prints and writes.
+  const ProcessGroup processes = run_processes();
+  if (processes.size > 1) distributed_run_checks(*parts.problem, processes, outputs, a);
+  if (processes.rank != 0) silence_standard_output();
+  const bool writes = processes.rank == 0;
   if (!outputs.trace.empty() && outputs.trace_state)
     CsvTraceWriter::check_state_columns(parts.problem->cols());  // a 10^6 state per row is refused
   if (!a.dump.empty()) {  // the file this command corresponds to; it runs with `tvsolve run FILE`
@@ -149,21 +180,22 @@ void run(RunArgs& a, int& exit_code) {
     exit_code = 0;
     return;
   }
-  if (!outputs.plot.empty() && !gnuplot_available())  // before the run, not after it
+  if (writes && !outputs.plot.empty() && !gnuplot_available())  // before the run, not after it
     throw std::invalid_argument("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
-  const bool plot = !outputs.plot.empty();
+  const bool plot = writes && !outputs.plot.empty();
   if (plot) check_output_path(outputs.plot, "--plot file");
-  if (!outputs.json.empty()) check_output_path(outputs.json, "--json file");
+  if (writes && !outputs.json.empty()) check_output_path(outputs.json, "--json file");
   if (!a.checkpoint.empty()) check_output_path(a.checkpoint, "checkpoint file");
   std::unique_ptr<CsvTraceWriter> writer;
-  if (!outputs.trace.empty()) writer = std::make_unique<CsvTraceWriter>(outputs.trace,
+  if (writes && !outputs.trace.empty()) writer = std::make_unique<CsvTraceWriter>(outputs.trace,
                                                                         outputs.trace_state);
   const long first = resuming ? saved.progress.next_sample : 0;
   if (writer) check_trace_size(outputs, e.spec.options, *parts.problem, first);
 
   std::unique_ptr<PathRecorder> path;
   RunProgress progress_bar;
-  std::vector<Observer*> observers{&progress_bar};
+  std::vector<Observer*> observers;
+  if (writes) observers.push_back(&progress_bar);
   if (writer) observers.push_back(writer.get());
   if (plot) {
     path = PathRecorder::for_problem(*parts.problem);
@@ -208,7 +240,7 @@ void run(RunArgs& a, int& exit_code) {
   if (s.status == RunStatus::Interrupted && !a.checkpoint.empty())
     std::cout << "  checkpoint written to " << a.checkpoint << "; continue with `tvsolve run "
               << "--resume " << a.checkpoint << "`\n";
-  if (!outputs.json.empty()) {
+  if (writes && !outputs.json.empty()) {
     write_file_atomically(outputs.json, summary_json(e, s, plugins), "--json file");
     std::cout << "  summary written to " << outputs.json << "\n";
   }

@@ -189,7 +189,9 @@ long Settings::integer(const std::string& key) const {
 
 const std::string& Settings::text(const std::string& key) const {
   setting(key, SettingType::Text);
-  return values_.at(key);
+  static const std::string none;  // a text setting whose default is empty, left unset
+  const auto it = values_.find(key);
+  return it == values_.end() ? none : it->second;
 }
 
 std::vector<double> Settings::reals(const std::string& key) const {

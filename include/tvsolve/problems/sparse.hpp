@@ -19,7 +19,10 @@
 #include "tvsolve/sparse_linear_problem.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace tvsolve {
 
@@ -52,6 +55,22 @@ class GridLinearSystem final : public SparseLinearProblem {
 
   int side() const { return side_; }  // grid points along each axis
   long nonzeros() const { return nonzeros_; }
+  long nodes() const { return nodes_; }
+
+  // For a process that owns a block of the grid (backends/petsc/distributed_grid_linear):
+  // the node-major numbering puts each node's unknowns (kind=laplacian: the edges
+  // it is the first node of, then its edges to ground) together, so that a
+  // block of nodes owns a block of the equations (its nodes) and one of the
+  // unknowns (their edges). kind=well: this class's numbering itself.
+  long node_major_first(long node) const;  // node's first unknown; nodes() gives cols()
+  long to_node_major(long column) const;
+  long from_node_major(long unknown) const;
+  // The columns of row i, in this class's numbering (out is cleared first).
+  void row_columns(long i, std::vector<long>& out) const;
+  // P_ij(t), or Ṗ_ij(t) when `derivative`, with s = sin t and c = cos t.
+  double coefficient(long i, long j, double s, double c, bool derivative) const;
+  // x*_j(t), or ẋ*_j(t) when `derivative`, with s = sin t and c = cos t.
+  double exact(long j, double s, double c, bool derivative) const;
 
  private:
   struct Shape {
@@ -103,7 +122,11 @@ class BratuProblem final : public Problem {
   Eigen::VectorXd sin1_, sin2_;  // sin(πx), sin(2πx) at the grid coordinates
 };
 
-// grid-linear and bratu.
-void register_sparse_problems(ProblemRegistry& registry);
+// Makes grid-linear spread over the processes of an MPI run, or returns nullptr
+// when the run has one process and the problem above serves (backends/petsc.hpp).
+using DistributedGridMaker = std::function<std::unique_ptr<Problem>(const GridLinearOptions&)>;
+
+// grid-linear and bratu; grid-linear comes from `distributed` when it makes one.
+void register_sparse_problems(ProblemRegistry& registry, DistributedGridMaker distributed = {});
 
 }  // namespace tvsolve

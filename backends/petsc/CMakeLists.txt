@@ -1,0 +1,5 @@
+target_sources(tvsolve_petsc PRIVATE
+  distributed_grid_linear.cpp
+  petsc_backend.cpp
+  petsc_runtime.cpp
+  register.cpp)

@@ -1,0 +1,335 @@
+// The `petsc` backend: dx = Jᵀ y with (J Jᵀ) y = r, J a PETSc AIJ matrix of the
+// rank's rows (global columns). J Jᵀ is formed explicitly by MatTranspose and
+// MatMatMult, both reused from sample to sample (not MatMatTransposeMult: with
+// MAT_REUSE_MATRIX on MPIAIJ PETSc 3.18.5 gives wrong values on 2 ranks and
+// corrupts the heap; docs/distributed.md). KSP solves it: CG with an AMG
+// preconditioner kept across samples until the iterations climb, y warm-started;
+// or a Cholesky factorization (MUMPS, CHOLMOD) refreshed at every sample.
+#include "petsc_runtime.hpp"
+
+#include "tvsolve/backends/petsc.hpp"
+#include "tvsolve/config.hpp"
+
+#include <petscksp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace tvsolve {
+
+bool PetscOptions::IsValid(std::string* why) const {
+  const auto fail = [why](const std::string& text) {
+    if (why) *why = text;
+    return false;
+  };
+  const std::vector<std::string> pcs{"gamg", "hypre", "jacobi", "none"};
+  const std::vector<std::string> factors{"mumps", "cholmod", "petsc"};
+  if (std::find(pcs.begin(), pcs.end(), preconditioner) == pcs.end())
+    return fail("petsc: preconditioner '" + preconditioner + "' is not gamg, hypre, jacobi, none");
+  if (std::find(factors.begin(), factors.end(), factorization) == factors.end())
+    return fail("petsc: factorization '" + factorization + "' is not mumps, cholmod, petsc");
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    return fail("petsc: tolerance = " + format_number(tolerance) + " must be in (0, 1)");
+  if (max_iterations < 1) return fail("petsc: max_iterations must be at least 1");
+  if (!(refresh >= 0.0 && std::isfinite(refresh)))
+    return fail("petsc: refresh = " + format_number(refresh) + " must be finite and >= 0");
+  return true;
+}
+
+namespace {
+
+using petsc::check;
+
+template <class T, class Destroy>
+void destroy(T& object, Destroy how) {
+  if (object) how(&object);
+  object = nullptr;
+}
+
+class PetscPseudoInverse final : public PseudoInverse {
+ public:
+  explicit PetscPseudoInverse(const PetscOptions& options) : o_(options) {
+    petsc::ensure_initialized();
+    if (!o_.options.empty())
+      check(PetscOptionsInsertString(nullptr, o_.options.c_str()), "the options setting");
+  }
+  ~PetscPseudoInverse() override { release(); }
+
+  std::string name() const override { return "petsc"; }
+  bool rank_revealing() const override { return false; }
+  bool iterative() const override { return o_.solver == PetscSolver::Cg; }
+  bool distributed() const override { return true; }
+  bool accepts(JacobianStorage storage, Eigen::Index, Eigen::Index, std::string* why) const override {
+    if (storage == JacobianStorage::Sparse) return true;
+    if (why) *why = "it serves sparse Jacobians (a dense J: use cod, svd, ...)";
+    return false;
+  }
+  void set_distribution(const Distribution* distribution) override {
+    distribution_ = distribution;
+  }
+  void analyze(const Eigen::SparseMatrix<double>& pattern) override;
+  FactorStatus factorize(const Eigen::SparseMatrix<double>& J) override;
+  using PseudoInverse::factorize;
+  SolveReport solve(const Eigen::Ref<const Eigen::VectorXd>& r,
+                    Eigen::Ref<Eigen::VectorXd> dx) override;
+
+  void save_state(std::map<std::string, Eigen::VectorXd>& parts) const override {
+    if (have_y_) parts["y"] = local(y_);
+  }
+  void restore_state(const std::map<std::string, Eigen::VectorXd>& parts) override {
+    const auto it = parts.find("y");
+    if (it == parts.end()) return;
+    if (it->second.size() != rows_)
+      throw std::invalid_argument("petsc: a saved warm start has " +
+                                  std::to_string(it->second.size()) + " entries, J has " +
+                                  std::to_string(rows_) + " rows");
+    saved_y_ = it->second;
+  }
+
+ private:
+  void release() {
+    destroy(ksp_, KSPDestroy);
+    destroy(A_, MatDestroy);
+    destroy(Jt_, MatDestroy);
+    destroy(J_, MatDestroy);
+    destroy(b_, VecDestroy);
+    destroy(y_, VecDestroy);
+    destroy(dx_, VecDestroy);
+  }
+  bool agree(bool local) const { return distribution_ ? distribution_->all(local) : local; }
+  Eigen::VectorXd local(Vec v) const {
+    const PetscScalar* a = nullptr;
+    PetscInt n = 0;
+    check(VecGetLocalSize(v, &n), "VecGetLocalSize");
+    check(VecGetArrayRead(v, &a), "VecGetArrayRead");
+    Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(a, n);
+    check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
+    return out;
+  }
+  void set_up_solver();
+
+  PetscOptions o_;
+  const Distribution* distribution_ = nullptr;
+  MPI_Comm comm_ = PETSC_COMM_SELF;
+  int ranks_ = 1;
+  PetscInt rows_ = 0, cols_ = 0, global_rows_ = 0, global_cols_ = 0;
+  // J's local rows as CSR with global columns, sorted in each row; values_[k] is
+  // Eigen's value csc_of_[k]. With one rank the matrix uses these arrays in place.
+  std::vector<PetscInt> row_start_, columns_;
+  std::vector<PetscScalar> values_;
+  std::vector<Eigen::Index> csc_of_;
+  Eigen::Index pattern_cols_ = 0;
+  Mat J_ = nullptr, Jt_ = nullptr, A_ = nullptr;  // J, Jᵀ, J Jᵀ
+  KSP ksp_ = nullptr;
+  Vec b_ = nullptr, y_ = nullptr, dx_ = nullptr;
+  bool have_y_ = false;
+  Eigen::VectorXd saved_y_;
+  // The preconditioner's age: the iterations of the solve right after it was built.
+  bool rebuild_ = true, just_built_ = false;
+  PetscInt built_iterations_ = 0;
+};
+
+void PetscPseudoInverse::analyze(const Eigen::SparseMatrix<double>& pattern) {
+  release();
+  have_y_ = false;
+  saved_y_.resize(0);
+  rebuild_ = true;
+  const BlockLayout* layout = distribution_ ? &distribution_->layout() : nullptr;
+  const auto* mpi = dynamic_cast<const petsc::MpiDistribution*>(distribution_);
+  if (distribution_ && distribution_->ranks() > 1 && !mpi)
+    throw std::invalid_argument("petsc: the problem is spread over processes by other means than "
+                                "MPI (petsc's MpiDistribution)");
+  comm_ = mpi ? mpi->comm() : PETSC_COMM_SELF;
+  ranks_ = distribution_ ? distribution_->ranks() : 1;
+  if (ranks_ > 1 && o_.solver == PetscSolver::Direct && o_.factorization != "mumps")
+    throw std::invalid_argument("petsc: factorization=" + o_.factorization +
+                                " runs in one process; across ranks use factorization=mumps");
+  const Eigen::Index ghosts = layout ? static_cast<Eigen::Index>(layout->ghost_cols.size()) : 0;
+  rows_ = static_cast<PetscInt>(pattern.rows());
+  cols_ = static_cast<PetscInt>(pattern.cols() - ghosts);
+  pattern_cols_ = pattern.cols();
+  global_rows_ = layout ? static_cast<PetscInt>(layout->global_rows) : rows_;
+  global_cols_ = layout ? static_cast<PetscInt>(layout->global_cols) : cols_;
+  const Eigen::Index first_col = layout ? layout->first_col : 0;
+  const auto global_col = [&](Eigen::Index c) {
+    return static_cast<PetscInt>(c < cols_ ? first_col + c : layout->ghost_cols[c - cols_]);
+  };
+  // CSC (local columns) to CSR (global columns, sorted within each row).
+  const Eigen::Index nnz = pattern.nonZeros();
+  row_start_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  const int* outer = pattern.outerIndexPtr();
+  const int* inner = pattern.innerIndexPtr();
+  for (Eigen::Index k = 0; k < nnz; ++k) ++row_start_[inner[k] + 1];
+  std::partial_sum(row_start_.begin(), row_start_.end(), row_start_.begin());
+  std::vector<std::pair<PetscInt, Eigen::Index>> entries(static_cast<std::size_t>(nnz));
+  std::vector<PetscInt> next(row_start_.begin(), row_start_.end() - 1);
+  for (Eigen::Index c = 0; c < pattern.cols(); ++c)
+    for (int k = outer[c]; k < outer[c + 1]; ++k)
+      entries[static_cast<std::size_t>(next[inner[k]]++)] = {global_col(c), k};
+  for (PetscInt i = 0; i < rows_; ++i)
+    std::sort(entries.begin() + row_start_[i], entries.begin() + row_start_[i + 1]);
+  columns_.resize(entries.size());
+  csc_of_.resize(entries.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    columns_[k] = entries[k].first;
+    csc_of_[k] = entries[k].second;
+  }
+  values_.assign(entries.size(), 0.0);
+}
+
+void PetscPseudoInverse::set_up_solver() {
+  check(KSPCreate(comm_, &ksp_), "KSPCreate");
+  PC pc = nullptr;
+  check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+  if (o_.solver == PetscSolver::Direct) {
+    check(KSPSetType(ksp_, KSPPREONLY), "KSPSetType");
+    check(PCSetType(pc, PCCHOLESKY), "PCSetType");
+    const char* solver = o_.factorization == "mumps"     ? MATSOLVERMUMPS
+                         : o_.factorization == "cholmod" ? MATSOLVERCHOLMOD
+                                                         : MATSOLVERPETSC;
+    check(PCFactorSetMatSolverType(pc, solver), "PCFactorSetMatSolverType");
+    if (o_.factorization == "petsc")
+      check(PCFactorSetMatOrderingType(pc, MATORDERINGND), "PCFactorSetMatOrderingType");
+  } else {
+    check(KSPSetType(ksp_, KSPCG), "KSPSetType");
+    // The tolerance means what cg's does: ‖r − J Jᵀ y‖ / ‖r‖.
+    check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    check(KSPSetTolerances(ksp_, o_.tolerance, 0.0, PETSC_DEFAULT, o_.max_iterations),
+          "KSPSetTolerances");
+    const std::string& p = o_.preconditioner;
+    if (p == "hypre") {
+      check(PCSetType(pc, PCHYPRE), "PCSetType");
+      check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+    } else {
+      check(PCSetType(pc, p == "gamg" ? PCGAMG : p == "jacobi" ? PCJACOBI : PCNONE), "PCSetType");
+    }
+  }
+  check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");  // -ksp_type, -pc_type, ... override
+}
+
+FactorStatus PetscPseudoInverse::factorize(const Eigen::SparseMatrix<double>& J) {
+  message_.clear();
+  if (J.rows() != rows_ || J.cols() != pattern_cols_ ||
+      J.nonZeros() != static_cast<Eigen::Index>(values_.size()))
+    analyze(J);  // another pattern: slower, never wrong
+  const double* v = J.valuePtr();
+  bool finite = true;
+  for (std::size_t k = 0; k < values_.size(); ++k) {
+    values_[k] = v[csc_of_[k]];
+    finite = finite && std::isfinite(values_[k]);
+  }
+  // Every rank takes the same path through the collective calls below.
+  if (!agree(finite)) return status_ = FactorStatus::NonFinite;
+  const bool first = J_ == nullptr;
+  if (first) {
+    if (ranks_ > 1) {
+      check(MatCreateMPIAIJWithArrays(comm_, rows_, cols_, global_rows_, global_cols_,
+                                      row_start_.data(), columns_.data(), values_.data(), &J_),
+            "MatCreateMPIAIJWithArrays");
+    } else {  // the matrix reads values_ in place
+      check(MatCreateSeqAIJWithArrays(comm_, rows_, cols_, row_start_.data(), columns_.data(),
+                                      values_.data(), &J_),
+            "MatCreateSeqAIJWithArrays");
+    }
+    check(MatTranspose(J_, MAT_INITIAL_MATRIX, &Jt_), "MatTranspose");
+    check(MatMatMult(J_, Jt_, MAT_INITIAL_MATRIX, PETSC_DEFAULT, &A_), "MatMatMult");
+    check(MatSetOption(A_, MAT_SPD, PETSC_TRUE), "MatSetOption");
+    check(MatCreateVecs(A_, &y_, &b_), "MatCreateVecs");
+    check(MatCreateVecs(J_, &dx_, nullptr), "MatCreateVecs");
+    set_up_solver();
+    if (saved_y_.size() == rows_) {  // a checkpoint's warm start
+      PetscScalar* a = nullptr;
+      check(VecGetArray(y_, &a), "VecGetArray");
+      std::copy(saved_y_.data(), saved_y_.data() + rows_, a);
+      check(VecRestoreArray(y_, &a), "VecRestoreArray");
+      have_y_ = true;
+    }
+  } else {
+    if (ranks_ > 1) {
+      check(MatUpdateMPIAIJWithArrays(J_, rows_, cols_, global_rows_, global_cols_,
+                                      row_start_.data(), columns_.data(), values_.data()),
+            "MatUpdateMPIAIJWithArrays");
+    } else {
+      // The matrix holds values_ itself; Restore tells PETSc (and the products) they changed.
+      PetscScalar* a = nullptr;
+      check(MatSeqAIJGetArray(J_, &a), "MatSeqAIJGetArray");
+      if (a != values_.data()) std::copy(values_.begin(), values_.end(), a);
+      check(MatSeqAIJRestoreArray(J_, &a), "MatSeqAIJRestoreArray");
+    }
+    check(MatTranspose(J_, MAT_REUSE_MATRIX, &Jt_), "MatTranspose");
+    check(MatMatMult(J_, Jt_, MAT_REUSE_MATRIX, PETSC_DEFAULT, &A_), "MatMatMult");
+  }
+  // A direct factorization is refreshed every sample; AMG is kept while it works.
+  const bool rebuild = first || rebuild_ || o_.solver == PetscSolver::Direct || o_.refresh == 0.0;
+  check(KSPSetReusePreconditioner(ksp_, rebuild ? PETSC_FALSE : PETSC_TRUE),
+        "KSPSetReusePreconditioner");
+  just_built_ = rebuild;
+  rebuild_ = false;
+  return status_ = FactorStatus::Ok;
+}
+
+SolveReport PetscPseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& r,
+                                      Eigen::Ref<Eigen::VectorXd> dx) {
+  SolveReport report;
+  if (status_ != FactorStatus::Ok || ksp_ == nullptr) {
+    report.converged = false;
+    return report;
+  }
+  PetscScalar* a = nullptr;
+  check(VecGetArray(b_, &a), "VecGetArray");
+  std::copy(r.data(), r.data() + rows_, a);
+  check(VecRestoreArray(b_, &a), "VecRestoreArray");
+  PetscReal norm_r = 0.0;
+  check(VecNorm(b_, NORM_2, &norm_r), "VecNorm");
+  if (norm_r == 0.0) {  // dx = 0 exactly, on every rank (the norm is global)
+    dx.setZero();
+    return report;
+  }
+  const bool warm = iterative() && o_.warm_start && have_y_;
+  if (!warm) check(VecSet(y_, 0.0), "VecSet");
+  check(KSPSetInitialGuessNonzero(ksp_, warm ? PETSC_TRUE : PETSC_FALSE),
+        "KSPSetInitialGuessNonzero");
+  check(KSPSolve(ksp_, b_, y_), "KSPSolve");
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+  PetscInt its = 0;
+  check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+  check(KSPGetIterationNumber(ksp_, &its), "KSPGetIterationNumber");
+  report.iterations = iterative() ? static_cast<int>(its) : 0;  // preonly counts its one apply
+  report.converged = reason > 0;
+  if (iterative()) {
+    PetscReal rnorm = 0.0;
+    check(KSPGetResidualNorm(ksp_, &rnorm), "KSPGetResidualNorm");
+    report.relative_residual = rnorm / norm_r;
+    if (just_built_) built_iterations_ = its;
+    else if (o_.refresh > 0.0 && its > o_.refresh * static_cast<double>(built_iterations_) + 2)
+      rebuild_ = true;  // the kept preconditioner has aged: rebuilt at the next sample
+  }
+  just_built_ = false;
+  if (!report.converged) {
+    message_ = std::string("KSP stopped: ") + KSPConvergedReasons[reason];
+    have_y_ = false;
+  } else {
+    have_y_ = true;
+  }
+  check(MatMult(Jt_, y_, dx_), "MatMult");  // dx = Jᵀ y
+  const PetscScalar* d = nullptr;
+  check(VecGetArrayRead(dx_, &d), "VecGetArrayRead");
+  std::copy(d, d + cols_, dx.data());
+  check(VecRestoreArrayRead(dx_, &d), "VecRestoreArrayRead");
+  return report;
+}
+
+}  // namespace
+
+std::unique_ptr<PseudoInverse> make_petsc_pseudo_inverse(const PetscOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument(why);
+  return std::make_unique<PetscPseudoInverse>(options);
+}
+
+}  // namespace tvsolve

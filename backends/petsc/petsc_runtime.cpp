@@ -1,0 +1,92 @@
+#include "petsc_runtime.hpp"
+
+#include "tvsolve/backends/petsc.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <mutex>
+#include <stdexcept>
+
+namespace tvsolve::petsc {
+
+namespace {
+
+void finalize() {
+  PetscBool finalized = PETSC_FALSE;
+  PetscFinalized(&finalized);
+  if (!finalized) PetscFinalize();
+}
+
+}  // namespace
+
+void ensure_initialized() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    PetscBool started = PETSC_FALSE;
+    PetscInitialized(&started);
+    if (started) return;  // a host program started PETSc itself: it finalizes it too
+    // Before PetscInitialize: options that must hold from the start.
+    check(PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr), "PetscOptionsSetValue");
+    check(PetscInitializeNoArguments(), "PetscInitialize");
+    // Errors come back as codes (check() turns them into exceptions), not printed tracebacks.
+    check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
+    std::atexit(finalize);
+  });
+}
+
+void check(PetscErrorCode code, const char* what) {
+  if (code == 0) return;
+  const char* text = nullptr;
+  PetscErrorMessage(code, &text, nullptr);
+  throw std::runtime_error(std::string("PETSc: ") + what + " failed: " +
+                           (text ? text : "error " + std::to_string(code)));
+}
+
+MpiDistribution::MpiDistribution(MPI_Comm comm, BlockLayout layout)
+    : comm_(comm), layout_(std::move(layout)) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &ranks_);
+}
+
+double MpiDistribution::sum(double local) const {
+  double total = 0.0;
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  return total;
+}
+
+bool MpiDistribution::all(bool local) const {
+  int mine = local ? 1 : 0, every = 0;
+  MPI_Allreduce(&mine, &every, 1, MPI_INT, MPI_LAND, comm_);
+  return every != 0;
+}
+
+Split even_split(long total, int rank, int ranks) {
+  const long base = total / ranks, extra = total % ranks;
+  Split s;
+  s.count = base + (rank < extra ? 1 : 0);
+  s.first = rank * base + std::min<long>(rank, extra);
+  return s;
+}
+
+}  // namespace tvsolve::petsc
+
+namespace tvsolve {
+
+bool launched_by_mpi() {
+  // What the launchers set in each process they start: Open MPI's mpirun,
+  // MPICH/Hydra and Slurm's PMI, PMIx (Slurm srun --mpi=pmix, Open MPI 5).
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (std::getenv(name) != nullptr) return true;
+  return false;
+}
+
+ProcessGroup mpi_processes() {
+  if (!launched_by_mpi()) return {};
+  petsc::ensure_initialized();
+  ProcessGroup group;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &group.rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &group.size);
+  return group;
+}
+
+}  // namespace tvsolve

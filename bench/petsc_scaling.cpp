@@ -1,0 +1,123 @@
+// Strong scaling of the petsc backend across MPI ranks (scripts/bench-distributed.sh,
+// docs/results/distributed-scaling.md): grid-linear spread over the ranks, MNI
+// with the petsc backend, per sample: its time (rank 0's clock; every sample ends
+// in collective calls, so the ranks keep step), the KSP iterations, and each
+// rank's peak memory. The first sample pays the set-up (J's structure, the
+// symbolic J Jᵀ, the preconditioner); it is reported apart.
+//
+// Not a Google Benchmark: a run across ranks is one collective experiment,
+// started by mpirun, whose samples are the repetitions.
+//
+//   mpirun -n 2 petsc_scaling N KIND PRECONDITIONER|direct SAMPLES [problem=whole]
+#include "tvsolve/backends/petsc.hpp"
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/problems/sparse.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace tvsolve;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// VmHWM of /proc/self/status, in MB: this process's peak resident memory.
+double peak_rss_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0;
+      status >> kb;
+      return kb / 1024.0;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return -1;
+}
+
+class SampleClock final : public Observer {
+ public:
+  void on_start(const Problem&, const SimulateOptions&) override { last_ = Clock::now(); }
+  void on_sample(const Sample& s, const Eigen::VectorXd&) override {
+    const auto now = Clock::now();
+    seconds.push_back(std::chrono::duration<double>(now - last_).count());
+    iterations.push_back(s.iterations);
+    last_ = now;
+  }
+  std::vector<double> seconds;
+  std::vector<int> iterations;
+
+ private:
+  Clock::time_point last_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::cerr << "usage: petsc_scaling N laplacian|well gamg|hypre|direct SAMPLES [whole]\n";
+    return 2;
+  }
+  GridLinearOptions o;
+  o.n = std::stol(argv[1]);
+  o.kind = std::string(argv[2]) == "well" ? GridKind::Well : GridKind::Laplacian;
+  const std::string solver = argv[3];
+  const int samples = std::stoi(argv[4]);
+  const bool whole = argc > 5 && std::string(argv[5]) == "whole";  // the one-process problem
+  const ProcessGroup processes = mpi_processes();  // starts PETSc under mpirun
+  Config settings;
+  std::string backend = "petsc";
+  if (solver == "direct") settings.set("solver", "direct");
+  else if (solver == "cholmod" || solver == "cg") backend = solver;
+  else settings.set("preconditioner", solver).set("tolerance", 1e-10);
+
+  const auto built = Clock::now();
+  std::unique_ptr<Problem> problem = whole ? std::unique_ptr<Problem>(new GridLinearSystem(o))
+                                           : make_distributed_grid_linear(o);
+  const double build_seconds = std::chrono::duration<double>(Clock::now() - built).count();
+  auto stepper = builtin_plugins().stepper("mni", {}, backend, settings);
+  const auto noise = builtin_plugins().disturbance("uniform:0,2", 1);
+  SimulateOptions options;
+  options.dt = 0.01;
+  options.tf = options.dt * (samples + 1);  // the last sample is measured, not updated
+  options.keep_trace = false;
+  SampleClock clock;
+  const Result r = simulate(*problem, *stepper, *noise, problem->default_initial_state(), options,
+                            {&clock});
+  const double rss = peak_rss_mb();
+  std::vector<double> all(static_cast<std::size_t>(processes.size));
+  MPI_Comm world = MPI_COMM_WORLD;
+  if (processes.size > 1) MPI_Gather(&rss, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, world);
+  else all[0] = rss;
+  if (processes.rank != 0) return 0;
+  // Sample 0: set-up and first solve; samples 1 … samples − 1: the steady cost.
+  const std::size_t updates = std::min<std::size_t>(clock.seconds.size() - 1,
+                                                    static_cast<std::size_t>(samples));
+  double steady = 0, iterations = 0;
+  for (std::size_t k = 1; k < updates; ++k) {
+    steady += clock.seconds[k];
+    iterations += clock.iterations[k];
+  }
+  const double per_sample = steady / static_cast<double>(updates - 1);
+  std::string peaks;
+  for (double m : all) peaks += (peaks.empty() ? "" : ";") + std::to_string(static_cast<long>(m));
+  // ranks,n,kind,backend,status,build_s,first_sample_s,sample_s,iterations_per_sample,
+  // first_iterations,peak_rss_mb_per_rank
+  const Distribution* d = problem->distribution();
+  const long unknowns = d ? static_cast<long>(d->layout().global_cols) : problem->cols();
+  const std::string name = backend == "petsc" ? "petsc-" + solver : backend;
+  std::printf("%d,%ld,%s,%s,%s,%.3f,%.3f,%.4f,%.1f,%d,%s\n", processes.size, unknowns, argv[2],
+              name.c_str(), to_string(r.summary.status), build_seconds, clock.seconds[0],
+              per_sample, iterations / static_cast<double>(updates - 1), clock.iterations[0],
+              peaks.c_str());
+  return r.summary.status == RunStatus::Completed ? 0 : 1;
+}

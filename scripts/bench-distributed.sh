@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Strong scaling of the petsc backend, 1 -> 2 MPI ranks, on grid-linear kind=laplacian
+# (docs/results/distributed-scaling.md). Builds bench/petsc_scaling.cpp, runs each
+# configuration once and writes docs/results/distributed-scaling.csv. Takes a few minutes
+# and about 2 GB of memory at the default n = 10^6; N=... SAMPLES=... change it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+N="${N:-1000000}"
+SAMPLES="${SAMPLES:-8}"
+OUT="${OUT:-docs/results/distributed-scaling.csv}"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j2 --target petsc_scaling
+bin=build/bench/petsc_scaling
+# Open MPI as root in a container: its two variables; shared memory and loopback only.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
+export OMP_NUM_THREADS=1  # one thread per rank: ranks are the parallelism measured
+{
+  echo "# $(date -u +%F) $(uname -m), $(nproc) cores, $(c++ --version | head -1), PETSc 3.18.5 (Debian), Open MPI $(mpirun --version | head -1 | awk '{print $NF}'), -O2 Release, OMP_NUM_THREADS=1"
+  echo "ranks,n,kind,backend,status,build_s,first_sample_s,sample_s,iterations_per_sample,first_iterations,peak_rss_mb_per_rank"
+  for solver in hypre gamg direct; do
+    for ranks in 1 2; do
+      mpirun --oversubscribe -n "$ranks" "$bin" "$N" laplacian "$solver" "$SAMPLES"
+    done
+  done
+  # The best one-process SuiteSparse backend of the sparse issue on the same input.
+  "$bin" "$N" laplacian cholmod "$SAMPLES" whole
+} | tee "$OUT"

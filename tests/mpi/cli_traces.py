@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""`tvsolve run` under mpirun -n 2 (ctest, tests/mpi/CMakeLists.txt).
+
+The 2-rank run of grid-linear with the petsc backend prints one summary and writes
+one trace and one JSON summary (rank 0's; the other rank writes nothing), and its
+trace is the 1-rank trace of the petsc backend and the cholmod trace, to relative
+1e-8. Usage: cli_traces.py TVSOLVE MPIEXEC [MPIEXEC FLAGS...]
+"""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+tvsolve, mpiexec, flags = sys.argv[1], sys.argv[2], sys.argv[3:]
+run = [tvsolve, "run", "--problem", "grid-linear", "--set", "n=2500", "--set", "kind=laplacian",
+       "--stepper", "mni", "--noise", "uniform:0,2", "--tf", "0.5", "--dt", "0.01"]
+petsc = ["--backend", "petsc", "--set", "tolerance=1e-12"]
+
+
+def residuals(path):
+    with open(path, newline="") as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    header = rows[0]
+    at = header.index("residual")
+    return [float(r[at]) for r in rows[1:]]
+
+
+def call(command, cwd):
+    done = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=240)
+    if done.returncode != 0:
+        sys.exit(f"{' '.join(command)} exited {done.returncode}:\n{done.stdout}\n{done.stderr}")
+    return done.stdout
+
+
+failures = []
+with tempfile.TemporaryDirectory() as work:
+    spread_dir = os.path.join(work, "ranks")
+    os.mkdir(spread_dir)
+    out = call([mpiexec, "-n", "2", *flags, *run, *petsc, "--trace", "trace.csv",
+                "--json", "summary.json"], spread_dir)
+    if out.count("tvsolve: completed") != 1:
+        failures.append(f"expected one summary from rank 0, got:\n{out}")
+    if "on 2 ranks" not in out:
+        failures.append(f"the problem was not spread over the 2 ranks:\n{out}")
+    written = sorted(os.listdir(spread_dir))
+    if written != ["summary.json", "trace.csv"]:
+        failures.append(f"expected rank 0's trace.csv and summary.json only, found {written}")
+    call([*run, *petsc, "--trace", "one.csv"], work)
+    call([*run, "--backend", "cholmod", "--trace", "cholmod.csv"], work)
+    ranks = residuals(os.path.join(spread_dir, "trace.csv"))
+    for name in ("one.csv", "cholmod.csv"):
+        other = residuals(os.path.join(work, name))
+        if len(other) != len(ranks):
+            failures.append(f"{name}: {len(other)} samples, the 2-rank trace has {len(ranks)}")
+            continue
+        worst = max(abs(a - b) / max(abs(b), 1e-300) for a, b in zip(ranks, other))
+        print(f"2 ranks vs {name}: largest relative difference {worst:.3g}")
+        if worst > 1e-8:
+            failures.append(f"2 ranks vs {name}: relative difference {worst:.3g} > 1e-8")
+    # What a distributed run cannot do is refused on every rank, before any work.
+    refused = subprocess.run([mpiexec, "-n", "2", *flags, tvsolve, "run", "--problem",
+                              "paper-linear"], cwd=work, capture_output=True, text=True,
+                             timeout=120)
+    if refused.returncode != 2 or "runs in one process" not in refused.stderr:
+        failures.append(f"paper-linear on 2 ranks: exit {refused.returncode}, {refused.stderr}")
+
+if failures:
+    sys.exit("\n".join(failures))
+print("ok")

@@ -1,0 +1,144 @@
+// The petsc backend in one process: each of its solvers gives cholmod's J⁺u
+// and cholmod's trace, the preconditioner kept across samples still converges,
+// and grid-linear's node-major numbering (what a distributed rank uses) is a
+// permutation of the unknowns that leaves the run unchanged. The runs across
+// MPI ranks are tests/mpi (ctest runs them under mpirun -n 2).
+#include "tvsolve/backends/petsc.hpp"
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/problems/sparse.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+
+using namespace tvsolve;
+
+namespace {
+
+const Plugins& plugins() { return builtin_plugins(); }
+
+Result run(const Problem& problem, const std::string& backend, const Config& settings,
+           const std::string& rule = "mni") {
+  auto stepper = plugins().stepper(rule, {}, backend, settings);
+  const auto noise = plugins().disturbance("uniform:0,2", 3);
+  SimulateOptions o;
+  o.tf = 0.5;
+  o.dt = 0.01;
+  return simulate(problem, *stepper, *noise, problem.default_initial_state(), o);
+}
+
+double largest_relative_difference(const Result& a, const Result& b) {
+  REQUIRE(a.trace.size() == b.trace.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.trace.size(); ++k)
+    worst = std::max(worst, std::abs(a.trace[k].residual - b.trace[k].residual) /
+                                std::max(b.trace[k].residual, 1e-300));
+  return worst;
+}
+
+GridLinearOptions grid(GridKind kind, long n) {
+  GridLinearOptions o;
+  o.n = n;
+  o.kind = kind;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("petsc: every solver gives cholmod's trace on grid-linear", "[petsc][sparse]") {
+  for (GridKind kind : {GridKind::Well, GridKind::Laplacian}) {
+    const GridLinearSystem problem(grid(kind, 900));
+    const Result reference = run(problem, "cholmod", Config());
+    REQUIRE(reference.summary.status == RunStatus::Completed);
+    const std::vector<Config> settings{
+        Config().set("preconditioner", "gamg").set("tolerance", 1e-13),
+        Config().set("preconditioner", "hypre").set("tolerance", 1e-13),
+        Config().set("preconditioner", "jacobi").set("tolerance", 1e-13),
+        Config().set("solver", "direct").set("factorization", "mumps"),
+        Config().set("solver", "direct").set("factorization", "cholmod"),
+        Config().set("solver", "direct").set("factorization", "petsc")};
+    for (const Config& s : settings) {
+      const Result r = run(problem, "petsc", s);
+      INFO(problem.name() << ", petsc " << s.get_string("solver", "cg") << " "
+                          << s.get_string("preconditioner", "") << s.get_string("factorization", ""));
+      REQUIRE(r.summary.status == RunStatus::Completed);
+      CHECK(largest_relative_difference(r, reference) < 1e-8);
+    }
+  }
+}
+
+TEST_CASE("petsc: a kept AMG preconditioner and a warm start still converge, in few iterations",
+          "[petsc][sparse]") {
+  const GridLinearSystem problem(grid(GridKind::Laplacian, 5000));
+  const Config kept = Config().set("preconditioner", "gamg").set("tolerance", 1e-10);
+  const Result r = run(problem, "petsc", kept);
+  REQUIRE(r.summary.status == RunStatus::Completed);
+  // Warm-started, the later samples need fewer iterations than the first.
+  REQUIRE(r.trace.size() > 10);
+  CHECK(r.trace[20].iterations < r.trace[0].iterations);
+  const Result plain = run(problem, "petsc", Config(kept).set("warm_start", "no").set("refresh", 0.0));
+  CHECK(largest_relative_difference(r, plain) < 1e-7);
+}
+
+TEST_CASE("petsc: grid-linear's node-major numbering permutes the unknowns", "[petsc][sparse]") {
+  for (GridKind kind : {GridKind::Well, GridKind::Laplacian}) {
+    for (int dim : {2, 3}) {
+      GridLinearOptions o = grid(kind, dim == 2 ? 400 : 729);
+      o.dim = dim;
+      const GridLinearSystem p(o);
+      std::set<long> seen;
+      for (long j = 0; j < p.cols(); ++j) {
+        const long u = p.to_node_major(j);
+        REQUIRE(u >= 0);
+        REQUIRE(u < p.cols());
+        REQUIRE(p.from_node_major(u) == j);
+        seen.insert(u);
+      }
+      REQUIRE(static_cast<long>(seen.size()) == p.cols());
+      REQUIRE(p.node_major_first(p.nodes()) == p.cols());
+      // row_columns(i) is row i of the pattern.
+      const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = p.jacobian_pattern();
+      std::vector<long> columns;
+      for (long i = 0; i < p.rows(); ++i) {
+        p.row_columns(i, columns);
+        std::sort(columns.begin(), columns.end());
+        std::vector<long> expected;
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, i); it; ++it)
+          expected.push_back(it.col());
+        REQUIRE(columns == expected);
+      }
+    }
+  }
+}
+
+TEST_CASE("petsc: the distributed grid-linear on one rank is the whole problem renumbered",
+          "[petsc][sparse]") {
+  for (GridKind kind : {GridKind::Well, GridKind::Laplacian}) {
+    const GridLinearSystem whole(grid(kind, 900));
+    const auto spread = make_distributed_grid_linear(grid(kind, 900));
+    REQUIRE(spread->distribution() != nullptr);
+    REQUIRE(spread->distribution()->ranks() == 1);
+    REQUIRE(spread->rows() == whole.rows());
+    REQUIRE(spread->cols() == whole.cols());
+    const Config direct = Config().set("solver", "direct");
+    CHECK(largest_relative_difference(run(*spread, "petsc", direct),
+                                      run(whole, "cholmod", Config())) < 1e-8);
+    // ZNN reads f_t: the distributed f_t is the whole one's too.
+    CHECK(largest_relative_difference(run(*spread, "petsc", direct, "znn"),
+                                      run(whole, "cholmod", Config(), "znn")) < 1e-8);
+  }
+}
+
+TEST_CASE("petsc: bad settings are refused with the reason", "[petsc]") {
+  REQUIRE_THROWS_WITH(plugins().backend("petsc", Config().set("preconditioner", "ilu"))(),
+                      Catch::Contains("preconditioner"));
+  PetscOptions o;
+  o.refresh = -1.0;
+  REQUIRE_THROWS_WITH(make_petsc_pseudo_inverse(o), Catch::Contains("refresh"));
+  // A dense problem is refused before the first sample.
+  const auto dense = plugins().problem("paper-linear", Config());
+  REQUIRE_THROWS_WITH(plugins().stepper("nri", {}, "petsc", Config())
+                          ->reset(*dense, Eigen::VectorXd::Zero(dense->cols())),
+                      Catch::Contains("sparse"));
+}
