@@ -8,10 +8,12 @@
 // Not a Google Benchmark: a run across ranks is one collective experiment,
 // started by mpirun, whose samples are the repetitions.
 //
-//   mpirun -n 2 petsc_scaling N KIND PRECONDITIONER|direct SAMPLES [problem=whole]
+//   mpirun -n 2 petsc_scaling N laplacian|well gamg|hypre|direct SAMPLES
+//   petsc_scaling N laplacian cg-lagged SAMPLES whole   (the one-process problem and backend)
 #include "tvsolve/backends/petsc.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
+#include "tvsolve/simulate.hpp"
 
 #include <mpi.h>
 
@@ -64,7 +66,8 @@ class SampleClock final : public Observer {
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::cerr << "usage: petsc_scaling N laplacian|well gamg|hypre|direct SAMPLES [whole]\n";
+    std::cerr << "usage: petsc_scaling N laplacian|well gamg|hypre|direct|cg-lagged SAMPLES "
+                 "[whole]\n";
     return 2;
   }
   GridLinearOptions o;
@@ -76,9 +79,14 @@ int main(int argc, char** argv) {
   const ProcessGroup processes = mpi_processes();  // starts PETSc under mpirun
   Config settings;
   std::string backend = "petsc";
-  if (solver == "direct") settings.set("solver", "direct");
-  else if (solver == "cholmod" || solver == "cg") backend = solver;
-  else settings.set("preconditioner", solver).set("tolerance", 1e-10);
+  if (solver == "direct") {
+    settings.set("solver", "direct");
+  } else if (solver == "cg-lagged") {  // the sparse issue's best on this input (docs/sparse.md)
+    backend = "cg";
+    settings.set("preconditioner", "lagged").set("tolerance", 1e-10);
+  } else {
+    settings.set("preconditioner", solver).set("tolerance", 1e-10);
+  }
 
   const auto built = Clock::now();
   std::unique_ptr<Problem> problem = whole ? std::unique_ptr<Problem>(new GridLinearSystem(o))

@@ -22,6 +22,7 @@ export OMP_NUM_THREADS=1  # one thread per rank: ranks are the parallelism measu
       mpirun --oversubscribe -n "$ranks" "$bin" "$N" laplacian "$solver" "$SAMPLES"
     done
   done
-  # The best one-process SuiteSparse backend of the sparse issue on the same input.
-  "$bin" "$N" laplacian cholmod "$SAMPLES" whole
+  # The best one-process SuiteSparse backend of the sparse issue on the same input: cg with
+  # the lagged CHOLMOD preconditioner (docs/sparse.md), on the one-process grid-linear.
+  "$bin" "$N" laplacian cg-lagged "$SAMPLES" whole
 } | tee "$OUT"

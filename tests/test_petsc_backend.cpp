@@ -6,6 +6,7 @@
 #include "tvsolve/backends/petsc.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
+#include "tvsolve/simulate.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -19,9 +20,9 @@ namespace {
 const Plugins& plugins() { return builtin_plugins(); }
 
 Result run(const Problem& problem, const std::string& backend, const Config& settings,
-           const std::string& rule = "mni") {
+           const std::string& rule = "mni", const std::string& noise_model = "uniform:0,2") {
   auto stepper = plugins().stepper(rule, {}, backend, settings);
-  const auto noise = plugins().disturbance("uniform:0,2", 3);
+  const auto noise = plugins().disturbance(noise_model, 3);
   SimulateOptions o;
   o.tf = 0.5;
   o.dt = 0.01;
@@ -68,17 +69,24 @@ TEST_CASE("petsc: every solver gives cholmod's trace on grid-linear", "[petsc][s
   }
 }
 
-TEST_CASE("petsc: a kept AMG preconditioner and a warm start still converge, in few iterations",
+TEST_CASE("petsc: a kept AMG preconditioner and a warm start still converge, in fewer iterations",
           "[petsc][sparse]") {
   const GridLinearSystem problem(grid(GridKind::Laplacian, 5000));
   const Config kept = Config().set("preconditioner", "gamg").set("tolerance", 1e-10);
-  const Result r = run(problem, "petsc", kept);
-  REQUIRE(r.summary.status == RunStatus::Completed);
-  // Warm-started, the later samples need fewer iterations than the first.
-  REQUIRE(r.trace.size() > 10);
-  CHECK(r.trace[20].iterations < r.trace[0].iterations);
-  const Result plain = run(problem, "petsc", Config(kept).set("warm_start", "no").set("refresh", 0.0));
-  CHECK(largest_relative_difference(r, plain) < 1e-7);
+  const auto total = [](const Result& r) { return r.summary.solver_iterations; };
+  // A smooth right-hand side from sample to sample (constant noise): y_k is near y_{k-1}.
+  const Result warm = run(problem, "petsc", kept, "mni", "constant:1");
+  const Result cold = run(problem, "petsc", Config(kept).set("warm_start", "no"), "mni", "constant:1");
+  const Result rebuilt =
+      run(problem, "petsc", Config(kept).set("refresh", 0.0), "mni", "constant:1");
+  REQUIRE(warm.summary.status == RunStatus::Completed);
+  REQUIRE(cold.summary.status == RunStatus::Completed);
+  CHECK(total(warm) < total(cold));
+  CHECK(largest_relative_difference(warm, cold) < 1e-7);
+  // Kept, the preconditioner serves as well as one rebuilt at every sample (the same
+  // operator's hierarchy, a sample old), and the refresh rule bounds the climb.
+  CHECK(largest_relative_difference(warm, rebuilt) < 1e-7);
+  CHECK(warm.summary.max_solver_iterations <= 2 * warm.trace[0].iterations + 3);
 }
 
 TEST_CASE("petsc: grid-linear's node-major numbering permutes the unknowns", "[petsc][sparse]") {

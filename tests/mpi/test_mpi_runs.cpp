@@ -10,6 +10,7 @@
 #include "tvsolve/backends/suitesparse.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
+#include "tvsolve/simulate.hpp"
 
 #include <catch2/catch.hpp>
 
