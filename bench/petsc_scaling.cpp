@@ -16,6 +16,7 @@
 #include "tvsolve/simulate.hpp"
 
 #include <mpi.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -46,16 +47,25 @@ double peak_rss_mb() {
   return -1;
 }
 
+// User and system CPU seconds of this process so far.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 class SampleClock final : public Observer {
  public:
   void on_start(const Problem&, const SimulateOptions&) override { last_ = Clock::now(); }
   void on_sample(const Sample& s, const Eigen::VectorXd&) override {
     const auto now = Clock::now();
     seconds.push_back(std::chrono::duration<double>(now - last_).count());
+    cpu.push_back(cpu_seconds());
     iterations.push_back(s.iterations);
     last_ = now;
   }
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu;  // cpu: this rank's CPU seconds at each sample's end
   std::vector<int> iterations;
 
  private:
@@ -92,6 +102,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<Problem> problem = whole ? std::unique_ptr<Problem>(new GridLinearSystem(o))
                                            : make_distributed_grid_linear(o);
   const double build_seconds = std::chrono::duration<double>(Clock::now() - built).count();
+  const double rss_built = peak_rss_mb();
   auto stepper = builtin_plugins().stepper("mni", {}, backend, settings);
   const auto noise = builtin_plugins().disturbance("uniform:0,2", 1);
   SimulateOptions options;
@@ -101,11 +112,16 @@ int main(int argc, char** argv) {
   SampleClock clock;
   const Result r = simulate(*problem, *stepper, *noise, problem->default_initial_state(), options,
                             {&clock});
-  const double rss = peak_rss_mb();
-  std::vector<double> all(static_cast<std::size_t>(processes.size));
-  MPI_Comm world = MPI_COMM_WORLD;
-  if (processes.size > 1) MPI_Gather(&rss, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, world);
-  else all[0] = rss;
+  // Per rank: peak memory after the problem was built and at the end, CPU seconds of the
+  // steady samples (what the sample would take on a core of its own; a loaded machine's
+  // wall clock is longer).
+  const std::size_t n_cpu = clock.cpu.size();
+  const double mine[3] = {rss_built, peak_rss_mb(),
+                          n_cpu > 2 ? (clock.cpu[n_cpu - 2] - clock.cpu[0]) / double(n_cpu - 2)
+                                    : 0.0};
+  std::vector<double> all(3 * static_cast<std::size_t>(processes.size));
+  if (processes.size > 1) MPI_Gather(mine, 3, MPI_DOUBLE, all.data(), 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  else std::copy(mine, mine + 3, all.begin());
   if (processes.rank != 0) return 0;
   // Sample 0: set-up and first solve; samples 1 … samples − 1: the steady cost.
   const std::size_t updates = std::min<std::size_t>(clock.seconds.size() - 1,
@@ -116,16 +132,21 @@ int main(int argc, char** argv) {
     iterations += clock.iterations[k];
   }
   const double per_sample = steady / static_cast<double>(updates - 1);
-  std::string peaks;
-  for (double m : all) peaks += (peaks.empty() ? "" : ";") + std::to_string(static_cast<long>(m));
-  // ranks,n,kind,backend,status,build_s,first_sample_s,sample_s,iterations_per_sample,
-  // first_iterations,peak_rss_mb_per_rank
+  std::string built_mb, peaks, cpu;
+  char text[32];
+  for (std::size_t q = 0; q < static_cast<std::size_t>(processes.size); ++q) {
+    const std::string sep = q == 0 ? "" : ";";
+    built_mb += sep + std::to_string(static_cast<long>(all[3 * q]));
+    peaks += sep + std::to_string(static_cast<long>(all[3 * q + 1]));
+    std::snprintf(text, sizeof text, "%.3f", all[3 * q + 2]);
+    cpu += sep + text;
+  }
   const Distribution* d = problem->distribution();
   const long unknowns = d ? static_cast<long>(d->layout().global_cols) : problem->cols();
   const std::string name = backend == "petsc" ? "petsc-" + solver : backend;
-  std::printf("%d,%ld,%s,%s,%s,%.3f,%.3f,%.4f,%.1f,%d,%s\n", processes.size, unknowns, argv[2],
-              name.c_str(), to_string(r.summary.status), build_seconds, clock.seconds[0],
-              per_sample, iterations / static_cast<double>(updates - 1), clock.iterations[0],
-              peaks.c_str());
+  std::printf("%d,%ld,%s,%s,%s,%.3f,%.3f,%.4f,%s,%.1f,%d,%s,%s\n", processes.size, unknowns,
+              argv[2], name.c_str(), to_string(r.summary.status), build_seconds, clock.seconds[0],
+              per_sample, cpu.c_str(), iterations / static_cast<double>(updates - 1),
+              clock.iterations[0], built_mb.c_str(), peaks.c_str());
   return r.summary.status == RunStatus::Completed ? 0 : 1;
 }

@@ -13,10 +13,13 @@ cmake --build build -j2 --target petsc_scaling
 bin=build/bench/petsc_scaling
 # Open MPI as root in a container: its two variables; shared memory and loopback only.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
+cores=$(nproc --all)
 export OMP_NUM_THREADS=1  # one thread per rank: ranks are the parallelism measured
+# Ranks that wait yield their core (oversubscribed, or beside other work, spinning steals it).
+export OMPI_MCA_mpi_yield_when_idle=1
 {
-  echo "# $(date -u +%F) $(uname -m), $(nproc) cores, $(c++ --version | head -1), PETSc 3.18.5 (Debian), Open MPI $(mpirun --version | head -1 | awk '{print $NF}'), -O2 Release, OMP_NUM_THREADS=1"
-  echo "ranks,n,kind,backend,status,build_s,first_sample_s,sample_s,iterations_per_sample,first_iterations,peak_rss_mb_per_rank"
+  echo "# $(date -u +%F) $(uname -m), $cores cores, load average $(cut -d' ' -f1-3 /proc/loadavg) before, $(c++ --version | head -1), PETSc 3.18.5 (Debian), Open MPI $(mpirun --version | head -1 | awk '{print $NF}'), Release (-O3 -DNDEBUG), OMP_NUM_THREADS=1"
+  echo "ranks,n,kind,backend,status,build_s,first_sample_s,sample_s,sample_cpu_s_per_rank,iterations_per_sample,first_iterations,built_rss_mb_per_rank,peak_rss_mb_per_rank"
   for solver in hypre gamg direct; do
     for ranks in 1 2; do
       mpirun --oversubscribe -n "$ranks" "$bin" "$N" laplacian "$solver" "$SAMPLES"
@@ -25,4 +28,5 @@ export OMP_NUM_THREADS=1  # one thread per rank: ranks are the parallelism measu
   # The best one-process SuiteSparse backend of the sparse issue on the same input: cg with
   # the lagged CHOLMOD preconditioner (docs/sparse.md), on the one-process grid-linear.
   "$bin" "$N" laplacian cg-lagged "$SAMPLES" whole
+  echo "# load average $(cut -d' ' -f1-3 /proc/loadavg) after"
 } | tee "$OUT"

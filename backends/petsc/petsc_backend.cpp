@@ -181,6 +181,23 @@ void PetscPseudoInverse::analyze(const Eigen::SparseMatrix<double>& pattern) {
   values_.assign(entries.size(), 0.0);
 }
 
+// BoomerAMG as hypre's authors advise for 2-D and 3-D problems (HMIS coarsening,
+// ext+i interpolation truncated to 4 entries, l1-scaled smoothing): on grid-linear
+// kind=laplacian at 10⁶ a sample costs 0.85 s against 1.1 s with PETSc's defaults
+// (docs/results/distributed-scaling.md). Each is a default: an option the user set wins.
+void use_boomeramg_defaults() {
+  const std::pair<const char*, const char*> defaults[] = {
+      {"-pc_hypre_boomeramg_coarsen_type", "HMIS"},
+      {"-pc_hypre_boomeramg_interp_type", "ext+i"},
+      {"-pc_hypre_boomeramg_P_max", "4"},
+      {"-pc_hypre_boomeramg_relax_type_all", "l1scaled-SOR/Jacobi"}};
+  for (const auto& [name, value] : defaults) {
+    PetscBool set = PETSC_FALSE;
+    check(PetscOptionsHasName(nullptr, nullptr, name, &set), "PetscOptionsHasName");
+    if (!set) check(PetscOptionsSetValue(nullptr, name, value), "PetscOptionsSetValue");
+  }
+}
+
 void PetscPseudoInverse::set_up_solver() {
   check(KSPCreate(comm_, &ksp_), "KSPCreate");
   PC pc = nullptr;
@@ -204,6 +221,7 @@ void PetscPseudoInverse::set_up_solver() {
     if (p == "hypre") {
       check(PCSetType(pc, PCHYPRE), "PCSetType");
       check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+      use_boomeramg_defaults();
     } else {
       check(PCSetType(pc, p == "gamg" ? PCGAMG : p == "jacobi" ? PCJACOBI : PCNONE), "PCSetType");
     }
