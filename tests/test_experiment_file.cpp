@@ -123,13 +123,17 @@ TEST_CASE("experiment_to_toml reads back to the same experiment, exactly", "[tom
   CHECK(tvsolve::experiment_to_toml(back, tvsolve::builtin_plugins()) == text);
 }
 
-// A fuzz finding: a real setting written as a TOML integer beyond 2^53 is held as the
-// double it reads as, or the file experiment_to_toml writes would read back as other text.
-TEST_CASE("a real setting given as a long integer reads back as the same text", "[toml]") {
+// Fuzz findings: a typed setting is held in one canonical text (a real given as a TOML
+// integer beyond 2^53, an integer given as text), or the file experiment_to_toml writes
+// would read back as other text.
+TEST_CASE("a typed setting reads back as the same text, however it was given", "[toml]") {
   const Experiment e = parse(
       "problem = \"paper-linear\"\nstepper = \"nsn\"\nbackend = \"dls\"\n"
+      "[settings]\nn = \"05\"\nm = 0x4\n"
       "[gains]\naccumulator_limit = 52222222222222221\n");
   CHECK(e.spec.gains.get_string("accumulator_limit", "") == "5.222222222222222e+16");
+  CHECK(e.spec.problem_settings.get_string("n", "") == "5");
+  CHECK(e.spec.problem_settings.get_string("m", "") == "4");
   const std::string text = tvsolve::experiment_to_toml(e, tvsolve::builtin_plugins());
   INFO(text);
   check_same(e, parse(text));

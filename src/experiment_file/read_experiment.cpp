@@ -113,6 +113,22 @@ class Reader {
     fail(&node, key + ": expected a number, text or an array of numbers, got " + type_name(node));
   }
 
+  static std::string canonical_text(const Setting& setting, const std::string& text) {
+    switch (setting.type) {
+      case SettingType::Real: return format_number(parse_double(text, setting.key));
+      case SettingType::Integer: return std::to_string(parse_integer(text, setting.key));
+      case SettingType::RealList: {
+        std::string out;
+        for (double v : parse_doubles(text, setting.key))
+          out += (out.empty() ? "" : ",") + format_number(v);
+        return out;
+      }
+      case SettingType::Text:
+      case SettingType::Choice: return text;
+    }
+    return text;
+  }
+
   // A table of settings, checked against the schema of the plugin it belongs to.
   template <class R>
   Config settings(const toml::node& node, const std::string& table, const R& registry,
@@ -130,11 +146,11 @@ class Reader {
       } catch (const std::invalid_argument& e) {
         fail_at(schema.find(k) ? value.source() : key.source(), "[" + table + "] " + e.what());
       }
-      // A real given as a TOML integer beyond 2^53 (52222222222222221) is held as the
-      // double it reads as, so that the file experiment_to_toml writes reads back the same.
-      const Setting* setting = schema.find(k);
-      if (setting && setting->type == SettingType::Real && value.is_integer())
-        config.set(k, format_number(parse_double(config.get_string(k, ""), k)));
+      // A typed setting is held in its one canonical text (a real given as the integer
+      // 52222222222222221 as 5.222222222222222e+16, an integer given as "05" as 5), so that
+      // the file experiment_to_toml writes reads back as the same text.
+      if (const Setting* setting = schema.find(k))
+        config.set(k, canonical_text(*setting, config.get_string(k, "")));
     }
     return config;
   }
