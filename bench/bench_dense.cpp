@@ -36,6 +36,7 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #endif
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -417,6 +418,19 @@ class MedianCollector : public benchmark::ConsoleReporter {
   std::map<std::string, double> ns;
 };
 
+// Processes runnable now besides this one (/proc/stat's procs_running): unlike the load
+// average, which remembers the last minute, it says whether anything competes at this moment.
+int others_running() {
+  std::ifstream in("/proc/stat");
+  std::string key;
+  long value = 0;
+  while (in >> key) {
+    if (key == "procs_running" && in >> value) return static_cast<int>(value) - 1;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return -1;
+}
+
 std::string load_average() {
   std::ifstream in("/proc/loadavg");
   std::string one, five, fifteen;
@@ -453,7 +467,7 @@ std::string verdict(double value, double target) {
 }
 
 void write_performance_report(const Options& o, const std::map<std::string, double>& ns,
-                              const std::string& load_before) {
+                              const std::string& load_before, int others_before) {
   const auto get = [&ns](const std::string& name) {
     const auto it = ns.find(name);
     return it == ns.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
@@ -469,14 +483,16 @@ void write_performance_report(const Options& o, const std::map<std::string, doub
      << "." << EIGEN_MINOR_VERSION << "; load average " << load_before << " before the run, "
      << load_average() << " after (the machine is shared: small figures move by ±10–20 % from "
         "run to run). How each row is made: docs/benchmarks.md.\n\n";
-  const double load = std::atof(load_before.c_str());
+  const int others = std::max(others_before, others_running());
   const unsigned cores = std::thread::hardware_concurrency();
-  if (cores > 0 && load + 1.0 > static_cast<double>(cores))
-    md << "**The machine was busy:** a load of " << fixed(load, 1) << " on " << cores
-       << " cores before the run leaves no core to the benchmark alone, so the 2-thread batch "
-          "did not have two cores and the small differences (the `simulate` overhead) are within "
-          "the noise. Those two rows say what this run saw, not what the code can do; rerun on an "
-          "idle machine.\n\n";
+  md << "Other processes runnable at the start and at the end of the run: " << others_before
+     << " and " << others_running() << ".\n\n";
+  if (cores > 0 && others + 1 > static_cast<int>(cores))
+    md << "**The machine was busy:** " << others << " other runnable processes on " << cores
+       << " cores leave no core to the benchmark alone, so the 2-thread batch did not have two "
+          "cores and the small differences (the `simulate` overhead) are within the noise. Those "
+          "two rows say what this run saw, not what the code can do; rerun on an idle "
+          "machine.\n\n";
 
   const double mni_chol = get("update_10x11/tvsolve_mni_cholesky");
   const double mni_cod = get("update_10x11/tvsolve_mni_cod");
@@ -526,6 +542,10 @@ void write_performance_report(const Options& o, const std::map<std::string, doub
      << time_text(batch2) << " | 1 thread: " << time_text(batch1) << " | "
      << fixed(batch1 / batch2, 2) << "× speed-up | ≥ 1.8× | "
      << (batch1 / batch2 >= 1.8 ? std::string("met") : verdict(1.8, batch1 / batch2)) << " |\n\n";
+  if (batch1 / batch2 > 2.1)  // beyond the rounding of a ratio near 2
+    md << "A speed-up above 2× on two cores is not the code's: the one-thread batch was slowed "
+          "by the machine (on this shared virtual machine the same one-thread batch varies by "
+          "±20 % from run to run), so read the ratio as \"about 2×\".\n\n";
 
   md << "## Floors and peers\n\n| case | time | ratio to tvsolve `cholesky` |\n|---|---|---|\n";
   const auto row = [&md](const std::string& label, double value, double base) {
@@ -619,12 +639,13 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&count, rest.data());
   if (benchmark::ReportUnrecognizedArguments(count, rest.data())) return 1;
   const std::string load_before = load_average();
+  const int others_before = others_running();
   MedianCollector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::Shutdown();
   if (!options.report.empty()) {
     try {
-      write_performance_report(options, collector.ns, load_before);
+      write_performance_report(options, collector.ns, load_before, others_before);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_dense: cannot write the report: %s\n", e.what());
       return 1;
