@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 namespace tvsolve {
 namespace {
@@ -65,8 +66,9 @@ class DampedPseudoInverse final : public detail::DenseBackend {
     const double squared_threshold = std::max(tau * tau, rounding_floor);
     const auto size = static_cast<int>(normal_equations_.normal().rows());
     if (eigensolver_size_ != size) {
-      // Sized now, so that its first use in the middle of a run allocates nothing.
-      eigensolver_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(size);
+      // Sized now, so that its first use in the middle of a run allocates nothing. Made in
+      // place: Eigen's sized constructor leaves its status unset, so moving it reads that.
+      eigensolver_.emplace(size);
       eigensolver_size_ = size;
     }
     const double full_rank_below = 1.0 / (100.0 * std::sqrt(squared_threshold));
@@ -76,8 +78,8 @@ class DampedPseudoInverse final : public detail::DenseBackend {
          normal_equations_.condition_estimate() < full_rank_below))
       return size;
 
-    eigensolver_.compute(normal_equations_.normal(), Eigen::EigenvaluesOnly);
-    const Eigen::VectorXd& eigenvalues = eigensolver_.eigenvalues();  // ascending
+    eigensolver_->compute(normal_equations_.normal(), Eigen::EigenvaluesOnly);
+    const Eigen::VectorXd& eigenvalues = eigensolver_->eigenvalues();  // ascending
     const double largest = eigenvalues(size - 1);
     if (!(largest > 0.0)) return 0;
     return static_cast<int>((eigenvalues.array() > squared_threshold * largest).count());
@@ -89,7 +91,7 @@ class DampedPseudoInverse final : public detail::DenseBackend {
   }
 
   detail::NormalEquations normal_equations_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigensolver_;
+  std::optional<Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>> eigensolver_;
   int eigensolver_size_ = -1;
 };
 
