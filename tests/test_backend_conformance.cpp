@@ -51,6 +51,10 @@ const tvsolve::BackendRegistry& registry() { return tvsolve::builtin_plugins().b
 std::vector<std::string> backend_names() {
   std::vector<std::string> out;
   for (const std::string& name : registry().names()) {
+    // The suite gives dense J of every shape. `petsc` refuses a dense J (accepts) and
+    // serves sparse J with m <= n: test_petsc_backend.cpp and tests/mpi hold it to cholmod.
+    if (!registry().create(name, {})->accepts(tvsolve::JacobianStorage::Dense, 3, 5, nullptr))
+      continue;
     out.push_back(name);
     const tvsolve::Setting* damping = registry().schema(name).find("damping");
     if (damping && tvsolve::parse_double(damping->default_text, "damping") == 0.0)

@@ -77,6 +77,7 @@ TEST_CASE("fuzz_backends: a J of denormals is solved, not scaled to infinity",
   const Eigen::MatrixXd J = (Eigen::MatrixXd(2, 2) << d, 0, 0, 3 * d).finished();
   for (const std::string& name : builtin_plugins().backends.names()) {
     auto backend = builtin_plugins().backends.create(name, {});
+    if (!backend->accepts(JacobianStorage::Dense, 2, 2, nullptr)) continue;  // petsc: sparse J only
     INFO(name);
     const FactorStatus status = backend->factorize(J);
     CHECK((status == FactorStatus::Ok || status == FactorStatus::Singular));

@@ -370,6 +370,9 @@ TEST_CASE("numerical trouble ends in its documented status with the samples kept
   o.tf = 1.0;
   o.dt = 0.01;
   for (const std::string& backend : plugins.backends.names()) {
+    // The faulty problem is dense: a backend for sparse J only (petsc) refuses it at reset.
+    if (!plugins.backends.create(backend, {})->accepts(JacobianStorage::Dense, 2, 3, nullptr))
+      continue;
     INFO("backend " << backend);
     for (const auto& [fault, allowed] :
          std::initializer_list<std::pair<Fault, std::vector<RunStatus>>>{

@@ -3,49 +3,15 @@
 // and grid-linear's node-major numbering (what a distributed rank uses) is a
 // permutation of the unknowns that leaves the run unchanged. The runs across
 // MPI ranks are tests/mpi (ctest runs them under mpirun -n 2).
-#include "tvsolve/backends/petsc.hpp"
-#include "tvsolve/builtin.hpp"
-#include "tvsolve/problems/sparse.hpp"
-#include "tvsolve/simulate.hpp"
+#include "petsc_runs.hpp"
 
-#include <catch2/catch.hpp>
+#include "tvsolve/backends/petsc.hpp"
 
 #include <algorithm>
 #include <set>
 
 using namespace tvsolve;
-
-namespace {
-
-const Plugins& plugins() { return builtin_plugins(); }
-
-Result run(const Problem& problem, const std::string& backend, const Config& settings,
-           const std::string& rule = "mni", const std::string& noise_model = "uniform:0,2") {
-  auto stepper = plugins().stepper(rule, {}, backend, settings);
-  const auto noise = plugins().disturbance(noise_model, 3);
-  SimulateOptions o;
-  o.tf = 0.5;
-  o.dt = 0.01;
-  return simulate(problem, *stepper, *noise, problem.default_initial_state(), o);
-}
-
-double largest_relative_difference(const Result& a, const Result& b) {
-  REQUIRE(a.trace.size() == b.trace.size());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.trace.size(); ++k)
-    worst = std::max(worst, std::abs(a.trace[k].residual - b.trace[k].residual) /
-                                std::max(b.trace[k].residual, 1e-300));
-  return worst;
-}
-
-GridLinearOptions grid(GridKind kind, long n) {
-  GridLinearOptions o;
-  o.n = n;
-  o.kind = kind;
-  return o;
-}
-
-}  // namespace
+using namespace tvsolve_petsc_test;
 
 TEST_CASE("petsc: every solver gives cholmod's trace on grid-linear", "[petsc][sparse]") {
   for (GridKind kind : {GridKind::Well, GridKind::Laplacian}) {

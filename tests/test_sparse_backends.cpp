@@ -35,6 +35,7 @@ std::vector<std::string> sparse_backend_names() {
 std::unique_ptr<PseudoInverse> make(const std::string& name) {
   Config config;
   if (name == "cg") config.set("tolerance", 1e-13).set("max_iterations", 5000);
+  if (name == "petsc") config.set("tolerance", 1e-13);
   return plugins().backends.create(name, config);
 }
 
@@ -93,6 +94,8 @@ TEST_CASE("sparse backends agree with cod on the sparse families' Jacobians", "[
       // Wide J as it comes, and its transpose: a tall J's least-squares solution.
       for (const SparseMatrix<double>& A : {J, SparseMatrix<double>(J.transpose())}) {
         INFO(name << " on " << c.problem << ", " << A.rows() << " x " << A.cols());
+        // petsc solves J Jᵀ y = r: wide J only, as its accepts() says.
+        if (!backend->accepts(JacobianStorage::Sparse, A.rows(), A.cols(), nullptr)) continue;
         backend->analyze(A);
         REQUIRE(backend->factorize(A) == FactorStatus::Ok);
         const VectorXd r = random_vector(A.rows(), 11);

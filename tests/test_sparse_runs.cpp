@@ -29,6 +29,7 @@ namespace {
 const Plugins& plugins() { return builtin_plugins(); }
 
 Config tight(const std::string& backend) {
+  if (backend == "petsc") return Config().set("tolerance", 1e-13);
   return backend == "cg" ? Config().set("tolerance", 1e-14).set("max_iterations", 5000) : Config();
 }
 

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <utility>
@@ -63,17 +64,21 @@ class PetscPseudoInverse final : public PseudoInverse {
   bool rank_revealing() const override { return false; }
   bool iterative() const override { return o_.solver == PetscSolver::Cg; }
   bool distributed() const override { return true; }
-  bool accepts(JacobianStorage storage, Eigen::Index, Eigen::Index, std::string* why) const override {
-    if (storage == JacobianStorage::Sparse) return true;
-    if (why) *why = "it serves sparse Jacobians (a dense J: use cod, svd, ...)";
-    return false;
+  bool accepts(JacobianStorage storage, Eigen::Index rows, Eigen::Index cols,
+               std::string* why) const override {
+    const char* no = storage != JacobianStorage::Sparse
+                         ? "it serves sparse Jacobians (a dense J: use cod, svd, ...)"
+                     : rows > cols ? "it solves J J^T y = r, which needs m <= n (use spqr)"
+                                   : nullptr;
+    if (no && why) *why = no;
+    return no == nullptr;
   }
   void set_distribution(const Distribution* distribution) override {
     distribution_ = distribution;
   }
   void analyze(const Eigen::SparseMatrix<double>& pattern) override;
   FactorStatus factorize(const Eigen::SparseMatrix<double>& J) override;
-  using PseudoInverse::factorize;
+  using PseudoInverse::factorize;  // a dense J is Unsupported (accepts says so first)
   SolveReport solve(const Eigen::Ref<const Eigen::VectorXd>& r,
                     Eigen::Ref<Eigen::VectorXd> dx) override;
 
@@ -111,6 +116,9 @@ class PetscPseudoInverse final : public PseudoInverse {
     return out;
   }
   void set_up_solver();
+  FactorStatus factorize_values(const Eigen::SparseMatrix<double>& J);
+  SolveReport solve_values(const Eigen::Ref<const Eigen::VectorXd>& r,
+                           Eigen::Ref<Eigen::VectorXd> dx);
 
   PetscOptions o_;
   const Distribution* distribution_ = nullptr;
@@ -126,7 +134,7 @@ class PetscPseudoInverse final : public PseudoInverse {
   Mat J_ = nullptr, Jt_ = nullptr, A_ = nullptr;  // J, Jᵀ, J Jᵀ
   KSP ksp_ = nullptr;
   Vec b_ = nullptr, y_ = nullptr, dx_ = nullptr;
-  bool have_y_ = false;
+  bool have_y_ = false, zero_ = false;
   Eigen::VectorXd saved_y_;
   // The preconditioner's age: the iterations of the solve right after it was built.
   bool rebuild_ = true, just_built_ = false;
@@ -232,6 +240,16 @@ void PetscPseudoInverse::set_up_solver() {
 
 FactorStatus PetscPseudoInverse::factorize(const Eigen::SparseMatrix<double>& J) {
   message_.clear();
+  try {
+    return status_ = factorize_values(J);
+  } catch (const std::runtime_error& e) {  // PETSc refused (check()): a status, not a crash
+    release();  // the next factorize starts afresh
+    message_ = e.what();
+    return status_ = FactorStatus::Singular;
+  }
+}
+
+FactorStatus PetscPseudoInverse::factorize_values(const Eigen::SparseMatrix<double>& J) {
   if (J.rows() != rows_ || J.cols() != pattern_cols_ ||
       J.nonZeros() != static_cast<Eigen::Index>(values_.size()))
     analyze(J);  // another pattern: slower, never wrong
@@ -242,7 +260,10 @@ FactorStatus PetscPseudoInverse::factorize(const Eigen::SparseMatrix<double>& J)
     finite = finite && std::isfinite(values_[k]);
   }
   // Every rank takes the same path through the collective calls below.
-  if (!agree(finite)) return status_ = FactorStatus::NonFinite;
+  if (!agree(finite)) return FactorStatus::NonFinite;
+  // J = 0: J⁺ r = 0, and nothing for PETSc to factorize.
+  zero_ = agree(std::all_of(values_.begin(), values_.end(), [](double x) { return x == 0.0; }));
+  if (zero_) return FactorStatus::Ok;
   const bool first = J_ == nullptr;
   if (first) {
     if (ranks_ > 1) {
@@ -288,16 +309,35 @@ FactorStatus PetscPseudoInverse::factorize(const Eigen::SparseMatrix<double>& J)
         "KSPSetReusePreconditioner");
   just_built_ = rebuild;
   rebuild_ = false;
-  return status_ = FactorStatus::Ok;
+  return FactorStatus::Ok;
 }
 
 SolveReport PetscPseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& r,
                                       Eigen::Ref<Eigen::VectorXd> dx) {
   SolveReport report;
+  if (status_ == FactorStatus::Ok && zero_) {
+    dx.setZero();
+    return report;
+  }
   if (status_ != FactorStatus::Ok || ksp_ == nullptr) {
+    dx.setConstant(std::numeric_limits<double>::quiet_NaN());
     report.converged = false;
     return report;
   }
+  try {
+    return solve_values(r, dx);
+  } catch (const std::runtime_error& e) {
+    message_ = e.what();
+    have_y_ = false;
+    dx.setConstant(std::numeric_limits<double>::quiet_NaN());
+    report.converged = false;
+    return report;
+  }
+}
+
+SolveReport PetscPseudoInverse::solve_values(const Eigen::Ref<const Eigen::VectorXd>& r,
+                                             Eigen::Ref<Eigen::VectorXd> dx) {
+  SolveReport report;
   PetscScalar* a = nullptr;
   check(VecGetArray(b_, &a), "VecGetArray");
   std::copy(r.data(), r.data() + rows_, a);

@@ -6,47 +6,18 @@
 // MatMatMult — is the whole problem's, sample after sample.
 //
 // Every rank runs every test case in the same order: the collective calls match.
+#include "../petsc_runs.hpp"
+
 #include "tvsolve/backends/petsc.hpp"
 #include "tvsolve/backends/suitesparse.hpp"
-#include "tvsolve/builtin.hpp"
-#include "tvsolve/problems/sparse.hpp"
-#include "tvsolve/simulate.hpp"
-
-#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 using namespace tvsolve;
+using namespace tvsolve_petsc_test;
 
 namespace {
-
-const Plugins& plugins() { return builtin_plugins(); }
-
-Result run(const Problem& problem, const std::string& backend, const Config& settings) {
-  auto stepper = plugins().stepper("mni", {}, backend, settings);
-  const auto noise = plugins().disturbance("uniform:0,2", 5);
-  SimulateOptions o;
-  o.tf = 0.5;
-  o.dt = 0.01;
-  return simulate(problem, *stepper, *noise, problem.default_initial_state(), o);
-}
-
-double largest_relative_difference(const Result& a, const Result& b) {
-  REQUIRE(a.trace.size() == b.trace.size());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.trace.size(); ++k)
-    worst = std::max(worst, std::abs(a.trace[k].residual - b.trace[k].residual) /
-                                std::max(b.trace[k].residual, 1e-300));
-  return worst;
-}
-
-GridLinearOptions grid(GridKind kind, long n) {
-  GridLinearOptions o;
-  o.n = n;
-  o.kind = kind;
-  return o;
-}
 
 int ranks() { return mpi_processes().size; }
 

@@ -1,0 +1,49 @@
+// What the petsc tests share (tests/test_petsc_backend.cpp, tests/mpi/test_mpi_runs.cpp):
+// a short noisy run of grid-linear and the comparison of two traces.
+#pragma once
+
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/problems/sparse.hpp"
+#include "tvsolve/simulate.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace tvsolve_petsc_test {
+
+using namespace tvsolve;
+
+inline const Plugins& plugins() { return builtin_plugins(); }
+
+// 50 samples of `rule` with `backend` under `noise` (per-row uniform by default:
+// every rank's block must read its own rows of it).
+inline Result run(const Problem& problem, const std::string& backend, const Config& settings,
+                  const std::string& rule = "mni", const std::string& noise = "uniform:0,2") {
+  auto stepper = plugins().stepper(rule, {}, backend, settings);
+  const auto disturbance = plugins().disturbance(noise, 5);
+  SimulateOptions o;
+  o.tf = 0.5;
+  o.dt = 0.01;
+  return simulate(problem, *stepper, *disturbance, problem.default_initial_state(), o);
+}
+
+inline double largest_relative_difference(const Result& a, const Result& b) {
+  REQUIRE(a.trace.size() == b.trace.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.trace.size(); ++k)
+    worst = std::max(worst, std::abs(a.trace[k].residual - b.trace[k].residual) /
+                                std::max(b.trace[k].residual, 1e-300));
+  return worst;
+}
+
+inline GridLinearOptions grid(GridKind kind, long n) {
+  GridLinearOptions o;
+  o.n = n;
+  o.kind = kind;
+  return o;
+}
+
+}  // namespace tvsolve_petsc_test
