@@ -16,8 +16,13 @@ targets=(fuzz_disturbance_spec fuzz_config fuzz_experiment_file fuzz_backends fu
          fuzz_checkpoint)
 [ $# -gt 0 ] && targets=("$@")
 
+# Without the PETSc layer: PETSc and Open MPI are not instrumented, MPI_Init keeps allocations
+# for the process's life that LeakSanitizer would report on every input that reaches the petsc
+# backend, and MPI cannot be started again after it ends. The petsc backend is held to its own
+# tests (tests/test_petsc_backend.cpp, tests/mpi) in the normal suite.
 CXX=clang++-15 cmake -S . -B build-fuzz -DTVSOLVE_FUZZ=ON -DTVSOLVE_BUILD_TESTS=OFF \
     -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF \
+    -DTVSOLVE_WITH_PETSC=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" > /dev/null
 cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
