@@ -164,6 +164,9 @@ const std::vector<Solver>& solvers() {
       {"cg-lagged", "cg", Config().set("preconditioner", "lagged"), 1000000, 1000000},
       {"cholmod", "cholmod", {}, 1000000, 1000000},
       {"spqr", "spqr", {}, 1000000, 1000000},
+      // The PETSc layer in one process (issue 13; docs/distributed.md): AMG-preconditioned CG.
+      {"petsc-hypre", "petsc", Config().set("preconditioner", "hypre"), 1000000, 1000000},
+      {"petsc-gamg", "petsc", Config().set("preconditioner", "gamg"), 1000000, 1000000},
       {"cholmod-afresh", "cholmod-afresh", {}, 1000000, 1000000},
       {"spqr-afresh", "spqr-afresh", {}, 1000000, 1000000},
       {"eigen-ldlt", "eigen-ldlt", {}, 1000000, 1000000},
