@@ -7,15 +7,13 @@
 // as the whole problem (GridLinearSystem::coefficient, ::exact), and holds
 // nothing of the size of the whole: its block of J, Ṗ, x and x*, and the ghosts.
 #include "petsc_runtime.hpp"
+#include "row_block.hpp"
 
 #include "tvsolve/backends/petsc.hpp"
-
-#include <petscvec.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <unordered_map>
 #include <vector>
 
 namespace tvsolve {
@@ -24,19 +22,12 @@ namespace {
 
 using petsc::check;
 
-// Per run: the halo exchange of x (a VecScatter from the ranks' blocks to this
-// rank's ghosts), Ṗ on the local pattern, and the local vectors it works on.
+// Per run: the halo exchange of x, Ṗ on the local pattern, the local vectors.
 struct DistributedWorkspace final : ProblemWorkspace {
-  Vec x = nullptr;       // the ranks' x, this rank's block in place (VecPlaceArray)
-  Vec ghosts = nullptr;  // x at this rank's ghost columns
-  VecScatter scatter = nullptr;
+  DistributedWorkspace(const BlockLayout& layout, Eigen::Index own) : halo(layout, own) {}
+  petsc::Halo halo;
   Eigen::SparseMatrix<double> P_dot;
   Eigen::VectorXd x_ext, exact_ext;  // own columns, then ghosts
-  ~DistributedWorkspace() override {
-    if (scatter) VecScatterDestroy(&scatter);
-    if (ghosts) VecDestroy(&ghosts);
-    if (x) VecDestroy(&x);
-  }
 };
 
 class DistributedGridLinear final : public Problem {
@@ -80,50 +71,24 @@ DistributedGridLinear::DistributedGridLinear(const GridLinearOptions& options) :
   // Rank r's nodes: its rows' nodes; the nodes past the last equation go to the last rank.
   const petsc::Split rows = petsc::even_split(m, rank, ranks);
   const long node_end = rank == ranks - 1 ? nodes : rows.first + rows.count;
-  BlockLayout layout;
-  layout.global_rows = m;
-  layout.global_cols = whole_.cols();
-  layout.first_row = first_row_ = rows.first;
-  layout.first_col = whole_.node_major_first(rows.first);
-  own_cols_ = whole_.node_major_first(node_end) - layout.first_col;
+  first_row_ = rows.first;
+  const long first_col = whole_.node_major_first(rows.first);
+  own_cols_ = whole_.node_major_first(node_end) - first_col;
 
   // The rows' columns, node-major; those of other ranks are the ghosts.
-  struct Triplet {
-    int row;
-    long column;  // node-major
-  };
-  std::vector<Triplet> entries;
-  std::vector<long> row_columns;
-  for (long l = 0; l < rows.count; ++l) {
-    whole_.row_columns(rows.first + l, row_columns);
-    for (long j : row_columns)
-      entries.push_back({static_cast<int>(l), whole_.to_node_major(j)});
-  }
-  const long own_begin = layout.first_col, own_end = own_begin + own_cols_;
-  for (const Triplet& e : entries)
-    if (e.column < own_begin || e.column >= own_end) layout.ghost_cols.push_back(e.column);
-  std::sort(layout.ghost_cols.begin(), layout.ghost_cols.end());
-  layout.ghost_cols.erase(std::unique(layout.ghost_cols.begin(), layout.ghost_cols.end()),
-                          layout.ghost_cols.end());
-  const auto local_column = [&](long g) -> Eigen::Index {
-    if (g >= own_begin && g < own_end) return g - own_begin;
-    const auto at = std::lower_bound(layout.ghost_cols.begin(), layout.ghost_cols.end(), g);
-    return own_cols_ + (at - layout.ghost_cols.begin());
-  };
-  const Eigen::Index local_cols = own_cols_ + static_cast<Eigen::Index>(layout.ghost_cols.size());
-  column_.resize(static_cast<std::size_t>(local_cols));
+  petsc::RowBlock block = petsc::make_row_block(
+      m, whole_.cols(), rows.first, rows.count, first_col, own_cols_,
+      [this](long i, std::vector<long>& out) {
+        whole_.row_columns(i, out);
+        for (long& j : out) j = whole_.to_node_major(j);
+      });
+  BlockLayout layout = std::move(block.layout);
+  pattern_ = std::move(block.pattern);
+  column_.resize(static_cast<std::size_t>(pattern_.cols()));
   for (Eigen::Index c = 0; c < own_cols_; ++c)
-    column_[static_cast<std::size_t>(c)] = whole_.from_node_major(own_begin + c);
+    column_[static_cast<std::size_t>(c)] = whole_.from_node_major(first_col + c);
   for (std::size_t g = 0; g < layout.ghost_cols.size(); ++g)
     column_[static_cast<std::size_t>(own_cols_) + g] = whole_.from_node_major(layout.ghost_cols[g]);
-
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(entries.size());
-  for (const Triplet& e : entries) triplets.emplace_back(e.row, local_column(e.column), 0.0);
-  entries = {};
-  pattern_.resize(rows.count, local_cols);
-  pattern_.setFromTriplets(triplets.begin(), triplets.end());
-  pattern_.makeCompressed();
   entry_row_.assign(pattern_.innerIndexPtr(), pattern_.innerIndexPtr() + pattern_.nonZeros());
   distribution_ = std::make_unique<petsc::MpiDistribution>(PETSC_COMM_WORLD, std::move(layout));
 }
@@ -133,20 +98,7 @@ std::string DistributedGridLinear::name() const {
 }
 
 std::unique_ptr<ProblemWorkspace> DistributedGridLinear::make_workspace() const {
-  auto ws = std::make_unique<DistributedWorkspace>();
-  const BlockLayout& layout = distribution_->layout();
-  const auto ghosts = static_cast<PetscInt>(layout.ghost_cols.size());
-  check(VecCreateMPIWithArray(PETSC_COMM_WORLD, 1, static_cast<PetscInt>(own_cols_),
-                              static_cast<PetscInt>(layout.global_cols), nullptr, &ws->x),
-        "VecCreateMPIWithArray");
-  check(VecCreateSeq(PETSC_COMM_SELF, ghosts, &ws->ghosts), "VecCreateSeq");
-  std::vector<PetscInt> from(layout.ghost_cols.begin(), layout.ghost_cols.end());
-  IS is = nullptr;
-  check(ISCreateGeneral(PETSC_COMM_SELF, ghosts, from.data(), PETSC_COPY_VALUES, &is),
-        "ISCreateGeneral");
-  const PetscErrorCode made = VecScatterCreate(ws->x, is, ws->ghosts, nullptr, &ws->scatter);
-  ISDestroy(&is);
-  check(made, "VecScatterCreate");
+  auto ws = std::make_unique<DistributedWorkspace>(distribution_->layout(), own_cols_);
   ws->P_dot = pattern_;
   ws->x_ext.setZero(pattern_.cols());
   ws->exact_ext.setZero(pattern_.cols());
@@ -174,18 +126,7 @@ void DistributedGridLinear::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x,
                                      const EvalRequest& request, Evaluation& out) const {
   auto* ws = workspace_as<DistributedWorkspace>(out.workspace.get());
   if (ws == nullptr) throw std::logic_error(name() + ": evaluation was not prepared for it");
-  // x at the ghosts, from the ranks that own them (collective).
-  check(VecPlaceArray(ws->x, x.data()), "VecPlaceArray");
-  check(VecScatterBegin(ws->scatter, ws->x, ws->ghosts, INSERT_VALUES, SCATTER_FORWARD),
-        "VecScatterBegin");
-  check(VecScatterEnd(ws->scatter, ws->x, ws->ghosts, INSERT_VALUES, SCATTER_FORWARD),
-        "VecScatterEnd");
-  check(VecResetArray(ws->x), "VecResetArray");
-  ws->x_ext.head(own_cols_) = x;
-  const PetscScalar* g = nullptr;
-  check(VecGetArrayRead(ws->ghosts, &g), "VecGetArrayRead");
-  std::copy(g, g + (ws->x_ext.size() - own_cols_), ws->x_ext.data() + own_cols_);
-  check(VecRestoreArrayRead(ws->ghosts, &g), "VecRestoreArrayRead");
+  ws->halo.exchange(x, ws->x_ext);  // x at the ghosts, from the ranks that own them
 
   // f = P x − q with q = P x*, as the whole problem forms it.
   const double s = std::sin(t), c = std::cos(t);

@@ -15,11 +15,6 @@
 
 namespace tvsolve {
 
-// The time functions of one t: u* = A φ1 + B φ2 with their derivatives, and λ.
-struct BratuProblem::Manufactured {
-  double A, A_dot, B, B_dot, lambda, lambda_dot;
-};
-
 BratuProblem::Manufactured BratuProblem::manufactured(double t) const {
   const double s = std::sin(t), c = std::cos(t), l = options_.lambda;
   return {1.0 + 0.5 * s, 0.5 * c, 0.25 * c, -0.25 * s, l * (1.0 + 0.5 * s), 0.5 * l * c};
@@ -76,38 +71,13 @@ Eigen::SparseMatrix<double> BratuProblem::jacobian_pattern() const {
 void BratuProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
                             const EvalRequest& request, Evaluation& out) const {
   const Manufactured m = manufactured(t);
-  const long n = nodes_, s = side_;
-  const double inv_h2 = 1.0 / (h_ * h_);
+  const long n = nodes_;
   const double* u = x.data();
-  const double* sin1 = sin1_.data();
-  const double* sin2 = sin2_.data();
-  // u*, or u̇* with (A_dot, B_dot), at node (a, b).
-  const auto star = [=](long a, long b, double A, double B) {
-    return (A * sin1[a] + B * sin2[a]) * sin1[b];
-  };
+  const auto at = [u](long j) { return u[j]; };
   double* f = out.f.data();
   double* f_t = request.time_derivative ? out.f_t.data() : nullptr;
 #pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long i = 0; i < n; ++i) {
-    const long a = i % s, b = i / s;
-    const double us = star(a, b, m.A, m.B);
-    const double eu = std::exp(u[i]), eus = std::exp(us);
-    // L (u − u*) over the neighbors inside the grid (the boundary values are 0 for both).
-    double lap = 4 * (u[i] - us), lap_dot = 4 * star(a, b, m.A_dot, m.B_dot);
-    const auto neighbor = [&](long j, long ja, long jb) {
-      lap -= u[j] - star(ja, jb, m.A, m.B);
-      lap_dot -= star(ja, jb, m.A_dot, m.B_dot);
-    };
-    if (a > 0) neighbor(i - 1, a - 1, b);
-    if (a < s - 1) neighbor(i + 1, a + 1, b);
-    if (b > 0) neighbor(i - s, a, b - 1);
-    if (b < s - 1) neighbor(i + s, a, b + 1);
-    f[i] = inv_h2 * lap + m.lambda * (eu - eus);
-    // f_t = λ̇ e^u − ġ, ġ = L u̇* + λ̇ e^{u*} + λ e^{u*} u̇*.
-    if (f_t)
-      f_t[i] = m.lambda_dot * (eu - eus) - inv_h2 * lap_dot -
-               m.lambda * eus * star(a, b, m.A_dot, m.B_dot);
-  }
+  for (long i = 0; i < n; ++i) row(i, m, at, f[i], f_t ? f_t + i : nullptr);
   if (!request.jacobian) return;
   Eigen::SparseMatrix<double>& J = out.J_f_x_sparse;
   const int* outer = J.outerIndexPtr();
@@ -116,14 +86,13 @@ void BratuProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t
 #pragma omp parallel for schedule(static) if(n >= kParallelFrom)
   for (long j = 0; j < n; ++j)
     for (int k = outer[j]; k < outer[j + 1]; ++k)
-      values[k] = inner[k] == j ? 4 * inv_h2 + m.lambda * std::exp(u[j]) : -inv_h2;
+      values[k] = inner[k] == j ? diagonal(m, u[j]) : coupling();
 }
 
 Eigen::VectorXd BratuProblem::exact_solution(double t) const {
   const Manufactured m = manufactured(t);
   Eigen::VectorXd x(nodes_);
-  for (long i = 0; i < nodes_; ++i)
-    x[i] = (m.A * sin1_[i % side_] + m.B * sin2_[i % side_]) * sin1_[i / side_];
+  for (long i = 0; i < nodes_; ++i) x[i] = exact_at(i, m);
   return x;
 }
 

@@ -3,7 +3,7 @@
 
 namespace tvsolve {
 
-void register_sparse_problems(ProblemRegistry& registry, DistributedGridMaker distributed) {
+void register_sparse_problems(ProblemRegistry& registry, DistributedMakers distributed) {
   using S = const Settings&;
   using M = const BackendMaker&;
   const GridLinearOptions grid;
@@ -30,8 +30,8 @@ void register_sparse_problems(ProblemRegistry& registry, DistributedGridMaker di
         o.m = s.integer("m");
         o.ratio = s.real("ratio");
         o.seed = static_cast<std::uint64_t>(s.integer("seed"));
-        if (distributed)
-          if (auto spread = distributed(o)) return spread;
+        if (distributed.grid_linear)
+          if (auto spread = distributed.grid_linear(o)) return spread;
         return std::make_unique<GridLinearSystem>(o);
       });
   registry.add(
@@ -42,10 +42,12 @@ void register_sparse_problems(ProblemRegistry& registry, DistributedGridMaker di
           .integer("n", bratu.n, "unknowns: interior points of an s x s grid, s = round(sqrt(n))",
                    Range::at_least(4))
           .real("lambda", bratu.lambda, "lambda(t) = lambda * (1 + sin(t)/2)", Range::at_least(0.0)),
-      [](S s, M) -> std::unique_ptr<Problem> {
+      [distributed](S s, M) -> std::unique_ptr<Problem> {
         BratuOptions o;
         o.n = s.integer("n");
         o.lambda = s.real("lambda");
+        if (distributed.bratu)
+          if (auto spread = distributed.bratu(o)) return spread;
         return std::make_unique<BratuProblem>(o);
       });
 }

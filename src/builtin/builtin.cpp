@@ -38,10 +38,15 @@ const Plugins& builtin_plugins() {
     register_linear_problems(p.problems);
 #ifdef TVSOLVE_HAVE_PETSC
     register_petsc_backends(p.backends);
-    // Under mpirun with several ranks, grid-linear is spread over them.
-    register_sparse_problems(p.problems, [](const GridLinearOptions& o) -> std::unique_ptr<Problem> {
+    // Under mpirun with several ranks, grid-linear and bratu are spread over them.
+    DistributedMakers spread;
+    spread.grid_linear = [](const GridLinearOptions& o) -> std::unique_ptr<Problem> {
       return mpi_processes().size > 1 ? make_distributed_grid_linear(o) : nullptr;
-    });
+    };
+    spread.bratu = [](const BratuOptions& o) -> std::unique_ptr<Problem> {
+      return mpi_processes().size > 1 ? make_distributed_bratu(o) : nullptr;
+    };
+    register_sparse_problems(p.problems, spread);
 #else
     p.backends.add_absent("petsc", "tvsolve was built without PETSc (TVSOLVE_WITH_PETSC=OFF, or "
                                    "PETSc/MPI not found: libpetsc-real-dev, libopenmpi-dev)");

@@ -116,7 +116,7 @@ void distributed_run_checks(const Problem& problem, const ProcessGroup& processe
   const std::string ranks = std::to_string(processes.size) + " MPI ranks";
   if (problem.distribution() == nullptr)
     throw std::invalid_argument("problem '" + problem.name() + "' runs in one process; of the " +
-                                "problems, grid-linear is spread over the " + ranks +
+                                "problems, grid-linear and bratu are spread over the " + ranks +
                                 " (run the others without mpirun)");
   if (outputs.trace_state)
     throw std::invalid_argument("--trace-state: each of the " + ranks +

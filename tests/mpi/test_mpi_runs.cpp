@@ -110,3 +110,24 @@ TEST_CASE("mpi: J+u on the ranks is the whole problem's, sample after sample", "
     CHECK(worst <= 1e-9 * dx_all.cwiseAbs().maxCoeff());
   }
 }
+
+TEST_CASE("mpi: bratu on the ranks gives cholmod's trace, each rank its block",
+          "[mpi][petsc]") {
+  BratuOptions o;
+  o.n = 2500;
+  const auto spread = make_distributed_bratu(o);
+  const BratuProblem whole(o);
+  const BlockLayout& layout = spread->distribution()->layout();
+  CHECK(spread->distribution()->sum(spread->rows()) == whole.rows());
+  CHECK(spread->rows() <= std::ceil(whole.rows() / static_cast<double>(ranks())));
+  CHECK(layout.ghost_cols.size() <= static_cast<std::size_t>(2 * whole.side()));
+  // ZNN reads f_t: the rows' time derivatives are the whole problem's too.
+  for (const std::string rule : {"nri", "znn"}) {
+    INFO(rule);
+    const Result on_ranks =
+        run(*spread, "petsc", Config().set("tolerance", 1e-12), rule);
+    const Result reference = run(whole, "cholmod", Config(), rule);
+    REQUIRE(on_ranks.summary.status == RunStatus::Completed);
+    CHECK(largest_relative_difference(on_ranks, reference) < 1e-8);
+  }
+}

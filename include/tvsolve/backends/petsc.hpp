@@ -1,8 +1,8 @@
 // The optional PETSc layer (tvsolve::petsc, backends/petsc; docs/distributed.md):
 // the `petsc` backend — dx = Jᵀ y with (J Jᵀ) y = r solved by PETSc's KSP on a
 // MATMPIAIJ J, by CG with algebraic multigrid (GAMG, hypre BoomerAMG) or by a
-// direct factorization (MUMPS, CHOLMOD) — and grid-linear spread over the
-// ranks of an MPI run, each rank holding only its block.
+// direct factorization (MUMPS, CHOLMOD) — and grid-linear and bratu spread
+// over the ranks of an MPI run, each rank holding only its block.
 //
 // PETSc is started on first use (PetscInitialize, which starts MPI) and
 // finalized at exit; options reach it through its options database, as every
@@ -42,6 +42,8 @@ std::unique_ptr<PseudoInverse> make_petsc_pseudo_inverse(const PetscOptions& opt
 // rank, with their equations and (node-major, GridLinearSystem::to_node_major)
 // their unknowns. On one rank it is the whole problem, its unknowns renumbered.
 std::unique_ptr<Problem> make_distributed_grid_linear(const GridLinearOptions& options);
+// bratu over the ranks: an even block of the grid's points per rank, as equations and unknowns.
+std::unique_ptr<Problem> make_distributed_bratu(const BratuOptions& options);
 
 // The processes of an MPI run: PETSc is started when an MPI launcher started this
 // process (mpirun, srun), and {0, 1} is returned, starting nothing, otherwise.

@@ -18,6 +18,7 @@
 #include "tvsolve/plugins.hpp"
 #include "tvsolve/sparse_linear_problem.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -111,10 +112,27 @@ class BratuProblem final : public Problem {
 
   int side() const { return side_; }
 
- private:
-  struct Manufactured;
+  // The time functions of one t: u* = A φ1 + B φ2 with their derivatives, and λ.
+  struct Manufactured {
+    double A, A_dot, B, B_dot, lambda, lambda_dot;
+  };
   Manufactured manufactured(double t) const;
+  // Row i of f (and of f_t when f_t is not null) at the time of `m`, reading u at
+  // node j as u(j): what evaluate() computes for each row, and what a process that
+  // owns a block of rows computes for its own (backends/petsc).
+  template <class U>
+  void row(long i, const Manufactured& m, U u, double& f, double* f_t) const;
+  // J's entries: the diagonal 4/h² + λ e^{u_i}, the neighbours' −1/h².
+  double diagonal(const Manufactured& m, double u_i) const {
+    return 4 * (1.0 / (h_ * h_)) + m.lambda * std::exp(u_i);
+  }
+  double coupling() const { return -1.0 / (h_ * h_); }
+  // u*_i at the time of `m`.
+  double exact_at(long i, const Manufactured& m) const {
+    return (m.A * sin1_[i % side_] + m.B * sin2_[i % side_]) * sin1_[i / side_];
+  }
 
+ private:
   BratuOptions options_;
   int side_ = 0;
   long nodes_ = 0;
@@ -122,11 +140,41 @@ class BratuProblem final : public Problem {
   Eigen::VectorXd sin1_, sin2_;  // sin(πx), sin(2πx) at the grid coordinates
 };
 
-// Makes grid-linear spread over the processes of an MPI run, or returns nullptr
-// when the run has one process and the problem above serves (backends/petsc.hpp).
-using DistributedGridMaker = std::function<std::unique_ptr<Problem>(const GridLinearOptions&)>;
+template <class U>
+void BratuProblem::row(long i, const Manufactured& m, U u, double& f, double* f_t) const {
+  const long s = side_, a = i % s, b = i / s;
+  const double inv_h2 = 1.0 / (h_ * h_);
+  // u*, or u̇* with (A_dot, B_dot), at node (a, b).
+  const auto star = [&](long na, long nb, double A, double B) {
+    return (A * sin1_[na] + B * sin2_[na]) * sin1_[nb];
+  };
+  const double ui = u(i), us = star(a, b, m.A, m.B);
+  const double eu = std::exp(ui), eus = std::exp(us);
+  // L (u − u*) over the neighbors inside the grid (the boundary values are 0 for both).
+  double lap = 4 * (ui - us), lap_dot = 4 * star(a, b, m.A_dot, m.B_dot);
+  const auto neighbor = [&](long j, long ja, long jb) {
+    lap -= u(j) - star(ja, jb, m.A, m.B);
+    lap_dot -= star(ja, jb, m.A_dot, m.B_dot);
+  };
+  if (a > 0) neighbor(i - 1, a - 1, b);
+  if (a < s - 1) neighbor(i + 1, a + 1, b);
+  if (b > 0) neighbor(i - s, a, b - 1);
+  if (b < s - 1) neighbor(i + s, a, b + 1);
+  f = inv_h2 * lap + m.lambda * (eu - eus);
+  // f_t = λ̇ e^u − ġ, ġ = L u̇* + λ̇ e^{u*} + λ e^{u*} u̇*.
+  if (f_t)
+    *f_t = m.lambda_dot * (eu - eus) - inv_h2 * lap_dot -
+           m.lambda * eus * star(a, b, m.A_dot, m.B_dot);
+}
 
-// grid-linear and bratu; grid-linear comes from `distributed` when it makes one.
-void register_sparse_problems(ProblemRegistry& registry, DistributedGridMaker distributed = {});
+// Make grid-linear and bratu spread over the processes of an MPI run, or return
+// nullptr when the run has one process and the problems above serve (backends/petsc.hpp).
+struct DistributedMakers {
+  std::function<std::unique_ptr<Problem>(const GridLinearOptions&)> grid_linear;
+  std::function<std::unique_ptr<Problem>(const BratuOptions&)> bratu;
+};
+
+// grid-linear and bratu; each comes from `distributed` when it makes one.
+void register_sparse_problems(ProblemRegistry& registry, DistributedMakers distributed = {});
 
 }  // namespace tvsolve
