@@ -24,10 +24,7 @@ struct BratuWorkspace final : ProblemWorkspace {
 class DistributedBratu final : public Problem {
  public:
   explicit DistributedBratu(const BratuOptions& options) : whole_(options) {
-    petsc::ensure_initialized();
-    int rank = 0, ranks = 1;
-    MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-    MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+    const auto [rank, ranks] = petsc::world();
     const long n = whole_.rows(), s = whole_.side();
     if (n < ranks)
       throw std::invalid_argument("bratu: " + std::to_string(n) + " points cannot be spread over " +

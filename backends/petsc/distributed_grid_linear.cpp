@@ -60,10 +60,7 @@ class DistributedGridLinear final : public Problem {
 };
 
 DistributedGridLinear::DistributedGridLinear(const GridLinearOptions& options) : whole_(options) {
-  petsc::ensure_initialized();
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+  const auto [rank, ranks] = petsc::world();
   const long m = whole_.rows(), nodes = whole_.nodes();
   if (m < ranks)
     throw std::invalid_argument("grid-linear: " + std::to_string(m) + " equations cannot be "

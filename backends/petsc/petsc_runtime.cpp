@@ -34,6 +34,14 @@ void ensure_initialized() {
   });
 }
 
+ProcessGroup world() {
+  ensure_initialized();
+  ProcessGroup group;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &group.rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &group.size);
+  return group;
+}
+
 void check(PetscErrorCode code, const char* what) {
   if (code == 0) return;
   const char* text = nullptr;
@@ -81,12 +89,7 @@ bool launched_by_mpi() {
 }
 
 ProcessGroup mpi_processes() {
-  if (!launched_by_mpi()) return {};
-  petsc::ensure_initialized();
-  ProcessGroup group;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &group.rank);
-  MPI_Comm_size(PETSC_COMM_WORLD, &group.size);
-  return group;
+  return launched_by_mpi() ? petsc::world() : ProcessGroup{};
 }
 
 }  // namespace tvsolve

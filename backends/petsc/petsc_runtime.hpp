@@ -14,6 +14,9 @@ namespace tvsolve::petsc {
 // PETSc's own signal handlers stay off: the CLI handles SIGINT itself.
 void ensure_initialized();
 
+// This process's rank and the number of ranks of PETSC_COMM_WORLD (starting PETSc).
+ProcessGroup world();
+
 // Throws std::runtime_error with PETSc's message when `code` is an error.
 void check(PetscErrorCode code, const char* what);
 
