@@ -27,6 +27,12 @@ if(TVSOLVE_SANITIZE)
   add_compile_options(-fsanitize=${TVSOLVE_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TVSOLVE_SANITIZE})
+  # GCC's flow analysis sees through ASan's instrumentation badly: it reports "may be used
+  # uninitialized" in std::map's destructor where the Release build sees nothing. The Release
+  # build (-Werror, what CI builds first) keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND TVSOLVE_SANITIZE MATCHES "address")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(TVSOLVE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
