@@ -20,8 +20,6 @@ namespace tvsolve {
 
 namespace {
 
-using petsc::check;
-
 // Per run: the halo exchange of x, Ṗ on the local pattern, the local vectors.
 struct DistributedWorkspace final : ProblemWorkspace {
   DistributedWorkspace(const BlockLayout& layout, Eigen::Index own) : halo(layout, own) {}
