@@ -16,6 +16,7 @@
 #include "tvsolve/run_spec.hpp"
 #include "tvsolve/work_budget.hpp"
 
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -180,17 +181,27 @@ void run(RunArgs& a, int& exit_code) {
     exit_code = 0;
     return;
   }
-  if (writes && !outputs.plot.empty() && !gnuplot_available())  // before the run, not after it
-    throw std::invalid_argument("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
   const bool plot = writes && !outputs.plot.empty();
-  if (plot) check_output_path(outputs.plot, "--plot file");
-  if (writes && !outputs.json.empty()) check_output_path(outputs.json, "--json file");
-  if (!a.checkpoint.empty()) check_output_path(a.checkpoint, "checkpoint file");
-  std::unique_ptr<CsvTraceWriter> writer;
-  if (writes && !outputs.trace.empty()) writer = std::make_unique<CsvTraceWriter>(outputs.trace,
-                                                                        outputs.trace_state);
   const long first = resuming ? saved.progress.next_sample : 0;
-  if (writer) check_trace_size(outputs, e.spec.options, *parts.problem, first);
+  std::unique_ptr<CsvTraceWriter> writer;
+  // The checks of the outputs, which only rank 0 writes. Under mpirun every rank then
+  // learns whether they passed, so that none starts the run alone when rank 0 refused it.
+  std::exception_ptr refused;
+  try {
+    if (plot && !gnuplot_available())  // before the run, not after it
+      throw std::invalid_argument("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
+    if (plot) check_output_path(outputs.plot, "--plot file");
+    if (writes && !outputs.json.empty()) check_output_path(outputs.json, "--json file");
+    if (!a.checkpoint.empty()) check_output_path(a.checkpoint, "checkpoint file");
+    if (writes && !outputs.trace.empty())
+      writer = std::make_unique<CsvTraceWriter>(outputs.trace, outputs.trace_state);
+    if (writer) check_trace_size(outputs, e.spec.options, *parts.problem, first);
+  } catch (...) {
+    refused = std::current_exception();
+  }
+  if (processes.size > 1 && !parts.problem->distribution()->all(!refused) && !refused)
+    throw std::invalid_argument("rank 0 refused the run (its error is above)");
+  if (refused) std::rethrow_exception(refused);
 
   std::unique_ptr<PathRecorder> path;
   RunProgress progress_bar;

@@ -4,7 +4,8 @@
 The 2-rank run of grid-linear with the petsc backend prints one summary and writes
 one trace and one JSON summary (rank 0's; the other rank writes nothing), and its
 trace is the 1-rank trace of the petsc backend and the cholmod trace, to relative
-1e-8. Usage: cli_traces.py TVSOLVE MPIEXEC [MPIEXEC FLAGS...]
+1e-8; what a distributed run cannot do, or an output rank 0 cannot write, ends every rank
+with exit code 2 before the run. Usage: cli_traces.py TVSOLVE MPIEXEC [MPIEXEC FLAGS...]
 """
 import csv
 import os
@@ -64,6 +65,13 @@ with tempfile.TemporaryDirectory() as work:
                              timeout=120)
     if refused.returncode != 2 or "runs in one process" not in refused.stderr:
         failures.append(f"paper-linear on 2 ranks: exit {refused.returncode}, {refused.stderr}")
+
+    # An output rank 0 cannot write stops every rank before the run (none waits alone).
+    bad = subprocess.run([mpiexec, "-n", "2", *flags, *run, *petsc, "--trace",
+                          os.path.join(work, "missing", "t.csv")], cwd=work, capture_output=True,
+                         text=True, timeout=120)
+    if bad.returncode != 2 or "does not exist" not in bad.stderr:
+        failures.append(f"an unwritable trace on 2 ranks: exit {bad.returncode}, {bad.stderr}")
 
 if failures:
     sys.exit("\n".join(failures))
