@@ -88,6 +88,12 @@ bool launched_by_mpi() {
   return false;
 }
 
+void abort_mpi_processes(int code) {
+  PetscBool started = PETSC_FALSE;
+  PetscInitialized(&started);
+  if (started) MPI_Abort(PETSC_COMM_WORLD, code);
+}
+
 ProcessGroup mpi_processes() {
   return launched_by_mpi() ? petsc::world() : ProcessGroup{};
 }

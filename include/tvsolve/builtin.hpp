@@ -13,5 +13,8 @@ const Plugins& builtin_plugins();
 // This process's place in an MPI run (mpirun, srun) when the PETSc layer is
 // built in and an MPI launcher started it; {0, 1} otherwise (docs/distributed.md).
 ProcessGroup run_processes();
+// Ends every process of that run with `code` (MPI_Abort): what a rank that fails alone
+// does, so that no other waits for it forever. Without MPI it returns.
+void abort_run_processes(int code);
 
 }  // namespace tvsolve

@@ -77,4 +77,10 @@ ProcessGroup run_processes() {
 #endif
 }
 
+void abort_run_processes([[maybe_unused]] int code) {
+#ifdef TVSOLVE_HAVE_PETSC
+  abort_mpi_processes(code);
+#endif
+}
+
 }  // namespace tvsolve

@@ -231,11 +231,25 @@ void run(RunArgs& a, int& exit_code) {
       }
     };
   }
-  const Result result =
-      resuming ? resume(*parts.problem, *parts.stepper, *parts.disturbance, options,
-                        saved.progress, observers)
-               : simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, options,
-                          observers);
+  const auto go = [&] {
+    return resuming ? resume(*parts.problem, *parts.stepper, *parts.disturbance, options,
+                             saved.progress, observers)
+                    : simulate(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0,
+                               options, observers);
+  };
+  Result result;
+  try {
+    result = go();
+  } catch (const std::exception& error) {
+    // One rank failing alone (its trace file unwritable mid-run, say) would leave the others
+    // waiting in a collective call, and MPI_Finalize with them: every rank is stopped.
+    if (processes.size > 1) {
+      std::cerr << "tvsolve: error: " << error.what() << " (on rank " << processes.rank
+                << "; stopping every rank)\n";
+      abort_run_processes(kExitOutputError);
+    }
+    throw;
+  }
   const Summary& s = result.summary;
   std::cout << s.brief_report() << "\n";
   // (brief_report has the solver's iterations, for iterative backends and the ceres stepper)

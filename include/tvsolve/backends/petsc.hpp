@@ -49,6 +49,8 @@ std::unique_ptr<Problem> make_distributed_bratu(const BratuOptions& options);
 // process (mpirun, srun), and {0, 1} is returned, starting nothing, otherwise.
 bool launched_by_mpi();
 ProcessGroup mpi_processes();
+// MPI_Abort of PETSC_COMM_WORLD with `code`, when PETSc was started; returns otherwise.
+void abort_mpi_processes(int code);
 
 void register_petsc_backends(BackendRegistry& registry);
 
