@@ -16,8 +16,11 @@ mode="${1:-address}"
 [ $# -gt 0 ] && shift
 jobs="${JOBS:-$(nproc)}"
 # Optimized, with Eigen's assertions kept (no NDEBUG): an index out of range aborts too.
+# Without the PETSc layer: Open MPI and PETSc are not instrumented, and what they keep until exit
+# reads as leaks and races that are not ours (docs/reliability.md); test.sh runs that layer.
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
-        -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF)
+        -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF
+        -DTVSOLVE_WITH_PETSC=OFF)
 
 case "$mode" in
   address)
