@@ -24,7 +24,7 @@ CXX=clang++-15 cmake -S . -B build-fuzz -DTVSOLVE_FUZZ=ON -DTVSOLVE_BUILD_TESTS=
     -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF \
     -DTVSOLVE_WITH_PETSC=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" > /dev/null
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" > /dev/null
 cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
 
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"

@@ -15,10 +15,12 @@ cd "$(dirname "$0")/.."
 mode="${1:-address}"
 [ $# -gt 0 ] && shift
 jobs="${JOBS:-$(nproc)}"
-# Optimized, with Eigen's assertions kept (no NDEBUG): an index out of range aborts too.
+# Optimized, with Eigen's assertions kept (no NDEBUG): an index out of range aborts too. Line
+# tables only (-g1): the reports keep file:line, and a test file compiles in 0.69x the time of
+# -g with a 3.6x smaller object (test_backend_conformance.cpp, measured).
 # Without the PETSc layer: Open MPI and PETSc are not instrumented, and what they keep until exit
 # reads as leaks and races that are not ours (docs/reliability.md); test.sh runs that layer.
-common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
         -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF
         -DTVSOLVE_WITH_PETSC=OFF)
 

@@ -44,10 +44,14 @@ if(TARGET tvsolve_petsc)
 endif()
 
 # Heap allocations are counted by replacing malloc and operator new, in an executable of its own
-# so that the other tests run on the ordinary allocator.
-add_executable(tvsolve_allocation_tests main.cpp test_allocations.cpp test_allocations_counter.cpp)
-target_link_libraries(tvsolve_allocation_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
-catch_discover_tests(tvsolve_allocation_tests TEST_PREFIX "alloc: ")
+# so that the other tests run on the ordinary allocator. Not in a sanitizer build: ASan and TSan
+# replace the allocator themselves.
+if(NOT TVSOLVE_SANITIZE)
+  add_executable(tvsolve_allocation_tests main.cpp test_allocations.cpp
+                                          test_allocations_counter.cpp)
+  target_link_libraries(tvsolve_allocation_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
+  catch_discover_tests(tvsolve_allocation_tests TEST_PREFIX "alloc: ")
+endif()
 
 # The soak of scripts/soak.sh: built on request only, never run by ctest.
 add_executable(tvsolve_soak EXCLUDE_FROM_ALL soak/soak.cpp)
