@@ -483,10 +483,11 @@ void write_performance_report(const Options& o, const std::map<std::string, doub
      << "." << EIGEN_MINOR_VERSION << "; load average " << load_before << " before the run, "
      << load_average() << " after (the machine is shared: small figures move by ±10–20 % from "
         "run to run). How each row is made: docs/benchmarks.md.\n\n";
-  const int others = std::max(others_before, others_running());
+  const int others_after = others_running();
+  const int others = std::max(others_before, others_after);
   const unsigned cores = std::thread::hardware_concurrency();
   md << "Other processes runnable at the start and at the end of the run: " << others_before
-     << " and " << others_running() << ".\n\n";
+     << " and " << others_after << ".\n\n";
   if (cores > 0 && others + 1 > static_cast<int>(cores))
     md << "**The machine was busy:** " << others << " other runnable processes on " << cores
        << " cores leave no core to the benchmark alone, so the 2-thread batch did not have two "

@@ -2,6 +2,8 @@
 // a short noisy run of grid-linear and the comparison of two traces.
 #pragma once
 
+#include "trace_difference.hpp"
+
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
 #include "tvsolve/simulate.hpp"
@@ -30,14 +32,7 @@ inline Result run(const Problem& problem, const std::string& backend, const Conf
   return simulate(problem, *stepper, *disturbance, problem.default_initial_state(), o);
 }
 
-inline double largest_relative_difference(const Result& a, const Result& b) {
-  REQUIRE(a.trace.size() == b.trace.size());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.trace.size(); ++k)
-    worst = std::max(worst, std::abs(a.trace[k].residual - b.trace[k].residual) /
-                                std::max(b.trace[k].residual, 1e-300));
-  return worst;
-}
+using tvsolve_test::largest_relative_difference;
 
 inline GridLinearOptions grid(GridKind kind, long n) {
   GridLinearOptions o;

@@ -3,6 +3,7 @@
 // runs are the same bit for bit on 1 and 2 threads, and the tool runs sparse
 // problems, reports iterations and refuses what would not be sane.
 #include "cli_runner.hpp"
+#include "trace_difference.hpp"
 
 #include "tvsolve/backends/sparse_backend.hpp"
 #include "tvsolve/builtin.hpp"
@@ -43,14 +44,7 @@ Result run(const Problem& problem, const std::string& stepper, const std::string
   return simulate(problem, *s, *noise, problem.default_initial_state(), o, observers);
 }
 
-double largest_relative_difference(const Result& a, const Result& b) {
-  REQUIRE(a.trace.size() == b.trace.size());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.trace.size(); ++k)
-    worst = std::max(worst, std::abs(a.trace[k].residual - b.trace[k].residual) /
-                                std::max(b.trace[k].residual, 1e-300));
-  return worst;
-}
+using tvsolve_test::largest_relative_difference;
 
 // grid-linear whose J gains one entry at t >= 0.5 (with f to match): a
 // pattern change in the middle of a run.

@@ -105,24 +105,22 @@ class Reader {
     if (node.is_integer()) return std::to_string(node.as_integer()->get());
     if (node.is_floating_point()) return format_number(node.as_floating_point()->get());
     if (node.is_boolean()) return node.as_boolean()->get() ? "true" : "false";
-    if (node.is_array()) {
-      std::string out;
-      for (double v : numbers(node, key)) out += (out.empty() ? "" : ",") + format_number(v);
-      return out;
-    }
+    if (node.is_array()) return joined(numbers(node, key));
     fail(&node, key + ": expected a number, text or an array of numbers, got " + type_name(node));
+  }
+
+  // A list of numbers as a Config holds it: comma-separated, each exactly.
+  static std::string joined(const std::vector<double>& values) {
+    std::string out;
+    for (double v : values) out += (out.empty() ? "" : ",") + format_number(v);
+    return out;
   }
 
   static std::string canonical_text(const Setting& setting, const std::string& text) {
     switch (setting.type) {
       case SettingType::Real: return format_number(parse_double(text, setting.key));
       case SettingType::Integer: return std::to_string(parse_integer(text, setting.key));
-      case SettingType::RealList: {
-        std::string out;
-        for (double v : parse_doubles(text, setting.key))
-          out += (out.empty() ? "" : ",") + format_number(v);
-        return out;
-      }
+      case SettingType::RealList: return joined(parse_doubles(text, setting.key));
       case SettingType::Text:
       case SettingType::Choice: return text;
     }
