@@ -1,10 +1,15 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
+# Catch2's main, compiled once for every test program of the tree (its object takes longer to
+# compile than any test file: 20 s at -O3 here).
+add_library(tvsolve_test_main OBJECT main.cpp)
+target_link_libraries(tvsolve_test_main PUBLIC Catch2::Catch2)
+
 # The core alone: no plugin layer is linked, so the core cannot come to depend on one.
 file(GLOB TVSOLVE_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
-add_executable(tvsolve_core_tests main.cpp ${TVSOLVE_CORE_TEST_SOURCES})
-target_link_libraries(tvsolve_core_tests PRIVATE tvsolve_core Catch2::Catch2 tvsolve_warnings)
+add_executable(tvsolve_core_tests ${TVSOLVE_CORE_TEST_SOURCES})
+target_link_libraries(tvsolve_core_tests PRIVATE tvsolve_core tvsolve_test_main tvsolve_warnings)
 catch_discover_tests(tvsolve_core_tests TEST_PREFIX "core: ")
 
 # Everything else: one executable; each test_*.cpp adds its cases. Tests that need an optional
@@ -21,9 +26,9 @@ endif()
 if(NOT TARGET tvsolve_petsc)
   list(FILTER TVSOLVE_TEST_SOURCES EXCLUDE REGEX "/test_petsc[^/]*\\.cpp$")
 endif()
-add_executable(tvsolve_tests main.cpp ${TVSOLVE_TEST_SOURCES})
+add_executable(tvsolve_tests ${TVSOLVE_TEST_SOURCES})
 target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tvsolve_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
+target_link_libraries(tvsolve_tests PRIVATE tvsolve tvsolve_test_main tvsolve_warnings)
 # Orocos KDL is the oracle of test_kdl_oracle.cpp, and a test-only dependency.
 find_package(orocos_kdl REQUIRED)
 target_include_directories(tvsolve_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
@@ -36,7 +41,11 @@ if(TVSOLVE_HAVE_SUITESPARSE)
 endif()
 # The sparse tests set the thread count (omp_set_num_threads) to compare 1 and 2 threads.
 tvsolve_use_openmp(tvsolve_tests)
-catch_discover_tests(tvsolve_tests)
+# The test cases tagged [long] (the longest under the sanitizers: whole reproductions, runs
+# through the tool) get a high COST, so that `ctest -j` starts them first and the short ones
+# fill the other slots, instead of the longest running alone at the end.
+catch_discover_tests(tvsolve_tests TEST_SPEC "[long]" PROPERTIES COST 1000)
+catch_discover_tests(tvsolve_tests TEST_SPEC "~[long]")
 
 # The runs across MPI ranks (tests/mpi): their own program, run by ctest under mpirun.
 if(TARGET tvsolve_petsc)
@@ -47,9 +56,9 @@ endif()
 # so that the other tests run on the ordinary allocator. Not in a sanitizer build: ASan and TSan
 # replace the allocator themselves.
 if(NOT TVSOLVE_SANITIZE)
-  add_executable(tvsolve_allocation_tests main.cpp test_allocations.cpp
-                                          test_allocations_counter.cpp)
-  target_link_libraries(tvsolve_allocation_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
+  add_executable(tvsolve_allocation_tests test_allocations.cpp test_allocations_counter.cpp)
+  target_link_libraries(tvsolve_allocation_tests PRIVATE tvsolve tvsolve_test_main
+                                                         tvsolve_warnings)
   catch_discover_tests(tvsolve_allocation_tests TEST_PREFIX "alloc: ")
 endif()
 
@@ -67,10 +76,10 @@ foreach(source ${TVSOLVE_CORE_TEST_SOURCES} ${TVSOLVE_TEST_SOURCES})
     list(APPEND TVSOLVE_PARALLEL_TEST_SOURCES "${source}")
   endif()
 endforeach()
-add_executable(tvsolve_parallel_tests EXCLUDE_FROM_ALL main.cpp ${TVSOLVE_PARALLEL_TEST_SOURCES})
+add_executable(tvsolve_parallel_tests EXCLUDE_FROM_ALL ${TVSOLVE_PARALLEL_TEST_SOURCES})
 target_include_directories(tvsolve_parallel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tvsolve_parallel_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(tvsolve_parallel_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings
+target_link_libraries(tvsolve_parallel_tests PRIVATE tvsolve tvsolve_test_main tvsolve_warnings
                                                      ${orocos_kdl_LIBRARIES})
 tvsolve_use_openmp(tvsolve_parallel_tests)
 target_compile_definitions(tvsolve_parallel_tests PRIVATE

@@ -64,7 +64,7 @@ bool holds_temporary(const ScratchFolder& dir) {
 }  // namespace
 
 TEST_CASE("a run killed with SIGKILL resumes to the uninterrupted run's rows, bit for bit",
-          "[checkpoint][cli][signal]") {
+          "[checkpoint][cli][signal][long]") {
   ScratchFolder dir;
   const Finished full =
       run_cli_process(with(kRun, {"--trace", dir / "full.csv"}), dir / "full.out");
@@ -101,7 +101,7 @@ TEST_CASE("a run killed with SIGKILL resumes to the uninterrupted run's rows, bi
 }
 
 TEST_CASE("a kill during a checkpoint write leaves a whole checkpoint",
-          "[checkpoint][cli][signal]") {
+          "[checkpoint][cli][signal][long]") {
   ScratchFolder dir;
   const std::string checkpoint = dir / "run.ckpt";
   long last = -1;
@@ -118,7 +118,7 @@ TEST_CASE("a kill during a checkpoint write leaves a whole checkpoint",
 }
 
 TEST_CASE("SIGINT and SIGTERM stop a run cleanly: trace, summary, checkpoint, exit 130",
-          "[checkpoint][cli][signal]") {
+          "[checkpoint][cli][signal][long]") {
   ScratchFolder reference;
   const Finished full =
       run_cli_process(with(kRun, {"--trace", reference / "full.csv"}), reference / "f.out");

@@ -41,7 +41,7 @@ struct Calls {
 }  // namespace
 
 TEST_CASE("compute_table1 reports each run, up to the total of its cells",
-          "[experiments][progress]") {
+          "[experiments][progress][long]") {
   Table1Options o;
   o.methods = {{"MNI", "mni"}, {"ZNN", "znn"}, {"NRI", "nri"}};
   Calls calls;
@@ -55,7 +55,7 @@ TEST_CASE("compute_table1 reports each run, up to the total of its cells",
         quiet.cell(1, "MNI", "random").mssre(o.well_conditioned));
 }
 
-TEST_CASE("a study reports each sweep of its ladder", "[experiments][progress]") {
+TEST_CASE("a study reports each sweep of its ladder", "[experiments][progress][long]") {
   OrderStudyOptions o;
   o.steppers = {"nri", "mni"};
   o.tf = 2.0;
@@ -66,7 +66,7 @@ TEST_CASE("a study reports each sweep of its ladder", "[experiments][progress]")
   CHECK(calls.seen.back().second == 2 * 5);
 }
 
-TEST_CASE("reproduce draws no progress bar into a pipe", "[cli][progress]") {
+TEST_CASE("reproduce draws no progress bar into a pipe", "[cli][progress][long]") {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("tvsolve_progress_pipe_" + std::to_string(getpid()));
   const auto out =

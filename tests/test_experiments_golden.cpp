@@ -37,7 +37,7 @@ constexpr double kValue = 1e-3;  // a deterministic error, pinned to 0.1 % (4 di
 
 }  // namespace
 
-TEST_CASE("Table I: the claims, their verdicts and numbers", "[golden][table1]") {
+TEST_CASE("Table I: the claims, their verdicts and numbers", "[golden][table1][long]") {
   const Table1Results r = compute_table1(builtin_plugins());
   const std::vector<Claim> c = assess_table1(r);
   REQUIRE(claims_of(c, "").size() == 9);
@@ -101,7 +101,7 @@ TEST_CASE("PUMA 560: the claims, their verdicts and numbers", "[golden][puma560]
 #ifdef TVSOLVE_HAVE_CERES
 // The `ceres` row (docs/ceres.md): where solving each sample to convergence
 // wins and loses, on the same runs as the paper's rows.
-TEST_CASE("Table I: the ceres baseline's claims, verdicts and numbers", "[golden][table1][ceres]") {
+TEST_CASE("Table I: the ceres baseline's claims, verdicts and numbers", "[golden][table1][ceres][long]") {
   const Table1Results r = compute_table1(builtin_plugins());
   REQUIRE(r.has_baseline());
   const std::vector<Claim> c = claims_of(assess_table1(r), kBaselineSource);
@@ -185,7 +185,7 @@ TEST_CASE("Serial butterfly: the claims, their verdicts and numbers",
   check_number(c, "others-diverge", "smallest", 4.672e-3, kValue);
 }
 
-TEST_CASE("Stewart platform: the claims, their verdicts and numbers", "[golden][stewart]") {
+TEST_CASE("Stewart platform: the claims, their verdicts and numbers", "[golden][stewart][long]") {
   const StewartResults r = compute_stewart(builtin_plugins());
   const std::vector<Claim> c = assess_stewart(r);
   REQUIRE(c.size() == 5);

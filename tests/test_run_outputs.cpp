@@ -257,7 +257,7 @@ std::string json_field(const std::string& json, const std::string& key) {
 }  // namespace
 
 TEST_CASE("each reproduction's run files give the reproduction's number for their cell",
-          "[cli][toml][examples][reproductions]") {
+          "[cli][toml][examples][reproductions][long]") {
   const fs::path root = fs::path(TVSOLVE_SOURCE_DIR);
   const fs::path dir = scratch("reproductions");
   std::map<std::string, int> checked;  // by reproduction folder

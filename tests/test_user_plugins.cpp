@@ -131,7 +131,7 @@ TEST_CASE("a user's stepper and backend reach the studies", "[plugins][user][stu
 }
 
 TEST_CASE("a user's stepper takes Table I's MNI row, and a new row is one line",
-          "[plugins][user][table1]") {
+          "[plugins][user][table1][long]") {
   const Plugins plugins = user_plugins();
   const experiments::Table1Results builtin = experiments::compute_table1(plugins);
   experiments::Table1Options o;

@@ -1,7 +1,7 @@
 # The runs across MPI ranks: one Catch2 program that ctest starts under mpirun -n 2
 # (tests/mpi/test_mpi_runs.cpp), and the CLI under mpirun (cli_traces.py).
-add_executable(tvsolve_mpi_tests ../main.cpp test_mpi_runs.cpp)
-target_link_libraries(tvsolve_mpi_tests PRIVATE tvsolve Catch2::Catch2 tvsolve_warnings)
+add_executable(tvsolve_mpi_tests test_mpi_runs.cpp)
+target_link_libraries(tvsolve_mpi_tests PRIVATE tvsolve tvsolve_test_main tvsolve_warnings)
 
 # How mpirun runs here and in CI (docs/distributed.md): Open MPI refuses root
 # without its two variables, and needs --oversubscribe where fewer cores than
