@@ -5,7 +5,10 @@ The 2-rank run of grid-linear with the petsc backend prints one summary and writ
 one trace and one JSON summary (rank 0's; the other rank writes nothing), and its
 trace is the 1-rank trace of the petsc backend and the cholmod trace, to relative
 1e-8; what a distributed run cannot do, or an output rank 0 cannot write, ends every rank
-with exit code 2 before the run. Usage: cli_traces.py TVSOLVE MPIEXEC [MPIEXEC FLAGS...]
+with exit code 2 before the run; rank 0 failing alone mid-run (its trace write refused)
+ends every rank through MPI_Abort with exit code 1, none left waiting.
+
+Usage: cli_traces.py TVSOLVE MPIEXEC [MPIEXEC FLAGS...]
 """
 import csv
 import os
@@ -72,6 +75,31 @@ with tempfile.TemporaryDirectory() as work:
                          text=True, timeout=120)
     if bad.returncode != 2 or "does not exist" not in bad.stderr:
         failures.append(f"an unwritable trace on 2 ranks: exit {bad.returncode}, {bad.stderr}")
+
+    # A rank that fails alone mid-run stops every rank (MPI_Abort), instead of leaving the
+    # others waiting in a collective call: rank 0's trace can take only 32 KB (RLIMIT_FSIZE,
+    # SIGXFSZ ignored, so the write fails with EFBIG), rank 1 writes nothing and runs on.
+    # Over TCP: the limit also forbids Open MPI's shared-memory segment.
+    limited = [sys.executable, "-c",
+               "import os, resource, signal, sys; signal.signal(signal.SIGXFSZ, signal.SIG_IGN);"
+               " resource.setrlimit(resource.RLIMIT_FSIZE, (32768, 32768));"
+               " os.execv(sys.argv[1], sys.argv[1:])"]
+    long_run = [tvsolve, "run", "--problem", "grid-linear", "--set", "n=400", "--set",
+                "kind=laplacian", "--noise", "uniform:0,2", "--tf", "3", "--dt", "0.001", *petsc,
+                "--trace", "t.csv"]  # 3000 rows: the first 64 KB write already fails
+    alone_dir = os.path.join(work, "alone")
+    os.mkdir(alone_dir)
+    try:
+        alone = subprocess.run([mpiexec, *flags, "-n", "1", *limited, *long_run, ":", "-n", "1",
+                                *long_run], cwd=alone_dir, capture_output=True, text=True,
+                               timeout=120, env={**os.environ, "OMPI_MCA_btl": "self,tcp"})
+        if (alone.returncode != 1 or "File too large" not in alone.stderr
+                or "stopping every rank" not in alone.stderr):
+            failures.append(f"rank 0 failing alone: exit {alone.returncode}, {alone.stderr}")
+        if os.listdir(alone_dir):
+            failures.append(f"rank 0 failing alone left {os.listdir(alone_dir)}")
+    except subprocess.TimeoutExpired:
+        failures.append("rank 0 failing alone: the ranks did not stop within 120 s")
 
 if failures:
     sys.exit("\n".join(failures))
