@@ -101,7 +101,7 @@ TEST_CASE("a run killed with SIGKILL resumes to the uninterrupted run's rows, bi
 }
 
 TEST_CASE("a kill during a checkpoint write leaves a whole checkpoint",
-          "[checkpoint][cli][signal][long]") {
+          "[checkpoint][cli][signal]") {
   ScratchFolder dir;
   const std::string checkpoint = dir / "run.ckpt";
   long last = -1;

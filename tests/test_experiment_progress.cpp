@@ -55,7 +55,7 @@ TEST_CASE("compute_table1 reports each run, up to the total of its cells",
         quiet.cell(1, "MNI", "random").mssre(o.well_conditioned));
 }
 
-TEST_CASE("a study reports each sweep of its ladder", "[experiments][progress][long]") {
+TEST_CASE("a study reports each sweep of its ladder", "[experiments][progress]") {
   OrderStudyOptions o;
   o.steppers = {"nri", "mni"};
   o.tf = 2.0;
