@@ -71,8 +71,8 @@ class ThreadRank final : public Distribution {
 // A NaN or a failure can be planted in one global row at one time.
 class Diagonal final : public Problem {
  public:
-  Diagonal(int global, int first, int count, const Distribution* d)
-      : global_(global), first_(first), count_(count), distribution_(d) {}
+  Diagonal(int first, int count, const Distribution* d)
+      : first_(first), count_(count), distribution_(d) {}
   std::string name() const override { return "diagonal"; }
   int rows() const override { return count_; }
   int cols() const override { return count_; }
@@ -99,7 +99,7 @@ class Diagonal final : public Problem {
   bool fail = false;
 
  private:
-  int global_, first_, count_;
+  int first_, count_;
   const Distribution* distribution_;
 };
 
@@ -138,7 +138,7 @@ SimulateOptions options() {
 
 template <class Plant>
 Outcome whole(int n, const Disturbance& noise, Plant plant) {
-  Diagonal problem(n, 0, n, nullptr);
+  Diagonal problem(0, n, nullptr);
   plant(problem);
   Mni stepper(std::make_unique<DiagonalInverse>());
   Outcome out;
@@ -160,7 +160,7 @@ Outcome split(int n, int ranks, const Disturbance& noise, Plant plant) {
       layout.global_rows = layout.global_cols = n;
       layout.first_row = layout.first_col = first;
       ThreadRank rank(group, r, layout);
-      Diagonal problem(n, first, count, &rank);
+      Diagonal problem(first, count, &rank);
       plant(problem);
       Mni stepper(std::make_unique<DiagonalInverse>());
       results[static_cast<std::size_t>(r)] =
@@ -230,7 +230,7 @@ TEST_CASE("core: a one-process backend refuses a problem spread over ranks",
   BlockLayout layout;
   layout.global_rows = layout.global_cols = 4;
   ThreadRank rank(group, 0, layout);
-  Diagonal problem(4, 0, 2, &rank);
+  Diagonal problem(0, 2, &rank);
 
   class OneProcess final : public PseudoInverse {
    public:
