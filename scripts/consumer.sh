@@ -14,8 +14,8 @@ rm -rf "$prefix" out/consumer-static out/consumer-shared
 cmake --build build -j "$jobs"
 cmake --install build --prefix "$prefix" > /dev/null
 # The shared build checks the packaging (exported targets, sonames, RPATH), not speed or
-# warnings (the Release build in build/ is both): it is not optimized (-O0 compiles a file of
-# ours in 0.54x the time of -O3; -O1 saved only 5 %) and builds only what is installed.
+# warnings (the Release build in build/ is both): it is not optimized (-O0: 0.72x the compile
+# CPU time of -O3 over this build, measured; -O1 saved only 5 %) and builds only what is installed.
 cmake -S . -B build-shared -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O0 -DNDEBUG" \
       -DBUILD_SHARED_LIBS=ON -DTVSOLVE_BUILD_TESTS=OFF -DTVSOLVE_BUILD_BENCHMARKS=OFF \
       -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF > /dev/null

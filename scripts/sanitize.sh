@@ -26,8 +26,8 @@ common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 
 
 case "$mode" in
   address)
-    # clang: a test file compiles in 0.63x the CPU time of g++ 12 with the same sanitizers
-    # (test_sparse_problems.cpp, measured); clang 14 because its libomp headers are installed.
+    # clang: this build takes 0.70x the compile CPU time of g++ 12 with the same sanitizers
+    # (measured over its 160 files); clang 14 because its libomp headers are installed.
     CXX=clang++-14 cmake -S . -B build-asan "${common[@]}" -DTVSOLVE_WERROR=ON \
           -DTVSOLVE_SANITIZE=address,undefined "$@"
     # The suite: both test programs, the tool they drive, the library guide's two examples.
