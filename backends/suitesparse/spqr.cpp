@@ -10,10 +10,15 @@
 #include "tvsolve/backends/suitesparse.hpp"
 
 #include "suitesparse_common.hpp"
+#include "tvsolve/config.hpp"
 
 #include <SuiteSparseQR.hpp>
 
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace tvsolve {
 namespace {
@@ -122,13 +127,23 @@ class Spqr final : public SparseBackend {
     }
     rank_ = static_cast<int>(qr_->rank);
     const Eigen::Index full = std::min(J.rows(), J.cols());
+    const std::string advice = "), and spqr gives J^+ r only for full-rank J; the dense "
+                               "backends densify a J of up to 1e6 entries";
     if (rank_ < full) {
       message_ = name() + ": J is rank-deficient (SPQR estimates rank " + std::to_string(rank_) +
-                 " < " + std::to_string(full) + "), and spqr gives J^+ r only for full-rank J; " +
-                 "the dense backends densify a J of up to 1e6 entries";
+                 " < " + std::to_string(full) + advice;
       return FactorStatus::Singular;
     }
-    return FactorStatus::Ok;
+    // SPQR finds the rank by Heath's rule (a column whose norm falls below its tolerance),
+    // which misses some rank-deficient J: a 13 x 9 J of rank 8 (σ 0.82 and 4e-16) came out
+    // of a clang build as rank 9, and a solve through that R is garbage. R's smallest
+    // singular value, measured, settles it.
+    const double sigma = smallest_singular_value_bound();
+    if (sigma > qr_->tol) return FactorStatus::Ok;
+    message_ = name() + ": J is rank-deficient (R's smallest singular value is at most " +
+               format_number(sigma) + ", not above SPQR's tolerance " + format_number(qr_->tol) +
+               advice;
+    return FactorStatus::Singular;
   }
 
   SolveReport solve_factorized(const Eigen::Ref<const Eigen::VectorXd>& r,
@@ -161,6 +176,35 @@ class Spqr final : public SparseBackend {
       if (!solved) throw std::runtime_error("spqr: solve failed (" + suitesparse::status_text(c->status) + ")");
     }
     return SolveReport{};
+  }
+
+  // An upper bound on σ_min(R), by three steps of inverse iteration on Rᵀ R (two triangular
+  // solves each) from a fixed start: sqrt(‖v‖ / ‖(Rᵀ R)⁻¹ v‖) ≥ σ_min for every v, and it
+  // reaches σ_min at once where σ_min is far below the next singular value, as in a
+  // rank-deficient J. NaN when a solve fails or overflows.
+  double smallest_singular_value_bound() {
+    cholmod_common* c = c_.get();
+    Eigen::VectorXd v(qr_->nacols);
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;  // a fixed start: runs stay bit-identical
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      v[i] = 0.5 + static_cast<double>(state >> 11) * 0x1.0p-53;
+    }
+    double bound = std::numeric_limits<double>::quiet_NaN();
+    for (int step = 0; step < 3; ++step) {
+      v.normalize();
+      cholmod_dense V = suitesparse::dense_view(v.data(), v.size());
+      cholmod_dense* z = SuiteSparseQR_solve<double>(SPQR_RTX_EQUALS_B, qr_, &V, c);
+      cholmod_dense* w = z ? SuiteSparseQR_solve<double>(SPQR_RX_EQUALS_B, qr_, z, c) : nullptr;
+      const bool solved = w != nullptr;
+      if (solved) v = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(w->x), v.size());
+      cholmod_l_free_dense(&z, c);
+      cholmod_l_free_dense(&w, c);
+      const double grown = solved ? v.norm() : 0.0;
+      if (!(grown > 0.0 && std::isfinite(grown))) return std::numeric_limits<double>::quiet_NaN();
+      bound = 1.0 / std::sqrt(grown);
+    }
+    return bound;
   }
 
   Common c_;
