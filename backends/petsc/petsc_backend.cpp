@@ -190,15 +190,17 @@ void PetscPseudoInverse::analyze(const Eigen::SparseMatrix<double>& pattern) {
 }
 
 // BoomerAMG as hypre's authors advise for 2-D and 3-D problems (HMIS coarsening,
-// ext+i interpolation truncated to 4 entries, l1-scaled smoothing): on grid-linear
-// kind=laplacian at 10⁶ a sample costs 0.85 s against 1.1 s with PETSc's defaults
-// (docs/results/distributed-scaling.md). Each is a default: an option the user set wins.
+// ext+i interpolation truncated to 4 entries), with Chebyshev smoothing: on grid-linear
+// kind=laplacian at 10⁶ a sample costs 0.85 s against 1.1 s with PETSc's defaults, and
+// Chebyshev instead of l1-scaled SOR/Jacobi takes it from 0.74 to 0.45 s on 1 rank and
+// 0.45 to 0.30 s on 2, at the same 8–9 CG iterations (docs/results/distributed-scaling.md).
+// Each is a default: an option the user set wins.
 void use_boomeramg_defaults() {
   const std::pair<const char*, const char*> defaults[] = {
       {"-pc_hypre_boomeramg_coarsen_type", "HMIS"},
       {"-pc_hypre_boomeramg_interp_type", "ext+i"},
       {"-pc_hypre_boomeramg_P_max", "4"},
-      {"-pc_hypre_boomeramg_relax_type_all", "l1scaled-SOR/Jacobi"}};
+      {"-pc_hypre_boomeramg_relax_type_all", "Chebyshev"}};
   for (const auto& [name, value] : defaults) {
     PetscBool set = PETSC_FALSE;
     check(PetscOptionsHasName(nullptr, nullptr, name, &set), "PetscOptionsHasName");
