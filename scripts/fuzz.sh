@@ -10,6 +10,7 @@
 #   bash scripts/fuzz.sh fuzz_backends   one target
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/generator.sh
 seconds="${FUZZ_SECONDS:-60}"
 jobs="${JOBS:-$(nproc)}"
 targets=(fuzz_disturbance_spec fuzz_config fuzz_experiment_file fuzz_backends fuzz_stepper

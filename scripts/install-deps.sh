@@ -2,7 +2,7 @@
 # Installs the Debian packages tvsolve needs. Idempotent; run as root (or with sudo).
 set -euo pipefail
 packages=(
-  cmake g++ make
+  cmake g++ make ninja-build
   libeigen3-dev libsuitesparse-dev libceres-dev libnlopt-cxx-dev libomp-dev
   libbenchmark-dev catch2 libcli11-dev gnuplot-nox liborocos-kdl-dev
   graphviz  # dot, for scripts/architecture-graph.sh

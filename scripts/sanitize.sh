@@ -12,6 +12,7 @@
 # Extra arguments go to cmake. JOBS sets the build and test parallelism (default: nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/generator.sh
 mode="${1:-address}"
 [ $# -gt 0 ] && shift
 jobs="${JOBS:-$(nproc)}"
