@@ -184,7 +184,8 @@ class Spqr final : public SparseBackend {
   // rank-deficient J. NaN when a solve fails or overflows.
   double smallest_singular_value_bound() {
     cholmod_common* c = c_.get();
-    Eigen::VectorXd v(qr_->nacols);
+    Eigen::VectorXd& v = probe_;  // kept: no allocation of ours per sample
+    v.resize(qr_->nacols);
     std::uint64_t state = 0x9E3779B97F4A7C15ull;  // a fixed start: runs stay bit-identical
     for (Eigen::Index i = 0; i < v.size(); ++i) {
       state = state * 6364136223846793005ull + 1442695040888963407ull;
@@ -212,6 +213,7 @@ class Spqr final : public SparseBackend {
   SuiteSparseQR_factorization<double>* qr_ = nullptr;
   std::vector<double> values_;  // A's values, gathered from J in A's order
   Eigen::VectorXd permuted_;
+  Eigen::VectorXd probe_;  // the inverse iteration's vector
 };
 
 }  // namespace
