@@ -186,7 +186,9 @@ std::unique_ptr<PseudoInverse> make_backend(const Solver& s) {
 // Samples timed per case: enough for the lagged factor's refreshes to
 // amortize, few where one sample takes seconds.
 int samples_for(const Solver& s, long n) {
-  if (s.name == "cg-lagged") return n >= 1000000 ? 10 : 20;
+  // Backends whose later samples are cheaper than the first (a kept preconditioner,
+  // petsc's history of solves): enough samples for the steady cost to show.
+  if (s.name == "cg-lagged" || s.name.rfind("petsc", 0) == 0) return n >= 1000000 ? 10 : 20;
   if (s.name == "eigen-sparseqr" && n >= 10000) return 1;  // over 20 s a sample at 10^4
   if (n >= 10000000) return 3;
   if (n >= 1000000) return s.name.rfind("cg", 0) == 0 ? 5 : 2;  // a direct sample takes seconds

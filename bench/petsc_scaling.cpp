@@ -8,8 +8,12 @@
 // Not a Google Benchmark: a run across ranks is one collective experiment,
 // started by mpirun, whose samples are the repetitions.
 //
-//   mpirun -n 2 petsc_scaling N laplacian|well gamg|hypre|direct SAMPLES
+//   mpirun -n 2 petsc_scaling N laplacian|well gamg|hypre|direct SAMPLES [noise=SPEC]
 //   petsc_scaling N laplacian cg-lagged SAMPLES whole   (the one-process problem and backend)
+//
+// The noise is bench_sparse's, constant:1, unless noise=SPEC says otherwise (a noise
+// drawn afresh at each sample, uniform:0,2, changes the right-hand side more from one
+// sample to the next, so the warm start saves fewer CG iterations).
 #include "tvsolve/backends/petsc.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
@@ -77,7 +81,7 @@ class SampleClock final : public Observer {
 int main(int argc, char** argv) {
   if (argc < 5) {
     std::cerr << "usage: petsc_scaling N laplacian|well gamg|hypre|direct|cg-lagged SAMPLES "
-                 "[whole]\n";
+                 "[whole] [noise=SPEC]\n";
     return 2;
   }
   GridLinearOptions o;
@@ -85,7 +89,17 @@ int main(int argc, char** argv) {
   o.kind = std::string(argv[2]) == "well" ? GridKind::Well : GridKind::Laplacian;
   const std::string solver = argv[3];
   const int samples = std::stoi(argv[4]);
-  const bool whole = argc > 5 && std::string(argv[5]) == "whole";  // the one-process problem
+  bool whole = false;  // the one-process problem
+  std::string noise_spec = "constant:1";
+  for (int a = 5; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "whole") whole = true;
+    else if (arg.rfind("noise=", 0) == 0) noise_spec = arg.substr(6);
+    else {
+      std::cerr << "petsc_scaling: unknown argument '" << arg << "'\n";
+      return 2;
+    }
+  }
   const ProcessGroup processes = mpi_processes();  // starts PETSc under mpirun
   Config settings;
   std::string backend = "petsc";
@@ -104,7 +118,7 @@ int main(int argc, char** argv) {
   const double build_seconds = std::chrono::duration<double>(Clock::now() - built).count();
   const double rss_built = peak_rss_mb();
   auto stepper = builtin_plugins().stepper("mni", {}, backend, settings);
-  const auto noise = builtin_plugins().disturbance("uniform:0,2", 1);
+  const auto noise = builtin_plugins().disturbance(noise_spec, 1);
   SimulateOptions options;
   options.dt = 0.01;
   options.tf = options.dt * (samples + 1);  // the last sample is measured, not updated
@@ -144,8 +158,8 @@ int main(int argc, char** argv) {
   const Distribution* d = problem->distribution();
   const long unknowns = d ? static_cast<long>(d->layout().global_cols) : problem->cols();
   const std::string name = backend == "petsc" ? "petsc-" + solver : backend;
-  std::printf("%d,%ld,%s,%s,%s,%.3f,%.3f,%.4f,%s,%.1f,%d,%s,%s\n", processes.size, unknowns,
-              argv[2], name.c_str(), to_string(r.summary.status), build_seconds, clock.seconds[0],
+  std::printf("%d,%ld,%s,%s,%s,%s,%.3f,%.3f,%.4f,%s,%.1f,%d,%s,%s\n", processes.size, unknowns,
+              argv[2], noise_spec.c_str(), name.c_str(), to_string(r.summary.status), build_seconds, clock.seconds[0],
               per_sample, cpu.c_str(), iterations / static_cast<double>(updates - 1),
               clock.iterations[0], built_mb.c_str(), peaks.c_str());
   return r.summary.status == RunStatus::Completed ? 0 : 1;

@@ -229,6 +229,39 @@ TEST_CASE("a resumed run equals the uninterrupted one bit for bit: every rule an
     }
 }
 
+// The backends that serve a sparse J, with the state they carry from solve to solve:
+// cg's warm start, petsc's history of solves. What cannot be saved, a kept
+// preconditioner (cg's lagged CHOLMOD factor, petsc's AMG hierarchy), is built
+// afresh by the resumed run; rebuilt at every sample, nothing differs.
+TEST_CASE("a resumed sparse run equals the uninterrupted one bit for bit: every sparse backend",
+          "[checkpoint][sparse]") {
+  const Plugins& plugins = builtin_plugins();
+  int ran = 0;
+  for (const std::string& backend : plugins.backends.names()) {
+    RunSpec spec;
+    spec.problem = "grid-linear";
+    spec.problem_settings.set("n", "400").set("kind", "laplacian");
+    spec.stepper = "mni";
+    spec.backend = backend;
+    if (backend == "cg") spec.backend_settings.set("preconditioner", "jacobi");
+    if (backend == "petsc") spec.backend_settings.set("preconditioner", "hypre").set("refresh", "0");
+    spec.noise = {"constant:1", "uniform:0,0.2"};
+    spec.seed = 3;
+    spec.options.tf = 0.6;
+    spec.options.dt = 0.01;
+    RunParts probe = make_run(plugins, spec);
+    try {
+      probe.stepper->reset(*probe.problem, probe.x0);
+    } catch (const std::invalid_argument&) {
+      continue;  // a dense-only backend, or one not compiled in
+    }
+    INFO(backend);
+    check_same_run(run_split(spec, 23));
+    ++ran;
+  }
+  CHECK(ran >= 2);  // cg at least, and the direct sparse backends where SuiteSparse is in
+}
+
 TEST_CASE("a resumed run equals the uninterrupted one on the robots", "[checkpoint][robots]") {
   // stewart-cylinder carries a warm start in its workspace (Problem::save_workspace).
   for (const std::string problem : {"stewart-cylinder", "puma560-tricuspid", "serial-butterfly"}) {

@@ -55,6 +55,25 @@ TEST_CASE("petsc: a kept AMG preconditioner and a warm start still converge, in 
   CHECK(warm.summary.max_solver_iterations <= 2 * warm.trace[0].iterations + 3);
 }
 
+TEST_CASE("petsc: the history of solves starts CG nearer than the previous y does",
+          "[petsc][sparse]") {
+  // Constant noise: r_k changes smoothly from sample to sample, and a combination of
+  // the last few r_i fits it far better than r_{k-1} alone.
+  const GridLinearSystem problem(grid(GridKind::Laplacian, 5000));
+  const Config hypre = Config().set("preconditioner", "hypre").set("tolerance", 1e-10);
+  const Result projected = run(problem, "petsc", hypre, "mni", "constant:1");
+  const Result previous = run(problem, "petsc", Config(hypre).set("history", 0), "mni", "constant:1");
+  REQUIRE(projected.summary.status == RunStatus::Completed);
+  REQUIRE(previous.summary.status == RunStatus::Completed);
+  INFO(projected.summary.solver_iterations << " iterations against "
+                                           << previous.summary.solver_iterations);
+  CHECK(projected.summary.solver_iterations < 0.75 * previous.summary.solver_iterations);
+  CHECK(largest_relative_difference(projected, previous) < 1e-7);
+  // history = 1 is the previous y scaled to fit r: no worse than taking it as it is.
+  const Result one = run(problem, "petsc", Config(hypre).set("history", 1), "mni", "constant:1");
+  CHECK(one.summary.solver_iterations <= previous.summary.solver_iterations);
+}
+
 TEST_CASE("petsc: grid-linear's node-major numbering permutes the unknowns", "[petsc][sparse]") {
   for (GridKind kind : {GridKind::Well, GridKind::Laplacian}) {
     for (int dim : {2, 3}) {
@@ -110,6 +129,13 @@ TEST_CASE("petsc: bad settings are refused with the reason", "[petsc]") {
   PetscOptions o;
   o.refresh = -1.0;
   REQUIRE_THROWS_WITH(make_petsc_pseudo_inverse(o), Catch::Contains("refresh"));
+  o = PetscOptions();
+  for (int history : {-1, PetscOptions::kMaxHistory + 1}) {
+    o.history = history;
+    REQUIRE_THROWS_WITH(make_petsc_pseudo_inverse(o), Catch::Contains("history"));
+  }
+  REQUIRE_THROWS_WITH(plugins().backend("petsc", Config().set("history", 65))(),
+                      Catch::Contains("history"));
   // A dense problem is refused before the first sample.
   const auto dense = plugins().problem("paper-linear", Config());
   REQUIRE_THROWS_WITH(plugins().stepper("nri", {}, "petsc", Config())

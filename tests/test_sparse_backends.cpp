@@ -6,6 +6,7 @@
 #include "tvsolve/backends/sparse.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
+#include "tvsolve/simulate.hpp"
 #ifdef TVSOLVE_HAVE_SUITESPARSE
 #include "tvsolve/backends/suitesparse.hpp"
 #endif
@@ -192,6 +193,33 @@ TEST_CASE("cg warm-starts from the previous sample's solution", "[sparse][backen
   CHECK(later_iterations[0] < later_iterations[1]);
 }
 
+TEST_CASE("cg's history of solves starts nearer than the previous y on a smooth right-hand side",
+          "[sparse][backend][cg]") {
+  // Constant noise: r_k changes smoothly from sample to sample, and a combination of the
+  // last few r_i fits it far better than r_{k-1} alone (tvsolve/solve_history.hpp).
+  const auto problem = plugins().problem("grid-linear", Config().set("n", 5000));
+  const auto noise = plugins().disturbance("constant:1", 1);
+  SimulateOptions o;
+  o.tf = 0.5;
+  const auto run = [&](int history) {
+    auto stepper = plugins().stepper("mni", {}, "cg", Config().set("history", history));
+    return simulate(*problem, *stepper, *noise, problem->default_initial_state(), o);
+  };
+  const Result projected = run(4), previous = run(0), one = run(1);
+  REQUIRE(projected.summary.status == RunStatus::Completed);
+  REQUIRE(previous.summary.status == RunStatus::Completed);
+  INFO(projected.summary.solver_iterations << " iterations against "
+                                           << previous.summary.solver_iterations);
+  CHECK(projected.summary.solver_iterations < 0.75 * previous.summary.solver_iterations);
+  double largest = 0;
+  for (std::size_t k = 0; k < previous.trace.size(); ++k)
+    largest = std::max(largest, std::abs(projected.trace[k].residual - previous.trace[k].residual) /
+                                    previous.trace[k].residual);
+  CHECK(largest < 1e-6);
+  // history = 1 is the previous y scaled to fit r: no worse than taking it as it is.
+  CHECK(one.summary.solver_iterations <= previous.summary.solver_iterations);
+}
+
 TEST_CASE("cg refuses a preconditioner or setting it cannot have", "[sparse][backend][cg][bad-input]") {
   CgOptions lagged;
   lagged.preconditioner = CgPreconditioner::Lagged;
@@ -199,6 +227,11 @@ TEST_CASE("cg refuses a preconditioner or setting it cannot have", "[sparse][bac
   CgOptions bad;
   bad.tolerance = 0.0;
   CHECK_THROWS_WITH(make_cg_pseudo_inverse(bad), Catch::Contains("tolerance"));
+  for (int history : {-1, CgOptions::kMaxHistory + 1}) {
+    CgOptions h;
+    h.history = history;
+    CHECK_THROWS_WITH(make_cg_pseudo_inverse(h), Catch::Contains("history"));
+  }
   CHECK_THROWS_WITH(plugins().backends.create("cg", Config().set("preconditioner", "ilu")),
                     Catch::Contains("preconditioner"));
 }

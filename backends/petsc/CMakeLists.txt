@@ -3,5 +3,6 @@ target_sources(tvsolve_petsc PRIVATE
   distributed_grid_linear.cpp
   petsc_backend.cpp
   petsc_runtime.cpp
+  projected_guess.cpp
   register.cpp
   row_block.cpp)

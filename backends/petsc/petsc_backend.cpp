@@ -3,9 +3,11 @@
 // MatMatMult, both reused from sample to sample (not MatMatTransposeMult: with
 // MAT_REUSE_MATRIX on MPIAIJ PETSc 3.18.5 gives wrong values on 2 ranks and
 // corrupts the heap; docs/distributed.md). KSP solves it: CG with an AMG
-// preconditioner kept across samples until the iterations climb, y warm-started;
+// preconditioner kept across samples until the iterations climb, y warm-started
+// from the last solves (projected_guess.hpp);
 // or a Cholesky factorization (MUMPS, CHOLMOD) refreshed at every sample.
 #include "petsc_runtime.hpp"
+#include "projected_guess.hpp"
 
 #include "tvsolve/backends/petsc.hpp"
 #include "tvsolve/config.hpp"
@@ -38,6 +40,9 @@ bool PetscOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return fail("petsc: max_iterations must be at least 1");
   if (!(refresh >= 0.0 && std::isfinite(refresh)))
     return fail("petsc: refresh = " + format_number(refresh) + " must be finite and >= 0");
+  if (history < 0 || history > kMaxHistory)
+    return fail("petsc: history = " + std::to_string(history) + " must be in [0, " +
+                std::to_string(kMaxHistory) + "]");
   return true;
 }
 
@@ -53,7 +58,8 @@ void destroy(T& object, Destroy how) {
 
 class PetscPseudoInverse final : public PseudoInverse {
  public:
-  explicit PetscPseudoInverse(const PetscOptions& options) : o_(options) {
+  explicit PetscPseudoInverse(const PetscOptions& options)
+      : o_(options), guess_(options.warm_start ? options.history : 0) {
     petsc::ensure_initialized();
     if (!o_.options.empty())
       check(PetscOptionsInsertString(nullptr, o_.options.c_str()), "the options setting");
@@ -82,9 +88,13 @@ class PetscPseudoInverse final : public PseudoInverse {
   SolveReport solve(const Eigen::Ref<const Eigen::VectorXd>& r,
                     Eigen::Ref<Eigen::VectorXd> dx) override;
 
+  // The warm start (y and the history of solves), so that a resumed run goes on bit for bit.
   void save_state(std::map<std::string, Eigen::VectorXd>& parts) const override {
-    if (have_y_) parts["y"] = local(y_);
+    if (!have_y_) return;
+    parts["y"] = local(y_);
+    guess_.save(parts);
   }
+  // Taken up at the first factorize, which creates the vectors.
   void restore_state(const std::map<std::string, Eigen::VectorXd>& parts) override {
     const auto it = parts.find("y");
     if (it == parts.end()) return;
@@ -92,11 +102,13 @@ class PetscPseudoInverse final : public PseudoInverse {
       throw std::invalid_argument("petsc: a saved warm start has " +
                                   std::to_string(it->second.size()) + " entries, J has " +
                                   std::to_string(rows_) + " rows");
-    saved_y_ = it->second;
+    petsc::ProjectedGuess::saved_pairs(parts, o_.warm_start ? o_.history : 0, rows_);
+    saved_ = parts;
   }
 
  private:
   void release() {
+    guess_.release();
     destroy(ksp_, KSPDestroy);
     destroy(A_, MatDestroy);
     destroy(Jt_, MatDestroy);
@@ -125,17 +137,22 @@ class PetscPseudoInverse final : public PseudoInverse {
   MPI_Comm comm_ = PETSC_COMM_SELF;
   int ranks_ = 1;
   PetscInt rows_ = 0, cols_ = 0, global_rows_ = 0, global_cols_ = 0;
-  // J's local rows as CSR with global columns, sorted in each row; values_[k] is
-  // Eigen's value csc_of_[k]. With one rank the matrix uses these arrays in place.
-  std::vector<PetscInt> row_start_, columns_;
+  // J's local rows as PETSc's MPIAIJ splits them, and the matrix uses these arrays
+  // in place (no copy of J in PETSc): first the "diagonal" block (the rank's own
+  // columns, numbered from its first), rows starting at row_start_, then the
+  // off-diagonal block (ghost columns, global numbers), rows at off_start_; each
+  // row sorted. values_[k] is Eigen's value csc_of_[k]. One rank: no off block.
+  std::vector<PetscInt> row_start_, off_start_, columns_;
   std::vector<PetscScalar> values_;
   std::vector<Eigen::Index> csc_of_;
+  std::size_t own_entries_ = 0;  // the diagonal block's, where the off block starts
   Eigen::Index pattern_cols_ = 0;
   Mat J_ = nullptr, Jt_ = nullptr, A_ = nullptr;  // J, Jᵀ, J Jᵀ
   KSP ksp_ = nullptr;
   Vec b_ = nullptr, y_ = nullptr, dx_ = nullptr;
   bool have_y_ = false, zero_ = false;
-  Eigen::VectorXd saved_y_;
+  petsc::ProjectedGuess guess_;
+  std::map<std::string, Eigen::VectorXd> saved_;  // a checkpoint's warm start, until set up
   // The preconditioner's age: the iterations of the solve right after it was built.
   bool rebuild_ = true, just_built_ = false;
   PetscInt built_iterations_ = 0;
@@ -144,7 +161,7 @@ class PetscPseudoInverse final : public PseudoInverse {
 void PetscPseudoInverse::analyze(const Eigen::SparseMatrix<double>& pattern) {
   release();
   have_y_ = false;
-  saved_y_.resize(0);
+  saved_.clear();
   rebuild_ = true;
   const BlockLayout* layout = distribution_ ? &distribution_->layout() : nullptr;
   const auto* mpi = dynamic_cast<const petsc::MpiDistribution*>(distribution_);
@@ -166,25 +183,40 @@ void PetscPseudoInverse::analyze(const Eigen::SparseMatrix<double>& pattern) {
   const auto global_col = [&](Eigen::Index c) {
     return static_cast<PetscInt>(c < cols_ ? first_col + c : layout->ghost_cols[c - cols_]);
   };
-  // CSC (local columns) to CSR (global columns, sorted within each row).
+  // CSC (local columns) to CSR, each row sorted by global column and split into
+  // own columns (local numbers) and ghosts (global numbers).
   const Eigen::Index nnz = pattern.nonZeros();
-  row_start_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  std::vector<PetscInt> row_entries(static_cast<std::size_t>(rows_) + 1, 0);
   const int* outer = pattern.outerIndexPtr();
   const int* inner = pattern.innerIndexPtr();
-  for (Eigen::Index k = 0; k < nnz; ++k) ++row_start_[inner[k] + 1];
-  std::partial_sum(row_start_.begin(), row_start_.end(), row_start_.begin());
+  for (Eigen::Index k = 0; k < nnz; ++k) ++row_entries[inner[k] + 1];
+  std::partial_sum(row_entries.begin(), row_entries.end(), row_entries.begin());
   std::vector<std::pair<PetscInt, Eigen::Index>> entries(static_cast<std::size_t>(nnz));
-  std::vector<PetscInt> next(row_start_.begin(), row_start_.end() - 1);
+  std::vector<PetscInt> next(row_entries.begin(), row_entries.end() - 1);
   for (Eigen::Index c = 0; c < pattern.cols(); ++c)
     for (int k = outer[c]; k < outer[c + 1]; ++k)
       entries[static_cast<std::size_t>(next[inner[k]]++)] = {global_col(c), k};
-  for (PetscInt i = 0; i < rows_; ++i)
-    std::sort(entries.begin() + row_start_[i], entries.begin() + row_start_[i + 1]);
+  const auto own = [&](PetscInt g) { return g >= first_col && g < first_col + cols_; };
+  row_start_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  off_start_.assign(static_cast<std::size_t>(rows_) + 1, 0);
+  for (PetscInt i = 0; i < rows_; ++i) {
+    std::sort(entries.begin() + row_entries[i], entries.begin() + row_entries[i + 1]);
+    const auto mine = std::count_if(entries.begin() + row_entries[i],
+                                    entries.begin() + row_entries[i + 1],
+                                    [&](const auto& e) { return own(e.first); });
+    row_start_[i + 1] = row_start_[i] + static_cast<PetscInt>(mine);
+    off_start_[i + 1] = off_start_[i] + (row_entries[i + 1] - row_entries[i]) -
+                        static_cast<PetscInt>(mine);
+  }
+  own_entries_ = static_cast<std::size_t>(row_start_[rows_]);
   columns_.resize(entries.size());
   csc_of_.resize(entries.size());
-  for (std::size_t k = 0; k < entries.size(); ++k) {
-    columns_[k] = entries[k].first;
-    csc_of_[k] = entries[k].second;
+  std::size_t d = 0, o = own_entries_;
+  for (const auto& [g, k] : entries) {
+    const bool mine = own(g);
+    std::size_t& at = mine ? d : o;
+    columns_[at] = mine ? g - static_cast<PetscInt>(first_col) : g;
+    csc_of_[at++] = k;
   }
   values_.assign(entries.size(), 0.0);
 }
@@ -269,41 +301,62 @@ FactorStatus PetscPseudoInverse::factorize_values(const Eigen::SparseMatrix<doub
   const bool first = J_ == nullptr;
   if (first) {
     if (ranks_ > 1) {
-      check(MatCreateMPIAIJWithArrays(comm_, rows_, cols_, global_rows_, global_cols_,
-                                      row_start_.data(), columns_.data(), values_.data(), &J_),
-            "MatCreateMPIAIJWithArrays");
+      check(MatCreateMPIAIJWithSplitArrays(comm_, rows_, cols_, global_rows_, global_cols_,
+                                           row_start_.data(), columns_.data(), values_.data(),
+                                           off_start_.data(), columns_.data() + own_entries_,
+                                           values_.data() + own_entries_, &J_),
+            "MatCreateMPIAIJWithSplitArrays");
     } else {  // the matrix reads values_ in place
       check(MatCreateSeqAIJWithArrays(comm_, rows_, cols_, row_start_.data(), columns_.data(),
                                       values_.data(), &J_),
             "MatCreateSeqAIJWithArrays");
     }
     check(MatTranspose(J_, MAT_INITIAL_MATRIX, &Jt_), "MatTranspose");
-    check(MatMatMult(J_, Jt_, MAT_INITIAL_MATRIX, PETSC_DEFAULT, &A_), "MatMatMult");
+    // J Jᵀ by PETSc's "scalable" product across ranks: its default for MPIAIJ keeps
+    // work arrays of the global column count on every rank, which would not shrink
+    // with more ranks (-mat_product_algorithm chooses another).
+    check(MatProductCreate(J_, Jt_, nullptr, &A_), "MatProductCreate");
+    check(MatProductSetType(A_, MATPRODUCT_AB), "MatProductSetType");
+    if (ranks_ > 1)
+      check(MatProductSetAlgorithm(A_, MATPRODUCTALGORITHMSCALABLE), "MatProductSetAlgorithm");
+    check(MatProductSetFill(A_, PETSC_DEFAULT), "MatProductSetFill");
+    check(MatProductSetFromOptions(A_), "MatProductSetFromOptions");
+    check(MatProductSymbolic(A_), "MatProductSymbolic");
+    check(MatProductNumeric(A_), "MatProductNumeric");
     check(MatSetOption(A_, MAT_SPD, PETSC_TRUE), "MatSetOption");
     check(MatCreateVecs(A_, &y_, &b_), "MatCreateVecs");
     check(MatCreateVecs(J_, &dx_, nullptr), "MatCreateVecs");
     set_up_solver();
-    if (saved_y_.size() == rows_) {  // a checkpoint's warm start
+    guess_.set_up(b_);
+    if (!saved_.empty()) {  // a checkpoint's warm start
+      const Eigen::VectorXd& y = saved_.at("y");
       PetscScalar* a = nullptr;
       check(VecGetArray(y_, &a), "VecGetArray");
-      std::copy(saved_y_.data(), saved_y_.data() + rows_, a);
+      std::copy(y.data(), y.data() + rows_, a);
       check(VecRestoreArray(y_, &a), "VecRestoreArray");
+      guess_.restore(saved_);
+      saved_.clear();
       have_y_ = true;
     }
   } else {
-    if (ranks_ > 1) {
-      check(MatUpdateMPIAIJWithArrays(J_, rows_, cols_, global_rows_, global_cols_,
-                                      row_start_.data(), columns_.data(), values_.data()),
-            "MatUpdateMPIAIJWithArrays");
-    } else {
-      // The matrix holds values_ itself; Restore tells PETSc (and the products) they changed.
+    // The blocks hold values_ themselves; Restore tells PETSc they changed.
+    Mat blocks[2] = {J_, nullptr};
+    if (ranks_ > 1) check(MatMPIAIJGetSeqAIJ(J_, &blocks[0], &blocks[1], nullptr), "MatMPIAIJGetSeqAIJ");
+    const PetscScalar* ours[2] = {values_.data(), values_.data() + own_entries_};
+    const std::size_t counts[2] = {own_entries_, values_.size() - own_entries_};
+    for (int b = 0; b < (ranks_ > 1 ? 2 : 1); ++b) {
       PetscScalar* a = nullptr;
-      check(MatSeqAIJGetArray(J_, &a), "MatSeqAIJGetArray");
-      if (a != values_.data()) std::copy(values_.begin(), values_.end(), a);
-      check(MatSeqAIJRestoreArray(J_, &a), "MatSeqAIJRestoreArray");
+      check(MatSeqAIJGetArray(blocks[b], &a), "MatSeqAIJGetArray");
+      if (a != ours[b]) std::copy(ours[b], ours[b] + counts[b], a);
+      check(MatSeqAIJRestoreArray(blocks[b], &a), "MatSeqAIJRestoreArray");
+    }
+    // And J's own state, which MatTranspose's reuse reads: unchanged, it would keep the old Jᵀ.
+    if (ranks_ > 1) {
+      check(MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+      check(MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
     }
     check(MatTranspose(J_, MAT_REUSE_MATRIX, &Jt_), "MatTranspose");
-    check(MatMatMult(J_, Jt_, MAT_REUSE_MATRIX, PETSC_DEFAULT, &A_), "MatMatMult");
+    check(MatProductNumeric(A_), "MatProductNumeric");
   }
   // A direct factorization is refreshed every sample; AMG is kept while it works.
   const bool rebuild = first || rebuild_ || o_.solver == PetscSolver::Direct || o_.refresh == 0.0;
@@ -331,6 +384,7 @@ SolveReport PetscPseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& r
   } catch (const std::runtime_error& e) {
     message_ = e.what();
     have_y_ = false;
+    guess_.forget();
     dx.setConstant(std::numeric_limits<double>::quiet_NaN());
     report.converged = false;
     return report;
@@ -350,8 +404,10 @@ SolveReport PetscPseudoInverse::solve_values(const Eigen::Ref<const Eigen::Vecto
     dx.setZero();
     return report;
   }
+  // Warm: y from the history of solves, or (history = 0) the previous y as it is.
   const bool warm = iterative() && o_.warm_start && have_y_;
   if (!warm) check(VecSet(y_, 0.0), "VecSet");
+  else guess_.form(b_, y_);
   check(KSPSetInitialGuessNonzero(ksp_, warm ? PETSC_TRUE : PETSC_FALSE),
         "KSPSetInitialGuessNonzero");
   check(KSPSolve(ksp_, b_, y_), "KSPSolve");
@@ -373,8 +429,10 @@ SolveReport PetscPseudoInverse::solve_values(const Eigen::Ref<const Eigen::Vecto
   if (!report.converged) {
     message_ = std::string("KSP stopped: ") + KSPConvergedReasons[reason];
     have_y_ = false;
+    guess_.forget();
   } else {
     have_y_ = true;
+    if (iterative()) guess_.add(b_, y_);
   }
   check(MatMult(Jt_, y_, dx_), "MatMult");  // dx = Jᵀ y
   const PetscScalar* d = nullptr;

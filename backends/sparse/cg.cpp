@@ -1,11 +1,12 @@
 // `cg`: Eigen's ConjugateGradient on the normal equations, matrix-free.
 //   m ≤ n: J Jᵀ y = r, dx = Jᵀ y   (dx ∈ range(Jᵀ): the minimum-norm correction)
 //   m > n: Jᵀ J dx = Jᵀ r          (the least-squares solution)
-// G = J Jᵀ or Jᵀ J is applied as two products with J, never formed. The
-// previous sample's solution is the next one's initial guess.
+// G = J Jᵀ or Jᵀ J is applied as two products with J, never formed. The last
+// samples' solutions give the next one's initial guess (tvsolve/solve_history.hpp).
 #include "tvsolve/backends/sparse.hpp"
 
 #include "tvsolve/config.hpp"
+#include "tvsolve/solve_history.hpp"
 #include "tvsolve/sparse_products.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -156,6 +157,9 @@ bool CgOptions::IsValid(std::string* why) const {
     return fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 1");
   if (refresh_iterations < 1)
     return fail("refresh_iterations = " + std::to_string(refresh_iterations) + " must be >= 1");
+  if (history < 0 || history > kMaxHistory)
+    return fail("history = " + std::to_string(history) + " must be in [0, " +
+                std::to_string(kMaxHistory) + "]");
   return true;
 }
 
@@ -178,7 +182,8 @@ struct RowsAnalysis final : PatternAnalysis {
 
 class Cg final : public CgBackend {
  public:
-  Cg(const CgOptions& options, NormalFactorMaker lagged_factor) : options_(options) {
+  Cg(const CgOptions& options, NormalFactorMaker lagged_factor)
+      : options_(options), history_(options.warm_start ? options.history : 0) {
     std::string why;
     if (!options.IsValid(&why)) throw std::invalid_argument(why);
     if (options.preconditioner == CgPreconditioner::Lagged) {
@@ -216,15 +221,17 @@ class Cg final : public CgBackend {
     start_over();
   }
 
-  // The warm start, so that a resumed run continues bit for bit (a lagged
-  // factor is not saved: a resumed run makes a fresh one at its first sample).
+  // The warm start and the history of solves, so that a resumed run continues bit
+  // for bit (a lagged factor is not saved: a resumed run makes a fresh one at its
+  // first sample).
   void save_state(std::map<std::string, Eigen::VectorXd>& parts) const override {
-    if (have_guess_) parts["y"] = y_;
+    if (!have_guess_) return;
+    parts["y"] = y_;
+    history_.save(parts, "history.");
   }
   void restore_state(const std::map<std::string, Eigen::VectorXd>& parts) override {
-    const auto it = parts.find("y");
     // Taken up at the next solve: a dense J is analyzed only at its first factorize.
-    restored_ = it == parts.end() ? Eigen::VectorXd() : it->second;
+    restored_ = parts.count("y") ? parts : std::map<std::string, Eigen::VectorXd>();
   }
 
   // A run starts from zero and with a factor of its own: its results must
@@ -232,6 +239,7 @@ class Cg final : public CgBackend {
   void start_over() override {
     y_.setZero();
     have_guess_ = false;
+    history_.forget();
     factor_stale_ = true;
   }
 
@@ -278,16 +286,19 @@ class Cg final : public CgBackend {
     // range(Jᵀ), so that a rank-deficient J still gets the minimum-norm
     // least-squares step; a warm start or a diagonal scaling would leave it
     // (for m ≤ n, dx = Jᵀ y is in range(Jᵀ) whatever y is).
-    if (restored_.size() > 0) {  // a warm start saved by a checkpoint
-      if (restored_.size() != y_.size())
+    if (!restored_.empty()) {  // a warm start saved by a checkpoint
+      const Eigen::VectorXd& y = restored_.at("y");
+      if (y.size() != y_.size())
         throw std::invalid_argument(name() + ": the saved warm start has " +
-                                    std::to_string(restored_.size()) + " entries, the system " +
+                                    std::to_string(y.size()) + " entries, the system " +
                                     std::to_string(y_.size()));
-      y_ = restored_;
+      history_.restore(restored_, "history.", y_.size());
+      y_ = y;
       have_guess_ = true;
-      restored_.resize(0);
+      restored_.clear();
     }
     if (!options_.warm_start || !have_guess_ || !wide_) y_.setZero();
+    else history_.form(rhs_, y_);  // history = 0 (or empty): y_ as it is
     const bool may_retry = factor_ && !factored_now_;
     if (may_retry) guess_ = y_;
     SolveReport report = iterate();
@@ -304,6 +315,8 @@ class Cg final : public CgBackend {
     }
     if (factor_ && report.iterations > options_.refresh_iterations) factor_stale_ = true;
     have_guess_ = report.converged;
+    if (!have_guess_) history_.forget();
+    else if (wide_) history_.add(rhs_, y_);
     if (wide_)
       multiply_transpose(J, y_, dx);
     else
@@ -349,7 +362,8 @@ class Cg final : public CgBackend {
   static constexpr double kTrueResidualSlack = 10.0;
   bool wide_ = true;
   bool have_guess_ = false;
-  Eigen::VectorXd restored_;  // a checkpoint's warm start, until the next solve
+  SolveHistory history_;
+  std::map<std::string, Eigen::VectorXd> restored_;  // a checkpoint's warm start, until the next solve
   bool factor_stale_ = true;   // refresh the lagged factor at the next factorize
   bool factored_now_ = false;  // the lagged factor is of this sample's J
   long factorizations_ = 0;

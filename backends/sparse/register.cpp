@@ -27,7 +27,11 @@ void register_sparse_backends(BackendRegistry& registry, NormalFactorMaker lagge
                    "lagged: refactor at the next sample once a solve takes more iterations",
                    Range::at_least(1))
           .choice("warm_start", "yes", {"yes", "no"},
-                  "start from the previous sample's solution"),
+                  "start from the previous samples' solutions (m <= n; see history)")
+          .integer("history", defaults.history,
+                   "warm_start: start from the combination of the last `history` solutions whose "
+                   "right-hand sides best fit the new one (least squares); 0: the previous y",
+                   Range::closed(0, CgOptions::kMaxHistory)),
       [lagged_factor](const Settings& s) -> std::unique_ptr<PseudoInverse> {
         CgOptions o;
         o.tolerance = s.real("tolerance");
@@ -38,6 +42,7 @@ void register_sparse_backends(BackendRegistry& registry, NormalFactorMaker lagge
                                            : CgPreconditioner::Jacobi;
         o.refresh_iterations = static_cast<int>(s.integer("refresh_iterations"));
         o.warm_start = s.text("warm_start") == "yes";
+        o.history = static_cast<int>(s.integer("history"));
         return make_cg_pseudo_inverse(o, lagged_factor);
       });
 }

@@ -13,6 +13,7 @@ target_sources(tvsolve_core PRIVATE
   pseudo_inverse.cpp
   schema.cpp
   simulate.cpp
+  solve_history.cpp
   sparse_linear_problem.cpp
   sparse_pattern.cpp
   sparse_products.cpp

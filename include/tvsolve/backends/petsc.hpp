@@ -30,7 +30,12 @@ struct PetscOptions {
   // solve takes more than refresh · (its iterations when built) + 2; then it is
   // rebuilt at the next sample. 0: rebuilt at every sample.
   double refresh = 2.0;
-  bool warm_start = true;  // cg: y starts from the previous sample's
+  bool warm_start = true;  // cg: y starts from the previous samples' solves
+  // cg with warm_start: y starts from Σ α_i y_i of the last `history` solves, the α
+  // fitting the new r by their r_i in least squares (Fischer's projection); 0: from
+  // the previous y as it is.
+  int history = 4;
+  static constexpr int kMaxHistory = 64;
   std::string options;     // inserted into PETSc's options database ("-pc_gamg_threshold 0.02")
   bool IsValid(std::string* why) const;
 };

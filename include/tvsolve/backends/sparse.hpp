@@ -60,8 +60,13 @@ struct CgOptions {
   // must then be within 10 times the tolerance, or the solve has not converged.
   double tolerance = 1e-8;
   int max_iterations = 1000;  // per solve; beyond it the solve has not converged
-  // Start from the previous sample's y (x for m > n) instead of zero.
+  // m ≤ n: start from the last solves instead of zero — from Σ αᵢ yᵢ over the
+  // last `history` of them, the α fitting the new r by their rᵢ in least squares
+  // (tvsolve/solve_history.hpp), or (history = 0) from the previous y as it is.
+  // m > n starts from zero (see CgBackend).
   bool warm_start = true;
+  int history = 4;
+  static constexpr int kMaxHistory = 64;
   CgPreconditioner preconditioner = CgPreconditioner::Jacobi;
   // Lagged: the factor of an earlier G is refreshed at the next sample once a
   // solve takes more than this many iterations, and at once when it fails.

@@ -1,0 +1,123 @@
+#include "projected_guess.hpp"
+
+#include "petsc_runtime.hpp"
+
+#include "tvsolve/solve_history.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace tvsolve::petsc {
+
+namespace {
+
+std::string key(const char* what, int i) { return std::string("guess.") + what + std::to_string(i); }
+
+}  // namespace
+
+void ProjectedGuess::set_up(Vec like) {
+  release();
+  if (capacity_ <= 0) return;
+  check(VecGetLocalSize(like, &local_), "VecGetLocalSize");
+  r_.assign(static_cast<std::size_t>(capacity_), nullptr);
+  y_.assign(static_cast<std::size_t>(capacity_), nullptr);
+  for (int i = 0; i < capacity_; ++i) {
+    check(VecDuplicate(like, &r_[static_cast<std::size_t>(i)]), "VecDuplicate");
+    check(VecDuplicate(like, &y_[static_cast<std::size_t>(i)]), "VecDuplicate");
+  }
+  gram_.setZero(capacity_, capacity_);
+  dots_.assign(static_cast<std::size_t>(capacity_), 0.0);
+  alpha_.assign(static_cast<std::size_t>(capacity_), 0.0);
+}
+
+void ProjectedGuess::release() {
+  for (Vec& v : r_) if (v) VecDestroy(&v);
+  for (Vec& v : y_) if (v) VecDestroy(&v);
+  r_.clear();
+  y_.clear();
+  count_ = 0;
+}
+
+bool ProjectedGuess::form(Vec r, Vec y) {
+  if (count_ == 0) return false;
+  check(VecMDot(r, count_, r_.data(), dots_.data()), "VecMDot");
+  const Eigen::VectorXd alpha = fit_to_history(gram_.topLeftCorner(count_, count_),
+                                               Eigen::Map<const Eigen::VectorXd>(dots_.data(), count_));
+  std::copy(alpha.data(), alpha.data() + count_, alpha_.begin());
+  check(VecSet(y, 0.0), "VecSet");
+  check(VecMAXPY(y, count_, alpha_.data(), y_.data()), "VecMAXPY");
+  return true;
+}
+
+void ProjectedGuess::add(Vec r, Vec y) {
+  if (capacity_ <= 0) return;
+  if (count_ == capacity_) {  // the oldest pair's vectors take the newest
+    std::rotate(r_.begin(), r_.begin() + 1, r_.end());
+    std::rotate(y_.begin(), y_.begin() + 1, y_.end());
+    const Eigen::MatrixXd kept = gram_.bottomRightCorner(count_ - 1, count_ - 1);
+    gram_.topLeftCorner(count_ - 1, count_ - 1) = kept;
+    --count_;
+  }
+  const auto last = static_cast<std::size_t>(count_);
+  check(VecCopy(r, r_[last]), "VecCopy");
+  check(VecCopy(y, y_[last]), "VecCopy");
+  ++count_;
+  check(VecMDot(r_[last], count_, r_.data(), dots_.data()), "VecMDot");
+  for (int i = 0; i < count_; ++i) gram_(i, count_ - 1) = gram_(count_ - 1, i) = dots_[i];
+}
+
+void ProjectedGuess::save(std::map<std::string, Eigen::VectorXd>& parts) const {
+  const auto local = [this](Vec v) {
+    const PetscScalar* a = nullptr;
+    check(VecGetArrayRead(v, &a), "VecGetArrayRead");
+    Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(a, local_);
+    check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
+    return out;
+  };
+  for (int i = 0; i < count_; ++i) {
+    parts[key("r", i)] = local(r_[static_cast<std::size_t>(i)]);
+    parts[key("y", i)] = local(y_[static_cast<std::size_t>(i)]);
+  }
+  if (count_ > 0) {
+    const Eigen::MatrixXd g = gram_.topLeftCorner(count_, count_);
+    parts["guess.gram"] = Eigen::Map<const Eigen::VectorXd>(g.data(), g.size());
+  }
+}
+
+int ProjectedGuess::saved_pairs(const std::map<std::string, Eigen::VectorXd>& parts,
+                                int capacity, PetscInt local) {
+  int count = 0;
+  while (parts.count(key("r", count)) && parts.count(key("y", count))) ++count;
+  if (count == 0) return 0;
+  const auto gram = parts.find("guess.gram");
+  if (count > capacity || gram == parts.end() || gram->second.size() != count * count)
+    throw std::invalid_argument("petsc: the saved warm-start history (" + std::to_string(count) +
+                                " solves) does not fit history = " + std::to_string(capacity));
+  for (int i = 0; i < count; ++i)
+    for (const char* what : {"r", "y"})
+      if (parts.at(key(what, i)).size() != local)
+        throw std::invalid_argument("petsc: a saved warm-start vector has " +
+                                    std::to_string(parts.at(key(what, i)).size()) +
+                                    " entries, J has " + std::to_string(local) + " rows");
+  return count;
+}
+
+void ProjectedGuess::restore(const std::map<std::string, Eigen::VectorXd>& parts) {
+  const int count = saved_pairs(parts, capacity_, local_);
+  if (count == 0) return;
+  const auto put = [](const Eigen::VectorXd& from, Vec v) {
+    PetscScalar* a = nullptr;
+    check(VecGetArray(v, &a), "VecGetArray");
+    std::copy(from.data(), from.data() + from.size(), a);
+    check(VecRestoreArray(v, &a), "VecRestoreArray");
+  };
+  for (int i = 0; i < count; ++i) {
+    put(parts.at(key("r", i)), r_[static_cast<std::size_t>(i)]);
+    put(parts.at(key("y", i)), y_[static_cast<std::size_t>(i)]);
+  }
+  gram_.topLeftCorner(count, count) =
+      Eigen::Map<const Eigen::MatrixXd>(parts.at("guess.gram").data(), count, count);
+  count_ = count;
+}
+
+}  // namespace tvsolve::petsc
