@@ -3,8 +3,8 @@
 # (bash scripts/build.sh): the full run at 10^6 unknowns under /usr/bin/time -v,
 # written to docs/results/sparse-full-run.txt (or the folder in $1), then the
 # sweep of bench_sparse (10^3 to 10^6 unknowns, 10^7 for cg on kind=well),
-# written to sparse-scaling.{md,csv,png} beside it. Takes about an hour on 2
-# idle cores.
+# written to sparse-scaling.{md,csv,png} beside it. Took 12 minutes on 2 idle
+# cores (2026-12-15), most of an hour on a loaded machine.
 # Pass --max-n=N as $2 to stop the sweep earlier.
 set -euo pipefail
 cd "$(dirname "$0")/.."

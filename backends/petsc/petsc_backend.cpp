@@ -1,8 +1,8 @@
 // The `petsc` backend: dx = Jᵀ y with (J Jᵀ) y = r, J a PETSc AIJ matrix of the
-// rank's rows (global columns). J Jᵀ is formed explicitly by MatTranspose and
-// MatMatMult, both reused from sample to sample (not MatMatTransposeMult: with
-// MAT_REUSE_MATRIX on MPIAIJ PETSc 3.18.5 gives wrong values on 2 ranks and
-// corrupts the heap; docs/distributed.md). KSP solves it: CG with an AMG
+// rank's rows (global columns) on the backend's own arrays. J Jᵀ is formed
+// explicitly by MatTranspose and the product J · Jᵀ, both reused from sample to
+// sample (not MatMatTransposeMult: with MAT_REUSE_MATRIX on MPIAIJ PETSc 3.18.5
+// gives wrong values on 2 ranks and corrupts the heap; docs/distributed.md). KSP solves it: CG with an AMG
 // preconditioner kept across samples until the iterations climb, y warm-started
 // from the last solves (projected_guess.hpp);
 // or a Cholesky factorization (MUMPS, CHOLMOD) refreshed at every sample.

@@ -11,7 +11,8 @@ namespace tvsolve::petsc {
 
 namespace {
 
-std::string key(const char* what, int i) { return std::string("guess.") + what + std::to_string(i); }
+// The parts' names, as cg's SolveHistory names them.
+std::string key(const char* what, int i) { return std::string("history.") + what + std::to_string(i); }
 
 }  // namespace
 
@@ -80,7 +81,7 @@ void ProjectedGuess::save(std::map<std::string, Eigen::VectorXd>& parts) const {
   }
   if (count_ > 0) {
     const Eigen::MatrixXd g = gram_.topLeftCorner(count_, count_);
-    parts["guess.gram"] = Eigen::Map<const Eigen::VectorXd>(g.data(), g.size());
+    parts["history.gram"] = Eigen::Map<const Eigen::VectorXd>(g.data(), g.size());
   }
 }
 
@@ -89,7 +90,7 @@ int ProjectedGuess::saved_pairs(const std::map<std::string, Eigen::VectorXd>& pa
   int count = 0;
   while (parts.count(key("r", count)) && parts.count(key("y", count))) ++count;
   if (count == 0) return 0;
-  const auto gram = parts.find("guess.gram");
+  const auto gram = parts.find("history.gram");
   if (count > capacity || gram == parts.end() || gram->second.size() != count * count)
     throw std::invalid_argument("petsc: the saved warm-start history (" + std::to_string(count) +
                                 " solves) does not fit history = " + std::to_string(capacity));
@@ -116,7 +117,7 @@ void ProjectedGuess::restore(const std::map<std::string, Eigen::VectorXd>& parts
     put(parts.at(key("y", i)), y_[static_cast<std::size_t>(i)]);
   }
   gram_.topLeftCorner(count, count) =
-      Eigen::Map<const Eigen::MatrixXd>(parts.at("guess.gram").data(), count, count);
+      Eigen::Map<const Eigen::MatrixXd>(parts.at("history.gram").data(), count, count);
   count_ = count;
 }
 
