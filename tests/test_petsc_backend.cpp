@@ -8,6 +8,7 @@
 #include "tvsolve/backends/petsc.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <set>
 
 using namespace tvsolve;
@@ -121,6 +122,28 @@ TEST_CASE("petsc: the distributed grid-linear on one rank is the whole problem r
     CHECK(largest_relative_difference(run(*spread, "petsc", direct, "znn"),
                                       run(whole, "cholmod", Config(), "znn")) < 1e-8);
   }
+}
+
+TEST_CASE("petsc: a program run by a one-process MPI run is not taken for an MPI rank", "[petsc]") {
+  // What the launchers set, and what an MPI singleton leaves in the environment of the
+  // programs it runs (PMIX_RANK and OMPI_MCA_ess=singleton, Open MPI 4.1).
+  const char* names[] = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "OMPI_MCA_ess"};
+  std::vector<std::pair<std::string, std::string>> saved;
+  for (const char* name : names)
+    if (const char* v = std::getenv(name)) saved.emplace_back(name, v);
+  const auto only = [&](std::initializer_list<std::pair<const char*, const char*>> set) {
+    for (const char* name : names) ::unsetenv(name);
+    for (const auto& [name, value] : set) ::setenv(name, value, 1);
+    return launched_by_mpi();
+  };
+  CHECK_FALSE(only({}));
+  CHECK(only({{"OMPI_COMM_WORLD_SIZE", "2"}}));
+  CHECK(only({{"PMI_SIZE", "2"}}));
+  CHECK(only({{"PMIX_RANK", "1"}}));                                   // srun --mpi=pmix
+  CHECK_FALSE(only({{"PMIX_RANK", "0"}, {"OMPI_MCA_ess", "singleton"}}));  // a singleton's child
+  CHECK(only({{"OMPI_COMM_WORLD_SIZE", "2"}, {"PMIX_RANK", "0"}, {"OMPI_MCA_ess", "singleton"}}));
+  for (const char* name : names) ::unsetenv(name);
+  for (const auto& [name, value] : saved) ::setenv(name.c_str(), value.c_str(), 1);
 }
 
 TEST_CASE("petsc: bad settings are refused with the reason", "[petsc]") {

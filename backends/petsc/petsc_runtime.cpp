@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace tvsolve::petsc {
 
@@ -83,9 +84,14 @@ namespace tvsolve {
 bool launched_by_mpi() {
   // What the launchers set in each process they start: Open MPI's mpirun,
   // MPICH/Hydra and Slurm's PMI, PMIx (Slurm srun --mpi=pmix, Open MPI 5).
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
     if (std::getenv(name) != nullptr) return true;
-  return false;
+  // A process that started MPI alone (a singleton: the petsc backend in one process)
+  // sets PMIX_RANK in its own environment, and a program it runs inherits it: that
+  // child was started by no launcher, and must not wait for ranks that do not exist.
+  const char* ess = std::getenv("OMPI_MCA_ess");
+  const bool singleton = ess != nullptr && std::string(ess) == "singleton";
+  return std::getenv("PMIX_RANK") != nullptr && !singleton;
 }
 
 void abort_mpi_processes(int code) {
