@@ -202,6 +202,19 @@ void check_same_run(const Split& s) {
   CHECK_THAT(b.message, Catch::Contains("(resumed at k = " + std::to_string(s.k0) + ")"));
 }
 
+// Whether the spec's backend serves its problem: false when reset refuses it (a dense
+// 3 x 5 problem for a sparse-only backend, a sparse one for a dense-only backend, or a
+// backend not compiled in).
+bool serves(const RunSpec& spec) {
+  RunParts probe = make_run(builtin_plugins(), spec);
+  try {
+    probe.stepper->reset(*probe.problem, probe.x0);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("a resumed run equals the uninterrupted one bit for bit: every rule and backend",
@@ -218,12 +231,7 @@ TEST_CASE("a resumed run equals the uninterrupted one bit for bit: every rule an
       spec.seed = 9;
       spec.options.tf = 3.0;
       spec.options.dt = 0.01;
-      RunParts probe = make_run(plugins, spec);
-      try {
-        probe.stepper->reset(*probe.problem, probe.x0);
-      } catch (const std::invalid_argument&) {
-        continue;  // a backend that cannot serve a dense 3 x 5 problem
-      }
+      if (!serves(spec)) continue;
       INFO(stepper << " with " << backend);
       check_same_run(run_split(spec, 137));
     }
@@ -249,12 +257,7 @@ TEST_CASE("a resumed sparse run equals the uninterrupted one bit for bit: every 
     spec.seed = 3;
     spec.options.tf = 0.6;
     spec.options.dt = 0.01;
-    RunParts probe = make_run(plugins, spec);
-    try {
-      probe.stepper->reset(*probe.problem, probe.x0);
-    } catch (const std::invalid_argument&) {
-      continue;  // a dense-only backend, or one not compiled in
-    }
+    if (!serves(spec)) continue;
     INFO(backend);
     check_same_run(run_split(spec, 23));
     ++ran;

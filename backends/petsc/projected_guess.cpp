@@ -5,14 +5,13 @@
 #include "tvsolve/solve_history.hpp"
 
 #include <algorithm>
-#include <stdexcept>
+#include <string>
 
 namespace tvsolve::petsc {
 
 namespace {
 
-// The parts' names, as cg's SolveHistory names them.
-std::string key(const char* what, int i) { return std::string("history.") + what + std::to_string(i); }
+const std::string kPrefix = "history.";  // the parts' names, as cg's
 
 }  // namespace
 
@@ -55,8 +54,7 @@ void ProjectedGuess::add(Vec r, Vec y) {
   if (count_ == capacity_) {  // the oldest pair's vectors take the newest
     std::rotate(r_.begin(), r_.begin() + 1, r_.end());
     std::rotate(y_.begin(), y_.begin() + 1, y_.end());
-    const Eigen::MatrixXd kept = gram_.bottomRightCorner(count_ - 1, count_ - 1);
-    gram_.topLeftCorner(count_ - 1, count_ - 1) = kept;
+    drop_oldest_pair(gram_, count_);
     --count_;
   }
   const auto last = static_cast<std::size_t>(count_);
@@ -64,7 +62,7 @@ void ProjectedGuess::add(Vec r, Vec y) {
   check(VecCopy(y, y_[last]), "VecCopy");
   ++count_;
   check(VecMDot(r_[last], count_, r_.data(), dots_.data()), "VecMDot");
-  for (int i = 0; i < count_; ++i) gram_(i, count_ - 1) = gram_(count_ - 1, i) = dots_[i];
+  set_newest_pair(gram_, count_, dots_.data());
 }
 
 void ProjectedGuess::save(std::map<std::string, Eigen::VectorXd>& parts) const {
@@ -76,31 +74,18 @@ void ProjectedGuess::save(std::map<std::string, Eigen::VectorXd>& parts) const {
     return out;
   };
   for (int i = 0; i < count_; ++i) {
-    parts[key("r", i)] = local(r_[static_cast<std::size_t>(i)]);
-    parts[key("y", i)] = local(y_[static_cast<std::size_t>(i)]);
+    parts[history_part(kPrefix, "r", i)] = local(r_[static_cast<std::size_t>(i)]);
+    parts[history_part(kPrefix, "y", i)] = local(y_[static_cast<std::size_t>(i)]);
   }
   if (count_ > 0) {
     const Eigen::MatrixXd g = gram_.topLeftCorner(count_, count_);
-    parts["history.gram"] = Eigen::Map<const Eigen::VectorXd>(g.data(), g.size());
+    parts[kPrefix + "gram"] = Eigen::Map<const Eigen::VectorXd>(g.data(), g.size());
   }
 }
 
 int ProjectedGuess::saved_pairs(const std::map<std::string, Eigen::VectorXd>& parts,
                                 int capacity, PetscInt local) {
-  int count = 0;
-  while (parts.count(key("r", count)) && parts.count(key("y", count))) ++count;
-  if (count == 0) return 0;
-  const auto gram = parts.find("history.gram");
-  if (count > capacity || gram == parts.end() || gram->second.size() != count * count)
-    throw std::invalid_argument("petsc: the saved warm-start history (" + std::to_string(count) +
-                                " solves) does not fit history = " + std::to_string(capacity));
-  for (int i = 0; i < count; ++i)
-    for (const char* what : {"r", "y"})
-      if (parts.at(key(what, i)).size() != local)
-        throw std::invalid_argument("petsc: a saved warm-start vector has " +
-                                    std::to_string(parts.at(key(what, i)).size()) +
-                                    " entries, J has " + std::to_string(local) + " rows");
-  return count;
+  return saved_history_pairs(parts, kPrefix, capacity, local, "petsc");
 }
 
 void ProjectedGuess::restore(const std::map<std::string, Eigen::VectorXd>& parts) {
@@ -113,11 +98,11 @@ void ProjectedGuess::restore(const std::map<std::string, Eigen::VectorXd>& parts
     check(VecRestoreArray(v, &a), "VecRestoreArray");
   };
   for (int i = 0; i < count; ++i) {
-    put(parts.at(key("r", i)), r_[static_cast<std::size_t>(i)]);
-    put(parts.at(key("y", i)), y_[static_cast<std::size_t>(i)]);
+    put(parts.at(history_part(kPrefix, "r", i)), r_[static_cast<std::size_t>(i)]);
+    put(parts.at(history_part(kPrefix, "y", i)), y_[static_cast<std::size_t>(i)]);
   }
   gram_.topLeftCorner(count, count) =
-      Eigen::Map<const Eigen::MatrixXd>(parts.at("history.gram").data(), count, count);
+      Eigen::Map<const Eigen::MatrixXd>(parts.at(kPrefix + "gram").data(), count, count);
   count_ = count;
 }
 

@@ -24,6 +24,21 @@ namespace tvsolve {
 // bits, so ranks that reduced the same dot products agree on α.
 Eigen::VectorXd fit_to_history(const Eigen::MatrixXd& gram, const Eigen::VectorXd& c);
 
+// A history's place in a checkpoint: pairs "<prefix>r0", "<prefix>y0", … (oldest first)
+// and "<prefix>gram", the Gram matrix of the rᵢ, column by column.
+std::string history_part(const std::string& prefix, const char* what, int i);
+// The number of pairs `parts` holds under `prefix`; throws std::invalid_argument when
+// there are more than `capacity`, a vector has not `size` entries, or the Gram matrix
+// is missing or of another size. `who` starts the message ("cg", "petsc").
+int saved_history_pairs(const std::map<std::string, Eigen::VectorXd>& parts,
+                        const std::string& prefix, int capacity, Eigen::Index size,
+                        const std::string& who);
+// The Gram matrix kept at capacity × capacity with its leading count × count block in
+// use: drop_oldest_pair moves the block up and left by one (the oldest rᵢ leaves);
+// set_newest_pair fills row and column count − 1 from `dots` (rₙₑ𝓌 · rᵢ, i < count).
+void drop_oldest_pair(Eigen::MatrixXd& gram, int count);
+void set_newest_pair(Eigen::MatrixXd& gram, int count, const double* dots);
+
 // The last `capacity` pairs (rᵢ, yᵢ) of one process's solves.
 class SolveHistory {
  public:
@@ -37,16 +52,17 @@ class SolveHistory {
   // Takes the pair of a converged solve; the oldest goes once `capacity` are held.
   void add(const Eigen::Ref<const Eigen::VectorXd>& r, const Eigen::Ref<const Eigen::VectorXd>& y);
 
-  // As checkpoint parts "<prefix>r0", "<prefix>y0", … (oldest first) and "<prefix>gram".
+  // As checkpoint parts (history_part).
   void save(std::map<std::string, Eigen::VectorXd>& parts, const std::string& prefix) const;
-  // Throws std::invalid_argument when the saved pairs do not fit `capacity` or `size`.
+  // Throws std::invalid_argument as saved_history_pairs does.
   void restore(const std::map<std::string, Eigen::VectorXd>& parts, const std::string& prefix,
                Eigen::Index size);
 
  private:
   int capacity_;
   std::vector<Eigen::VectorXd> r_, y_;  // oldest first
-  Eigen::MatrixXd gram_;                // rᵢ · rⱼ
+  Eigen::MatrixXd gram_;                // rᵢ · rⱼ in its leading size() × size() block
+  mutable Eigen::VectorXd dots_;        // r · rᵢ
 };
 
 }  // namespace tvsolve

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -18,19 +19,49 @@ Eigen::VectorXd fit_to_history(const Eigen::MatrixXd& gram, const Eigen::VectorX
   return eig.eigenvectors() * w;
 }
 
+std::string history_part(const std::string& prefix, const char* what, int i) {
+  return prefix + what + std::to_string(i);
+}
+
+int saved_history_pairs(const std::map<std::string, Eigen::VectorXd>& parts,
+                        const std::string& prefix, int capacity, Eigen::Index size,
+                        const std::string& who) {
+  int k = 0;
+  while (parts.count(history_part(prefix, "r", k)) && parts.count(history_part(prefix, "y", k))) ++k;
+  if (k == 0) return 0;
+  const auto gram = parts.find(prefix + "gram");
+  if (k > capacity || gram == parts.end() || gram->second.size() != k * k)
+    throw std::invalid_argument(who + ": the saved history of solves (" + std::to_string(k) +
+                                " solves) does not fit history = " + std::to_string(capacity));
+  for (int i = 0; i < k; ++i)
+    for (const char* what : {"r", "y"})
+      if (const Eigen::Index n = parts.at(history_part(prefix, what, i)).size(); n != size)
+        throw std::invalid_argument(who + ": a saved solve has " + std::to_string(n) +
+                                    " entries, the system " + std::to_string(size));
+  return k;
+}
+
+void drop_oldest_pair(Eigen::MatrixXd& gram, int count) {
+  for (int j = 1; j < count; ++j)  // forward: each entry is read before it is written
+    for (int i = 1; i < count; ++i) gram(i - 1, j - 1) = gram(i, j);
+}
+
+void set_newest_pair(Eigen::MatrixXd& gram, int count, const double* dots) {
+  for (int i = 0; i < count; ++i) gram(i, count - 1) = gram(count - 1, i) = dots[i];
+}
+
 void SolveHistory::forget() {
   r_.clear();
   y_.clear();
-  gram_.resize(0, 0);
 }
 
 bool SolveHistory::form(const Eigen::Ref<const Eigen::VectorXd>& r,
                         Eigen::Ref<Eigen::VectorXd> y) const {
   const int k = size();
   if (k == 0) return false;
-  Eigen::VectorXd c(k);
-  for (int i = 0; i < k; ++i) c[i] = r.dot(r_[static_cast<std::size_t>(i)]);
-  const Eigen::VectorXd alpha = fit_to_history(gram_, c);
+  dots_.resize(k);
+  for (int i = 0; i < k; ++i) dots_[i] = r.dot(r_[static_cast<std::size_t>(i)]);
+  const Eigen::VectorXd alpha = fit_to_history(gram_.topLeftCorner(k, k), dots_);
   y.setZero();
   for (int i = 0; i < k; ++i) y += alpha[i] * y_[static_cast<std::size_t>(i)];
   return true;
@@ -39,57 +70,47 @@ bool SolveHistory::form(const Eigen::Ref<const Eigen::VectorXd>& r,
 void SolveHistory::add(const Eigen::Ref<const Eigen::VectorXd>& r,
                        const Eigen::Ref<const Eigen::VectorXd>& y) {
   if (capacity_ <= 0) return;
-  int k = size();
-  if (k == capacity_) {  // the oldest pair's storage takes the newest
-    Eigen::VectorXd r0 = std::move(r_.front()), y0 = std::move(y_.front());
-    r_.erase(r_.begin());
-    y_.erase(y_.begin());
-    const Eigen::MatrixXd kept = gram_.bottomRightCorner(k - 1, k - 1);
-    gram_ = kept;
-    r_.push_back(std::move(r0));
-    y_.push_back(std::move(y0));
+  if (gram_.rows() != capacity_) gram_.setZero(capacity_, capacity_);
+  if (size() == capacity_) {  // the oldest pair's storage takes the newest
+    std::rotate(r_.begin(), r_.begin() + 1, r_.end());
+    std::rotate(y_.begin(), y_.begin() + 1, y_.end());
+    drop_oldest_pair(gram_, capacity_);
     r_.back() = r;
     y_.back() = y;
   } else {
     r_.emplace_back(r);
     y_.emplace_back(y);
   }
-  k = size();
-  gram_.conservativeResize(k, k);
-  for (int i = 0; i < k; ++i)
-    gram_(i, k - 1) = gram_(k - 1, i) = r_.back().dot(r_[static_cast<std::size_t>(i)]);
+  const int k = size();
+  dots_.resize(k);
+  for (int i = 0; i < k; ++i) dots_[i] = r_.back().dot(r_[static_cast<std::size_t>(i)]);
+  set_newest_pair(gram_, k, dots_.data());
 }
 
 void SolveHistory::save(std::map<std::string, Eigen::VectorXd>& parts,
                         const std::string& prefix) const {
-  for (int i = 0; i < size(); ++i) {
-    parts[prefix + "r" + std::to_string(i)] = r_[static_cast<std::size_t>(i)];
-    parts[prefix + "y" + std::to_string(i)] = y_[static_cast<std::size_t>(i)];
+  const int k = size();
+  for (int i = 0; i < k; ++i) {
+    parts[history_part(prefix, "r", i)] = r_[static_cast<std::size_t>(i)];
+    parts[history_part(prefix, "y", i)] = y_[static_cast<std::size_t>(i)];
   }
-  if (size() > 0) parts[prefix + "gram"] = Eigen::Map<const Eigen::VectorXd>(gram_.data(), gram_.size());
+  if (k > 0) {
+    const Eigen::MatrixXd g = gram_.topLeftCorner(k, k);
+    parts[prefix + "gram"] = Eigen::Map<const Eigen::VectorXd>(g.data(), g.size());
+  }
 }
 
 void SolveHistory::restore(const std::map<std::string, Eigen::VectorXd>& parts,
                            const std::string& prefix, Eigen::Index size) {
+  const int k = saved_history_pairs(parts, prefix, capacity_, size, "cg");
   forget();
-  int k = 0;
-  while (parts.count(prefix + "r" + std::to_string(k)) && parts.count(prefix + "y" + std::to_string(k)))
-    ++k;
   if (k == 0) return;
-  const auto gram = parts.find(prefix + "gram");
-  if (k > capacity_ || gram == parts.end() || gram->second.size() != k * k)
-    throw std::invalid_argument("the saved history of solves (" + std::to_string(k) +
-                                " solves) does not fit history = " + std::to_string(capacity_));
   for (int i = 0; i < k; ++i) {
-    const Eigen::VectorXd& r = parts.at(prefix + "r" + std::to_string(i));
-    const Eigen::VectorXd& y = parts.at(prefix + "y" + std::to_string(i));
-    if (r.size() != size || y.size() != size)
-      throw std::invalid_argument("a saved solve has " + std::to_string(r.size()) +
-                                  " entries, the system " + std::to_string(size));
-    r_.push_back(r);
-    y_.push_back(y);
+    r_.push_back(parts.at(history_part(prefix, "r", i)));
+    y_.push_back(parts.at(history_part(prefix, "y", i)));
   }
-  gram_ = Eigen::Map<const Eigen::MatrixXd>(gram->second.data(), k, k);
+  gram_.setZero(capacity_, capacity_);
+  gram_.topLeftCorner(k, k) = Eigen::Map<const Eigen::MatrixXd>(parts.at(prefix + "gram").data(), k, k);
 }
 
 }  // namespace tvsolve
