@@ -6,6 +6,7 @@
 #include "tune_region.hpp"
 
 #include "tvsolve/config.hpp"
+#include "tvsolve/report/json.hpp"
 
 #ifdef TVSOLVE_HAVE_NLOPT
 #include <nlopt.hpp>
@@ -365,28 +366,8 @@ TuneResult tune(const Plugins& plugins, const TuneOptions& options) {
 
 namespace {
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char code[8];
-          std::snprintf(code, sizeof code, "\\u%04x", c);
-          out += code;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) { return std::isfinite(v) ? format_number(v) : "null"; }
+using report::json_number;
+using report::json_string;
 
 std::string json_gains(const std::vector<std::string>& names, const std::vector<double>& values) {
   std::string out = "{";

@@ -28,7 +28,7 @@ if(NOT TARGET tvsolve_petsc)
 endif()
 add_executable(tvsolve_tests ${TVSOLVE_TEST_SOURCES})
 target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tvsolve_tests PRIVATE tvsolve tvsolve_test_main tvsolve_warnings)
+target_link_libraries(tvsolve_tests PRIVATE tvsolve tvsolve_cli_flags tvsolve_test_main tvsolve_warnings)
 # Orocos KDL is the oracle of test_kdl_oracle.cpp, and a test-only dependency.
 find_package(orocos_kdl REQUIRED)
 target_include_directories(tvsolve_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})

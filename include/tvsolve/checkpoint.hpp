@@ -18,7 +18,9 @@
 
 namespace tvsolve {
 
-constexpr int kCheckpointVersion = 1;
+// 2: the description through the run's field list (records named as TOML's keys: gains, not
+// stepper-setting; window as a vector).
+constexpr int kCheckpointVersion = 2;
 
 struct Checkpoint {
   RunSpec spec;    // its options' interrupt and checkpoint hooks are not saved

@@ -27,11 +27,15 @@ struct RunSpec {
   std::vector<double> x0;          // empty: the problem's default initial state
 };
 
-// Where each key of a flat settings map belongs: to the problem, the stepper
-// and/or the backend of `spec`, as their schemas declare it (a key that
-// several declare goes to each). Throws std::invalid_argument, naming the key,
-// the plugins and the nearest key any of them declares, for a key none declares.
+// Where each key of a flat settings map belongs: `problem.n`, `stepper.theta` and
+// `backend.tolerance` to the plugin they name; a short key `n` to the one of the problem, the
+// stepper and the backend of `spec` whose schema declares it. Throws std::invalid_argument,
+// naming the key and the plugins, for a key none declares (with the nearest key any of them
+// declares), a short key several declare (naming each long form), and a key given twice.
 void assign_settings(const Plugins& plugins, RunSpec& spec, const Config& flat);
+// "problem 'grid-linear'", … for each plugin of `spec` that declares the setting `key`.
+std::vector<std::string> settings_owners(const Plugins& plugins, const RunSpec& spec,
+                                         const std::string& key);
 
 // The pieces of a run, made and checked before any sample.
 struct RunParts {

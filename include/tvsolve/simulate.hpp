@@ -80,6 +80,9 @@ enum class RunStatus {
   Interrupted,       // SimulateOptions::interrupt was raised
 };
 const char* to_string(RunStatus status);
+// The exit status of a program whose run ended so: 0 completed, 3 diverged, 4 non-finite,
+// 5 singular, 6 evaluation failed, 7 not converged, 130 interrupted (as by SIGINT).
+int process_exit_code(RunStatus status);
 
 struct Sample {
   long k;

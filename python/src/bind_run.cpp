@@ -7,6 +7,10 @@
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/report/csv_trace.hpp"
+#include "tvsolve/report/files.hpp"
+#include "tvsolve/report/output_plan.hpp"
+#include "tvsolve/report/summary_json.hpp"
+#include "tvsolve/run_description.hpp"
 #include "tvsolve/run_spec.hpp"
 #ifdef TVSOLVE_HAVE_TOML
 #include "tvsolve/experiment_file.hpp"
@@ -16,6 +20,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <optional>
 
@@ -167,36 +172,109 @@ RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturba
   return out;
 }
 
-// A RunSpec from the keywords; a problem given as an object is registered, under a name of
-// its own, in `lent` (a copy of the plugin set) so that make_run treats it like any other.
-RunSpec spec_of(const py::object& problem, const py::object& settings, const std::string& stepper,
-                const py::object& gains, const std::string& backend,
-                const py::object& backend_settings, const py::object& x0, const py::object& noise,
-                std::uint64_t seed, SimulateOptions options, Plugins& lent) {
-  RunSpec spec;
+// The keyword of a field: its key with '_' for '-' (backend_settings, trace_state).
+std::string keyword(const RunField& f) {
+  std::string k = f.key;
+  for (char& c : k)
+    if (c == '-') c = '_';
+  return k;
+}
+
+// A field's value from a Python object, in the Python type of its kind.
+FieldValue field_value(const RunField& f, const py::handle& value) {
+  const std::string what = keyword(f);
+  FieldValue v;
+  switch (f.kind) {
+    case FieldKind::Text:
+      if (!py::isinstance<py::str>(value) && !py::hasattr(value, "__fspath__"))
+        throw py::type_error(what + ": expected text or a path");
+      v.text = py::module_::import("os").attr("fspath")(value).cast<std::string>();
+      break;
+    case FieldKind::Real:
+      if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
+        throw py::type_error(what + ": expected a number");
+      v.real = value.cast<double>();
+      break;
+    case FieldKind::Count:
+      if (!py::isinstance<py::int_>(value) || value.cast<py::int_>() < py::int_(0))
+        throw py::type_error(what + ": expected an integer >= 0");
+      v.count = value.cast<std::uint64_t>();
+      break;
+    case FieldKind::Flag:
+      if (!py::isinstance<py::bool_>(value)) throw py::type_error(what + ": expected True or False");
+      v.flag = value.cast<bool>();
+      break;
+    case FieldKind::Reals: v.reals = to_doubles(value, what); break;
+    case FieldKind::Texts: v.texts = to_specs(value); break;
+    case FieldKind::Settings: v.settings = to_config(value, what); break;
+  }
+  return v;
+}
+
+// The experiment the keywords describe, every keyword through the run's field list; a problem
+// given as an object is registered, under a name of its own, in `lent` (a copy of the plugin
+// set) so that make_run treats it like any other.
+Experiment experiment_of(const py::object& problem, const py::kwargs& keywords, Plugins& lent) {
+  Experiment e;
+  std::vector<std::string> known;
+  for (const RunField& f : run_fields()) known.push_back(keyword(f));
+  for (const auto& [name, value] : keywords) {
+    const std::string k = name.cast<std::string>();
+    const auto it = std::find(known.begin(), known.end(), k);
+    if (it == known.end() || k == "problem")
+      throw py::type_error("run() got an unexpected keyword '" + k + "'" + did_you_mean(k, known));
+  }
   if (py::isinstance<py::str>(problem)) {
-    spec.problem = problem.cast<std::string>();
-    spec.problem_settings = to_config(settings, "settings");
+    e.spec.problem = problem.cast<std::string>();
   } else {
     auto object = problem.cast<std::shared_ptr<Problem>>();
-    if (!to_config(settings, "settings").entries().empty())
+    if (keywords.contains("settings") && !to_config(keywords["settings"], "settings").entries().empty())
       throw std::invalid_argument("settings are for a problem given by name; problem '" +
                                   object->name() + "' is an object already made");
-    spec.problem = "(python) " + object->name();
-    lent.problems.add(spec.problem, "a problem given to tvsolve.run", Schema(),
+    e.spec.problem = "(python) " + object->name();
+    lent.problems.add(e.spec.problem, "a problem given to tvsolve.run", Schema(),
                       [object](const Settings&, const BackendMaker&) {
                         return std::make_unique<ProblemRef>(object);
                       });
   }
-  spec.stepper = stepper;
-  spec.gains = to_config(gains, "gains");
-  spec.backend = backend;
-  spec.backend_settings = to_config(backend_settings, "backend_settings");
-  spec.noise = to_specs(noise);
-  spec.seed = seed;
-  spec.options = options;
-  spec.x0 = to_doubles(x0, "x0");
-  return spec;
+  for (const RunField& f : run_fields()) {
+    const std::string k = keyword(f);
+    if (!keywords.contains(k) || keywords[k.c_str()].is_none()) continue;
+    try {
+      f.set(e, field_value(f, keywords[k.c_str()]));
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(k + ": " + error.what());
+    }
+  }
+  return e;
+}
+
+// The keywords of an experiment: what tvsolve.run(**keywords) reads back to the same run.
+py::dict keywords_of(const Experiment& e) {
+  py::dict d;
+  for (const RunField& f : run_fields()) {
+    const FieldValue v = f.get(e);
+    py::object value = py::none();
+    if (f.given(e) || f.kind == FieldKind::Flag) switch (f.kind) {
+        case FieldKind::Text: value = py::str(v.text); break;
+        case FieldKind::Real: value = py::float_(v.real); break;
+        case FieldKind::Count: value = py::int_(v.count); break;
+        case FieldKind::Flag: value = py::bool_(v.flag); break;
+        case FieldKind::Reals:
+          value = f.key == "window" ? py::object(py::make_tuple(v.reals[0], v.reals[1]))
+                                    : py::object(py::cast(v.reals));
+          break;
+        case FieldKind::Texts: value = py::cast(v.texts); break;
+        case FieldKind::Settings: {
+          py::dict settings;
+          for (const auto& [key, text] : v.settings.entries()) settings[py::str(key)] = text;
+          value = settings;
+          break;
+        }
+      }
+    d[py::str(keyword(f))] = value;
+  }
+  return d;
 }
 
 RunResult run_spec(const RunSpec& spec, const Plugins& plugins, bool states,
@@ -206,13 +284,6 @@ RunResult run_spec(const RunSpec& spec, const Plugins& plugins, bool states,
                        states, trace, trace_state);
 }
 
-
-#ifdef TVSOLVE_HAVE_TOML
-py::object window_or_none(const SimulateOptions& o) {
-  if (!o.window_set) return py::none();
-  return py::make_tuple(o.window.t_begin, o.window.t_end);
-}
-#endif
 
 }  // namespace
 
@@ -252,28 +323,55 @@ void bind_run(py::module_& m) {
       .def_readonly("x_final", &RunResult::x_final)
       .def("__repr__", [](const RunResult& r) { return r.summary.brief_report(); });
 
+  std::string keywords;
+  for (const RunField& f : run_fields()) keywords += (keywords.empty() ? "" : ", ") + keyword(f);
   m.def(
       "run",
-      [](const py::object& problem, const py::object& settings, const std::string& stepper,
-         const py::object& gains, const std::string& backend, const py::object& backend_settings,
-         double dt, double t0, double tf, const py::object& x0, const py::object& noise,
-         const std::string& injection, std::uint64_t seed, const py::object& window, bool states,
-         const std::string& trace, bool trace_state, double divergence_threshold,
-         const Plugins* plugins) {
+      [](const py::object& problem, bool states, const Plugins* plugins, const py::kwargs& kw) {
         Plugins lent = plugins ? *plugins : builtin_plugins();
-        const RunSpec spec =
-            spec_of(problem, settings, stepper, gains, backend, backend_settings, x0, noise, seed,
-                    options_of(dt, t0, tf, window, injection, divergence_threshold), lent);
-        return run_spec(spec, lent, states, trace, trace_state);
+        const Experiment e = experiment_of(problem, kw, lent);
+        if (!e.outputs.plot.empty())
+          throw std::invalid_argument("plot: tvsolve.run draws no figure; write trace=FILE and "
+                                      "draw it with `tvsolve plot FILE --out FIGURE`");
+        report::OutputPlan().output("trace", e.outputs.trace).output("json", e.outputs.json).check();
+        RunResult r = run_spec(e.spec, lent, states, e.outputs.trace, e.outputs.trace_state);
+        if (!e.outputs.json.empty())
+          report::write_file_atomically(e.outputs.json, report::summary_json(e, r.summary, lent),
+                                        "json file");
+        return r;
       },
-      py::arg("problem") = "paper-linear", py::arg("settings") = py::none(),
-      py::arg("stepper") = "mni", py::arg("gains") = py::none(), py::arg("backend") = "cod",
-      py::arg("backend_settings") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0,
-      py::arg("tf") = 10.0, py::arg("x0") = py::none(), py::arg("noise") = py::none(),
-      py::arg("injection") = "scaled", py::arg("seed") = 1, py::arg("window") = py::none(),
-      py::arg("states") = false, py::arg("trace") = "", py::arg("trace_state") = false,
-      py::arg("divergence_threshold") = 1e10, py::arg("plugins") = nullptr,
-      "one run, as `tvsolve run` with the same flags; `problem` is a name or a Problem");
+      py::arg("problem") = "paper-linear", py::kw_only(), py::arg("states") = false,
+      py::arg("plugins") = nullptr,
+      ("one run, as `tvsolve run` with the same flags; `problem` is a name or a Problem; the "
+       "other keywords are the run description's fields: " + keywords + " (docs/python.md)")
+          .c_str());
+
+  // The run description's codecs, for the keywords of run(): what the CLI, a TOML file and
+  // the JSON summary make of them.
+  m.def(
+      "command_line",
+      [](const py::object& problem, const py::kwargs& kw) {
+        Plugins lent = builtin_plugins();
+        return command_line_of(experiment_of(problem, kw, lent));
+      },
+      py::arg("problem") = "paper-linear", "the flags of `tvsolve run` for these keywords");
+  m.def(
+      "experiment_json",
+      [](const py::object& problem, const py::kwargs& kw) {
+        Plugins lent = builtin_plugins();
+        return report::experiment_json(experiment_of(problem, kw, lent), lent, "");
+      },
+      py::arg("problem") = "paper-linear",
+      "the `parameters` object of `tvsolve run --json` for these keywords");
+#ifdef TVSOLVE_HAVE_TOML
+  m.def(
+      "experiment_toml",
+      [](const py::object& problem, const py::kwargs& kw) {
+        Plugins lent = builtin_plugins();
+        return experiment_to_toml(experiment_of(problem, kw, lent), lent);
+      },
+      py::arg("problem") = "paper-linear", "the TOML experiment file of these keywords");
+#endif
 
   m.def(
       "simulate",
@@ -307,31 +405,7 @@ void bind_run(py::module_& m) {
       "load_experiment",
       [](const py::object& path, const Plugins* plugins) {
         const std::string file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
-        const Experiment e = read_experiment_file(file, plugins ? *plugins : builtin_plugins());
-        const RunSpec& s = e.spec;
-        auto dict_of = [](const Config& c) {
-          py::dict d;
-          for (const auto& [k, v] : c.entries()) d[py::str(k)] = v;
-          return d;
-        };
-        py::dict d;
-        d["problem"] = s.problem;
-        d["settings"] = dict_of(s.problem_settings);
-        d["stepper"] = s.stepper;
-        d["gains"] = dict_of(s.gains);
-        d["backend"] = s.backend;
-        d["backend_settings"] = dict_of(s.backend_settings);
-        d["dt"] = s.options.dt;
-        d["t0"] = s.options.t0;
-        d["tf"] = s.options.tf;
-        d["x0"] = s.x0.empty() ? py::object(py::none()) : py::cast(s.x0);
-        d["noise"] = s.noise;
-        d["injection"] = to_string(s.options.injection);
-        d["seed"] = s.seed;
-        d["window"] = window_or_none(s.options);
-        d["trace"] = e.outputs.trace;
-        d["trace_state"] = e.outputs.trace_state;
-        return d;
+        return keywords_of(read_experiment_file(file, plugins ? *plugins : builtin_plugins()));
       },
       py::arg("path"), py::arg("plugins") = nullptr,
       "the keywords of tvsolve.run(...) that a TOML experiment file gives (docs/toml.md)");

@@ -37,7 +37,8 @@ void run(BatchArgs& a, int& exit_code) {
   // point, once its problem, stepper and backend are known.
   RunFlags flags = a.run;
   flags.settings = PluginFlags{};
-  spec.base = flags.resolve(plugins, *a.cmd);
+  spec.base = flags.resolve_spec(plugins, *a.cmd);
+  a.run.settings.check_clashes(*a.cmd, plugins, spec.base);
   spec.settings = a.run.settings.collect();
   for (const std::string& text : a.grid) spec.grid.push_back(parse_grid_axis(text));
   spec.runs = a.runs;
@@ -66,7 +67,7 @@ void run(BatchArgs& a, int& exit_code) {
   std::cout << batch_summary(result) << "\n";
   if (!a.out.empty()) std::cout << "  one row per run written to " << a.out << "\n";
   // Runs that diverge are results of the batch, not errors; an interrupt is.
-  exit_code = interrupted.load() ? exit_code_for(RunStatus::Interrupted) : 0;
+  exit_code = interrupted.load() ? process_exit_code(RunStatus::Interrupted) : 0;
 }
 
 }  // namespace

@@ -14,7 +14,6 @@ namespace tvsolve::cli {
 constexpr int kExitOutputError = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;
-int exit_code_for(RunStatus status);
 
 // `tvsolve --version`: the version, the library kind and the optional parts compiled in.
 std::string version_text();

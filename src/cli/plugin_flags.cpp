@@ -1,5 +1,7 @@
 #include "plugin_flags.hpp"
 
+#include "tvsolve/run_description.hpp"
+
 #include <set>
 #include <stdexcept>
 
@@ -10,13 +12,18 @@ namespace {
 template <class R>
 void collect_keys(const R& registry, std::map<std::string, std::set<std::string>>& keys) {
   for (const std::string& name : registry.names())
-    for (const Setting& s : registry.schema(name).settings()) keys[s.key].insert(name);
+    for (const Setting& s : registry.schema(name).settings()) {
+      keys[s.key].insert(registry.kind() + " " + name);
+      keys[registry.kind() + "." + s.key].insert(registry.kind() + " " + name);
+    }
 }
 
 }  // namespace
 
 void PluginFlags::add_to(CLI::App& cmd, const Plugins& plugins) {
-  cmd.add_option("--set", set_, "KEY=VALUE for a problem, stepper or backend setting, repeatable")
+  cmd.add_option("--set", set_,
+                 "KEY=VALUE for a problem, stepper or backend setting (KEY or problem.KEY, "
+                 "stepper.KEY, backend.KEY), repeatable")
       ->group("Plugin settings");
   std::map<std::string, std::set<std::string>> keys;
   collect_keys(plugins.problems, keys);
@@ -24,7 +31,10 @@ void PluginFlags::add_to(CLI::App& cmd, const Plugins& plugins) {
   collect_keys(plugins.backends, keys);
   for (const auto& [key, owners] : keys) {
     const std::string flag = "--" + key;
-    if (cmd.get_option_no_throw(flag) != nullptr) continue;  // e.g. --seed is the noise's; use --set
+    if (cmd.get_option_no_throw(flag) != nullptr) {  // the command's own: --seed is the noise's
+      clashes_.insert(key);
+      continue;
+    }
     std::string help = "setting of ";
     for (const auto& o : owners) help += (help.size() > 11 ? ", " : "") + o;
     cmd.add_option(flag, flags_[key], help)->group("Plugin settings")->expected(1);
@@ -48,6 +58,22 @@ Config PluginFlags::collect() const {
   for (const auto& [key, values] : flags_)
     for (const std::string& v : values) put(key, v, "--" + key + " " + v);
   return out;
+}
+
+void PluginFlags::check_clashes(const CLI::App& cmd, const Plugins& plugins,
+                                const RunSpec& spec) const {
+  for (const std::string& key : clashes_) {
+    if (cmd.count("--" + key) == 0) continue;
+    const RunField* field = find_run_field(key);
+    const std::string option_form = field && !field->long_flag.empty()
+                                        ? ", --" + field->long_flag + " for the option"
+                                        : "";
+    for (const std::string& owner : settings_owners(plugins, spec, key))
+      throw std::invalid_argument("--" + key + " is both an option of `" + cmd.get_name() +
+                                  "` and a setting of " + owner + ": write --" +
+                                  owner.substr(0, owner.find(' ')) + "." + key +
+                                  " for the setting" + option_form);
+  }
 }
 
 Window parse_window(const std::string& text) {

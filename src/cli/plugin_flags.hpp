@@ -1,15 +1,18 @@
-// The settings of plugins on the command line: `--set KEY=VALUE` (repeatable)
-// and, for every key some registered plugin declares, `--KEY VALUE` — made
-// from the schemas, so that no stepper name or gain is written in the CLI.
-// A key given twice, in either form, is an error.
+// The settings of plugins on the command line: `--set KEY=VALUE` (repeatable) and a flag for
+// every key some registered plugin declares — `--problem.n`, `--stepper.theta`,
+// `--backend.tolerance` always, and the short `--KEY` where no option of the command has that
+// name — made from the schemas, so that no stepper name or gain is written in the CLI. A key
+// given twice, in any form, is an error; so is a command option whose name the run's plugins
+// also declare as a setting (`tune --history` with backend 'cg'): both are named.
 #pragma once
 
 #include "tvsolve/plugins.hpp"
-#include "tvsolve/simulate.hpp"
+#include "tvsolve/run_spec.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -17,15 +20,18 @@ namespace tvsolve::cli {
 
 class PluginFlags {
  public:
-  // Adds --set and the --KEY flags that do not clash with `cmd`'s own options.
   void add_to(CLI::App& cmd, const Plugins& plugins);
-  // KEY → VALUE from both forms; throws std::invalid_argument on a malformed
-  // --set or a key given twice.
+  // KEY → VALUE from every form, KEY as given (`n` or `problem.n`); throws
+  // std::invalid_argument on a malformed --set or a key given twice.
   Config collect() const;
+  // Throws std::invalid_argument when an option of the command given on `cmd` has the name of a
+  // setting of `spec`'s plugins, naming both and the long form to write instead.
+  void check_clashes(const CLI::App& cmd, const Plugins& plugins, const RunSpec& spec) const;
 
  private:
   std::vector<std::string> set_;
   std::map<std::string, std::vector<std::string>> flags_;  // key → the values given
+  std::set<std::string> clashes_;  // keys that are also options of the command
 };
 
 // "T0,T1" → a window; throws std::invalid_argument naming --window.

@@ -79,7 +79,7 @@ void add_reproduce_commands(CLI::App& app, int& exit_code) {
   cmd->add_option("--gain", table1->options.gain, "theta = eta")->capture_default_str();
   cmd->callback([table1, &exit_code] {
     const auto results = reproduce(*table1, compute_table1, assess_table1, render_table1);
-    exit_code = exit_code_for(results.first_failure());
+    exit_code = process_exit_code(results.first_failure());
   });
 
   // The tracking reproductions: their runs that fail are results, not errors.

@@ -8,11 +8,14 @@
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/checkpoint.hpp"
+#include "tvsolve/run_description.hpp"
 #include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/gnuplot.hpp"
 #include "tvsolve/report/output_file.hpp"
+#include "tvsolve/report/output_plan.hpp"
 #include "tvsolve/report/progress_bar.hpp"
+#include "tvsolve/report/summary_json.hpp"
 #include "tvsolve/run_spec.hpp"
 #include "tvsolve/work_budget.hpp"
 
@@ -27,19 +30,6 @@
 
 namespace tvsolve::cli {
 
-int exit_code_for(RunStatus status) {
-  switch (status) {
-    case RunStatus::Completed: return 0;
-    case RunStatus::Diverged: return 3;
-    case RunStatus::NonFinite: return 4;
-    case RunStatus::Singular: return 5;
-    case RunStatus::EvaluationFailed: return 6;
-    case RunStatus::NotConverged: return 7;
-    case RunStatus::Interrupted: return kExitInterrupted;
-  }
-  return 1;
-}
-
 namespace {
 
 using namespace ::tvsolve::report;
@@ -50,8 +40,7 @@ constexpr long kDefaultCheckpointEvery = 10000;
 // What the command line says. Each flag given overrides the experiment file's value.
 struct RunArgs {
   std::string file;  // a TOML experiment (positional), or none
-  RunFlags run;
-  RunOutputs outputs;
+  RunFlags run;      // the description and the outputs
   std::string dump;
   std::string checkpoint, resume;
   long checkpoint_every = kDefaultCheckpointEvery;
@@ -61,33 +50,24 @@ struct RunArgs {
 // A resumed run takes its whole description from the checkpoint; only where
 // its outputs go may be given beside --resume.
 void refuse_description_flags(const CLI::App& cmd) {
-  static const std::set<std::string> outputs = {"--resume",     "--trace", "--trace-state",
-                                                "--json",       "--plot",  "--checkpoint",
-                                                "--checkpoint-every"};
+  std::set<std::string> outputs = {"--resume", "--checkpoint", "--checkpoint-every"};
+  for (const RunField& f : run_fields())
+    if (f.role == FieldRole::Output) outputs.insert("--" + f.key);
+  std::string allowed;
+  for (const std::string& o : outputs) allowed += (allowed.empty() ? "" : ", ") + o;
   for (const CLI::Option* option : cmd.get_options())
     if (option->count() > 0 && !outputs.count(option->get_name()))
       throw std::invalid_argument(
           (option->get_name().empty() || option->get_name() == "file" ? "an experiment file"
                                                                       : option->get_name()) +
-          " cannot be given with --resume: the run is described by its checkpoint (only "
-          "--trace, --trace-state, --json, --plot, --checkpoint and --checkpoint-every may be)");
-}
-
-// The outputs the flags give, on top of the file's.
-void apply_output_flags(const RunArgs& a, RunOutputs& out) {
-  auto given = [&a](const char* name) { return a.cmd->count(name) > 0; };
-  if (given("--trace")) out.trace = a.outputs.trace;
-  if (given("--trace-state")) out.trace_state = true;
-  if (given("--json")) out.json = a.outputs.json;
-  if (given("--plot")) out.plot = a.outputs.plot;
+          " cannot be given with --resume: the run is described by its checkpoint (only " +
+          allowed + " may be)");
 }
 
 // The file's experiment (or the defaults), with every flag given on top.
 Experiment experiment_of(const RunArgs& a, const Plugins& plugins) {
   Experiment e = a.file.empty() ? Experiment{} : load_experiment(a.file, plugins);
-  e.spec = a.run.resolve(plugins, *a.cmd, e.spec);
-  apply_output_flags(a, e.outputs);
-  return e;
+  return a.run.resolve(plugins, *a.cmd, std::move(e));
 }
 
 // The trace of samples first … count−1, refused up front when it would not
@@ -148,7 +128,7 @@ void run(RunArgs& a, int& exit_code) {
     saved = parse_checkpoint(read_file(a.resume, kMaxCheckpointBytes, "checkpoint"),
                              "checkpoint '" + a.resume + "'");
     e.spec = saved.spec;
-    apply_output_flags(a, e.outputs);
+    e = a.run.resolve(plugins, cmd, std::move(e));  // its outputs
     if (a.checkpoint.empty()) a.checkpoint = a.resume;  // keeps checkpointing where it was
     if (cmd.count("--checkpoint-every") == 0 && saved.every > 0) a.checkpoint_every = saved.every;
   } else {
@@ -164,6 +144,14 @@ void run(RunArgs& a, int& exit_code) {
     throw std::invalid_argument("--dump writes the experiment file and does not run: no "
                                 "--checkpoint beside it");
   const RunOutputs& outputs = e.outputs;
+  // Every file the command writes, checked together before the first sample.
+  OutputPlan plan;
+  plan.input("the experiment file", a.file);
+  if (a.checkpoint != a.resume) plan.input("the checkpoint of --resume", a.resume);
+  plan.output("--trace", outputs.trace)
+      .output("--json", outputs.json)
+      .output("--plot", outputs.plot)
+      .output("--checkpoint", a.checkpoint);
 
   // Every check before any work: the output paths, the pieces, the sizes.
   if (!outputs.plot.empty()) check_figure_path(outputs.plot, "--plot");
@@ -176,6 +164,7 @@ void run(RunArgs& a, int& exit_code) {
   if (!outputs.trace.empty() && outputs.trace_state)
     CsvTraceWriter::check_state_columns(parts.problem->cols());  // a 10^6 state per row is refused
   if (!a.dump.empty()) {  // the file this command corresponds to; it runs with `tvsolve run FILE`
+    OutputPlan().input("the experiment file", a.file).output("--dump", a.dump).check();
     write_file_atomically(a.dump, experiment_toml(e, plugins), "--dump file");
     std::cout << "wrote " << a.dump << " (not run; run it with `tvsolve run " << a.dump << "`)\n";
     exit_code = 0;
@@ -190,9 +179,7 @@ void run(RunArgs& a, int& exit_code) {
   try {
     if (plot && !gnuplot_available())  // before the run, not after it
       throw std::invalid_argument("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
-    if (plot) check_output_path(outputs.plot, "--plot file");
-    if (writes && !outputs.json.empty()) check_output_path(outputs.json, "--json file");
-    if (!a.checkpoint.empty()) check_output_path(a.checkpoint, "checkpoint file");
+    if (writes) plan.check();
     if (writes && !outputs.trace.empty())
       writer = std::make_unique<CsvTraceWriter>(outputs.trace, outputs.trace_state);
     if (writer) check_trace_size(outputs, e.spec.options, *parts.problem, first);
@@ -266,7 +253,7 @@ void run(RunArgs& a, int& exit_code) {
     std::cout << "  checkpoint written to " << a.checkpoint << "; continue with `tvsolve run "
               << "--resume " << a.checkpoint << "`\n";
   if (writes && !outputs.json.empty()) {
-    write_file_atomically(outputs.json, summary_json(e, s, plugins), "--json file");
+    write_file_atomically(outputs.json, report::summary_json(e, s, plugins), "--json file");
     std::cout << "  summary written to " << outputs.json << "\n";
   }
   if (plot) {
@@ -276,7 +263,7 @@ void run(RunArgs& a, int& exit_code) {
                 path ? &path->table() : nullptr, path && path->planar());
     std::cout << "  figure written to " << outputs.plot << "\n";
   }
-  exit_code = exit_code_for(s.status);
+  exit_code = process_exit_code(s.status);
 }
 
 }  // namespace
@@ -288,14 +275,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("file", args->file,
                   "a TOML experiment file (docs/toml.md); the flags given override its values")
       ->check(CLI::ExistingFile);
-  args->run.add_to(*cmd);
-  RunOutputs& outputs = args->outputs;
-  cmd->add_option("--trace", outputs.trace,
-                  "write the trace as CSV (k,t,residual,iterations per sample)");
-  cmd->add_flag("--trace-state", outputs.trace_state, "also write x_k in the trace");
-  cmd->add_option("--json", outputs.json, "write the summary and the parameters as JSON");
-  cmd->add_option("--plot", outputs.plot,
-                  "draw the residual against t (and a tracking problem's path): FILE.png | .svg");
+  args->run.add_to(*cmd, true);
   cmd->add_option("--dump", args->dump,
                   "write the TOML file of this command (flags and file merged) and do not run");
   cmd->add_option("--checkpoint", args->checkpoint,

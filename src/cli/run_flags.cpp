@@ -1,55 +1,55 @@
 #include "run_flags.hpp"
 
+#include "tvsolve/run_description.hpp"
+
 namespace tvsolve::cli {
 
-void RunFlags::add_to(CLI::App& cmd) {
-  cmd.add_option("--problem", spec.problem, "problem name (see `tvsolve list`)")
-      ->capture_default_str();
-  cmd.add_option("--stepper", spec.stepper, "stepper name (see `tvsolve list`)")
-      ->capture_default_str();
-  cmd.add_option("--backend", spec.backend, "pseudo-inverse backend (see `tvsolve list`)")
-      ->capture_default_str();
-  // The numbers are judged by the library's strict parsers before CLI11 converts them.
-  cmd.add_option("--dt", spec.options.dt, "sampling period Delta (s)")
-      ->capture_default_str()
-      ->check(finite_number());
-  cmd.add_option("--t0", spec.options.t0, "first sample time")
-      ->capture_default_str()
-      ->check(finite_number());
-  cmd.add_option("--tf", spec.options.tf, "samples k = 0, 1, ... while t_k < tf")
-      ->capture_default_str()
-      ->check(finite_number());
-  cmd.add_option("--x0", x0, "initial state, comma-separated (default: the problem's)");
-  cmd.add_option("--noise", spec.noise,
-                 "disturbance spec, repeatable and summed, e.g. constant:200 (see `tvsolve list`)");
-  cmd.add_option("--injection", injection,
-                 "how noise enters the update: scaled (Delta*omega, default) | raw (omega)")
-      ->capture_default_str();
-  cmd.add_option("--seed", spec.seed, "seed of the random noise")
-      ->capture_default_str()
-      ->check(unsigned_integer());
-  cmd.add_option("--window", window, "MSSRE window T0,T1 (default: second half of the run)");
+void RunFlags::add_to(CLI::App& cmd, bool outputs) {
+  const Experiment defaults;
+  for (const RunField& f : run_fields()) {
+    if (f.kind == FieldKind::Settings || (f.role == FieldRole::Output && !outputs)) continue;
+    const std::string flag = "--" + f.key;
+    if (f.kind == FieldKind::Flag) {
+      cmd.add_flag(flag, flags_[f.key], f.help);
+      continue;
+    }
+    for (const std::string& name : {f.key, f.long_flag}) {
+      if (name.empty()) continue;
+      // Both names fill the same texts: given twice across them is "given twice".
+      CLI::Option* option = cmd.add_option("--" + name, values_[f.key], f.help);
+      if (f.kind != FieldKind::Texts) option->expected(1);
+      if (f.given(defaults) && f.kind != FieldKind::Texts)
+        option->default_str(field_text(f, f.get(defaults)).front());
+      // The numbers are judged by the library's strict parsers before CLI11 sees them.
+      if (f.kind == FieldKind::Real) option->check(finite_number());
+      if (f.kind == FieldKind::Count) option->check(unsigned_integer());
+    }
+  }
 }
 
-RunSpec RunFlags::resolve(const Plugins& plugins, const CLI::App& cmd, RunSpec base) const {
-  auto given = [&cmd](const char* flag) { return cmd.count(flag) > 0; };
-  RunSpec& out = base;
-  if (given("--problem")) out.problem = spec.problem;
-  if (given("--stepper")) out.stepper = spec.stepper;
-  if (given("--backend")) out.backend = spec.backend;
-  if (given("--dt")) out.options.dt = spec.options.dt;
-  if (given("--t0")) out.options.t0 = spec.options.t0;
-  if (given("--tf")) out.options.tf = spec.options.tf;
-  if (given("--noise")) out.noise = spec.noise;
-  if (given("--seed")) out.seed = spec.seed;
-  if (given("--injection")) out.options.injection = parse_noise_injection(injection);
-  if (given("--x0")) out.x0 = parse_doubles(x0, "--x0");
-  if (given("--window")) {
-    out.options.window = parse_window(window);
-    out.options.window_set = true;
+Experiment RunFlags::resolve(const Plugins& plugins, const CLI::App& cmd, Experiment e) const {
+  for (const RunField& f : run_fields()) {
+    const std::string flag = "--" + f.key;
+    const std::string other = "--" + (f.long_flag.empty() ? f.key : f.long_flag);
+    if (f.kind == FieldKind::Settings || cmd.get_option_no_throw(flag) == nullptr ||
+        cmd.count(flag) + cmd.count(other) == 0)
+      continue;
+    try {
+      f.set(e, f.kind == FieldKind::Flag ? parse_field_text(f, {"true"})
+                                         : parse_field_text(f, values_.at(f.key)));
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(flag + ": " + error.what());
+    }
   }
-  assign_settings(plugins, out, settings.collect());
-  return out;
+  settings.check_clashes(cmd, plugins, e.spec);
+  assign_settings(plugins, e.spec, settings.collect());
+  return e;
+}
+
+RunSpec RunFlags::resolve_spec(const Plugins& plugins, const CLI::App& cmd, RunSpec base) const {
+  Experiment e;
+  e.spec = std::move(base);
+  return resolve(plugins, cmd, std::move(e)).spec;
 }
 
 }  // namespace tvsolve::cli

@@ -1,30 +1,35 @@
-// The flags that describe one run — problem, stepper, backend, Δ, span, x0,
-// noise, injection, seed, window and the plugins' settings — shared by the
-// commands that make runs (`run`, `tune`), so that they read alike.
+// The flags that describe one run: a --KEY for every field of the run's field list
+// (run_description.hpp) and the plugins' settings, shared by the commands that make runs
+// (`run`, `batch`, `tune`), so that they read alike and no field is mapped by hand here.
 #pragma once
 
 #include "plugin_flags.hpp"
 
-#include "tvsolve/run_spec.hpp"
+#include "tvsolve/experiment.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <map>
 #include <string>
+#include <vector>
 
 namespace tvsolve::cli {
 
-struct RunFlags {
-  RunSpec spec;  // filled by CLI11 where a flag maps onto it directly
-  std::string x0, window, injection = "scaled";
+class RunFlags {
+ public:
   PluginFlags settings;
 
-  // Adds the run's flags to `cmd`. Add the plugin settings last, after the
-  // command's own options (settings.add_to skips a --KEY that clashes).
-  void add_to(CLI::App& cmd);
-  // `base` (a TOML file's run, or the defaults) with every flag given on `cmd`
-  // on top: texts parsed, settings placed with their plugins. Throws
-  // std::invalid_argument naming the flag.
-  RunSpec resolve(const Plugins& plugins, const CLI::App& cmd, RunSpec base = {}) const;
+  // Adds a flag for each description field (and each output field with `outputs`) to `cmd`.
+  // Add the plugin settings last, after the command's own options.
+  void add_to(CLI::App& cmd, bool outputs = false);
+  // `base` (a TOML file's run, or the defaults) with every flag given on `cmd` on top, the
+  // settings placed with their plugins. Throws std::invalid_argument naming the flag.
+  Experiment resolve(const Plugins& plugins, const CLI::App& cmd, Experiment base = {}) const;
+  RunSpec resolve_spec(const Plugins& plugins, const CLI::App& cmd, RunSpec base = {}) const;
+
+ private:
+  std::map<std::string, std::vector<std::string>> values_;  // field key → the texts given
+  std::map<std::string, bool> flags_;                       // Flag fields
 };
 
 }  // namespace tvsolve::cli

@@ -29,48 +29,6 @@ namespace {
 }
 #endif
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\')
-      out += std::string("\\") + c;
-    else if (c == '\n')
-      out += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-      out += buffer;
-    } else
-      out += c;
-  }
-  return out + "\"";
-}
-
-// JSON has no NaN or infinity: those are null.
-std::string json_number(double v) { return std::isfinite(v) ? format_number(v) : "null"; }
-
-std::string json_numbers(const std::vector<double>& values) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + json_number(values[i]);
-  return out + "]";
-}
-
-// A plugin's settings, typed as its schema declares them.
-template <class R>
-std::string json_settings(const R& registry, const std::string& name, const Config& config) {
-  const Schema& schema = registry.schema(name);
-  std::string out = "{";
-  for (const auto& [key, value] : config.entries()) {
-    const Setting* s = schema.find(key);
-    std::string v = json_string(value);
-    if (s && s->type == SettingType::Real) v = json_number(parse_double(value, key));
-    if (s && s->type == SettingType::Integer) v = std::to_string(parse_integer(value, key));
-    if (s && s->type == SettingType::RealList) v = json_numbers(parse_doubles(value, key));
-    out += (out.size() > 1 ? ", " : "") + json_string(key) + ": " + v;
-  }
-  return out + "}";
-}
-
 const Path* tracked_path(const Problem& problem) {
   if (const auto* p = dynamic_cast<const PositionTrackingProblem*>(&problem)) return &p->path();
   if (const auto* p = dynamic_cast<const StewartTrackingProblem*>(&problem)) return &p->path();
@@ -95,53 +53,6 @@ std::string experiment_toml(const Experiment& experiment, const Plugins& plugins
   (void)experiment, (void)plugins;
   no_toml();
 #endif
-}
-
-std::string summary_json(const Experiment& e, const Summary& s, const Plugins& plugins) {
-  const RunSpec& spec = e.spec;
-  const SimulateOptions& o = spec.options;
-  std::ostringstream out;
-  out << "{\n"
-      << "  \"tvsolve_version\": " << json_string(kVersion) << ",\n"
-      << "  \"status\": " << json_string(to_string(s.status)) << ",\n"
-      << "  \"exit_code\": " << exit_code_for(s.status) << ",\n"
-      << "  \"message\": " << json_string(s.message) << ",\n"
-      << "  \"mssre\": " << json_number(s.mssre) << ",\n"
-      << "  \"window\": " << json_numbers({s.window.t_begin, s.window.t_end}) << ",\n"
-      << "  \"window_samples\": " << s.window_samples << ",\n"
-      << "  \"actpu\": " << json_number(s.actpu) << ",\n"
-      << "  \"wall_seconds\": " << json_number(s.wall_seconds) << ",\n"
-      << "  \"samples\": " << s.samples << ",\n"
-      << "  \"steps\": " << s.steps << ",\n"
-      << "  \"solver_iterations\": " << s.solver_iterations << ",\n"
-      << "  \"disturbance\": " << json_string(s.disturbance) << ",\n"
-      << "  \"parameters\": {\n"
-      << "    \"problem\": " << json_string(spec.problem) << ",\n"
-      << "    \"settings\": "
-      << json_settings(plugins.problems, spec.problem, spec.problem_settings) << ",\n"
-      << "    \"stepper\": " << json_string(spec.stepper) << ",\n"
-      << "    \"gains\": " << json_settings(plugins.steppers, spec.stepper, spec.gains) << ",\n"
-      << "    \"backend\": " << json_string(spec.backend) << ",\n"
-      << "    \"backend-settings\": "
-      << json_settings(plugins.backends, spec.backend, spec.backend_settings) << ",\n"
-      << "    \"dt\": " << json_number(o.dt) << ",\n"
-      << "    \"t0\": " << json_number(o.t0) << ",\n"
-      << "    \"tf\": " << json_number(o.tf) << ",\n"
-      << "    \"window\": "
-      << (o.window_set ? json_numbers({o.window.t_begin, o.window.t_end}) : "null") << ",\n"
-      << "    \"noise\": [";
-  for (std::size_t i = 0; i < spec.noise.size(); ++i)
-    out << (i ? ", " : "") << json_string(spec.noise[i]);
-  out << "],\n"
-      << "    \"injection\": " << json_string(to_string(o.injection)) << ",\n"
-      << "    \"seed\": " << spec.seed << ",\n"
-      << "    \"x0\": " << (spec.x0.empty() ? "null" : json_numbers(spec.x0)) << ",\n"
-      << "    \"trace\": " << (e.outputs.trace.empty() ? "null" : json_string(e.outputs.trace))
-      << ",\n"
-      << "    \"trace-state\": " << (e.outputs.trace_state ? "true" : "false") << "\n"
-      << "  }\n"
-      << "}\n";
-  return out.str();
 }
 
 std::unique_ptr<PathRecorder> PathRecorder::for_problem(const Problem& problem) {

@@ -21,10 +21,6 @@ namespace tvsolve::cli {
 Experiment load_experiment(const std::string& path, const Plugins& plugins);
 std::string experiment_toml(const Experiment& experiment, const Plugins& plugins);
 
-// The summary, the parameters (keyed as in a TOML file) and the version, as JSON.
-std::string summary_json(const Experiment& experiment, const Summary& summary,
-                         const Plugins& plugins);
-
 // For a tracking problem (a serial arm or the Stewart platform on a path): records
 // the desired position r_d(t_k) and the actual one p(x_k) = r_d(t_k) + f(x_k, t_k)
 // of every sample, in memory, as the table `t,xd,yd,zd,x,y,z` of a figure.

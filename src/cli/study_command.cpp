@@ -115,7 +115,7 @@ void run_study(Study<Options>& study, const std::string& flags, Compute compute,
   std::cout << rep.console;
   report::write_report(rep, a.out, a.plots);
   std::cout << report::written_text(rep, a.out, a.plots) << "\n";
-  exit_code = exit_code_for(results.first_failure());
+  exit_code = process_exit_code(results.first_failure());
 }
 
 }  // namespace

@@ -128,7 +128,7 @@ void print(const TuneResult& r, std::ostream& out) {
 void tune(TuneArgs& a, int& exit_code) {
   const Plugins& plugins = builtin_plugins();
   TuneOptions& o = a.options;
-  o.base = a.run.resolve(plugins, *a.cmd);
+  o.base = a.run.resolve_spec(plugins, *a.cmd);
   o.gains = a.gains;
   for (const std::string& r : a.ranges) parse_range(r, o.ranges);
   o.objective = parse_tune_objective(a.objective);
@@ -158,7 +158,7 @@ void tune(TuneArgs& a, int& exit_code) {
     std::cerr << "tvsolve: tune: every one of the " << result.evaluations
               << " points evaluated failed (" << best.failure << "); kept the best found, "
               << gains_text(result, result.gains) << "\n";
-    exit_code = best.refused ? kExitBadInput : exit_code_for(best.status);
+    exit_code = best.refused ? kExitBadInput : process_exit_code(best.status);
   }
 }
 

@@ -1,5 +1,7 @@
 #include "tvsolve/checkpoint.hpp"
 
+#include "tvsolve/run_description.hpp"
+
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -80,8 +82,29 @@ class Writer {
     return *this;
   }
   void end() { text_ += '\n'; }
-  void settings(const char* k, const Config& config) {
-    for (const auto& [name, value] : config.entries()) key(k).word(name).word(value).end();
+  // One field of the run's description: a record KEY VALUE…, a record per item for lists of
+  // texts and settings, none for an unset field.
+  void field(const RunField& f, const Experiment& e) {
+    if (!f.given(e)) return;
+    const FieldValue v = f.get(e);
+    const char* k = f.key.c_str();
+    switch (f.kind) {
+      case FieldKind::Text: key(k).word(v.text).end(); break;
+      case FieldKind::Real: key(k).number(v.real).end(); break;
+      case FieldKind::Count: key(k).unsigned_integer(v.count).end(); break;
+      case FieldKind::Flag: key(k).integer(v.flag ? 1 : 0).end(); break;
+      case FieldKind::Reals:
+        key(k).vector(Eigen::Map<const Eigen::VectorXd>(v.reals.data(),
+                                                        static_cast<Eigen::Index>(v.reals.size())))
+            .end();
+        break;
+      case FieldKind::Texts:
+        for (const std::string& t : v.texts) key(k).word(t).end();
+        break;
+      case FieldKind::Settings:
+        for (const auto& [name, value] : v.settings.entries()) key(k).word(name).word(value).end();
+        break;
+    }
   }
   std::string finish() { return text_ + checkpoint_end_line(text_); }
 
@@ -189,6 +212,35 @@ std::vector<std::string> split(const std::string& line) {
   }
 }
 
+// One record of the run's description into `e`.
+void read_field(const RunField& f, const Line& line, Experiment& e) {
+  FieldValue v = f.get(e);  // lists and settings grow a record at a time
+  switch (f.kind) {
+    case FieldKind::Text: line.expect(1), v.text = line.word(1); break;
+    case FieldKind::Real: line.expect(1), v.real = line.number(1); break;
+    case FieldKind::Count: line.expect(1), v.count = line.unsigned_integer(1); break;
+    case FieldKind::Flag: line.expect(1), v.flag = line.count(1) != 0; break;
+    case FieldKind::Reals: {
+      const Eigen::VectorXd r = line.vector(1);
+      v.reals.assign(r.data(), r.data() + r.size());
+      break;
+    }
+    case FieldKind::Texts: line.expect(1), v.texts.push_back(line.word(1)); break;
+    case FieldKind::Settings: {
+      line.expect(2);
+      const std::string name = line.word(1);
+      if (v.settings.has(name)) line.fail("setting '" + name + "' given twice");
+      v.settings.set(name, line.word(2));
+      break;
+    }
+  }
+  try {
+    f.set(e, v);
+  } catch (const std::invalid_argument& error) {
+    line.fail(error.what());
+  }
+}
+
 }  // namespace
 
 std::string checkpoint_end_line(const std::string& body) {
@@ -196,31 +248,14 @@ std::string checkpoint_end_line(const std::string& body) {
 }
 
 std::string format_checkpoint(const Checkpoint& c) {
-  const RunSpec& spec = c.spec;
-  const SimulateOptions& o = spec.options;
   const RunState& p = c.progress;
   Writer w;
   w.key("tvsolve-checkpoint").integer(kCheckpointVersion).end();
   w.key("# a run of `tvsolve run`; continue it with `tvsolve run --resume FILE`").end();
-  w.key("problem").word(spec.problem).end();
-  w.settings("problem-setting", spec.problem_settings);
-  w.key("stepper").word(spec.stepper).end();
-  w.settings("stepper-setting", spec.gains);
-  w.key("backend").word(spec.backend).end();
-  w.settings("backend-setting", spec.backend_settings);
-  for (const std::string& noise : spec.noise) w.key("noise").word(noise).end();
-  w.key("seed").unsigned_integer(spec.seed).end();
-  w.key("t0").number(o.t0).end();
-  w.key("tf").number(o.tf).end();
-  w.key("dt").number(o.dt).end();
-  w.key("injection").word(to_string(o.injection)).end();
-  if (o.window_set) w.key("window").number(o.window.t_begin).number(o.window.t_end).end();
-  w.key("divergence-threshold").number(o.divergence_threshold).end();
-  if (!spec.x0.empty())
-    w.key("x0")
-        .vector(Eigen::Map<const Eigen::VectorXd>(spec.x0.data(),
-                                                  static_cast<Eigen::Index>(spec.x0.size())))
-        .end();
+  Experiment e;
+  e.spec = c.spec;
+  for (const RunField& f : run_fields())
+    if (f.role == FieldRole::Description) w.field(f, e);
   w.key("every").integer(c.every).end();
   w.key("next-sample").integer(p.next_sample).end();
   w.key("samples").integer(p.samples).end();
@@ -251,8 +286,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     throw std::invalid_argument(origin + " is damaged: its content does not match its hash");
 
   Checkpoint c;
-  RunSpec& spec = c.spec;
-  SimulateOptions& o = spec.options;
+  Experiment e;  // the description, read through the run's field list
   RunState& p = c.progress;
   std::set<std::string> seen;
   bool versioned = false;
@@ -274,16 +308,16 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
       versioned = true;
       continue;
     }
-    const bool repeatable = key == "problem-setting" || key == "stepper-setting" ||
-                            key == "backend-setting" || key == "noise" || key == "state-part" ||
-                            key == "problem-part";
+    const RunField* field = find_run_field(key);
+    if (field && field->role != FieldRole::Description) field = nullptr;
+    const bool repeatable = key == "state-part" || key == "problem-part" ||
+                            (field && (field->kind == FieldKind::Texts ||
+                                       field->kind == FieldKind::Settings));
     if (!repeatable && !seen.insert(key).second) line.fail("given twice");
-    auto setting = [&line](Config& config) {
-      line.expect(2);
-      const std::string name = line.word(1);
-      if (config.has(name)) line.fail("setting '" + name + "' given twice");
-      config.set(name, line.word(2));
-    };
+    if (field) {
+      read_field(*field, line, e);
+      continue;
+    }
     auto part = [&line](std::map<std::string, Eigen::VectorXd>& parts) {
       const std::string name = line.word(1);
       if (parts.count(name)) line.fail("part '" + name + "' given twice");
@@ -296,44 +330,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     const auto word = [&line](std::size_t i) { return line.word(i); };
     const auto real = [&line](std::size_t i) { return line.number(i); };
     const auto count = [&line](std::size_t i) { return line.count(i); };
-    if (key == "problem")
-      spec.problem = single(word);
-    else if (key == "problem-setting")
-      setting(spec.problem_settings);
-    else if (key == "stepper")
-      spec.stepper = single(word);
-    else if (key == "stepper-setting")
-      setting(spec.gains);
-    else if (key == "backend")
-      spec.backend = single(word);
-    else if (key == "backend-setting")
-      setting(spec.backend_settings);
-    else if (key == "noise")
-      spec.noise.push_back(single(word));
-    else if (key == "seed")
-      spec.seed = single([&line](std::size_t i) { return line.unsigned_integer(i); });
-    else if (key == "t0")
-      o.t0 = single(real);
-    else if (key == "tf")
-      o.tf = single(real);
-    else if (key == "dt")
-      o.dt = single(real);
-    else if (key == "injection") {
-      try {
-        o.injection = parse_noise_injection(single(word));
-      } catch (const std::invalid_argument& e) {
-        line.fail(e.what());
-      }
-    } else if (key == "window") {
-      line.expect(2);
-      o.window_set = true;
-      o.window = Window{line.number(1), line.number(2)};
-    } else if (key == "divergence-threshold")
-      o.divergence_threshold = single(real);
-    else if (key == "x0") {
-      const Eigen::VectorXd x0 = line.vector(1);
-      spec.x0.assign(x0.data(), x0.data() + x0.size());
-    } else if (key == "every")
+    if (key == "every")
       c.every = single(count);
     else if (key == "next-sample")
       p.next_sample = single(count);
@@ -363,16 +360,13 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
       line.fail("unknown record");
   }
   if (!versioned) throw std::invalid_argument(origin + " holds no 'tvsolve-checkpoint' line");
-  for (const char* required : {"problem",
-                               "stepper",
-                               "backend",
-                               "seed",
-                               "t0",
-                               "tf",
-                               "dt",
-                               "injection",
-                               "divergence-threshold",
-                               "every",
+  // A field that always has a value has its record; lists may have none.
+  for (const RunField& f : run_fields())
+    if (f.role == FieldRole::Description && f.kind != FieldKind::Texts &&
+        f.kind != FieldKind::Settings && f.given(Experiment{}) && !seen.count(f.key))
+      throw std::invalid_argument(origin + " lacks its '" + f.key + "' record");
+  c.spec = e.spec;
+  for (const char* required : {"every",
                                "next-sample",
                                "samples",
                                "window-samples",

@@ -1,5 +1,6 @@
 #include "tvsolve/run_spec.hpp"
 
+#include <map>
 #include <stdexcept>
 
 namespace tvsolve {
@@ -30,24 +31,78 @@ std::string elsewhere(const Plugins& plugins, const std::string& key) {
 
 }  // namespace
 
+std::vector<std::string> settings_owners(const Plugins& plugins, const RunSpec& spec,
+                                         const std::string& key) {
+  std::vector<std::string> owners;
+  if (plugins.problems.schema(spec.problem).find(key)) owners.push_back("problem '" + spec.problem + "'");
+  if (plugins.steppers.schema(spec.stepper).find(key)) owners.push_back("stepper '" + spec.stepper + "'");
+  if (plugins.backends.schema(spec.backend).find(key)) owners.push_back("backend '" + spec.backend + "'");
+  return owners;
+}
+
 void assign_settings(const Plugins& plugins, RunSpec& spec, const Config& flat) {
-  const Schema& problem = plugins.problems.schema(spec.problem);
-  const Schema& stepper = plugins.steppers.schema(spec.stepper);
-  const Schema& backend = plugins.backends.schema(spec.backend);
-  for (const auto& [key, value] : flat.entries()) {
-    bool placed = false;
-    if (problem.find(key)) placed = (spec.problem_settings.set(key, value), true);
-    if (stepper.find(key)) placed = (spec.gains.set(key, value), true);
-    if (backend.find(key)) placed = (spec.backend_settings.set(key, value), true);
-    if (placed) continue;
+  struct Target {
+    const char* kind;
+    const std::string& name;
+    const Schema& schema;
+    Config& settings;
+  };
+  const Target targets[] = {
+      {"problem", spec.problem, plugins.problems.schema(spec.problem), spec.problem_settings},
+      {"stepper", spec.stepper, plugins.steppers.schema(spec.stepper), spec.gains},
+      {"backend", spec.backend, plugins.backends.schema(spec.backend), spec.backend_settings}};
+  std::map<std::string, std::string> placed;  // "kind.key" → the form it was given in
+  auto place = [&placed](const Target& t, const std::string& key, const std::string& value,
+                         const std::string& form) {
+    const std::string full = std::string(t.kind) + "." + key;
+    if (placed.count(full))
+      throw std::invalid_argument("setting '" + key + "' of " + t.kind + " '" + t.name +
+                                  "' is given twice ('" + placed[full] + "' and '" + form +
+                                  "'); give it once");
+    placed[full] = form;
+    t.settings.set(key, value);
+  };
+  for (const auto& [form, value] : flat.entries()) {
+    const std::size_t dot = form.find('.');
+    const Target* named = nullptr;
+    for (const Target& t : targets)
+      if (dot != std::string::npos && form.compare(0, dot, t.kind) == 0) named = &t;
+    if (named) {  // the long form, KIND.KEY
+      const std::string key = form.substr(dot + 1);
+      if (!named->schema.find(key)) {
+        std::vector<std::string> known;
+        for (const Setting& s : named->schema.settings()) known.push_back(s.key);
+        throw std::invalid_argument("setting '" + form + "': " + named->kind + " '" + named->name +
+                                    "' has no setting '" + key + "'" + did_you_mean(key, known) +
+                                    " (see `tvsolve list`)");
+      }
+      place(*named, key, value, form);
+      continue;
+    }
+    std::vector<const Target*> owners;
+    for (const Target& t : targets)
+      if (t.schema.find(form)) owners.push_back(&t);
+    if (owners.size() > 1) {
+      std::string both, forms;
+      for (const Target* t : owners) {
+        both += (both.empty() ? "" : " and ") + std::string(t->kind) + " '" + t->name + "'";
+        forms += (forms.empty() ? "" : " or ") + std::string(t->kind) + "." + form;
+      }
+      throw std::invalid_argument("setting '" + form + "' is ambiguous: both " + both +
+                                  " declare it; write " + forms);
+    }
+    if (owners.size() == 1) {
+      place(*owners.front(), form, value, form);
+      continue;
+    }
     std::vector<std::string> known;
-    for (const Schema* schema : {&problem, &stepper, &backend})
-      for (const Setting& s : schema->settings()) known.push_back(s.key);
-    std::string hint = did_you_mean(key, known);
-    if (hint.empty()) hint = elsewhere(plugins, key);
-    throw std::invalid_argument("setting '" + key + "' belongs to none of problem '" + spec.problem +
-                                "', stepper '" + spec.stepper + "' and backend '" + spec.backend +
-                                "'" + hint + " (see `tvsolve list`)");
+    for (const Target& t : targets)
+      for (const Setting& s : t.schema.settings()) known.push_back(s.key);
+    std::string hint = did_you_mean(form, known);
+    if (hint.empty()) hint = elsewhere(plugins, form);
+    throw std::invalid_argument("setting '" + form + "' belongs to none of problem '" +
+                                spec.problem + "', stepper '" + spec.stepper + "' and backend '" +
+                                spec.backend + "'" + hint + " (see `tvsolve list`)");
   }
 }
 

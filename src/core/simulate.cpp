@@ -40,6 +40,19 @@ const char* to_string(RunStatus status) {
   return "?";
 }
 
+int process_exit_code(RunStatus status) {
+  switch (status) {
+    case RunStatus::Completed: return 0;
+    case RunStatus::Diverged: return 3;
+    case RunStatus::NonFinite: return 4;
+    case RunStatus::Singular: return 5;
+    case RunStatus::EvaluationFailed: return 6;
+    case RunStatus::NotConverged: return 7;
+    case RunStatus::Interrupted: return 130;
+  }
+  return 1;
+}
+
 bool SimulateOptions::IsValid(std::string* why) const {
   std::ostringstream text;
   const auto n = [](double v) { return format_number(v); };

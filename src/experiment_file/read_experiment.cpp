@@ -1,6 +1,7 @@
 // Reading a TOML experiment file into an Experiment: every key mirrors a flag
 // of `tvsolve run`, every error names the place in the file.
 #include "tvsolve/experiment_file.hpp"
+#include "tvsolve/run_description.hpp"
 
 #include <toml++/toml.h>
 
@@ -67,26 +68,11 @@ class Reader {
     return node.as_boolean()->get();
   }
 
-  NoiseInjection injection(const toml::node& node) const {
-    try {
-      return parse_noise_injection(text(node, "injection"));
-    } catch (const std::invalid_argument& e) {
-      fail(&node, e.what());
-    }
-  }
-
-  std::uint64_t seed(const toml::node& node) const {
-    if (!node.is_integer()) fail(&node, "seed: expected an integer >= 0, got " + type_name(node));
+  std::uint64_t count(const toml::node& node, const std::string& key) const {
+    if (!node.is_integer()) fail(&node, key + ": expected an integer >= 0, got " + type_name(node));
     const std::int64_t v = node.as_integer()->get();
-    if (v < 0) fail(&node, "seed: expected an integer >= 0, got " + std::to_string(v));
+    if (v < 0) fail(&node, key + ": expected an integer >= 0, got " + std::to_string(v));
     return static_cast<std::uint64_t>(v);
-  }
-
-  Window window(const toml::node& node) const {
-    const std::vector<double> w = numbers(node, "window");
-    if (w.size() != 2)
-      fail(&node, "window: expected [T0, T1], got " + std::to_string(w.size()) + " numbers");
-    return Window{w[0], w[1]};
   }
 
   // A string or an array of strings.
@@ -128,19 +114,16 @@ class Reader {
   }
 
   // A table of settings, checked against the schema of the plugin it belongs to.
-  template <class R>
-  Config settings(const toml::node& node, const std::string& table, const R& registry,
-                  const std::string& name) const {
+  Config settings(const toml::node& node, const std::string& table, const Schema& schema,
+                  const std::string& owner) const {
     const toml::table* t = node.as_table();
     if (!t) fail(&node, table + ": expected a table [" + table + "], got " + type_name(node));
     Config config;
-    const Schema& schema = registry.schema(name);
     for (const auto& [key, value] : *t) {
       const std::string k(key.str());
       config.set(k, setting_text(value, "[" + table + "] " + k));
       try {
-        schema.check(Config().set(k, config.get_string(k, "")),
-                     registry.kind() + " '" + name + "'");
+        schema.check(Config().set(k, config.get_string(k, "")), owner);
       } catch (const std::invalid_argument& e) {
         fail_at(schema.find(k) ? value.source() : key.source(), "[" + table + "] " + e.what());
       }
@@ -154,86 +137,69 @@ class Reader {
   }
 
   // Why a top-level key is unknown: the nearest key, or the table a plugin setting belongs in.
-  std::string unknown_key(const std::string& key, const std::vector<std::string>& known,
-                          const RunSpec& spec) const {
-    const std::string near = nearest_key(key, known);
+  std::string unknown_key(const std::string& key, const Experiment& e) const {
+    const std::string near = nearest_key(key, run_field_keys());
     if (!near.empty()) return " (did you mean '" + near + "'?)";
-    auto declares = [&](const auto& registry, const std::string& name) {
-      return registry.contains(name) && registry.schema(name).find(key) != nullptr;
-    };
-    if (declares(plugins_.problems, spec.problem))
-      return " ('" + key + "' is a setting of problem '" + spec.problem +
-             "': put it under [settings])";
-    if (declares(plugins_.steppers, spec.stepper))
-      return " ('" + key + "' is a gain of stepper '" + spec.stepper + "': put it under [gains])";
-    if (declares(plugins_.backends, spec.backend))
-      return " ('" + key + "' is a setting of backend '" + spec.backend +
-             "': put it under [backend-settings])";
+    for (const RunField& f : run_fields()) {
+      if (f.kind != FieldKind::Settings) continue;
+      const std::string& name = plugin_name(e, f.plugin);
+      try {
+        if (plugin_schema(plugins_, e, f.plugin).find(key))
+          return " ('" + key + "' is a setting of " + to_string(f.plugin) + " '" + name +
+                 "': put it under [" + f.key + "])";
+      } catch (const std::invalid_argument&) {
+      }
+    }
     return "";
   }
 
-  template <class R>
-  std::string plugin_name(const toml::node& node, const std::string& key, const R& registry) const {
-    const std::string name = text(node, key);
-    if (!registry.contains(name)) {
-      try {
-        registry.schema(name);  // its message names the nearest known plugin
-      } catch (const std::invalid_argument& e) {
-        fail(&node, e.what());
+  // A field's value from its node, in the TOML type of its kind.
+  FieldValue value(const RunField& f, const toml::node& node, const Experiment& e) const {
+    FieldValue v;
+    switch (f.kind) {
+      case FieldKind::Text: v.text = text(node, f.key); break;
+      case FieldKind::Real: v.real = number(node, f.key); break;
+      case FieldKind::Count: v.count = count(node, f.key); break;
+      case FieldKind::Flag: v.flag = boolean(node, f.key); break;
+      case FieldKind::Reals: v.reals = numbers(node, f.key); break;
+      case FieldKind::Texts: v.texts = texts(node, f.key); break;
+      case FieldKind::Settings: {
+        const std::string owner = std::string(to_string(f.plugin)) + " '" + plugin_name(e, f.plugin) + "'";
+        v.settings = settings(node, f.key, plugin_schema(plugins_, e, f.plugin), owner);
+        break;
       }
     }
-    return name;
+    return v;
   }
 
+  // Every key through the run's field list (run_description.hpp); the plugins' names first,
+  // so that their tables are checked against the plugins they name.
   Experiment read(const toml::table& root) const {
     Experiment e;
-    RunSpec& spec = e.spec;
-    SimulateOptions& o = spec.options;
-    RunOutputs& out = e.outputs;
-    // The names first: the tables are checked against the plugins they name.
-    if (const toml::node* n = root.get("problem"))
-      spec.problem = plugin_name(*n, "problem", plugins_.problems);
-    if (const toml::node* n = root.get("stepper"))
-      spec.stepper = plugin_name(*n, "stepper", plugins_.steppers);
-    if (const toml::node* n = root.get("backend"))
-      spec.backend = plugin_name(*n, "backend", plugins_.backends);
-    using Node = const toml::node&;
-    const std::map<std::string, std::function<void(Node)>> keys = {
-        {"problem", [](Node) {}},
-        {"stepper", [](Node) {}},
-        {"backend", [](Node) {}},
-        {"dt", [&](Node n) { o.dt = number(n, "dt"); }},
-        {"t0", [&](Node n) { o.t0 = number(n, "t0"); }},
-        {"tf", [&](Node n) { o.tf = number(n, "tf"); }},
-        {"x0", [&](Node n) { spec.x0 = numbers(n, "x0"); }},
-        {"noise", [&](Node n) { spec.noise = texts(n, "noise"); }},
-        {"injection", [&](Node n) { o.injection = injection(n); }},
-        {"seed", [&](Node n) { spec.seed = seed(n); }},
-        {"window", [&](Node n) { o.window = window(n), o.window_set = true; }},
-        {"trace", [&](Node n) { out.trace = text(n, "trace"); }},
-        {"trace-state", [&](Node n) { out.trace_state = boolean(n, "trace-state"); }},
-        {"json", [&](Node n) { out.json = text(n, "json"); }},
-        {"plot", [&](Node n) { out.plot = text(n, "plot"); }},
-        {"settings",
-         [&](Node n) {
-           spec.problem_settings = settings(n, "settings", plugins_.problems, spec.problem);
-         }},
-        {"gains",
-         [&](Node n) { spec.gains = settings(n, "gains", plugins_.steppers, spec.stepper); }},
-        {"backend-settings", [&](Node n) {
-           spec.backend_settings = settings(n, "backend-settings", plugins_.backends, spec.backend);
-         }}};
-    for (const auto& [key, node] : root) {
-      const std::string k(key.str());
-      const auto it = keys.find(k);
-      if (it == keys.end()) {
-        std::vector<std::string> known;
-        for (const auto& entry : keys) known.push_back(entry.first);
-        fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, known, spec));
+    for (const bool tables : {false, true}) {
+      if (tables) check_keys(root, e);  // once the plugins are named
+      for (const RunField& f : run_fields()) {
+        if ((f.kind == FieldKind::Settings) != tables) continue;
+        const toml::node* node = root.get(f.key);
+        if (!node) continue;
+        const FieldValue v = value(f, *node, e);
+        const bool names_plugin = f.kind == FieldKind::Text && f.plugin != PluginKind::None;
+        try {
+          if (names_plugin) check_plugin_name(plugins_, f.plugin, v.text);
+          f.set(e, v);
+        } catch (const std::invalid_argument& error) {
+          fail(node, names_plugin ? std::string(error.what()) : f.key + ": " + error.what());
+        }
       }
-      it->second(node);
     }
     return e;
+  }
+
+  void check_keys(const toml::table& root, const Experiment& e) const {
+    for (const auto& [key, node] : root) {
+      const std::string k(key.str());
+      if (!find_run_field(k)) fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, e));
+    }
   }
 
  private:

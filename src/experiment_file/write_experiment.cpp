@@ -1,6 +1,7 @@
 // Writing an Experiment as TOML that reads back to the same run (`tvsolve run … --dump`).
 #include "tvsolve/experiment_file.hpp"
 
+#include "tvsolve/run_description.hpp"
 #include "tvsolve/version.hpp"
 
 #include <cstdint>
@@ -62,11 +63,9 @@ std::string setting_value(const Setting* s, const std::string& text) {
 }
 
 // [TABLE] with the given settings, then the others as comments with their defaults.
-template <class R>
-void write_table(std::ostringstream& out, const std::string& table, const R& registry,
+void write_table(std::ostringstream& out, const RunField& field, const Schema& schema,
                  const std::string& name, const Config& given) {
-  const Schema& schema = registry.schema(name);
-  out << "\n[" << table << "]  # of " << registry.kind() << " '" << name << "'\n";
+  out << "\n[" << field.key << "]  # of " << to_string(field.plugin) << " '" << name << "'\n";
   for (const auto& [key, value] : given.entries())
     out << key << " = " << setting_value(schema.find(key), value) << "\n";
   for (const Setting& s : schema.settings()) {
@@ -77,42 +76,46 @@ void write_table(std::ostringstream& out, const std::string& table, const R& reg
   }
 }
 
+// A top-level field's value in the TOML type of its kind.
+std::string toml_value(const RunField& field, const FieldValue& v) {
+  switch (field.kind) {
+    case FieldKind::Text: return quoted(v.text);
+    case FieldKind::Real: return real(v.real);
+    case FieldKind::Count:
+      if (v.count > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+        throw std::invalid_argument(field.key + " " + std::to_string(v.count) +
+                                    " is beyond a TOML integer (at most 2^63 - 1)");
+      return std::to_string(v.count);
+    case FieldKind::Flag: return v.flag ? "true" : "false";
+    case FieldKind::Reals: return reals(v.reals);
+    case FieldKind::Texts: {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.texts.size(); ++i) out += (i ? ", " : "") + quoted(v.texts[i]);
+      return out + "]";
+    }
+    case FieldKind::Settings: break;
+  }
+  throw std::logic_error("toml_value: a table");
+}
+
 }  // namespace
 
+// Every field of the run's field list (run_description.hpp): the keys, then the tables.
 std::string experiment_to_toml(const Experiment& experiment, const Plugins& plugins) {
-  const RunSpec& spec = experiment.spec;
-  const SimulateOptions& o = spec.options;
-  const RunOutputs& outputs = experiment.outputs;
-  if (spec.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
-    throw std::invalid_argument("seed " + std::to_string(spec.seed) +
-                                " is beyond a TOML integer (at most 2^63 - 1)");
   std::ostringstream out;
   out << "# A tvsolve " << kVersion
-      << " experiment (docs/toml.md); run it with `tvsolve run FILE`.\n"
-      << "problem = " << quoted(spec.problem) << "\n"
-      << "stepper = " << quoted(spec.stepper) << "\n"
-      << "backend = " << quoted(spec.backend) << "\n"
-      << "dt = " << real(o.dt) << "\n"
-      << "t0 = " << real(o.t0) << "\n"
-      << "tf = " << real(o.tf) << "\n";
-  if (o.window_set)
-    out << "window = " << reals({o.window.t_begin, o.window.t_end}) << "\n";
-  else
-    out << "# window = [T0, T1]  # default: the second half of [t0, tf)\n";
-  out << "noise = [";
-  for (std::size_t i = 0; i < spec.noise.size(); ++i)
-    out << (i ? ", " : "") << quoted(spec.noise[i]);
-  out << "]\n"
-      << "injection = " << quoted(to_string(o.injection)) << "\n"
-      << "seed = " << spec.seed << "\n";
-  if (!spec.x0.empty()) out << "x0 = " << reals(spec.x0) << "\n";
-  if (!outputs.trace.empty()) out << "trace = " << quoted(outputs.trace) << "\n";
-  if (outputs.trace_state) out << "trace-state = true\n";
-  if (!outputs.json.empty()) out << "json = " << quoted(outputs.json) << "\n";
-  if (!outputs.plot.empty()) out << "plot = " << quoted(outputs.plot) << "\n";
-  write_table(out, "settings", plugins.problems, spec.problem, spec.problem_settings);
-  write_table(out, "gains", plugins.steppers, spec.stepper, spec.gains);
-  write_table(out, "backend-settings", plugins.backends, spec.backend, spec.backend_settings);
+      << " experiment (docs/toml.md); run it with `tvsolve run FILE`.\n";
+  for (const RunField& f : run_fields()) {
+    if (f.kind == FieldKind::Settings) continue;
+    if (f.given(experiment))
+      out << f.key << " = " << toml_value(f, f.get(experiment)) << "\n";
+    else if (f.role == FieldRole::Description)
+      out << "# " << f.key << " unset: " << f.help << "\n";
+  }
+  for (const RunField& f : run_fields())
+    if (f.kind == FieldKind::Settings)
+      write_table(out, f, plugin_schema(plugins, experiment, f.plugin),
+                  plugin_name(experiment, f.plugin), f.get(experiment).settings);
   return out.str();
 }
 

@@ -107,6 +107,10 @@ OutputFile::OutputFile(std::string path, std::string what)
     throw UnusableOutputPath(what_ + " " + quoted(path_) + ": cannot create a file in folder " +
                              quoted(folder) + ": " + std::strerror(error));
   }
+  // A replaced file keeps its mode (a trace made group-readable stays so).
+  struct stat target {};
+  if (::stat(path_.c_str(), &target) == 0 && S_ISREG(target.st_mode))
+    (void)::fchmod(fd_, target.st_mode & 07777);
   slot_ = hold_slot(temporary_);
   buffer_.reserve(1 << 16);
 }

@@ -1,0 +1,30 @@
+// Every file a command will write, declared before any work and checked together: a path
+// given twice (a checkpoint that is also the trace, a JSON summary onto the file a run
+// resumes from), an output onto one of the command's inputs, an empty path, a directory, a
+// missing or read-only folder — each refused in one line naming both sides, before the first
+// sample. The writes themselves go through OutputFile (atomic, the mode of a replaced file kept).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tvsolve::report {
+
+class OutputPlan {
+ public:
+  // `role` names the output in messages ("--trace", "checkpoint file"); an empty `path` means
+  // the output is not asked for and is skipped.
+  OutputPlan& output(const std::string& role, const std::string& path);
+  // A file the command reads, which no output may replace.
+  OutputPlan& input(const std::string& role, const std::string& path);
+  // Throws UnusableOutputPath (output_file.hpp) or std::invalid_argument, one line.
+  void check() const;
+
+ private:
+  struct Entry {
+    std::string role, path;
+  };
+  std::vector<Entry> outputs_, inputs_;
+};
+
+}  // namespace tvsolve::report
