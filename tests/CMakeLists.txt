@@ -45,11 +45,18 @@ tvsolve_use_openmp(tvsolve_tests)
 # through the tool) get a high COST, so that `ctest -j` starts them first and the short ones
 # fill the other slots, instead of the longest running alone at the end.
 catch_discover_tests(tvsolve_tests TEST_SPEC "[long]" PROPERTIES COST 1000)
-catch_discover_tests(tvsolve_tests TEST_SPEC "~[long]")
+# Hidden cases ([.]) stay out: an exclusion alone would list them (Catch2 2.13).
+catch_discover_tests(tvsolve_tests TEST_SPEC "~[long]~[.]")
 
 # The runs across MPI ranks (tests/mpi): their own program, run by ctest under mpirun.
 if(TARGET tvsolve_petsc)
   add_subdirectory(mpi)
+  # PETSC_OPTIONS from the environment reaches each backend (tests/test_petsc_options.cpp),
+  # and what the backends used is not reported unused at exit (-options_left).
+  add_test(NAME "petsc: PETSC_OPTIONS reaches each backend" COMMAND tvsolve_tests "[petsc-env]")
+  set_tests_properties("petsc: PETSC_OPTIONS reaches each backend" PROPERTIES
+    ENVIRONMENT "PETSC_OPTIONS=-options_left -ksp_max_it 1 -pc_hypre_boomeramg_coarsen_type nonesuch"
+    FAIL_REGULAR_EXPRESSION "Option left")
 endif()
 
 # Heap allocations are counted by replacing malloc and operator new, in an executable of its own

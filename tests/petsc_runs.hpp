@@ -1,5 +1,5 @@
-// What the petsc tests share (tests/test_petsc_backend.cpp, tests/mpi/test_mpi_runs.cpp):
-// a short noisy run of grid-linear and the comparison of two traces.
+// What the petsc tests share (tests/test_petsc_*.cpp, tests/mpi/test_mpi_runs.cpp):
+// a short noisy run of grid-linear, the comparison of two traces, one solve.
 #pragma once
 
 #include "trace_difference.hpp"
@@ -33,6 +33,23 @@ inline Result run(const Problem& problem, const std::string& backend, const Conf
 }
 
 using tvsolve_test::largest_relative_difference;
+
+// One analyze, factorize and solve of `problem`'s J⁺f at x = 0, t = 0.5 (every rank
+// of a distributed problem its block).
+inline SolveReport solve_once(PseudoInverse& backend, const Problem& problem) {
+  Evaluation eval;
+  prepare_evaluation(problem, eval);
+  problem.evaluate(Eigen::VectorXd::Zero(problem.cols()), 0.5, EvalRequest{true, false}, eval);
+  backend.set_distribution(problem.distribution());
+  backend.analyze(eval.J_f_x_sparse);
+  if (backend.factorize(eval.J_f_x_sparse) != FactorStatus::Ok) {
+    SolveReport failed;
+    failed.converged = false;
+    return failed;
+  }
+  Eigen::VectorXd dx(problem.cols());
+  return backend.solve(eval.f, dx);
+}
 
 inline GridLinearOptions grid(GridKind kind, long n) {
   GridLinearOptions o;

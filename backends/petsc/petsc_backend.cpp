@@ -5,7 +5,9 @@
 // gives wrong values on 2 ranks and corrupts the heap; docs/distributed.md). KSP solves it: CG with an AMG
 // preconditioner kept across samples until the iterations climb, y warm-started
 // from the last solves (projected_guess.hpp);
-// or a Cholesky factorization (MUMPS, CHOLMOD) refreshed at every sample.
+// or a Cholesky factorization (MUMPS, CHOLMOD) refreshed at every sample. Each
+// backend reads PETSc options from its own database (own_options.hpp).
+#include "own_options.hpp"
 #include "petsc_runtime.hpp"
 #include "projected_guess.hpp"
 
@@ -59,11 +61,7 @@ void destroy(T& object, Destroy how) {
 class PetscPseudoInverse final : public PseudoInverse {
  public:
   explicit PetscPseudoInverse(const PetscOptions& options)
-      : o_(options), guess_(options.warm_start ? options.history : 0) {
-    petsc::ensure_initialized();
-    if (!o_.options.empty())
-      check(PetscOptionsInsertString(nullptr, o_.options.c_str()), "the options setting");
-  }
+      : o_(options), options_(options.options), guess_(options.warm_start ? options.history : 0) {}
   ~PetscPseudoInverse() override { release(); }
 
   std::string name() const override { return "petsc"; }
@@ -133,6 +131,7 @@ class PetscPseudoInverse final : public PseudoInverse {
                            Eigen::Ref<Eigen::VectorXd> dx);
 
   PetscOptions o_;
+  petsc::OwnOptions options_;  // what ksp_ and A_ read; release() frees them first
   const Distribution* distribution_ = nullptr;
   MPI_Comm comm_ = PETSC_COMM_SELF;
   int ranks_ = 1;
@@ -227,21 +226,18 @@ void PetscPseudoInverse::analyze(const Eigen::SparseMatrix<double>& pattern) {
 // Chebyshev instead of l1-scaled SOR/Jacobi takes it from 0.74 to 0.45 s on 1 rank and
 // 0.45 to 0.30 s on 2, at the same 8–9 CG iterations (docs/results/distributed-scaling.md).
 // Each is a default: an option the user set wins.
-void use_boomeramg_defaults() {
-  const std::pair<const char*, const char*> defaults[] = {
-      {"-pc_hypre_boomeramg_coarsen_type", "HMIS"},
-      {"-pc_hypre_boomeramg_interp_type", "ext+i"},
-      {"-pc_hypre_boomeramg_P_max", "4"},
-      {"-pc_hypre_boomeramg_relax_type_all", "Chebyshev"}};
-  for (const auto& [name, value] : defaults) {
-    PetscBool set = PETSC_FALSE;
-    check(PetscOptionsHasName(nullptr, nullptr, name, &set), "PetscOptionsHasName");
-    if (!set) check(PetscOptionsSetValue(nullptr, name, value), "PetscOptionsSetValue");
-  }
+void use_boomeramg_defaults(petsc::OwnOptions& options) {
+  options.set_default("-pc_hypre_boomeramg_coarsen_type", "HMIS");
+  options.set_default("-pc_hypre_boomeramg_interp_type", "ext+i");
+  options.set_default("-pc_hypre_boomeramg_P_max", "4");
+  options.set_default("-pc_hypre_boomeramg_relax_type_all", "Chebyshev");
 }
 
 void PetscPseudoInverse::set_up_solver() {
   check(KSPCreate(comm_, &ksp_), "KSPCreate");
+  // Before KSPGetPC, which gives the PC the KSP's database.
+  check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(ksp_), options_.get()),
+        "PetscObjectSetOptions");
   PC pc = nullptr;
   check(KSPGetPC(ksp_, &pc), "KSPGetPC");
   if (o_.solver == PetscSolver::Direct) {
@@ -263,7 +259,7 @@ void PetscPseudoInverse::set_up_solver() {
     if (p == "hypre") {
       check(PCSetType(pc, PCHYPRE), "PCSetType");
       check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
-      use_boomeramg_defaults();
+      use_boomeramg_defaults(options_);
     } else {
       check(PCSetType(pc, p == "gamg" ? PCGAMG : p == "jacobi" ? PCJACOBI : PCNONE), "PCSetType");
     }
@@ -275,6 +271,7 @@ void PetscPseudoInverse::set_up_solver() {
 FactorStatus PetscPseudoInverse::factorize(const Eigen::SparseMatrix<double>& J) {
   message_.clear();
   try {
+    const petsc::AsDefaultOptions in_use(options_);
     return status_ = factorize_values(J);
   } catch (const std::runtime_error& e) {  // PETSc refused (check()): a status, not a crash
     release();  // the next factorize starts afresh
@@ -316,6 +313,8 @@ FactorStatus PetscPseudoInverse::factorize_values(const Eigen::SparseMatrix<doub
     // work arrays of the global column count on every rank, which would not shrink
     // with more ranks (-mat_product_algorithm chooses another).
     check(MatProductCreate(J_, Jt_, nullptr, &A_), "MatProductCreate");
+    check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(A_), options_.get()),
+          "PetscObjectSetOptions");
     check(MatProductSetType(A_, MATPRODUCT_AB), "MatProductSetType");
     if (ranks_ > 1)
       check(MatProductSetAlgorithm(A_, MATPRODUCTALGORITHMSCALABLE), "MatProductSetAlgorithm");
@@ -380,6 +379,7 @@ SolveReport PetscPseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& r
     return report;
   }
   try {
+    const petsc::AsDefaultOptions in_use(options_);
     return solve_values(r, dx);
   } catch (const std::runtime_error& e) {
     message_ = e.what();

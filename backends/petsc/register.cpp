@@ -32,8 +32,8 @@ void register_petsc_backends(BackendRegistry& registry) {
                    "the previous y",
                    Range::closed(0, PetscOptions::kMaxHistory))
           .text("options", "",
-                "PETSc options inserted into its database, e.g. '-pc_gamg_threshold 0.02' "
-                "(PETSC_OPTIONS works too)"),
+                "PETSc options of this backend alone, e.g. '-pc_gamg_threshold 0.02'; they "
+                "win over PETSC_OPTIONS"),
       [](const Settings& s) -> std::unique_ptr<PseudoInverse> {
         PetscOptions o;
         o.solver = s.text("solver") == "direct" ? PetscSolver::Direct : PetscSolver::Cg;

@@ -3,7 +3,8 @@
 // cholmod's trace (relative 1e-8, the tolerance of the done-when of issue 13;
 // the residuals sit at the noise's level, far above rounding), each rank holds
 // only its block, and the 2-rank J⁺u — through the reused MatTranspose and
-// MatMatMult — is the whole problem's, sample after sample.
+// MatMatMult — is the whole problem's, sample after sample; and one backend's
+// PETSc options stay its own on the ranks too.
 //
 // Every rank runs every test case in the same order: the collective calls match.
 #include "../petsc_runs.hpp"
@@ -129,5 +130,25 @@ TEST_CASE("mpi: bratu on the ranks gives cholmod's trace, each rank its block",
     const Result reference = run(whole, "cholmod", Config(), rule);
     REQUIRE(on_ranks.summary.status == RunStatus::Completed);
     CHECK(largest_relative_difference(on_ranks, reference) < 1e-8);
+  }
+}
+
+TEST_CASE("mpi: a backend's PETSc options reach no other backend on the ranks", "[mpi][petsc]") {
+  // As tests/test_petsc_options.cpp, across the ranks: the checking instance that
+  // Plugins::backend builds and each one it makes keep -ksp_max_it 1 to themselves.
+  const auto spread = make_distributed_grid_linear(grid(GridKind::Laplacian, 2500));
+  const Config jacobi = Config().set("preconditioner", "jacobi");
+  const BackendMaker capped =
+      plugins().backend("petsc", Config(jacobi).set("options", "-ksp_max_it 1"));
+  auto plain = plugins().backend("petsc", jacobi)();
+  auto one = capped();
+  for (int round = 0; round < 2; ++round) {
+    const SolveReport mine = solve_once(*one, *spread);
+    CHECK_FALSE(mine.converged);
+    CHECK(mine.iterations == 1);
+    CHECK_THAT(one->message(), Catch::Contains("DIVERGED_ITS"));
+    const SolveReport other = solve_once(*plain, *spread);
+    CHECK(other.converged);
+    CHECK(other.iterations > 1);
   }
 }

@@ -5,9 +5,9 @@
 // over the ranks of an MPI run, each rank holding only its block.
 //
 // PETSc is started on first use (PetscInitialize, which starts MPI) and
-// finalized at exit; options reach it through its options database, as every
-// PETSc program's do: the PETSC_OPTIONS environment variable, or the
-// backend's `options` setting.
+// finalized at exit. Each backend reads PETSc options from a database of its
+// own: the PETSC_OPTIONS environment variable's, with its `options` setting over
+// them; one backend's options never reach another (docs/distributed.md).
 #pragma once
 
 #include "tvsolve/plugins.hpp"
@@ -36,7 +36,7 @@ struct PetscOptions {
   // the previous y as it is.
   int history = 4;
   static constexpr int kMaxHistory = 64;
-  std::string options;     // inserted into PETSc's options database ("-pc_gamg_threshold 0.02")
+  std::string options;     // PETSc options of this backend alone ("-pc_gamg_threshold 0.02")
   bool IsValid(std::string* why) const;
 };
 
