@@ -36,9 +36,9 @@ bool noise_key(const std::string& key, long& term, std::string& parameter) {
   if (dot == std::string::npos || dot + 1 == key.size()) return false;
   parameter = key.substr(dot + 1);
   const std::string number = key.substr(5, dot - 5);
-  term = number.empty() ? -1 : parse_integer(number, "--grid " + key) - 1;
+  term = number.empty() ? -1 : parse_integer(number, "grid " + key) - 1;
   if (!number.empty() && term < 0)
-    throw std::invalid_argument("--grid " + key + ": noise terms are counted from 1");
+    throw std::invalid_argument("grid " + key + ": noise terms are counted from 1");
   return true;
 }
 
@@ -58,14 +58,14 @@ void set_noise_parameter(const Plugins& plugins, RunSpec& spec, const std::strin
   if (term < 0) {
     if (declaring.size() != 1)
       throw std::invalid_argument(
-          "--grid " + key + ": " +
-          (declaring.empty() ? "no --noise term has a parameter '" + parameter + "'"
-                             : "several --noise terms have '" + parameter +
+          "grid " + key + ": " +
+          (declaring.empty() ? "no noise term has a parameter '" + parameter + "'"
+                             : "several noise terms have '" + parameter +
                                    "': name one, noise1." + parameter + " … noise" +
                                    std::to_string(spec.noise.size()) + "." + parameter));
     term = declaring.front();
   } else if (std::find(declaring.begin(), declaring.end(), term) == declaring.end()) {
-    throw std::invalid_argument("--grid " + key + ": there is no --noise term " +
+    throw std::invalid_argument("grid " + key + ": there is no noise term " +
                                 std::to_string(term + 1) + " with a parameter '" + parameter +
                                 "' (" + std::to_string(spec.noise.size()) + " terms given)");
   }
@@ -78,7 +78,7 @@ void set_noise_parameter(const Plugins& plugins, RunSpec& spec, const std::strin
                                  : parse_doubles(noise.substr(colon + 1), "noise '" + noise + "'");
   values.resize(settings.size(), 0.0);  // a short spec is refused later, when it is made
   for (std::size_t i = 0; i < settings.size(); ++i)
-    if (settings[i].key == parameter) values[i] = parse_double(value, "--grid " + key);
+    if (settings[i].key == parameter) values[i] = parse_double(value, "grid " + key);
   noise = kind;
   for (std::size_t i = 0; i < values.size(); ++i)
     noise += (i == 0 ? ":" : ",") + format_number(values[i]);
@@ -106,11 +106,11 @@ void apply(const Plugins& plugins, const BatchSpec& batch, const std::vector<std
     std::string parameter;
     if (names_plugin(key)) continue;
     if (key == "dt")
-      spec.options.dt = parse_double(value, "--grid dt");
+      spec.options.dt = parse_double(value, "grid dt");
     else if (key == "t0")
-      spec.options.t0 = parse_double(value, "--grid t0");
+      spec.options.t0 = parse_double(value, "grid t0");
     else if (key == "tf")
-      spec.options.tf = parse_double(value, "--grid tf");
+      spec.options.tf = parse_double(value, "grid tf");
     else if (noise_key(key, term, parameter))
       set_noise_parameter(plugins, spec, key, value);
     else
@@ -136,15 +136,15 @@ std::vector<Point> make_points(const Plugins& plugins, const BatchSpec& spec,
                                std::map<std::string, std::unique_ptr<Problem>>& problems) {
   std::size_t count = 1;
   for (const GridAxis& axis : spec.grid) {
-    if (axis.values.empty()) throw std::invalid_argument("--grid " + axis.key + ": no values");
+    if (axis.values.empty()) throw std::invalid_argument("grid " + axis.key + ": no values");
     if (spec.settings.has(axis.key))
-      throw std::invalid_argument("--grid " + axis.key + " and the setting " + axis.key +
+      throw std::invalid_argument("grid " + axis.key + " and the setting " + axis.key +
                                   " are both given; give one");
     for (const GridAxis& other : spec.grid)
       if (&other != &axis && other.key == axis.key)
-        throw std::invalid_argument("--grid " + axis.key + " is given twice; give it once");
+        throw std::invalid_argument("grid " + axis.key + " is given twice; give it once");
     count *= axis.values.size();
-    if (count > 1000000) throw std::invalid_argument("--grid: more than 1e6 grid points");
+    if (count > 1000000) throw std::invalid_argument("grid: more than 1e6 grid points");
   }
   std::vector<Point> points(count);
   for (std::size_t p = 0; p < count; ++p) {
@@ -172,7 +172,7 @@ std::vector<Point> make_points(const Plugins& plugins, const BatchSpec& spec,
 
 int thread_count(int requested) {
   if (requested < 0)
-    throw std::invalid_argument("--threads must be >= 0 (0: all cores), got " +
+    throw std::invalid_argument("threads must be >= 0 (0: all cores), got " +
                                 std::to_string(requested));
 #ifdef _OPENMP
   return requested > 0 ? requested : omp_get_max_threads();
@@ -193,7 +193,7 @@ std::string number_text(double v, const char* format) {
 GridAxis parse_grid_axis(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw std::invalid_argument("--grid '" + text + "': expected KEY=V1,V2,...");
+    throw std::invalid_argument("grid '" + text + "': expected KEY=V1,V2,...");
   GridAxis axis;
   axis.key = text.substr(0, eq);
   const std::string values = text.substr(eq + 1);
@@ -203,7 +203,7 @@ GridAxis parse_grid_axis(const std::string& text) {
     const std::string value =
         values.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (value.find_first_not_of(" \t") == std::string::npos)
-      throw std::invalid_argument("--grid '" + text + "': a value is blank");
+      throw std::invalid_argument("grid '" + text + "': a value is blank");
     axis.values.push_back(value);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -213,12 +213,12 @@ GridAxis parse_grid_axis(const std::string& text) {
 
 BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
   if (spec.runs < 1)
-    throw std::invalid_argument("--runs must be >= 1, got " + std::to_string(spec.runs));
+    throw std::invalid_argument("runs must be >= 1, got " + std::to_string(spec.runs));
   const int threads = thread_count(spec.threads);
   std::map<std::string, std::unique_ptr<Problem>> problems;
   const std::vector<Point> points = make_points(plugins, spec, problems);
   if (static_cast<double>(points.size()) * static_cast<double>(spec.runs) > 1e9)
-    throw std::invalid_argument("--runs times the grid points exceeds 1e9 runs");
+    throw std::invalid_argument("runs times the grid points exceeds 1e9 runs");
   // The samples of all the runs together, refused up front past the work budget
   // (work_budget.hpp): `--runs 1e7` with `--tf 1e4` is a slip, not a batch.
   WorkEstimate work;

@@ -152,7 +152,7 @@ TEST_CASE("batch: a bad grid is refused before any run, with one line", "[batch]
   };
   CHECK(refused({"thetta=0.1"}, "did you mean 'theta'"));
   CHECK(refused({"theta=0.1,7"}, "theta"));  // outside (0, 1)
-  CHECK(refused({"dt=0.1,x"}, "--grid dt"));
+  CHECK(refused({"dt=0.1,x"}, "grid dt"));
   CHECK(refused({"theta=0.1", "theta=0.2"}, "given twice"));
   CHECK(refused({"noise.half_width=1"}, "several --noise terms have 'half_width'"));
   CHECK(refused({"noise3.center=1"}, "no --noise term 3"));
@@ -163,7 +163,7 @@ TEST_CASE("batch: a bad grid is refused before any run, with one line", "[batch]
   CHECK_THROWS_WITH(parse_grid_axis("theta=0.1,,0.2"), Catch::Contains("blank"));
   BatchSpec spec;
   spec.runs = 0;
-  CHECK_THROWS_WITH(run_batch(builtin_plugins(), spec), Catch::Contains("--runs must be >= 1"));
+  CHECK_THROWS_WITH(run_batch(builtin_plugins(), spec), Catch::Contains("runs must be >= 1"));
   spec.runs = 1;
   spec.settings.set("theta", "0.1");
   spec.grid = {parse_grid_axis("theta=0.2")};
@@ -179,7 +179,7 @@ TEST_CASE("batch: a bad grid is refused before any run, with one line", "[batch]
 TEST_CASE("tvsolve batch writes the same rows on 1 and 2 threads", "[batch][cli]") {
   const std::string args =
       "batch --problem random-smooth --set m=3 --set n=5 --noise gaussian:0,1 --tf 2 --runs 8 "
-      "--grid theta=0.2,0.4 --seed 3";
+      "--grid theta=0.2,0.4 --noise.seed 3";
   const std::string dir = std::filesystem::temp_directory_path().string();
   const std::string one_csv = dir + "/tvsolve_test_batch_one.csv";
   const std::string two_csv = dir + "/tvsolve_test_batch_two.csv";
@@ -208,5 +208,5 @@ TEST_CASE("tvsolve batch refuses bad input with exit code 2", "[batch][cli][bad-
   CHECK_THAT(bad.text, Catch::Contains("did you mean 'theta'"));
   const auto runs = tvsolve_test::run_cli("batch --runs 0");
   CHECK(runs.code == 2);
-  CHECK_THAT(runs.text, Catch::Contains("--runs must be >= 1"));
+  CHECK_THAT(runs.text, Catch::Contains("runs must be >= 1"));
 }

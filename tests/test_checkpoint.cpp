@@ -66,7 +66,7 @@ Checkpoint example() {
 TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
   const Checkpoint c = example();
   const std::string text = format_checkpoint(c);
-  CHECK(text.rfind("tvsolve-checkpoint 1\n", 0) == 0);
+  CHECK(text.rfind("tvsolve-checkpoint 2\n", 0) == 0);
   const Checkpoint back = parse_checkpoint(text);
   CHECK(format_checkpoint(back) == text);
   CHECK(back.spec.problem == c.spec.problem);
@@ -119,9 +119,9 @@ TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
            {good.substr(0, good.size() - 1), "cut off"},
            {std::string(good).replace(good.find("next-sample 37"), 14, "next-sample 38"),
             "does not match its hash"},
-           {replaced("tvsolve-checkpoint 1", "tvsolve-checkpoint 2"),
-            "version 2 is not the version 1"},
-           {replaced("tvsolve-checkpoint 1", "something-else 1"), "not a tvsolve checkpoint"},
+           {replaced("tvsolve-checkpoint 2", "tvsolve-checkpoint 1"),
+            "version 1 is not the version 2"},
+           {replaced("tvsolve-checkpoint 2", "something-else 2"), "not a tvsolve checkpoint"},
            {replaced("next-sample 37\n", "next-sample 37\nnext-sample 38\n"),
             "(next-sample): given twice"},
            {replaced("next-sample 37\n", "next-sample 3x\n"), "'3x' is not an integer"},
@@ -137,9 +137,10 @@ TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
            {replaced("stepper nsn", "stepper ns%zz"), "a malformed %-escape"},
            {replaced("every 250\n", "every 250\nbogus 1\n"), "(bogus): unknown record"},
            {replaced("every 250\n", "every 250\n\n"), "unknown record"},
-           {replaced("stepper-setting a1 0.7\n",
-                     "stepper-setting a1 0.7\nstepper-setting a1 0.8\n"),
-            "setting 'a1' given twice"}}) {
+           {replaced("gains a1 0.7\n", "gains a1 0.7\ngains a1 0.8\n"),
+            "setting 'a1' given twice"},
+           {replaced("window 2 ", "window 3 "), "declares 3 values, holds 2"},
+           {replaced("window 2 0x", "window 1 0x"), "declares 1 values, holds 2"}}) {
     INFO(text.substr(0, 200));
     CHECK_THROWS_WITH(parse_checkpoint(text, "checkpoint 'c.txt'"),
                       Catch::Contains("checkpoint 'c.txt'") && Catch::Contains(message));

@@ -160,7 +160,7 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
            {"[gains]\ntheta = 1.5",
             "e.toml:2:9: [gains] stepper 'mni': theta = 1.5 is outside (0, 1)"},
            {"[settings]\nm = 2.5", "[settings] problem 'paper-linear': m"},
-           {"window = [1]", "window: expected [T0, T1], got 1 numbers"},
+           {"window = [1]", "window: expected T0,T1, got 1 numbers"},
            {"seed = -1", "seed: expected an integer >= 0, got -1"},
            {"noise = [1]", "noise: expected text in quotes, got an integer"},
            {"trace-state = 1", "trace-state: expected true or false"},

@@ -180,7 +180,7 @@ TEST_CASE("tvsolve run solves a sparse problem and reports the iterations", "[sp
 TEST_CASE("tvsolve run refuses what the sparse path cannot do sanely", "[sparse][cli][bad-input]") {
   for (const auto& [args, message] : std::initializer_list<std::pair<const char*, const char*>>{
            {"run --problem grid-linear --set n=40000 --trace x.csv --trace-state",
-            "--trace-state writes the 40000 entries"},
+            "trace-state writes the 40000 entries"},
            {"run --problem grid-linear --set n=4000 --backend cod", "densifies a sparse J of at most 1e6"},
            {"run --problem grid-linear --set n=1000000000", "would need about"},
            {"run --problem grid-linear --backend cg --set preconditioner=ilu", "preconditioner"}}) {

@@ -13,6 +13,8 @@
 
 namespace tvsolve {
 
+class Path;  // problems/path.hpp
+
 // How a problem stores its Jacobian J_f_x = ∂f/∂x.
 enum class JacobianStorage { Dense, Sparse };
 
@@ -83,6 +85,10 @@ class Problem {
   // whole in this one. A distributed problem's rows() and cols() are its
   // rank's blocks (distribution.hpp, docs/distributed.md).
   virtual const Distribution* distribution() const { return nullptr; }
+
+  // The path r_d(t) a tracking problem's f measures from (f = p(x) − r_d(t) in its first three
+  // rows), so that a figure can draw it; nullptr (the default): no path.
+  virtual const Path* tracked_path() const { return nullptr; }
 
   // The part of a run's workspace that carries over from one sample to the
   // next (a warm start), as named vectors, so that a checkpoint continues the

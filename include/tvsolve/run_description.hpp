@@ -76,8 +76,10 @@ void check_plugin_name(const Plugins& plugins, PluginKind kind, const std::strin
 
 // A value as text and back, for the surfaces that carry text (flags, --grid values, Python
 // strings): numbers exactly (format_number), lists comma-separated. Texts take one text per
-// item; Settings are not carried as one text. Throws std::invalid_argument naming the key.
-FieldValue parse_field_text(const RunField& field, const std::vector<std::string>& items);
+// item; Settings are not carried as one text. Throws std::invalid_argument naming `what` (the
+// key when empty).
+FieldValue parse_field_text(const RunField& field, const std::vector<std::string>& items,
+                            const std::string& what = "");
 std::vector<std::string> field_text(const RunField& field, const FieldValue& value);
 
 // The flags of `tvsolve run` that describe `e`: --KEY=VALUE for each given field,

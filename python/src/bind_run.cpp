@@ -9,6 +9,7 @@
 #include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/output_plan.hpp"
+#include "tvsolve/report/run_figure.hpp"
 #include "tvsolve/report/summary_json.hpp"
 #include "tvsolve/run_description.hpp"
 #include "tvsolve/run_spec.hpp"
@@ -100,6 +101,7 @@ class ProblemRef final : public Problem {
   Eigen::VectorXd default_initial_state() const override { return p_->default_initial_state(); }
   bool has_exact_solution() const override { return p_->has_exact_solution(); }
   Eigen::VectorXd exact_solution(double t) const override { return p_->exact_solution(t); }
+  const Path* tracked_path() const override { return p_->tracked_path(); }
   const Problem& target() const { return *p_; }
 
  private:
@@ -134,7 +136,8 @@ SimulateOptions options_of(double dt, double t0, double tf, const py::object& wi
 // Runs with the GIL released (a Python problem takes it back for its callbacks).
 RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
                         const Eigen::VectorXd& x0, SimulateOptions options, bool states,
-                        const std::string& trace, bool trace_state) {
+                        const std::string& trace, bool trace_state, Observer* extra = nullptr,
+                        Result* whole = nullptr) {
   check_time_derivative(problem, stepper);
   std::atomic<bool> stop{false};
   options.interrupt = &stop;
@@ -144,6 +147,7 @@ RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturba
   std::unique_ptr<CsvTraceWriter> writer;
   std::vector<Observer*> observers{&signals};
   if (states) observers.push_back(&recorder);
+  if (extra) observers.push_back(extra);
   if (!trace.empty()) {
     writer = std::make_unique<CsvTraceWriter>(trace, trace_state);
     observers.push_back(writer.get());
@@ -169,6 +173,7 @@ RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturba
     out.trace.iterations.mutable_at(i) = s.iterations;
   }
   if (states) out.trace.x = recorder.array();
+  if (whole) *whole = std::move(result);
   return out;
 }
 
@@ -277,11 +282,20 @@ py::dict keywords_of(const Experiment& e) {
   return d;
 }
 
-RunResult run_spec(const RunSpec& spec, const Plugins& plugins, bool states,
-                   const std::string& trace, bool trace_state) {
-  RunParts parts = make_run(plugins, spec);
-  return simulate_here(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0, spec.options,
-                       states, trace, trace_state);
+// The run, then the files its outputs ask for.
+RunResult run_spec(const Experiment& e, const Plugins& plugins, bool states) {
+  RunParts parts = make_run(plugins, e.spec);
+  std::unique_ptr<report::PathRecorder> path;
+  if (!e.outputs.plot.empty()) path = report::PathRecorder::for_problem(*parts.problem);
+  Result whole;
+  RunResult r = simulate_here(*parts.problem, *parts.stepper, *parts.disturbance, parts.x0,
+                              e.spec.options, states, e.outputs.trace, e.outputs.trace_state,
+                              path.get(), &whole);
+  if (!e.outputs.json.empty())
+    report::write_file_atomically(e.outputs.json, report::summary_json(e, r.summary, plugins),
+                                  "json file");
+  if (!e.outputs.plot.empty()) report::plot_run(e.outputs.plot, whole, path.get());
+  return r;
 }
 
 
@@ -330,15 +344,13 @@ void bind_run(py::module_& m) {
       [](const py::object& problem, bool states, const Plugins* plugins, const py::kwargs& kw) {
         Plugins lent = plugins ? *plugins : builtin_plugins();
         const Experiment e = experiment_of(problem, kw, lent);
-        if (!e.outputs.plot.empty())
-          throw std::invalid_argument("plot: tvsolve.run draws no figure; write trace=FILE and "
-                                      "draw it with `tvsolve plot FILE --out FIGURE`");
-        report::OutputPlan().output("trace", e.outputs.trace).output("json", e.outputs.json).check();
-        RunResult r = run_spec(e.spec, lent, states, e.outputs.trace, e.outputs.trace_state);
-        if (!e.outputs.json.empty())
-          report::write_file_atomically(e.outputs.json, report::summary_json(e, r.summary, lent),
-                                        "json file");
-        return r;
+        if (!e.outputs.plot.empty()) report::check_figure_path(e.outputs.plot, "plot");
+        report::OutputPlan()
+            .output("trace", e.outputs.trace)
+            .output("json", e.outputs.json)
+            .output("plot", e.outputs.plot)
+            .check();
+        return run_spec(e, lent, states);
       },
       py::arg("problem") = "paper-linear", py::kw_only(), py::arg("states") = false,
       py::arg("plugins") = nullptr,

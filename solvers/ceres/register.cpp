@@ -9,7 +9,7 @@ void register_ceres_steppers(StepperRegistry& registry) {
   registry.add(
       "ceres",
       "solve-to-convergence baseline: x_{k+1} = argmin ||f(x, t_k) + d_k||^2 by Ceres "
-      "(its own linear solvers: --backend does not apply)",
+      "(its own linear solvers: the run's backend does not apply)",
       Schema()
           .integer("max_num_iterations", d.max_num_iterations,
                    "Ceres iterations per sample; reaching it stops the run (not-converged)",

@@ -15,6 +15,7 @@
 #include "tvsolve/report/output_file.hpp"
 #include "tvsolve/report/output_plan.hpp"
 #include "tvsolve/report/progress_bar.hpp"
+#include "tvsolve/report/run_figure.hpp"
 #include "tvsolve/report/summary_json.hpp"
 #include "tvsolve/run_spec.hpp"
 #include "tvsolve/work_budget.hpp"
@@ -148,13 +149,13 @@ void run(RunArgs& a, int& exit_code) {
   OutputPlan plan;
   plan.input("the experiment file", a.file);
   if (a.checkpoint != a.resume) plan.input("the checkpoint of --resume", a.resume);
-  plan.output("--trace", outputs.trace)
-      .output("--json", outputs.json)
-      .output("--plot", outputs.plot)
-      .output("--checkpoint", a.checkpoint);
+  plan.output("trace file", outputs.trace, true)
+      .output("--json file", outputs.json)
+      .output("--plot file", outputs.plot)
+      .output("checkpoint file", a.checkpoint);
 
   // Every check before any work: the output paths, the pieces, the sizes.
-  if (!outputs.plot.empty()) check_figure_path(outputs.plot, "--plot");
+  if (!outputs.plot.empty()) report::check_figure_path(outputs.plot, "--plot");
   RunParts parts = make_run(plugins, e.spec);
   // Under mpirun: a problem spread over the ranks, and rank 0 alone prints and writes.
   const ProcessGroup processes = run_processes();
@@ -164,7 +165,7 @@ void run(RunArgs& a, int& exit_code) {
   if (!outputs.trace.empty() && outputs.trace_state)
     CsvTraceWriter::check_state_columns(parts.problem->cols());  // a 10^6 state per row is refused
   if (!a.dump.empty()) {  // the file this command corresponds to; it runs with `tvsolve run FILE`
-    OutputPlan().input("the experiment file", a.file).output("--dump", a.dump).check();
+    OutputPlan().input("the experiment file", a.file).output("--dump file", a.dump).check();
     write_file_atomically(a.dump, experiment_toml(e, plugins), "--dump file");
     std::cout << "wrote " << a.dump << " (not run; run it with `tvsolve run " << a.dump << "`)\n";
     exit_code = 0;
@@ -190,13 +191,13 @@ void run(RunArgs& a, int& exit_code) {
     throw std::invalid_argument("rank 0 refused the run (its error is above)");
   if (refused) std::rethrow_exception(refused);
 
-  std::unique_ptr<PathRecorder> path;
+  std::unique_ptr<report::PathRecorder> path;
   RunProgress progress_bar;
   std::vector<Observer*> observers;
   if (writes) observers.push_back(&progress_bar);
   if (writer) observers.push_back(writer.get());
   if (plot) {
-    path = PathRecorder::for_problem(*parts.problem);
+    path = report::PathRecorder::for_problem(*parts.problem);
     if (path) observers.push_back(path.get());
   }
   SimulateOptions options = e.spec.options;
@@ -257,10 +258,7 @@ void run(RunArgs& a, int& exit_code) {
     std::cout << "  summary written to " << outputs.json << "\n";
   }
   if (plot) {
-    const std::string title = s.problem + ", " + s.stepper + " (" + s.backend + "), noise " +
-                              s.disturbance + ", dt " + format_number(s.dt);
-    plot_traces(outputs.plot, title, {residual_table(result.trace)}, {s.stepper},
-                path ? &path->table() : nullptr, path && path->planar());
+    report::plot_run(outputs.plot, result, path.get());
     std::cout << "  figure written to " << outputs.plot << "\n";
   }
   exit_code = process_exit_code(s.status);

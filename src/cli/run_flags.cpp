@@ -34,9 +34,10 @@ Experiment RunFlags::resolve(const Plugins& plugins, const CLI::App& cmd, Experi
     if (f.kind == FieldKind::Settings || cmd.get_option_no_throw(flag) == nullptr ||
         cmd.count(flag) + cmd.count(other) == 0)
       continue;
+    const FieldValue v = f.kind == FieldKind::Flag ? parse_field_text(f, {"true"})
+                                                   : parse_field_text(f, values_.at(f.key), flag);
     try {
-      f.set(e, f.kind == FieldKind::Flag ? parse_field_text(f, {"true"})
-                                         : parse_field_text(f, values_.at(f.key)));
+      f.set(e, v);
     } catch (const std::invalid_argument& error) {
       throw std::invalid_argument(flag + ": " + error.what());
     }

@@ -2,21 +2,13 @@
 
 #include "commands.hpp"
 
-#include "tvsolve/problems/stewart.hpp"
-#include "tvsolve/problems/tracking.hpp"
-#include "tvsolve/report/files.hpp"
-#include "tvsolve/report/gnuplot.hpp"
-#include "tvsolve/version.hpp"
+#include "tvsolve/report/run_figure.hpp"
 #ifdef TVSOLVE_HAVE_TOML
 #include "tvsolve/experiment_file.hpp"
 #endif
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <limits>
-#include <sstream>
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 
 namespace tvsolve::cli {
@@ -28,12 +20,6 @@ namespace {
       "this tvsolve was built without TOML support (install libtomlplusplus-dev and rebuild)");
 }
 #endif
-
-const Path* tracked_path(const Problem& problem) {
-  if (const auto* p = dynamic_cast<const PositionTrackingProblem*>(&problem)) return &p->path();
-  if (const auto* p = dynamic_cast<const StewartTrackingProblem*>(&problem)) return &p->path();
-  return nullptr;
-}
 
 }  // namespace
 
@@ -55,116 +41,6 @@ std::string experiment_toml(const Experiment& experiment, const Plugins& plugins
 #endif
 }
 
-std::unique_ptr<PathRecorder> PathRecorder::for_problem(const Problem& problem) {
-  const Path* path = tracked_path(problem);
-  if (!path) return nullptr;
-  return std::unique_ptr<PathRecorder>(new PathRecorder(problem, *path));
-}
-
-PathRecorder::PathRecorder(const Problem& problem, const Path& path)
-    : problem_(problem), path_(path) {}
-
-void PathRecorder::on_start(const Problem&, const SimulateOptions&) {
-  prepare_evaluation(problem_, eval_);
-  table_ = report::DataTable{};
-  table_.columns = {"t", "xd", "yd", "zd", "x", "y", "z"};
-  low_.setConstant(std::numeric_limits<double>::infinity());
-  high_ = -low_;
-}
-
-bool PathRecorder::planar() const {
-  const Eigen::Vector3d extent = (high_ - low_).cwiseMax(0.0);
-  return extent.z() <= 0.01 * std::max(extent.x(), extent.y());
-}
-
-void PathRecorder::on_sample(const Sample& sample, const Eigen::VectorXd& x_k) {
-  eval_.failed = false;
-  problem_.evaluate(x_k, sample.t, EvalRequest{}, eval_);
-  if (eval_.failed) return;  // the run stops there too
-  const Eigen::Vector3d desired = path_.position(sample.t);
-  const Eigen::Vector3d actual = desired + eval_.f.head<3>();
-  low_ = low_.cwiseMin(desired);
-  high_ = high_.cwiseMax(desired);
-  table_.add_row(
-      {sample.t, desired.x(), desired.y(), desired.z(), actual.x(), actual.y(), actual.z()});
-}
-
-report::DataTable residual_table(const std::vector<Sample>& trace) {
-  report::DataTable table;
-  table.columns = {"k", "t", "residual"};
-  for (const Sample& s : trace) table.add_row({static_cast<double>(s.k), s.t, s.residual});
-  return table;
-}
-
-report::DataTable read_trace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read trace '" + path + "'");
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("k,t,residual", 0) != 0)
-    throw std::invalid_argument("'" + path + "' is not a trace: its header does not start k,t,residual");
-  report::DataTable table;
-  table.columns = {"k", "t", "residual"};
-  for (long number = 2; std::getline(in, line); ++number) {
-    std::vector<double> row;
-    std::size_t start = 0;
-    for (int column = 0; column < 3; ++column) {
-      const std::size_t comma = line.find(',', start);
-      row.push_back(parse_double(line.substr(start, comma - start),
-                                 path + ", line " + std::to_string(number)));
-      if (comma == std::string::npos && column < 2)
-        throw std::invalid_argument(path + ", line " + std::to_string(number) +
-                                    ": expected k,t,residual");
-      start = comma + 1;
-    }
-    table.add_row(row);
-  }
-  return table;
-}
-
-void check_figure_path(const std::string& path, const std::string& flag) {
-  auto ends = [&](const std::string& suffix) {
-    return path.size() > suffix.size() &&
-           path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (!ends(".png") && !ends(".svg"))
-    throw std::invalid_argument(flag + " '" + path + "': the figure must be FILE.png or FILE.svg");
-}
-
-void plot_traces(const std::string& out, const std::string& title,
-                 const std::vector<report::DataTable>& traces,
-                 const std::vector<std::string>& labels, const report::DataTable* path,
-                 bool planar) {
-  if (!report::gnuplot_available())
-    throw std::runtime_error("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
-  const int panels = path ? 2 : 1;
-  report::Figure figure = report::make_figure(out, title, "", panels, 640, 480);
-  std::vector<report::Plot> plots(1);
-  plots[0].title = "residual";
-  plots[0].ylabel = "||f(x_k, t_k)||_2";
-  plots[0].log_y = true;
-  plots[0].key = traces.size() > 1 ? "top right" : "off";
-  for (std::size_t i = 0; i < traces.size(); ++i) {
-    const std::string name = "trace" + std::to_string(i);
-    figure.data[name] = traces[i];
-    plots[0].series.push_back({name, labels[i], "2", "3", "", "lines lw 2"});
-  }
-  if (path) {
-    figure.data["path"] = *path;
-    report::Plot panel;
-    panel.title = "end-effector path";
-    panel.xlabel = "x (m)";
-    panel.ylabel = "y (m)";
-    panel.zlabel = "z (m)";
-    panel.equal_axes = true;
-    panel.key = "top right";
-    panel.series.push_back({"path", "desired", "2", "3", planar ? "" : "4", "lines lw 3 dt 2"});
-    panel.series.push_back({"path", "actual", "5", "6", planar ? "" : "7", "lines lw 1.5"});
-    plots.push_back(panel);
-  }
-  figure.plots = plots;
-  report::write_file_atomically(out, report::draw_figure(figure));
-}
-
 void add_plot_command(CLI::App& app, int& exit_code) {
   struct Args {
     std::vector<std::string> traces, labels;
@@ -181,15 +57,15 @@ void add_plot_command(CLI::App& app, int& exit_code) {
                   "legend text of each trace, in order (default: file names)");
   cmd->add_option("--title", a->title, "title of the figure")->capture_default_str();
   cmd->callback([a, &exit_code] {
-    check_figure_path(a->out, "--out");
+    report::check_figure_path(a->out, "--out");
     if (!a->labels.empty() && a->labels.size() != a->traces.size())
       throw std::invalid_argument("--label is given " + std::to_string(a->labels.size()) +
                                   " times for " + std::to_string(a->traces.size()) + " traces");
     std::vector<std::string> labels = a->labels;
     for (std::size_t i = labels.size(); i < a->traces.size(); ++i) labels.push_back(a->traces[i]);
     std::vector<report::DataTable> tables;
-    for (const std::string& trace : a->traces) tables.push_back(read_trace(trace));
-    plot_traces(a->out, a->title, tables, labels);
+    for (const std::string& trace : a->traces) tables.push_back(report::read_trace(trace));
+    report::plot_traces(a->out, a->title, tables, labels);
     std::cout << "wrote " << a->out << "\n";
     exit_code = 0;
   });

@@ -222,7 +222,9 @@ void check_plugin_name(const Plugins& plugins, PluginKind kind, const std::strin
   (void)plugin_schema(plugins, e, kind);  // the registry's message names the nearest one
 }
 
-FieldValue parse_field_text(const RunField& field, const std::vector<std::string>& items) {
+FieldValue parse_field_text(const RunField& field, const std::vector<std::string>& items,
+                            const std::string& what) {
+  const std::string& name = what.empty() ? field.key : what;
   if (field.kind == FieldKind::Settings)
     throw std::logic_error("field '" + field.key + "' is not carried as text");
   V v;
@@ -231,15 +233,15 @@ FieldValue parse_field_text(const RunField& field, const std::vector<std::string
     return v;
   }
   if (items.size() != 1)
-    throw std::invalid_argument(field.key + " is given " + std::to_string(items.size()) +
+    throw std::invalid_argument(name + " is given " + std::to_string(items.size()) +
                                 " times; give it once");
   const std::string& text = items.front();
   switch (field.kind) {
     case FieldKind::Text: v.text = text; break;
-    case FieldKind::Real: v.real = parse_double(text, field.key); break;
-    case FieldKind::Count: v.count = parse_count(text, field.key); break;
-    case FieldKind::Flag: v.flag = parse_flag(text, field.key); break;
-    case FieldKind::Reals: v.reals = parse_doubles(text, field.key); break;
+    case FieldKind::Real: v.real = parse_double(text, name); break;
+    case FieldKind::Count: v.count = parse_count(text, name); break;
+    case FieldKind::Flag: v.flag = parse_flag(text, name); break;
+    case FieldKind::Reals: v.reals = parse_doubles(text, name); break;
     case FieldKind::Texts:
     case FieldKind::Settings: break;
   }

@@ -24,7 +24,7 @@ CsvTraceWriter::~CsvTraceWriter() = default;
 
 void CsvTraceWriter::check_state_columns(long unknowns) {
   if (unknowns > kMaxStateColumns)
-    throw std::invalid_argument("--trace-state writes the " + std::to_string(unknowns) +
+    throw std::invalid_argument("trace-state writes the " + std::to_string(unknowns) +
                                 " entries of x_k on every row (about " +
                                 std::to_string(unknowns * 24 / 1000000) +
                                 " MB a row); the limit is " + std::to_string(kMaxStateColumns) +

@@ -18,13 +18,14 @@ std::string same_file_key(const std::string& path) {
 
 }  // namespace
 
-OutputPlan& OutputPlan::output(const std::string& role, const std::string& path) {
-  if (!path.empty()) outputs_.push_back({role, path});
+OutputPlan& OutputPlan::output(const std::string& role, const std::string& path,
+                               bool opened_at_once) {
+  if (!path.empty()) outputs_.push_back({role, path, !opened_at_once});
   return *this;
 }
 
 OutputPlan& OutputPlan::input(const std::string& role, const std::string& path) {
-  if (!path.empty()) inputs_.push_back({role, path});
+  if (!path.empty()) inputs_.push_back({role, path, false});
   return *this;
 }
 
@@ -41,7 +42,8 @@ void OutputPlan::check() const {
         throw std::invalid_argument(out.role + " '" + out.path + "' would replace " + in.role +
                                     ", which the command reads: give the output another file");
   }
-  for (const Entry& out : outputs_) check_output_path(out.path, out.role);
+  for (const Entry& out : outputs_)
+    if (out.probe) check_output_path(out.path, out.role);
 }
 
 }  // namespace tvsolve::report

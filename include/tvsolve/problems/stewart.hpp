@@ -164,6 +164,7 @@ class StewartTrackingProblem final : public Problem {
 
   const StewartPlatform& platform() const { return *platform_; }
   const Path& path() const { return *path_; }
+  const Path* tracked_path() const override { return path_.get(); }
   const StewartTrackingOptions& options() const { return options_; }
 
  private:

@@ -32,6 +32,7 @@ class PositionTrackingProblem final : public Problem {
 
   const SerialChain& chain() const { return *chain_; }
   const Path& path() const { return *path_; }
+  const Path* tracked_path() const override { return path_.get(); }
 
  private:
   std::string name_;

@@ -13,8 +13,11 @@ namespace tvsolve::report {
 class OutputPlan {
  public:
   // `role` names the output in messages ("--trace", "checkpoint file"); an empty `path` means
-  // the output is not asked for and is skipped.
-  OutputPlan& output(const std::string& role, const std::string& path);
+  // the output is not asked for and is skipped. check() tries each path by creating and removing
+  // a temporary beside it, except with `opened_at_once`: an output whose writer opens it right
+  // after the check (a trace), which that open checks.
+  OutputPlan& output(const std::string& role, const std::string& path,
+                     bool opened_at_once = false);
   // A file the command reads, which no output may replace.
   OutputPlan& input(const std::string& role, const std::string& path);
   // Throws UnusableOutputPath (output_file.hpp) or std::invalid_argument, one line.
@@ -23,6 +26,7 @@ class OutputPlan {
  private:
   struct Entry {
     std::string role, path;
+    bool probe = true;
   };
   std::vector<Entry> outputs_, inputs_;
 };
