@@ -100,6 +100,54 @@ TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
                   c.progress.problem_state.at("warm start")));
 }
 
+// How the ranks of an MPI run compare what they run (run_command.cpp, tests/mpi/cli_traces.py).
+TEST_CASE("a description's canonical text and hash tell equal specs from different ones",
+          "[checkpoint][distributed]") {
+  const RunSpec spec = example().spec;
+  RunSpec same = spec;
+  same.options.interrupt = nullptr;  // the hooks are no part of the description
+  CHECK(description_text(same) == description_text(spec));
+  CHECK(description_hash(same) == description_hash(spec));
+  CHECK(description_difference(same, spec).empty());
+  // It reads back as the spec it was written from.
+  CHECK(description_text(parse_description(description_text(spec))) == description_text(spec));
+
+  // Each change is seen, and named with both values, this side's first.
+  const auto differs = [&spec](const RunSpec& other, const std::string& named) {
+    INFO(named);
+    CHECK(description_text(other) != description_text(spec));
+    CHECK(description_hash(other) != description_hash(spec));
+    CHECK(description_difference(other, spec) == named);
+  };
+  RunSpec stepper = spec;
+  stepper.stepper = "znn";
+  differs(stepper, "stepper 'znn' vs 'nsn'");
+  RunSpec size = spec;
+  size.problem_settings.set("n", "6");
+  differs(size, "problem setting n '6' vs '5'");
+  RunSpec unset = spec;
+  unset.problem_settings = Config().set("m", "3");
+  differs(unset, "problem setting n unset vs '5'");
+  RunSpec tf = spec;
+  tf.options.tf = 10.0;  // one ulp-scale step from the example's 10.000000000000002
+  differs(tf, "tf '10' vs '10.000000000000002'");
+  RunSpec seed = spec;
+  seed.seed = 2;
+  differs(seed, "seed '2' vs '18446744073709551615'");
+  RunSpec x0 = spec, other_x0 = spec;
+  x0.x0 = {1.0, 0.5};
+  other_x0.x0 = {1.0, 0.25};
+  CHECK(description_difference(x0, other_x0) == "x0 '1,0.5' vs '1,0.25'");
+  // A long x0 is named by its size and hash, still on one line and still told apart.
+  x0.x0.assign(10, 1.0);
+  other_x0.x0 = x0.x0;
+  other_x0.x0[9] = 2.0;
+  const std::string named = description_difference(x0, other_x0);
+  CHECK(named.rfind("x0 '10 values, hash ", 0) == 0);
+  CHECK(named.find(" vs '10 values, hash ") != std::string::npos);
+  CHECK(named.find('\n') == std::string::npos);
+}
+
 TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
           "[checkpoint][bad-input]") {
   const std::string good = format_checkpoint(example());

@@ -24,7 +24,8 @@ struct BratuWorkspace final : ProblemWorkspace {
 class DistributedBratu final : public Problem {
  public:
   explicit DistributedBratu(const BratuOptions& options) : whole_(options) {
-    const auto [rank, ranks] = petsc::world();
+    const ProcessGroup group = petsc::world();
+    const int rank = group.rank, ranks = group.size;
     const long n = whole_.rows(), s = whole_.side();
     if (n < ranks)
       throw std::invalid_argument("bratu: " + std::to_string(n) + " points cannot be spread over " +

@@ -58,7 +58,8 @@ class DistributedGridLinear final : public Problem {
 };
 
 DistributedGridLinear::DistributedGridLinear(const GridLinearOptions& options) : whole_(options) {
-  const auto [rank, ranks] = petsc::world();
+  const ProcessGroup group = petsc::world();
+  const int rank = group.rank, ranks = group.size;
   const long m = whole_.rows(), nodes = whole_.nodes();
   if (m < ranks)
     throw std::invalid_argument("grid-linear: " + std::to_string(m) + " equations cannot be "

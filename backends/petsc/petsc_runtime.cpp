@@ -12,6 +12,28 @@ namespace tvsolve::petsc {
 
 namespace {
 
+// PETSC_COMM_WORLD's collective calls before any problem exists (ProcessGroup).
+class WorldCollectives final : public ProcessCollectives {
+ public:
+  std::string broadcast(const std::string& text) const override {
+    unsigned long long size = text.size();
+    MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, PETSC_COMM_WORLD);
+    std::string out = text;
+    out.resize(size);
+    // MPI counts are ints: a long text goes in pieces.
+    constexpr unsigned long long kPiece = 1ull << 30;
+    for (unsigned long long at = 0; at < size; at += kPiece)
+      MPI_Bcast(&out[at], static_cast<int>(std::min(kPiece, size - at)), MPI_CHAR, 0,
+                PETSC_COMM_WORLD);
+    return out;
+  }
+  long minimum(long local) const override {
+    long least = local;
+    MPI_Allreduce(&local, &least, 1, MPI_LONG, MPI_MIN, PETSC_COMM_WORLD);
+    return least;
+  }
+};
+
 void finalize() {
   PetscBool finalized = PETSC_FALSE;
   PetscFinalized(&finalized);
@@ -40,6 +62,8 @@ ProcessGroup world() {
   ProcessGroup group;
   MPI_Comm_rank(PETSC_COMM_WORLD, &group.rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &group.size);
+  static const WorldCollectives collectives;
+  group.collectives = &collectives;
   return group;
 }
 

@@ -14,6 +14,7 @@
 
 #include "tvsolve/run_spec.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace tvsolve {
@@ -37,6 +38,19 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin =
 // HASH the FNV-1a hash of `body` in 16 hex digits (for tools and tests that
 // write a checkpoint by hand).
 std::string checkpoint_end_line(const std::string& body);
+
+// The canonical text of a run's description: the checkpoint of the run before
+// its first sample (every field of the spec, doubles exact), so that two specs
+// give the same text exactly when they describe the same run — setting values
+// compared as written. How the ranks of an MPI run check that they run one
+// description; parse_description reads it back.
+std::string description_text(const RunSpec& spec);
+RunSpec parse_description(const std::string& text);
+// The FNV-1a hash of description_text.
+std::uint64_t description_hash(const RunSpec& spec);
+// Where `mine` differs from `other`: the first field that does, both values named
+// ("stepper 'znn' vs 'nri'", mine first); empty when they describe the same run.
+std::string description_difference(const RunSpec& mine, const RunSpec& other);
 
 // The largest checkpoint file read (a state of 10⁷ unknowns is ~250 MB of text).
 constexpr unsigned long long kMaxCheckpointBytes = 1ull << 30;

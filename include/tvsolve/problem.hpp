@@ -54,8 +54,11 @@ class Problem {
   virtual ~Problem() = default;
 
   virtual std::string name() const = 0;
-  virtual int rows() const = 0;  // m, the number of equations
-  virtual int cols() const = 0;  // n, the number of unknowns
+  // m and n, the equations and unknowns THIS PROCESS holds: the whole problem's in
+  // one process, the rank's blocks of a distributed one (the whole system's are
+  // global_rows(problem) and global_cols(problem) below).
+  virtual int rows() const = 0;
+  virtual int cols() const = 0;
 
   virtual JacobianStorage storage() const { return JacobianStorage::Dense; }
   // The sparsity pattern of J_f_x, compressed, announced once per run (sparse
@@ -100,6 +103,11 @@ class Problem {
   virtual bool has_exact_solution() const { return false; }
   virtual Eigen::VectorXd exact_solution(double t) const;
 };
+
+// The whole system's M and N: rows() and cols() in one process, the
+// distribution's global sizes when the problem is spread over processes.
+Eigen::Index global_rows(const Problem& problem);
+Eigen::Index global_cols(const Problem& problem);
 
 // `local` on every rank of the problem's distribution (`local` itself in one
 // process): how the steppers and the driver agree on each decision to stop.

@@ -52,6 +52,14 @@ class Stepper {
   virtual std::string backend_name() const = 0;
   // True when the rule reads f_t = ∂f/∂t.
   virtual bool needs_time_derivative() const { return false; }
+  // True when the stepper can run a problem spread over several processes
+  // (distribution.hpp): every rank then makes the same collective calls in the
+  // same order. The default is no: a solver that iterates on its own (Ceres)
+  // would stop on one rank while another waits. `why` gets one line when not.
+  virtual bool serves_distributed(std::string* why) const {
+    if (why) *why = "it solves in one process";
+    return false;
+  }
 
   // Starts a run of `problem` at x0. Throws std::invalid_argument on a size
   // mismatch, or when the stepper cannot serve the problem (a dense backend
@@ -77,5 +85,11 @@ class Stepper {
   // per-sample parameters (the velocity level's θ_k); nullptr when there is none.
   virtual ProblemWorkspace* problem_workspace() = 0;
 };
+
+// Throws std::invalid_argument, one line naming the stepper and the problem, when
+// `problem` is spread over several processes and `stepper` cannot run it
+// (Stepper::serves_distributed). It makes no collective call, and every rank
+// of one run answers alike: they all refuse, before any sample.
+void check_serves_distribution(const Problem& problem, const Stepper& stepper);
 
 }  // namespace tvsolve

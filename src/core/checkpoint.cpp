@@ -4,8 +4,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace tvsolve {
 namespace {
@@ -187,6 +190,42 @@ std::vector<std::string> split(const std::string& line) {
     if (space == std::string::npos) return tokens;
     start = space + 1;
   }
+}
+
+// A description's fields as a person reads them, (name, value), in the order of its text.
+using Fields = std::vector<std::pair<std::string, std::string>>;
+Fields fields(const RunSpec& s) {
+  Fields f;
+  auto settings = [&f](const std::string& owner, const Config& config) {
+    for (const auto& [key, value] : config.entries()) f.emplace_back(owner + " setting " + key, value);
+  };
+  f.emplace_back("problem", s.problem);
+  settings("problem", s.problem_settings);
+  f.emplace_back("stepper", s.stepper);
+  settings("stepper", s.gains);
+  f.emplace_back("backend", s.backend);
+  settings("backend", s.backend_settings);
+  std::string noise;
+  for (const std::string& term : s.noise) noise += (noise.empty() ? "" : " + ") + term;
+  f.emplace_back("noise", noise.empty() ? "none" : noise);
+  f.emplace_back("seed", std::to_string(s.seed));
+  const SimulateOptions& o = s.options;
+  f.emplace_back("t0", format_number(o.t0));
+  f.emplace_back("tf", format_number(o.tf));
+  f.emplace_back("dt", format_number(o.dt));
+  f.emplace_back("injection", to_string(o.injection));
+  f.emplace_back("window", o.window_set ? "[" + format_number(o.window.t_begin) + ", " +
+                                              format_number(o.window.t_end) + ")"
+                                        : "default");
+  f.emplace_back("divergence threshold", format_number(o.divergence_threshold));
+  // A long x0 is shown by its size and hash: the line stays one line.
+  std::string x0;
+  for (double v : s.x0) x0 += (x0.empty() ? "" : ",") + format_number(v);
+  f.emplace_back("x0", s.x0.empty()      ? "default"
+                       : s.x0.size() <= 8 ? x0
+                                          : std::to_string(s.x0.size()) + " values, hash " +
+                                                hash_text(fnv1a(x0.data(), x0.size())));
+  return f;
 }
 
 }  // namespace
@@ -386,6 +425,40 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     if (!seen.count(required))
       throw std::invalid_argument(origin + " lacks its '" + required + "' record");
   return c;
+}
+
+std::string description_text(const RunSpec& spec) {
+  Checkpoint start;
+  start.spec = spec;
+  return format_checkpoint(start);
+}
+
+RunSpec parse_description(const std::string& text) {
+  return parse_checkpoint(text, "the description").spec;
+}
+
+std::uint64_t description_hash(const RunSpec& spec) {
+  const std::string text = description_text(spec);
+  return fnv1a(text.data(), text.size());
+}
+
+std::string description_difference(const RunSpec& mine, const RunSpec& other) {
+  if (description_text(mine) == description_text(other)) return "";
+  const Fields ours = fields(mine), theirs = fields(other);
+  const std::map<std::string, std::string> our(ours.begin(), ours.end()),
+      their(theirs.begin(), theirs.end());
+  const auto shown = [](const std::map<std::string, std::string>& side, const std::string& name) {
+    const auto it = side.find(name);
+    return it == side.end() ? std::string("unset") : "'" + it->second + "'";
+  };
+  for (const Fields* side : {&ours, &theirs})
+    for (const auto& field : *side) {
+      const std::string a = shown(our, field.first), b = shown(their, field.first);
+      if (a != b) return field.first + " " + a + " vs " + b;
+    }
+  // Only what no field shows differs (cannot happen while the fields cover the text).
+  return "description hash " + hash_text(description_hash(mine)) + " vs " +
+         hash_text(description_hash(other));
 }
 
 }  // namespace tvsolve

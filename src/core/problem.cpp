@@ -31,6 +31,16 @@ double Problem::norm(const Eigen::Ref<const Eigen::VectorXd>& f) const {
   return d ? std::sqrt(d->sum(f.squaredNorm())) : f.norm();
 }
 
+Eigen::Index global_rows(const Problem& problem) {
+  const Distribution* d = problem.distribution();
+  return d ? d->global_rows() : problem.rows();
+}
+
+Eigen::Index global_cols(const Problem& problem) {
+  const Distribution* d = problem.distribution();
+  return d ? d->global_cols() : problem.cols();
+}
+
 bool on_all_ranks(const Problem& problem, bool local) {
   const Distribution* d = problem.distribution();
   return d ? d->all(local) : local;

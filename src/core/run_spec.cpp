@@ -58,8 +58,16 @@ RunParts make_run(const Plugins& plugins, const RunSpec& spec) {
   const BackendMaker backend = plugins.backend(spec.backend, spec.backend_settings);
   parts.problem = plugins.problem(spec.problem, spec.problem_settings, backend);
   parts.stepper = plugins.steppers.create(spec.stepper, spec.gains, backend);
+  // Refused here, before any output is opened; simulate() would refuse it too.
+  check_serves_distribution(*parts.problem, *parts.stepper);
   parts.disturbance = plugins.disturbance_sum(spec.noise, spec.seed);
   parts.x0 = parts.problem->default_initial_state();
+  const Distribution* distribution = parts.problem->distribution();
+  if (!spec.x0.empty() && distribution && distribution->ranks() > 1)
+    // x0 lists the whole problem's unknowns; each rank holds its block, in its own numbering.
+    throw std::invalid_argument("x0: problem '" + parts.problem->name() + "' is spread over " +
+                                std::to_string(distribution->ranks()) +
+                                " processes and starts from its default state");
   if (!spec.x0.empty()) {
     if (static_cast<Eigen::Index>(spec.x0.size()) != parts.problem->cols())
       throw std::invalid_argument("x0 has " + std::to_string(spec.x0.size()) + " values, problem '" +

@@ -144,6 +144,15 @@ StepReport PositionLevel::advance(Stepper& stepper, long, double t, double dt,
   return stepper.step(problem_, t, dt, d_k);  // e_k is measured inside the step, before the update
 }
 
+void check_serves_distribution(const Problem& problem, const Stepper& stepper) {
+  const Distribution* distribution = problem.distribution();
+  std::string why;
+  if (distribution && distribution->ranks() > 1 && !stepper.serves_distributed(&why))
+    throw std::invalid_argument("stepper '" + stepper.name() + "' cannot run problem '" +
+                                problem.name() + "' spread over " +
+                                std::to_string(distribution->ranks()) + " processes: " + why);
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -291,6 +300,7 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
     throw std::invalid_argument("simulate: a run spread over " +
                                 std::to_string(distribution->ranks()) +
                                 " processes cannot be checkpointed or resumed");
+  check_serves_distribution(formulation.problem(), stepper);
   const Eigen::Index first_row = distribution ? distribution->layout().first_row : 0;
   const long count = options.sample_count();
   const long first = from ? from->next_sample : 0;

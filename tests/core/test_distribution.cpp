@@ -243,3 +243,84 @@ TEST_CASE("core: a one-process backend refuses a problem spread over ranks",
   REQUIRE_THROWS_WITH(stepper.reset(problem, Eigen::VectorXd::Zero(2)),
                       Catch::Contains("spread over 2 processes"));
 }
+
+TEST_CASE("core: every rank refuses a one-process stepper before any sample",
+          "[core][distributed][parallel]") {
+  class OneProcess final : public PseudoInverse {
+   public:
+    std::string name() const override { return "one-process"; }
+    FactorStatus factorize(const Eigen::MatrixXd&) override { return status_ = FactorStatus::Ok; }
+    using PseudoInverse::factorize;
+    SolveReport solve(const Eigen::Ref<const Eigen::VectorXd>& r,
+                      Eigen::Ref<Eigen::VectorXd> dx) override {
+      dx = r;
+      return {};
+    }
+  };
+  // A rule that solves on its own, as the ceres stepper does: not declared distributed.
+  class OwnSolver final : public Stepper {
+   public:
+    std::string name() const override { return "own"; }
+    std::string backend_name() const override { return "own"; }
+    void reset(const Problem&, const Eigen::VectorXd& x0) override { x_ = x0; }
+    StepReport step(const Problem&, double, double, const Eigen::Ref<const Eigen::VectorXd>&) override {
+      return {};
+    }
+    double residual_norm(const Problem&, double) override { return 0.0; }
+    const Eigen::VectorXd& x() const override { return x_; }
+    long steps() const override { return 0; }
+    StepperState save() const override { return {}; }
+    void restore(const StepperState&) override {}
+    ProblemWorkspace* problem_workspace() override { return nullptr; }
+
+   private:
+    Eigen::VectorXd x_;
+  };
+  std::string why;
+  CHECK(Mni(std::make_unique<DiagonalInverse>()).serves_distributed(&why));
+  CHECK_FALSE(Mni(std::make_unique<OneProcess>()).serves_distributed(&why));
+  CHECK(why == "its backend one-process solves in one process");
+  CHECK_FALSE(OwnSolver().serves_distributed(&why));
+
+  // Without the refusal the one-process backend would run (its J⁺ is elementwise here):
+  // simulate must throw on both ranks, before any collective call.
+  const int n = 10, ranks = 2;
+  const auto noise = make_zero_disturbance();
+  for (int which = 0; which < 2; ++which) {
+    ThreadGroup group(ranks);
+    std::vector<std::string> errors(ranks);
+    std::vector<std::thread> threads;
+    for (int r = 0; r < ranks; ++r)
+      threads.emplace_back([&, r] {
+        BlockLayout layout;
+        layout.global_rows = layout.global_cols = n;
+        layout.first_row = layout.first_col = r * n / ranks;
+        ThreadRank rank(group, r, layout);
+        Diagonal problem(r * n / ranks, n / ranks, &rank);
+        // The local sizes are the rank's, the global ones the whole system's.
+        CHECK(problem.cols() == n / ranks);
+        CHECK(global_cols(problem) == n);
+        CHECK(global_rows(problem) == n);
+        std::unique_ptr<Stepper> stepper;
+        if (which == 0) stepper = std::make_unique<Mni>(std::make_unique<OneProcess>());
+        else stepper = std::make_unique<OwnSolver>();
+        try {
+          simulate(problem, *stepper, *noise, problem.default_initial_state(), options());
+        } catch (const std::invalid_argument& e) {
+          errors[static_cast<std::size_t>(r)] = e.what();
+        }
+      });
+    for (auto& t : threads) t.join();
+    for (const std::string& error : errors) {
+      CHECK_THAT(error, Catch::Contains("spread over 2 processes"));
+      CHECK_THAT(error, Catch::Contains(which == 0 ? "stepper 'mni'" : "stepper 'own'"));
+      CHECK_THAT(error, Catch::Contains(which == 0 ? "its backend one-process solves in one process"
+                                                   : "it solves in one process"));
+    }
+  }
+  // One process: the collectives answer alone.
+  const ProcessGroup alone;
+  CHECK(alone.broadcast("description") == "description");
+  CHECK(alone.minimum(3) == 3);
+  CHECK(global_cols(Diagonal(0, 7, nullptr)) == 7);
+}

@@ -131,3 +131,16 @@ TEST_CASE("mpi: bratu on the ranks gives cholmod's trace, each rank its block",
     CHECK(largest_relative_difference(on_ranks, reference) < 1e-8);
   }
 }
+
+TEST_CASE("mpi: the ranks' collectives before any problem: rank 0's text, the least value",
+          "[mpi][petsc]") {
+  const ProcessGroup group = mpi_processes();
+  REQUIRE(group.size >= 2);
+  REQUIRE(group.collectives != nullptr);
+  // Each rank offers its own text; every rank gets rank 0's.
+  const std::string mine = "rank " + std::to_string(group.rank) + std::string(100000, 'x');
+  CHECK(group.broadcast(mine) == "rank 0" + std::string(100000, 'x'));
+  CHECK(group.broadcast(group.rank == 0 ? "" : "not empty").empty());
+  CHECK(group.minimum(group.rank == 0 ? 7 : 3) == 3);
+  CHECK(group.minimum(10 + group.rank) == 10);
+}

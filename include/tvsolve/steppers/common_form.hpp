@@ -19,6 +19,8 @@ class CommonFormStepper : public Stepper {
   explicit CommonFormStepper(std::unique_ptr<PseudoInverse> backend);
 
   std::string backend_name() const override { return backend_->name(); }
+  // The rules are elementwise: a distributed backend is all they need.
+  bool serves_distributed(std::string* why) const override;
   void reset(const Problem& problem, const Eigen::VectorXd& x0) override;
   StepReport step(const Problem& problem, double t_k, double dt,
                   const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) override;

@@ -16,6 +16,12 @@ CommonFormStepper::CommonFormStepper(std::unique_ptr<PseudoInverse> backend)
   if (!backend_) throw std::invalid_argument("a common-form stepper needs a PseudoInverse backend");
 }
 
+bool CommonFormStepper::serves_distributed(std::string* why) const {
+  if (backend_->distributed()) return true;
+  if (why) *why = "its backend " + backend_->name() + " solves in one process";
+  return false;
+}
+
 void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0) {
   const int m = problem.rows(), n = problem.cols();
   if (x0.size() != n)
@@ -26,13 +32,8 @@ void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0)
   if (!backend_->accepts(storage_, m, n, &why))
     throw std::invalid_argument("backend " + backend_->name() + " cannot serve problem '" +
                                 problem.name() + "': " + why);
-  const Distribution* distribution = problem.distribution();
-  if (distribution && distribution->ranks() > 1 && !backend_->distributed())
-    throw std::invalid_argument("backend " + backend_->name() + " cannot serve problem '" +
-                                problem.name() + "' spread over " +
-                                std::to_string(distribution->ranks()) +
-                                " processes: it solves in one process (use --backend petsc)");
-  backend_->set_distribution(distribution);
+  check_serves_distribution(problem, *this);  // before the backend is told the distribution
+  backend_->set_distribution(problem.distribution());
   prepare_evaluation(problem, eval_);
   if (storage_ == JacobianStorage::Sparse) backend_->analyze(eval_.J_f_x_sparse);
   x_ = x0;
