@@ -116,15 +116,68 @@ void distributed_run_checks(const Problem& problem, const ProcessGroup& processe
                             const RunOutputs& outputs, const RunArgs& a) {
   const std::string ranks = std::to_string(processes.size) + " MPI ranks";
   if (problem.distribution() == nullptr)
-    throw std::invalid_argument("problem '" + problem.name() + "' runs in one process; of the " +
-                                "problems, grid-linear and bratu are spread over the " + ranks +
-                                " (run the others without mpirun)");
+    throw std::invalid_argument("problem '" + problem.name() + "' runs in one process and is " +
+                                "not spread over the " + ranks +
+                                " (run it without mpirun; docs/distributed.md names the "
+                                "problems that are)");
   if (outputs.trace_state)
     throw std::invalid_argument("--trace-state: each of the " + ranks +
                                 " holds only its block of x");
   if (!a.checkpoint.empty() || !a.resume.empty())
     throw std::invalid_argument("--checkpoint and --resume: each of the " + ranks +
                                 " holds only its block of the state");
+}
+
+// Ends a rank that stops because another said why: exit code 2, nothing printed.
+struct StoppedByAnotherRank {};
+
+// An error whose line names its ranks already.
+struct RanksError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+// The ranks' refusals before the run (`refused`: this rank's, or none), agreed on by every
+// rank: where any refused, all stop with exit code 2 and one line, the lowest refusing rank's
+// (the same refusal on every rank is said once), and none is left waiting in a collective.
+void stop_if_any_refused(const ProcessGroup& processes, const std::exception_ptr& refused) {
+  if (processes.size <= 1) {
+    if (refused) std::rethrow_exception(refused);
+    return;
+  }
+  const long first = processes.minimum(refused ? processes.rank : processes.size);
+  if (first == processes.size) return;
+  if (first != processes.rank) throw StoppedByAnotherRank{};
+  if (processes.rank == 0) std::rethrow_exception(refused);
+  try {
+    std::rethrow_exception(refused);
+  } catch (const RanksError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw RanksError(std::string(error.what()) + " (on rank " + std::to_string(processes.rank) +
+                     ")");
+  }
+}
+
+// Under mpirun every rank must run rank 0's description (an MPMD launch may give each its
+// own flags): a mixed run would be silently wrong, or deadlock in the first collective sized
+// by n. Compared before anything is built; `mine` is null where this rank's did not parse.
+void agree_on_description(const ProcessGroup& processes, const RunSpec* mine,
+                          std::exception_ptr refused) {
+  if (processes.size > 1) {
+    const std::string first =
+        processes.broadcast(processes.rank == 0 && mine ? description_text(*mine) : "");
+    if (processes.rank != 0 && mine && !first.empty() && first != description_text(*mine)) {
+      try {
+        refused = std::make_exception_ptr(RanksError(
+            "the MPI ranks run different descriptions: rank " + std::to_string(processes.rank) +
+            "'s differs from rank 0's (" +
+            description_difference(*mine, parse_description(first)) + ")"));
+      } catch (...) {
+        refused = std::current_exception();
+      }
+    }
+  }
+  stop_if_any_refused(processes, refused);  // rank 0's own error, if it had one, comes first
 }
 
 // The ranks past 0 print nothing: their stdout goes nowhere (errors still reach stderr).
@@ -136,13 +189,11 @@ void silence_standard_output() {
   std::cout.rdbuf(discard);
 }
 
-void run(RunArgs& a, int& exit_code) {
-  handle_signals(true);
-  const Plugins& plugins = builtin_plugins();
+// The run's description (from the flags and file, or the checkpoint resumed) and the
+// checks of the flags that need no work.
+void describe(RunArgs& a, const Plugins& plugins, Checkpoint& saved, Experiment& e) {
   const CLI::App& cmd = *a.cmd;
   const bool resuming = !a.resume.empty();
-  Checkpoint saved;
-  Experiment e;
   if (resuming) {
     refuse_description_flags(cmd);
     saved = parse_checkpoint(read_file(a.resume, kMaxCheckpointBytes, "checkpoint"),
@@ -163,14 +214,36 @@ void run(RunArgs& a, int& exit_code) {
   if (!a.dump.empty() && !a.checkpoint.empty())
     throw std::invalid_argument("--dump writes the experiment file and does not run: no "
                                 "--checkpoint beside it");
+}
+
+void run(RunArgs& a, int& exit_code) {
+  handle_signals(true);
+  const Plugins& plugins = builtin_plugins();
+  const bool resuming = !a.resume.empty();
+  Checkpoint saved;
+  Experiment e;
+  // Under mpirun: every rank runs one description, a problem spread over the ranks, and
+  // rank 0 alone prints and writes. Each step's refusal is agreed on by every rank.
+  const ProcessGroup processes = run_processes();
+  std::exception_ptr refused;
+  try {
+    describe(a, plugins, saved, e);
+  } catch (...) {
+    refused = std::current_exception();
+  }
+  agree_on_description(processes, refused ? nullptr : &e.spec, refused);
   const RunOutputs& outputs = e.outputs;
 
   // Every check before any work: the output paths, the pieces, the sizes.
-  if (!outputs.plot.empty()) check_figure_path(outputs.plot, "--plot");
-  RunParts parts = make_run(plugins, e.spec);
-  // Under mpirun: a problem spread over the ranks, and rank 0 alone prints and writes.
-  const ProcessGroup processes = run_processes();
-  if (processes.size > 1) distributed_run_checks(*parts.problem, processes, outputs, a);
+  RunParts parts;
+  try {
+    if (!outputs.plot.empty()) check_figure_path(outputs.plot, "--plot");
+    parts = make_run(plugins, e.spec);  // collective for a distributed problem
+    if (processes.size > 1) distributed_run_checks(*parts.problem, processes, outputs, a);
+  } catch (...) {
+    refused = std::current_exception();
+  }
+  stop_if_any_refused(processes, refused);
   if (processes.rank != 0) silence_standard_output();
   const bool writes = processes.rank == 0;
   if (!outputs.trace.empty() && outputs.trace_state)
@@ -186,7 +259,6 @@ void run(RunArgs& a, int& exit_code) {
   std::unique_ptr<CsvTraceWriter> writer;
   // The checks of the outputs, which only rank 0 writes. Under mpirun every rank then
   // learns whether they passed, so that none starts the run alone when rank 0 refused it.
-  std::exception_ptr refused;
   try {
     if (plot && !gnuplot_available())  // before the run, not after it
       throw std::invalid_argument("--plot needs gnuplot (Debian's gnuplot-nox), which cannot be run");
@@ -199,9 +271,7 @@ void run(RunArgs& a, int& exit_code) {
   } catch (...) {
     refused = std::current_exception();
   }
-  if (processes.size > 1 && !parts.problem->distribution()->all(!refused) && !refused)
-    throw std::invalid_argument("rank 0 refused the run (its error is above)");
-  if (refused) std::rethrow_exception(refused);
+  stop_if_any_refused(processes, refused);
 
   std::unique_ptr<PathRecorder> path;
   RunProgress progress_bar;
@@ -306,7 +376,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--resume", args->resume,
                   "continue the run a checkpoint FILE describes (no other description flag)");
   args->run.settings.add_to(*cmd, builtin_plugins());
-  cmd->callback([args, &exit_code] { run(*args, exit_code); });
+  cmd->callback([args, &exit_code] {
+    try {
+      run(*args, exit_code);
+    } catch (const StoppedByAnotherRank&) {
+      exit_code = kExitBadInput;
+    }
+  });
 }
 
 }  // namespace tvsolve::cli

@@ -5,7 +5,9 @@ The 2-rank run of grid-linear with the petsc backend prints one summary and writ
 one trace and one JSON summary (rank 0's; the other rank writes nothing), and its
 trace is the 1-rank trace of the petsc backend and the cholmod trace, to relative
 1e-8; what a distributed run cannot do, or an output rank 0 cannot write, ends every rank
-with exit code 2 before the run; rank 0 failing alone mid-run (its trace write refused)
+with exit code 2 before the run; so do ranks that run different descriptions (an MPMD launch
+with other flags per rank) and a stepper or backend that solves in one process, each with one
+line and no trace, never a deadlock; rank 0 failing alone mid-run (its trace write refused)
 ends every rank through MPI_Abort with exit code 1, none left waiting.
 
 Usage: cli_traces.py TVSOLVE MPIEXEC [MPIEXEC FLAGS...]
@@ -17,6 +19,10 @@ import sys
 import tempfile
 
 tvsolve, mpiexec, flags = sys.argv[1], sys.argv[2], sys.argv[3:]
+# "options on: …": whether the ceres stepper is built in.
+built = next(line for line in subprocess.run([tvsolve, "--version"], capture_output=True,
+                                             text=True).stdout.lower().splitlines()
+             if line.startswith("options on:"))
 run = [tvsolve, "run", "--problem", "grid-linear", "--set", "n=2500", "--set", "kind=laplacian",
        "--stepper", "mni", "--noise", "uniform:0,2", "--tf", "0.5", "--dt", "0.01"]
 petsc = ["--backend", "petsc", "--set", "tolerance=1e-12"]
@@ -38,6 +44,40 @@ def call(command, cwd):
 
 
 failures = []
+
+# Runs tvsolve and writes its exit code to DIR/RANK (each rank's, which mpirun's own hides).
+RECORD = ("import os, subprocess, sys; code = subprocess.call(sys.argv[2:]); "
+          "rank = os.environ.get('OMPI_COMM_WORLD_RANK') or os.environ.get('PMIX_RANK') or "
+          "os.environ['PMI_RANK']; open(os.path.join(sys.argv[1], rank), 'w').write(str(code)); "
+          "sys.exit(code)")
+
+
+def refused_on_every_rank(work, name, per_rank, expected):
+    """An MPMD launch, one rank per flag list: every rank exits 2 before any sample, and stderr
+    holds one error line, with `expected` in it; no trace is written."""
+    where, codes = os.path.join(work, name), os.path.join(work, name + "-codes")
+    os.mkdir(where)
+    os.mkdir(codes)
+    command = [mpiexec, *flags]
+    for i, args in enumerate(per_rank):
+        command += ([":"] if i else []) + ["-n", "1", sys.executable, "-c", RECORD, codes,
+                                           tvsolve, "run", *args, "--trace", "t.csv"]
+    try:
+        done = subprocess.run(command, cwd=where, capture_output=True, text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        failures.append(f"{name}: the ranks did not stop within 120 s (a deadlock)")
+        return
+    errors = [line for line in done.stderr.splitlines() if line.startswith("tvsolve: error:")]
+    exits = {rank: open(os.path.join(codes, rank)).read() for rank in os.listdir(codes)}
+    print(f"{name}: exit {done.returncode}, ranks {sorted(exits.items())}, {errors}")
+    if done.returncode != 2 or exits != {str(r): "2" for r in range(len(per_rank))}:
+        failures.append(f"{name}: exit {done.returncode}, ranks' exits {exits}:\n{done.stderr}")
+    if len(errors) != 1 or expected not in errors[0]:
+        failures.append(f"{name}: expected one error line with '{expected}':\n{done.stderr}")
+    if os.listdir(where):
+        failures.append(f"{name}: left {os.listdir(where)}")
+
+
 with tempfile.TemporaryDirectory() as work:
     spread_dir = os.path.join(work, "ranks")
     os.mkdir(spread_dir)
@@ -68,6 +108,33 @@ with tempfile.TemporaryDirectory() as work:
                              timeout=120)
     if refused.returncode != 2 or "runs in one process" not in refused.stderr:
         failures.append(f"paper-linear on 2 ranks: exit {refused.returncode}, {refused.stderr}")
+
+    # The ranks compare their descriptions before anything is built: a mixed run would be
+    # silently wrong (the stepper), or wait forever in a collective sized by n or by tf.
+    grid = ["--problem", "grid-linear", "--set", "n=10000", "--tf", "0.1"]
+    grid_at = ["--problem", "grid-linear", "--set", "n=10000", "--stepper", "nri", "--tf"]
+    differ = "the MPI ranks run different descriptions: rank 1's differs from rank 0's "
+    refused_on_every_rank(work, "stepper", [[*grid, "--stepper", "nri"], [*grid, "--stepper", "znn"]],
+                          differ + "(stepper 'znn' vs 'nri')")
+    sized = ["--problem", "grid-linear", "--stepper", "nri", "--tf", "0.1", "--set"]
+    refused_on_every_rank(work, "n", [[*sized, "n=10000"], [*sized, "n=20000"]],
+                          differ + "(problem setting n '20000' vs '10000')")
+    refused_on_every_rank(work, "tf", [[*grid_at, "0.1"], [*grid_at, "0.2"]],
+                          differ + "(tf '0.2' vs '0.1')")
+    # What solves in one process is refused on a distributed problem, by what it declares.
+    ceres = [*grid, "--stepper", "ceres"]
+    refused_on_every_rank(work, "ceres", [ceres, ceres],
+                          "stepper 'ceres' cannot run problem" if "ceres" in built else
+                          "stepper 'ceres' is not compiled in")
+    for backend in ["cod", "cholmod"]:
+        alone = [*grid, "--stepper", "nri", "--backend", backend]
+        refused_on_every_rank(work, backend, [alone, alone],
+                              f"spread over 2 processes: its backend {backend} solves in one "
+                              "process")
+
+    # x0 lists the whole problem's unknowns; each rank holds only its block.
+    start = [*grid, "--stepper", "nri", "--backend", "petsc", "--x0", "1,2,3"]
+    refused_on_every_rank(work, "x0", [start, start], "x0: problem 'grid-linear")
 
     # An output rank 0 cannot write stops every rank before the run (none waits alone).
     bad = subprocess.run([mpiexec, "-n", "2", *flags, *run, *petsc, "--trace",
