@@ -6,8 +6,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace tvsolve {
 namespace {
@@ -241,6 +244,34 @@ void read_field(const RunField& f, const Line& line, Experiment& e) {
   }
 }
 
+// A description's fields as a person reads them, (name, value), through the run's field list:
+// a setting is "problem setting n", a list of noise terms "a + b", an unset field "default".
+using Fields = std::vector<std::pair<std::string, std::string>>;
+Fields fields(const RunSpec& s) {
+  Experiment e;
+  e.spec = s;
+  Fields out;
+  for (const RunField& f : run_fields()) {
+    if (f.role != FieldRole::Description) continue;
+    const FieldValue v = f.get(e);
+    if (f.kind == FieldKind::Settings) {
+      for (const auto& [key, value] : v.settings.entries())
+        out.emplace_back(std::string(to_string(f.plugin)) + " setting " + key, value);
+      continue;
+    }
+    std::string text;
+    for (const std::string& t : field_text(f, v)) text += (text.empty() ? "" : " + ") + t;
+    if (!f.given(e)) text = "default";
+    if (f.kind == FieldKind::Texts && v.texts.empty()) text = "none";
+    // A long list is shown by its size and hash: the line stays one line.
+    if (f.kind == FieldKind::Reals && v.reals.size() > 8)
+      text = std::to_string(v.reals.size()) + " values, hash " +
+             hash_text(fnv1a(text.data(), text.size()));
+    out.emplace_back(f.key, text);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string checkpoint_end_line(const std::string& body) {
@@ -380,6 +411,40 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     if (!seen.count(required))
       throw std::invalid_argument(origin + " lacks its '" + required + "' record");
   return c;
+}
+
+std::string description_text(const RunSpec& spec) {
+  Checkpoint start;
+  start.spec = spec;
+  return format_checkpoint(start);
+}
+
+RunSpec parse_description(const std::string& text) {
+  return parse_checkpoint(text, "the description").spec;
+}
+
+std::uint64_t description_hash(const RunSpec& spec) {
+  const std::string text = description_text(spec);
+  return fnv1a(text.data(), text.size());
+}
+
+std::string description_difference(const RunSpec& mine, const RunSpec& other) {
+  if (description_text(mine) == description_text(other)) return "";
+  const Fields ours = fields(mine), theirs = fields(other);
+  const std::map<std::string, std::string> our(ours.begin(), ours.end()),
+      their(theirs.begin(), theirs.end());
+  const auto shown = [](const std::map<std::string, std::string>& side, const std::string& name) {
+    const auto it = side.find(name);
+    return it == side.end() ? std::string("unset") : "'" + it->second + "'";
+  };
+  for (const Fields* side : {&ours, &theirs})
+    for (const auto& field : *side) {
+      const std::string a = shown(our, field.first), b = shown(their, field.first);
+      if (a != b) return field.first + " " + a + " vs " + b;
+    }
+  // Only what no field shows differs (cannot happen while the fields cover the text).
+  return "description hash " + hash_text(description_hash(mine)) + " vs " +
+         hash_text(description_hash(other));
 }
 
 }  // namespace tvsolve
