@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -50,6 +51,7 @@ Checkpoint example() {
   p.window_samples = 4;
   p.window_max = 0.30000000000000004;
   p.solver_iterations = 12;
+  p.max_solver_iterations = 5;
   p.update_seconds = 1.25e-3;
   p.wall_seconds = 2.0;
   p.stepper.stepper = "nsn";
@@ -66,7 +68,7 @@ Checkpoint example() {
 TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
   const Checkpoint c = example();
   const std::string text = format_checkpoint(c);
-  CHECK(text.rfind("tvsolve-checkpoint 1\n", 0) == 0);
+  CHECK(text.rfind("tvsolve-checkpoint 2\n", 0) == 0);
   const Checkpoint back = parse_checkpoint(text);
   CHECK(format_checkpoint(back) == text);
   CHECK(back.spec.problem == c.spec.problem);
@@ -86,18 +88,50 @@ TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
   for (std::size_t i = 0; i < c.spec.x0.size(); ++i)
     CHECK(same_bits(back.spec.x0[i], c.spec.x0[i]));
   CHECK(back.every == 250);
-  CHECK(back.progress.next_sample == 37);
-  CHECK(back.progress.window_samples == 4);
-  CHECK(same_bits(back.progress.window_max, 0.30000000000000004));
-  CHECK(back.progress.solver_iterations == 12);
-  CHECK(same_bits(back.progress.update_seconds, 1.25e-3));
-  CHECK(back.progress.stepper.stepper == "nsn");
-  CHECK(back.progress.stepper.steps == 37);
-  CHECK(same_bits(back.progress.stepper.x, c.progress.stepper.x));
-  CHECK(same_bits(back.progress.stepper.parts.at("accumulator"),
-                  c.progress.stepper.parts.at("accumulator")));
-  CHECK(same_bits(back.progress.problem_state.at("warm start"),
-                  c.progress.problem_state.at("warm start")));
+  // Every field by name: one added to RunState stops this compiling until it is checked.
+  const auto& [next_sample, stepper, problem_state, samples, window_samples, window_max,
+               solver_iterations, max_solver_iterations, update_seconds, wall_seconds] =
+      back.progress;
+  CHECK(next_sample == 37);
+  CHECK(samples == 37);
+  CHECK(window_samples == 4);
+  CHECK(same_bits(window_max, 0.30000000000000004));
+  CHECK(solver_iterations == 12);
+  CHECK(max_solver_iterations == 5);
+  CHECK(same_bits(update_seconds, 1.25e-3));
+  CHECK(same_bits(wall_seconds, 2.0));
+  CHECK(stepper.stepper == "nsn");
+  CHECK(stepper.steps == 37);
+  CHECK(same_bits(stepper.x, c.progress.stepper.x));
+  CHECK(stepper.parts.size() == 1);
+  CHECK(same_bits(stepper.parts.at("accumulator"), c.progress.stepper.parts.at("accumulator")));
+  CHECK(problem_state.size() == 1);
+  CHECK(same_bits(problem_state.at("warm start"), c.progress.problem_state.at("warm start")));
+}
+
+TEST_CASE("a version-1 checkpoint is read where it lacks nothing the run needs", "[checkpoint]") {
+  // Version 1 is version 2 without max-solver-iterations.
+  auto version_1 = [](Checkpoint c) {
+    std::string body = format_checkpoint(c);
+    body = body.substr(0, body.rfind("end "));
+    body.replace(0, std::strlen("tvsolve-checkpoint 2"), "tvsolve-checkpoint 1");
+    const std::string record = "max-solver-iterations " +
+                               std::to_string(c.progress.max_solver_iterations) + "\n";
+    const auto at = body.find(record);
+    REQUIRE(at != std::string::npos);
+    body.erase(at, record.size());
+    return body + checkpoint_end_line(body);
+  };
+  Checkpoint direct = example();
+  direct.progress.solver_iterations = 0;
+  direct.progress.max_solver_iterations = 0;
+  const Checkpoint back = parse_checkpoint(version_1(direct));
+  CHECK(back.progress.max_solver_iterations == 0);
+  CHECK(format_checkpoint(back) == format_checkpoint(direct));  // rewritten as version 2
+  // An iterative run's most iterations in one update are lost: refused, not guessed.
+  CHECK_THROWS_WITH(parse_checkpoint(version_1(example()), "checkpoint 'old.txt'"),
+                    Catch::Contains("checkpoint 'old.txt' is a version-1 checkpoint of a run "
+                                    "with iterative solves"));
 }
 
 TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
@@ -119,14 +153,21 @@ TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
            {good.substr(0, good.size() - 1), "cut off"},
            {std::string(good).replace(good.find("next-sample 37"), 14, "next-sample 38"),
             "does not match its hash"},
-           {replaced("tvsolve-checkpoint 1", "tvsolve-checkpoint 2"),
-            "version 2 is not the version 1"},
-           {replaced("tvsolve-checkpoint 1", "something-else 1"), "not a tvsolve checkpoint"},
+           {replaced("tvsolve-checkpoint 2", "tvsolve-checkpoint 3"),
+            "version 3 is not a version this tvsolve reads (1 to 2)"},
+           {replaced("tvsolve-checkpoint 2", "tvsolve-checkpoint 0"),
+            "version 0 is not a version this tvsolve reads"},
+           {replaced("tvsolve-checkpoint 2", "something-else 2"), "not a tvsolve checkpoint"},
            {replaced("next-sample 37\n", "next-sample 37\nnext-sample 38\n"),
             "(next-sample): given twice"},
            {replaced("next-sample 37\n", "next-sample 3x\n"), "'3x' is not an integer"},
            {replaced("next-sample 37\n", "next-sample -1\n"), "the count -1 is negative"},
            {replaced("next-sample 37\n", ""), "lacks its 'next-sample' record"},
+           {replaced("max-solver-iterations 5\n", ""), "lacks its 'max-solver-iterations' record"},
+           {replaced("max-solver-iterations 5\n", "max-solver-iterations 2147483648\n"),
+            "the count 2147483648 is too large"},
+           {replaced("tvsolve-checkpoint 2", "tvsolve-checkpoint 1"),  // not a version-1 record
+            "(max-solver-iterations): unknown record"},
            {replaced("state-x 5 ", "state-x 6 "), "declares 6 values, holds 5"},
            {replaced("state-x 5 ", "state-x 99999999999999999999 "), "is not an integer"},
            {replaced("window-max ", "window-max 1 "), "expected 1 value(s), got 2"},
@@ -182,24 +223,54 @@ Split run_split(const RunSpec& spec, long k0) {
   return out;
 }
 
+// resume()'s promise (simulate.hpp): the resumed summary is the whole run's, bit
+// for bit, timings apart; its message says where it resumed. The structured
+// binding names every field, so a field added to Summary (or Window) stops this
+// compiling until it is compared here.
+void check_same_summary(const Summary& whole, const Summary& resumed, long k0) {
+  const auto& [status, message, problem, stepper, backend, disturbance, dt, samples, steps,
+               window, window_samples, mssre, actpu, wall_seconds, solver_iterations,
+               max_solver_iterations] = resumed;
+  const auto& [t_begin, t_end] = window;
+  (void)actpu;  // timings: two runs never take the same time
+  (void)wall_seconds;
+  CHECK(status == whole.status);
+  CHECK(message == whole.message + " (resumed at k = " + std::to_string(k0) + ")");
+  CHECK(problem == whole.problem);
+  CHECK(stepper == whole.stepper);
+  CHECK(backend == whole.backend);
+  CHECK(disturbance == whole.disturbance);
+  CHECK(same_bits(dt, whole.dt));
+  CHECK(samples == whole.samples);
+  CHECK(steps == whole.steps);
+  CHECK(same_bits(t_begin, whole.window.t_begin));
+  CHECK(same_bits(t_end, whole.window.t_end));
+  CHECK(window_samples == whole.window_samples);
+  CHECK(same_bits(mssre, whole.mssre));
+  CHECK(solver_iterations == whole.solver_iterations);
+  CHECK(max_solver_iterations == whole.max_solver_iterations);
+}
+
+// Every field of a sample, bound by name for the same reason.
+bool same_sample(const Sample& whole, const Sample& resumed) {
+  const auto& [k, t, residual, iterations] = resumed;
+  return k == whole.k && same_bits(t, whole.t) && same_bits(residual, whole.residual) &&
+         iterations == whole.iterations;
+}
+
 void check_same_run(const Split& s) {
-  const Summary &a = s.whole.summary, &b = s.resumed.summary;
-  CHECK(a.status == b.status);
-  CHECK(a.samples == b.samples);
-  CHECK(a.steps == b.steps);
-  CHECK(a.window_samples == b.window_samples);
-  CHECK(same_bits(a.mssre, b.mssre));
-  CHECK(a.solver_iterations == b.solver_iterations);
+  check_same_summary(s.whole.summary, s.resumed.summary, s.k0);
   CHECK(same_bits(s.whole.x_final, s.resumed.x_final));
   REQUIRE(s.resumed.trace.size() + static_cast<std::size_t>(s.k0) == s.whole.trace.size());
   for (std::size_t i = 0; i < s.resumed.trace.size(); ++i) {
     const Sample &w = s.whole.trace[i + static_cast<std::size_t>(s.k0)], &r = s.resumed.trace[i];
-    if (w.k != r.k || !same_bits(w.t, r.t) || !same_bits(w.residual, r.residual)) {
-      FAIL_CHECK("sample " << w.k << " differs: " << w.residual << " against " << r.residual);
+    if (!same_sample(w, r)) {
+      FAIL_CHECK("sample " << w.k << " differs: k " << r.k << ", residual " << w.residual
+                           << " against " << r.residual << ", iterations " << w.iterations
+                           << " against " << r.iterations);
       break;
     }
   }
-  CHECK_THAT(b.message, Catch::Contains("(resumed at k = " + std::to_string(s.k0) + ")"));
 }
 
 // Whether the spec's backend serves its problem: false when reset refuses it (a dense
@@ -253,13 +324,22 @@ TEST_CASE("a resumed sparse run equals the uninterrupted one bit for bit: every 
     spec.backend = backend;
     if (backend == "cg") spec.backend_settings.set("preconditioner", "jacobi");
     if (backend == "petsc") spec.backend_settings.set("preconditioner", "hypre").set("refresh", "0");
-    spec.noise = {"constant:1", "uniform:0,0.2"};
+    // Smooth noise: cg's warm start then makes its cold first solves the costliest.
+    spec.noise = {"constant:1", "harmonic:3,0.5"};
     spec.seed = 3;
     spec.options.tf = 0.6;
     spec.options.dt = 0.01;
     if (!serves(spec)) continue;
     INFO(backend);
-    check_same_run(run_split(spec, 23));
+    const Split split = run_split(spec, 23);
+    check_same_run(split);
+    // cg's most iterations in one update come before k0: only the checkpoint can
+    // carry them into the resumed summary.
+    if (backend == "cg") {
+      int after = 0;
+      for (const Sample& r : split.resumed.trace) after = std::max(after, r.iterations);
+      CHECK(split.whole.summary.max_solver_iterations > after);
+    }
     ++ran;
   }
   CHECK(ran >= 2);  // cg at least, and the direct sparse backends where SuiteSparse is in
@@ -315,9 +395,7 @@ TEST_CASE("an interrupted run saves where it stopped and resumes from there", "[
   const Result full =
       simulate(*whole.problem, *whole.stepper, *whole.disturbance, whole.x0, spec.options);
   CHECK(rest.summary.status == RunStatus::Completed);
-  CHECK(same_bits(rest.summary.mssre, full.summary.mssre));
-  CHECK(same_bits(rest.x_final, full.x_final));
-  CHECK(rest.summary.samples == full.summary.samples);
+  check_same_run(Split{full, rest, 251});
 }
 
 TEST_CASE("progress that does not fit the run is refused", "[checkpoint][bad-input]") {
@@ -356,6 +434,11 @@ TEST_CASE("progress that does not fit the run is refused", "[checkpoint][bad-inp
   q = p;
   q.window_max = std::nan("");
   refused(q, "non-finite summary value");
+  q = p;
+  q.solver_iterations = 3;
+  refused(q, "inconsistent solver iteration counts");  // iterations, but none the most
+  q.max_solver_iterations = 4;
+  refused(q, "inconsistent solver iteration counts");  // more in one update than in all
 }
 
 TEST_CASE("a formulation with state outside the stepper cannot be checkpointed", "[checkpoint]") {

@@ -18,7 +18,15 @@
 
 namespace tvsolve {
 
-constexpr int kCheckpointVersion = 1;
+// The version written. Version 2 added `max-solver-iterations` (the most
+// iterations in one update, Summary::max_solver_iterations); a version-1 file
+// is still read where that value is known without it: a run with no iterative
+// solves (its `solver-iterations` is 0, so is the most). A version-1 file of
+// an iterative run is refused: its resumed summary could not be the
+// uninterrupted run's. A tvsolve that reads only version 1 refuses version 2
+// by its version line.
+constexpr int kCheckpointVersion = 2;
+constexpr int kOldestCheckpointVersion = 1;  // the oldest still read
 
 struct Checkpoint {
   RunSpec spec;    // its options' interrupt and checkpoint hooks are not saved
@@ -30,7 +38,8 @@ std::string format_checkpoint(const Checkpoint& checkpoint);
 
 // Throws std::invalid_argument, one line naming `origin` (the file), the line
 // number and what is wrong: an unknown version, a missing or repeated record,
-// a malformed number, a hash that does not match.
+// a malformed number, a hash that does not match, a version-1 file of an
+// iterative run (above).
 Checkpoint parse_checkpoint(const std::string& text, const std::string& origin = "checkpoint");
 
 // The line that ends a checkpoint whose other lines are `body`: "end HASH\n",

@@ -40,6 +40,7 @@ struct RunState {
   long window_samples = 0;     // of them inside the MSSRE window
   double window_max = -1.0;    // the largest residual in the window so far; −1: none yet
   long solver_iterations = 0;
+  int max_solver_iterations = 0;  // the most in one update so far
   double update_seconds = 0.0;  // Σ of the update times (ACTPU's numerator)
   double wall_seconds = 0.0;    // wall time of the run so far
 };
@@ -88,7 +89,10 @@ struct Sample {
   int iterations = 0;  // of the linear solve of this sample's update (iterative backends)
 };
 
-// A summary that explains itself (Ceres' Summary::BriefReport).
+// A summary that explains itself (Ceres' Summary::BriefReport). A field added
+// here must reach RunState if it accumulates over samples (resume() promises
+// the uninterrupted run's summary): tests/test_checkpoint.cpp binds every
+// field by name (check_same_summary), so it stops compiling until it is compared.
 struct Summary {
   RunStatus status = RunStatus::Completed;
   std::string message = "not run";
@@ -185,7 +189,7 @@ Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& dis
 // on; the observers see on_start and those samples only (so does
 // Result::trace). With the problem, stepper, disturbance and options of the
 // first run, every sample and the summary equal that run's, bit for bit
-// (timings apart). Throws std::invalid_argument on progress that does not fit.
+// (timings apart; the message adds " (resumed at k = N)"). Throws std::invalid_argument on progress that does not fit.
 Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
               const SimulateOptions& options, const RunState& progress,
               const std::vector<Observer*>& observers = {});

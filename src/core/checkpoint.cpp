@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -227,6 +228,7 @@ std::string format_checkpoint(const Checkpoint& c) {
   w.key("window-samples").integer(p.window_samples).end();
   w.key("window-max").number(p.window_max).end();
   w.key("solver-iterations").integer(p.solver_iterations).end();
+  w.key("max-solver-iterations").integer(p.max_solver_iterations).end();
   w.key("update-seconds").number(p.update_seconds).end();
   w.key("wall-seconds").number(p.wall_seconds).end();
   w.key("state-stepper").word(p.stepper.stepper).end();
@@ -256,6 +258,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
   RunState& p = c.progress;
   std::set<std::string> seen;
   bool versioned = false;
+  long long version = 0;
   int number = 0;
   for (std::size_t start = 0; start < end_start;) {
     const std::size_t newline = text.find('\n', start);
@@ -268,9 +271,11 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     if (!versioned) {
       if (key != "tvsolve-checkpoint") line.fail("not a tvsolve checkpoint");
       line.expect(1);
-      if (line.integer(1) != kCheckpointVersion)
-        line.fail("version " + std::to_string(line.integer(1)) + " is not the version " +
-                  std::to_string(kCheckpointVersion) + " this tvsolve reads");
+      version = line.integer(1);
+      if (version < kOldestCheckpointVersion || version > kCheckpointVersion)
+        line.fail("version " + std::to_string(version) + " is not a version this tvsolve reads (" +
+                  std::to_string(kOldestCheckpointVersion) + " to " +
+                  std::to_string(kCheckpointVersion) + ")");
       versioned = true;
       continue;
     }
@@ -345,7 +350,12 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
       p.window_max = single(real);
     else if (key == "solver-iterations")
       p.solver_iterations = single(count);
-    else if (key == "update-seconds")
+    else if (key == "max-solver-iterations" && version >= 2) {
+      const long most = single(count);
+      if (most > std::numeric_limits<int>::max())  // Summary::max_solver_iterations is an int
+        line.fail("the count " + std::to_string(most) + " is too large");
+      p.max_solver_iterations = static_cast<int>(most);
+    } else if (key == "update-seconds")
       p.update_seconds = single(real);
     else if (key == "wall-seconds")
       p.wall_seconds = single(real);
@@ -385,6 +395,14 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
                                "state-x"})
     if (!seen.count(required))
       throw std::invalid_argument(origin + " lacks its '" + required + "' record");
+  if (version >= 2 && !seen.count("max-solver-iterations"))
+    throw std::invalid_argument(origin + " lacks its 'max-solver-iterations' record");
+  // Version 1 saved no maximum; without iterative solves it is 0, otherwise it is lost.
+  if (version == 1 && p.solver_iterations > 0)
+    throw std::invalid_argument(
+        origin + " is a version-1 checkpoint of a run with iterative solves: it lacks the most "
+                 "iterations in one update, so the resumed run's summary could not be the "
+                 "uninterrupted run's (rerun it from the start)");
   return c;
 }
 

@@ -183,6 +183,7 @@ class Recorder {
     s.samples = from->samples;
     s.window_samples = from->window_samples;
     s.solver_iterations = from->solver_iterations;
+    s.max_solver_iterations = from->max_solver_iterations;
     worst_ = from->window_max;
     resumed_at_ = first;
   }
@@ -267,6 +268,7 @@ RunState progress_before(long k, Stepper& stepper, const Problem& problem, const
   p.window_samples = s.window_samples;
   p.window_max = window_max;
   p.solver_iterations = s.solver_iterations;
+  p.max_solver_iterations = s.max_solver_iterations;
   p.update_seconds = update_seconds;
   p.wall_seconds = wall_seconds;
   return p;
@@ -395,6 +397,11 @@ Result resume(const Problem& problem, Stepper& stepper, const Disturbance& distu
   if (progress.samples != progress.next_sample || progress.window_samples < 0 ||
       progress.window_samples > progress.samples || progress.solver_iterations < 0)
     throw bad("has inconsistent sample counts");
+  // Iterations are ≥ 0 per update: the most in one is 0 exactly when their sum is.
+  if (progress.max_solver_iterations < 0 ||
+      progress.max_solver_iterations > progress.solver_iterations ||
+      (progress.max_solver_iterations == 0) != (progress.solver_iterations == 0))
+    throw bad("has inconsistent solver iteration counts");
   if (!(progress.window_max == -1.0 || progress.window_max >= 0) ||
       !(progress.update_seconds >= 0) || !(progress.wall_seconds >= 0))
     throw bad("has a negative or non-finite summary value");
