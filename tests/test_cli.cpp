@@ -1,5 +1,6 @@
 // The command-line tool as a script would use it.
 #include "cli_runner.hpp"
+#include "temp_files.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,6 +10,7 @@
 namespace {
 
 using tvsolve_test::run_cli;
+using tvsolve_test::temporaries_of;
 
 std::size_t count_lines(const std::string& path) {
   std::ifstream in(path);
@@ -58,6 +60,6 @@ TEST_CASE("a diverging run exits with its status and keeps a complete trace", "[
   CHECK(out.code == 3);
   CHECK_THAT(out.text, Catch::Contains("diverged"));
   CHECK(count_lines(trace) >= 2);
-  CHECK_FALSE(std::ifstream(trace + ".tmp").good());
+  CHECK(temporaries_of(trace).empty());
   std::remove(trace.c_str());
 }

@@ -1,6 +1,7 @@
 // `tvsolve run` with a TOML file, --dump, --json and --plot; `tvsolve plot`;
 // `tvsolve --version`; the progress bar's line; as a script would use them.
 #include "cli_runner.hpp"
+#include "temp_files.hpp"
 
 #include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/version.hpp"
@@ -120,7 +121,7 @@ TEST_CASE("run --json writes the summary, the parameters and the version", "[cli
                        Catch::Contains("\"seed\": 7") && Catch::Contains("\"steps\": 999"));
   // The MSSRE in the JSON is the summary's, to all its digits (python/tests parses the file).
   CHECK_THAT(text, Catch::Contains("\"mssre\": "));
-  CHECK_FALSE(fs::exists(json + ".tmp"));
+  CHECK(tvsolve_test::temporaries_of(json).empty());
   // A run that diverges still writes its summary, with its status.
   const auto diverged =
       run_cli("run --stepper nri --injection raw --noise linear:1e12,0 --json " + json);

@@ -5,6 +5,8 @@
 #include "tvsolve/problems/paper_linear.hpp"
 #include "tvsolve/simulate.hpp"
 
+#include "temp_files.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -186,5 +188,5 @@ TEST_CASE("the CSV trace has one row per sample with 17 digits", "[simulate][csv
     CsvTraceWriter abandoned(path);
   }
   CHECK_FALSE(std::ifstream(path).good());
-  CHECK_FALSE(std::ifstream(path + ".tmp").good());
+  CHECK(tvsolve_test::temporaries_of(path).empty());
 }
