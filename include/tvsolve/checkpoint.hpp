@@ -19,8 +19,10 @@
 
 namespace tvsolve {
 
-// 2: the description through the run's field list (records named as TOML's keys: gains, not
-// stepper-setting; window as a vector).
+// The version written and read. Version 2: the description through the run's field list
+// (records named as TOML's keys: `gains`, not `stepper-setting`; the window as a vector) and
+// `max-solver-iterations` (Summary::max_solver_iterations), without which a resumed summary
+// could differ from the uninterrupted run's. Version 1 files are refused by their version line.
 constexpr int kCheckpointVersion = 2;
 
 struct Checkpoint {
@@ -33,7 +35,8 @@ std::string format_checkpoint(const Checkpoint& checkpoint);
 
 // Throws std::invalid_argument, one line naming `origin` (the file), the line
 // number and what is wrong: an unknown version, a missing or repeated record,
-// a malformed number, a hash that does not match.
+// a malformed number, a hash that does not match, a version-1 file of an
+// iterative run (above).
 Checkpoint parse_checkpoint(const std::string& text, const std::string& origin = "checkpoint");
 
 // The line that ends a checkpoint whose other lines are `body`: "end HASH\n",

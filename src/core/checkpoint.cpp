@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -293,6 +294,7 @@ std::string format_checkpoint(const Checkpoint& c) {
   w.key("window-samples").integer(p.window_samples).end();
   w.key("window-max").number(p.window_max).end();
   w.key("solver-iterations").integer(p.solver_iterations).end();
+  w.key("max-solver-iterations").integer(p.max_solver_iterations).end();
   w.key("update-seconds").number(p.update_seconds).end();
   w.key("wall-seconds").number(p.wall_seconds).end();
   w.key("state-stepper").word(p.stepper.stepper).end();
@@ -321,6 +323,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
   RunState& p = c.progress;
   std::set<std::string> seen;
   bool versioned = false;
+  long long version = 0;
   int number = 0;
   for (std::size_t start = 0; start < end_start;) {
     const std::size_t newline = text.find('\n', start);
@@ -333,8 +336,9 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     if (!versioned) {
       if (key != "tvsolve-checkpoint") line.fail("not a tvsolve checkpoint");
       line.expect(1);
-      if (line.integer(1) != kCheckpointVersion)
-        line.fail("version " + std::to_string(line.integer(1)) + " is not the version " +
+      version = line.integer(1);
+      if (version != kCheckpointVersion)
+        line.fail("version " + std::to_string(version) + " is not the version " +
                   std::to_string(kCheckpointVersion) + " this tvsolve reads");
       versioned = true;
       continue;
@@ -373,7 +377,12 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
       p.window_max = single(real);
     else if (key == "solver-iterations")
       p.solver_iterations = single(count);
-    else if (key == "update-seconds")
+    else if (key == "max-solver-iterations") {
+      const long most = single(count);
+      if (most > std::numeric_limits<int>::max())  // Summary::max_solver_iterations is an int
+        line.fail("the count " + std::to_string(most) + " is too large");
+      p.max_solver_iterations = static_cast<int>(most);
+    } else if (key == "update-seconds")
       p.update_seconds = single(real);
     else if (key == "wall-seconds")
       p.wall_seconds = single(real);
@@ -410,6 +419,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
                                "state-x"})
     if (!seen.count(required))
       throw std::invalid_argument(origin + " lacks its '" + required + "' record");
+  if (!seen.count("max-solver-iterations"))
+    throw std::invalid_argument(origin + " lacks its 'max-solver-iterations' record");
   return c;
 }
 
