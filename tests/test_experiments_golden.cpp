@@ -1,5 +1,6 @@
-// Golden tests of every experiment's assess step: each reproduction and study
-// runs at full size through its library API, and its claims' verdicts and the
+// Golden tests of every experiment's assess step: each reproduction (through the registry of
+// reproductions, as `tvsolve reproduce` and Python run them, where only its claims are checked)
+// and study runs at full size through its library API, and its claims' verdicts and the
 // numbers behind them are pinned (values from docs/results/, to the stated
 // tolerance), so that a change that flips a verdict or moves a number fails
 // here. Timing claims are machine-dependent: their numbers are checked for
@@ -8,6 +9,7 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/experiments/panda_clover.hpp"
 #include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/experiments/reproductions.hpp"
 #include "tvsolve/experiments/serial_butterfly.hpp"
 #include "tvsolve/experiments/stewart.hpp"
 #include "tvsolve/experiments/study.hpp"
@@ -160,8 +162,7 @@ TEST_CASE("PUMA 560: the ceres baseline's claims, verdicts and numbers",
 #endif
 
 TEST_CASE("Panda clover: the claims, their verdicts and numbers", "[golden][panda-clover]") {
-  const PandaCloverResults r = compute_panda_clover(builtin_plugins());
-  const std::vector<Claim> c = assess_panda_clover(r);
+  const std::vector<Claim> c = reproduce(builtin_plugins(), "panda-clover").claims;
   REQUIRE(c.size() == 2);
   check_verdict(c, "mni-tiny-error", Verdict::Confirmed);
   check_verdict(c, "nri-presses", Verdict::Partly);
@@ -173,8 +174,7 @@ TEST_CASE("Panda clover: the claims, their verdicts and numbers", "[golden][pand
 
 TEST_CASE("Serial butterfly: the claims, their verdicts and numbers",
           "[golden][serial-butterfly]") {
-  const SerialButterflyResults r = compute_serial_butterfly(builtin_plugins());
-  const std::vector<Claim> c = assess_serial_butterfly(r);
+  const std::vector<Claim> c = reproduce(builtin_plugins(), "serial-butterfly").claims;
   REQUIRE(c.size() == 4);
   check_verdict(c, "dtnsns-as-low-as", Verdict::Partly);
   check_verdict(c, "dtnsns-coincides", Verdict::Confirmed);
@@ -234,4 +234,16 @@ TEST_CASE("study noise: the slopes of docs/results/study-noise-constant-rotation
     INFO(s[i].label);
     CHECK(s[i].fit.slope == Approx(expected[i]).margin(0.005));
   }
+}
+
+TEST_CASE("the registry of reproductions: names, settings checked, nearest name", "[reproduce]") {
+  std::vector<std::string> names;
+  for (const Reproduction& r : reproductions()) names.push_back(r.name);
+  CHECK(names == std::vector<std::string>{"table1", "puma560", "panda-clover",
+                                          "serial-butterfly", "stewart"});
+  CHECK_THROWS_WITH(reproduce(builtin_plugins(), "puma56"),
+                    Catch::Contains("unknown reproduction 'puma56' (did you mean 'puma560'?)"));
+  CHECK_THROWS_WITH(reproduce(builtin_plugins(), "puma560", tvsolve::Config().set("gain", "1")),
+                    Catch::Contains("reproduction 'puma560'") && Catch::Contains("gain"));
+  CHECK(find_reproduction("table1").settings.find("gain") != nullptr);
 }

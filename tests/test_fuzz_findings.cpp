@@ -2,12 +2,18 @@
 // regression tests of the normal suite. Each case names its target and what
 // went wrong before the fix.
 #include "tvsolve/builtin.hpp"
+#include "tvsolve/checkpoint.hpp"
 #include "tvsolve/linear_problem.hpp"
 #include "tvsolve/simulate.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <Eigen/SVD>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 namespace {
 
@@ -144,4 +150,22 @@ TEST_CASE("fuzz_backends: a step whose correction overflows stops the run as non
   CHECK_THAT(r.summary.message, Catch::Contains("the correction J^+ u is not finite"));
   CHECK(r.x_final.allFinite());
   CHECK(r.summary.samples == 1);
+}
+
+// The committed seeds of fuzz_checkpoint are checkpoints of the version this tvsolve reads (the
+// first byte says whether the harness signs the rest), so the fuzzer starts from real records.
+TEST_CASE("fuzz seeds: every checkpoint seed parses", "[fuzz][checkpoint]") {
+  int seeds = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(TVSOLVE_SOURCE_DIR) + "/tests/fuzz/fuzz_checkpoint")) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    REQUIRE(data.size() > 1);
+    std::string text = data.substr(1);
+    if (data[0] & 1) text += tvsolve::checkpoint_end_line(text);
+    INFO(entry.path().string());
+    CHECK_NOTHROW(tvsolve::parse_checkpoint(text, entry.path().string()));
+    ++seeds;
+  }
+  CHECK(seeds >= 4);
 }

@@ -155,7 +155,7 @@ TEST_CASE("hard input: sizes — 0, mismatched, and more than is sane, refused w
         "(tf - t0) / dt = 1e+15 samples exceeds the limit of 1e9"},
        {{"run", "--tf", "1e6", "--m", "1000", "--n", "2000", "--trace-state", "--trace",
          out / "t.csv"},
-        "--trace (1e+08 rows of 2004 columns) would write about 4.37 TiB, more than the limit of "
+        "trace (1e+08 rows of 2004 columns) would write about 4.37 TiB, more than the limit of "
         "64 GiB"},
        {{"run", "--checkpoint", out / "c", "--checkpoint-every", "0"},
         "--checkpoint-every = 0 must be at least 1"},

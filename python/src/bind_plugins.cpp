@@ -43,6 +43,49 @@ void bind_registry(py::module_& m, const char* name) {
           "the settings of plugin `name`: key, type, default, range, choices, help");
 }
 
+// The schema of settings given from Python as {key: default}: the default's type is the
+// setting's (float: real, int: integer, str: text); None for a real with no default.
+Schema schema_of(const py::object& defaults) {
+  Schema schema;
+  if (defaults.is_none()) return schema;
+  for (const auto& [key, value] : defaults.cast<py::dict>()) {
+    const std::string k = key.cast<std::string>();
+    if (py::isinstance<py::bool_>(value))
+      schema.choice(k, value.cast<bool>() ? "true" : "false", {"true", "false"}, k);
+    else if (py::isinstance<py::int_>(value))
+      schema.integer(k, value.cast<long>(), k);
+    else if (py::isinstance<py::float_>(value))
+      schema.real(k, value.cast<double>(), k);
+    else if (py::isinstance<py::str>(value))
+      schema.text(k, value.cast<std::string>(), k);
+    else
+      throw py::type_error("setting '" + k + "': its default must be a bool, int, float or str");
+  }
+  return schema;
+}
+
+// Typed settings as the keywords of a Python factory.
+py::dict keywords_of(const Schema& schema, const Settings& settings) {
+  py::dict d;
+  for (const Setting& s : schema.settings()) {
+    const py::str key(s.key);
+    switch (s.type) {
+      case SettingType::Real: d[key] = settings.real(s.key); break;
+      case SettingType::Integer: d[key] = settings.integer(s.key); break;
+      case SettingType::RealList: d[key] = settings.reals(s.key); break;
+      case SettingType::Choice:
+        if (s.choices == std::vector<std::string>{"true", "false"}) {
+          d[key] = settings.text(s.key) == "true";
+          break;
+        }
+        d[key] = settings.text(s.key);
+        break;
+      case SettingType::Text: d[key] = settings.text(s.key); break;
+    }
+  }
+  return d;
+}
+
 const Plugins& plugins_or_builtin(const Plugins* plugins) {
   return plugins ? *plugins : builtin_plugins();
 }
@@ -55,7 +98,9 @@ void bind_plugins(py::module_& m) {
   bind_registry<BackendRegistry>(m, "BackendRegistry");
   bind_registry<DisturbanceRegistry>(m, "DisturbanceRegistry");
 
-  py::class_<Plugins>(m, "Plugins", "a plugin set: problems, steppers, backends, disturbances")
+  py::class_<Plugins> plugins_class(m, "Plugins",
+                                    "a plugin set: problems, steppers, backends, disturbances");
+  plugins_class
       .def_property_readonly(
           "problems", [](const Plugins& p) -> const ProblemRegistry& { return p.problems; },
           py::return_value_policy::reference_internal)
@@ -69,8 +114,53 @@ void bind_plugins(py::module_& m) {
           "disturbances",
           [](const Plugins& p) -> const DisturbanceRegistry& { return p.disturbances; },
           py::return_value_policy::reference_internal);
-  m.def("builtin_plugins", &builtin_plugins, py::return_value_policy::reference,
-        "the built-in plugin set (the CLI's)");
+  plugins_class
+      .def(
+          "add_problem",
+          [](Plugins& p, const std::string& name, const py::function& make,
+             const py::object& settings, const std::string& description) {
+            const Schema schema = schema_of(settings);
+            p.problems.add(name, description, schema,
+                           [make, schema](const Settings& s, const BackendMaker&) {
+                             py::gil_scoped_acquire gil;
+                             py::object made = make(**keywords_of(schema, s));
+                             if (!py::isinstance<Problem>(made))
+                               throw std::invalid_argument("the factory of a problem returned " +
+                                                           py::repr(made).cast<std::string>() +
+                                                           ", not a tvsolve.Problem");
+                             return std::make_unique<ProblemRef>(made.cast<std::shared_ptr<Problem>>());
+                           });
+          },
+          py::arg("name"), py::arg("make"), py::arg("settings") = py::none(),
+          py::arg("description") = "a problem defined in Python",
+          "registers problem `name`: make(**settings) returns a Problem (a FunctionProblem, "
+          "tvsolve.problem(...)); `settings` = {key: default}, the type of each default its "
+          "setting's; then every plugins= keyword and run(problem=name, settings=...) reach it")
+      .def(
+          "add_stepper",
+          [](Plugins& p, const std::string& name, const std::string& rule, const py::object& gains,
+             const std::string& description) {
+            const Config preset = to_config(gains, "gains");
+            const StepperRegistry base = p.steppers;  // the rule as it is now
+            base.schema(rule).check(preset, "stepper '" + rule + "'");
+            std::string given;
+            for (const auto& [k, v] : preset.entries()) given += (given.empty() ? "" : ", ") + k + " = " + v;
+            p.steppers.add(name,
+                           description.empty() ? rule + " with " + (given.empty() ? "its gains" : given)
+                                               : description,
+                           base.schema(rule), [base, rule, preset](const Settings& s, const BackendMaker& b) {
+                             Config merged = preset;
+                             for (const auto& [k, v] : s.config().entries()) merged.set(k, v);
+                             return base.create(rule, merged, b);
+                           });
+          },
+          py::arg("name"), py::arg("rule"), py::arg("gains") = py::none(),
+          py::arg("description") = "",
+          "registers stepper `name`: the rule `rule` with `gains` in place of its defaults (the "
+          "gains a run gives still win)");
+  m.def("builtin_plugins", [] { return builtin_plugins(); },
+        "a copy of the built-in plugin set (the CLI's): add your own problems and steppers to "
+        "it and pass it as plugins=");
 
   py::class_<Problem, std::shared_ptr<Problem>>(m, "Problem", "an equation f(x, t) = 0")
       .def_property_readonly("name", &Problem::name)

@@ -10,6 +10,7 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/experiments/panda_clover.hpp"
 #include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/experiments/reproductions.hpp"
 #include "tvsolve/experiments/serial_butterfly.hpp"
 #include "tvsolve/experiments/stewart.hpp"
 #include "tvsolve/experiments/study.hpp"
@@ -301,6 +302,26 @@ py::dict study_dict(const StudyResults& r) {
 }  // namespace
 
 void bind_reproductions(py::module_& m) {
+  std::string names;
+  for (const Reproduction& r : reproductions()) names += (names.empty() ? "" : ", ") + r.name;
+  m.def(
+      "reproduce",
+      [](const std::string& name, const py::object& progress, const Plugins* plugins,
+         const py::kwargs& settings) {
+        const Config config = to_config(settings, "settings");
+        const Plugins& set = plugins ? *plugins : builtin_plugins();
+        const auto outcome = computed<ReproductionOutcome>(progress, [&](const Progress& p) {
+          return experiments::reproduce(set, name, config, p);
+        });
+        return py::dict(py::arg("name") = name, py::arg("status") = to_string(outcome.status),
+                        py::arg("claims") = claims_of_list(outcome.claims),
+                        py::arg("report") = report_of(outcome.report));
+      },
+      py::arg("name"), py::arg("progress") = py::none(), py::arg("plugins") = nullptr,
+      ("a reproduction of the registry (`tvsolve reproduce NAME`: " + names +
+       ") with its settings as keywords (backend, seed; table1: gain): {'name', 'status', "
+       "'claims', 'report'}; the reproduce_NAME functions give each one's runs as well")
+          .c_str());
   const char* methods_doc =
       "; methods: [(label, stepper), ...] (None: the reproduction's, the paper's rules and, "
       "where it is built in, the ceres baseline); progress: called (done, total) after each run";

@@ -84,36 +84,6 @@ class SignalWatcher final : public Observer {
   std::unique_ptr<py::error_already_set> error_;
 };
 
-// A problem owned by Python, lent to a run made by make_run.
-class ProblemRef final : public Problem {
- public:
-  explicit ProblemRef(std::shared_ptr<Problem> p) : p_(std::move(p)) {}
-  std::string name() const override { return p_->name(); }
-  int rows() const override { return p_->rows(); }
-  int cols() const override { return p_->cols(); }
-  JacobianStorage storage() const override { return p_->storage(); }
-  Eigen::SparseMatrix<double> jacobian_pattern() const override { return p_->jacobian_pattern(); }
-  std::unique_ptr<ProblemWorkspace> make_workspace() const override { return p_->make_workspace(); }
-  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
-                Evaluation& out) const override {
-    p_->evaluate(x, t, request, out);
-  }
-  Eigen::VectorXd default_initial_state() const override { return p_->default_initial_state(); }
-  bool has_exact_solution() const override { return p_->has_exact_solution(); }
-  Eigen::VectorXd exact_solution(double t) const override { return p_->exact_solution(t); }
-  const Path* tracked_path() const override { return p_->tracked_path(); }
-  const Problem& target() const { return *p_; }
-
- private:
-  std::shared_ptr<Problem> p_;
-};
-
-// The Python-defined problem behind `problem`, lent or not; nullptr for a C++ problem.
-const FunctionProblem* function_problem(const Problem& problem) {
-  const auto* lent = dynamic_cast<const ProblemRef*>(&problem);
-  return dynamic_cast<const FunctionProblem*>(lent ? &lent->target() : &problem);
-}
-
 void check_time_derivative(const Problem& problem, const Stepper& stepper) {
   const FunctionProblem* fp = function_problem(problem);
   if (fp && !fp->has_time_derivative() && stepper.needs_time_derivative())

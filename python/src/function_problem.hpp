@@ -46,4 +46,35 @@ class FunctionProblem final : public Problem {
   mutable std::exception_ptr error_;
 };
 
+// A problem owned by Python (a FunctionProblem or a registered one), lent to a run that
+// make_run builds: a plugin set's factory returns one.
+class ProblemRef final : public Problem {
+ public:
+  explicit ProblemRef(std::shared_ptr<Problem> p) : p_(std::move(p)) {}
+  std::string name() const override { return p_->name(); }
+  int rows() const override { return p_->rows(); }
+  int cols() const override { return p_->cols(); }
+  JacobianStorage storage() const override { return p_->storage(); }
+  Eigen::SparseMatrix<double> jacobian_pattern() const override { return p_->jacobian_pattern(); }
+  std::unique_ptr<ProblemWorkspace> make_workspace() const override { return p_->make_workspace(); }
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
+                Evaluation& out) const override {
+    p_->evaluate(x, t, request, out);
+  }
+  Eigen::VectorXd default_initial_state() const override { return p_->default_initial_state(); }
+  bool has_exact_solution() const override { return p_->has_exact_solution(); }
+  Eigen::VectorXd exact_solution(double t) const override { return p_->exact_solution(t); }
+  const Path* tracked_path() const override { return p_->tracked_path(); }
+  const Problem& target() const { return *p_; }
+
+ private:
+  std::shared_ptr<Problem> p_;
+};
+
+// The Python-defined problem behind `problem`, lent or not; nullptr for a C++ problem.
+inline const FunctionProblem* function_problem(const Problem& problem) {
+  const auto* lent = dynamic_cast<const ProblemRef*>(&problem);
+  return dynamic_cast<const FunctionProblem*>(lent ? &lent->target() : &problem);
+}
+
 }  // namespace tvsolve::python

@@ -197,3 +197,17 @@ def test_a_reproduction_tells_its_progress_and_raises_what_the_callback_raised()
 
     with pytest.raises(KeyError, match="stop here"):
         tvsolve.reproduce_panda_clover(progress=stop)
+
+
+def test_reproduce_by_name_runs_the_registry_entry():
+    r = tvsolve.reproduce("serial-butterfly", seed=1)
+    named = tvsolve.reproduce_serial_butterfly(seed=1)
+    assert r["name"] == "serial-butterfly" and r["status"] == "completed"
+    ours = {c["key"]: c["verdict"] for c in r["claims"] if c["key"] not in TIMING_CLAIMS}
+    theirs = {c["key"]: c["verdict"] for c in named["claims"] if c["key"] not in TIMING_CLAIMS}
+    assert ours == theirs and len(ours) >= 2
+    check_claims("serial-butterfly", r["claims"])
+    with pytest.raises(ValueError, match="did you mean 'puma560'"):
+        tvsolve.reproduce("puma56")
+    with pytest.raises(ValueError, match="gain"):
+        tvsolve.reproduce("puma560", gain=1.0)

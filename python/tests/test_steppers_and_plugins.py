@@ -149,3 +149,26 @@ def test_the_version_and_options_are_the_cli_ones():
     # The module links the same static layers as the CLI beside it (the CLI lists python too).
     assert lines[1] == "libraries: " + ("shared" if tvsolve.shared_libraries else "static")
     assert set(lines[2].removeprefix("options on: ").split()) == set(tvsolve.features)
+
+
+def test_a_plugin_set_of_ones_own_reaches_run_and_keeps_the_builtin_set_whole():
+    plugins = tvsolve.builtin_plugins()  # a copy
+    made = []
+
+    def scaled_rotation(scale=1.0, name="rot"):
+        made.append((scale, name))
+        return tvsolve.problem("rotation2x2")
+
+    plugins.add_problem("scaled", scaled_rotation, settings={"scale": 1.0, "name": "rot"})
+    plugins.add_stepper("calm-mni", "mni", gains={"theta": 0.5})
+    assert "scaled" in plugins.problems and "calm-mni" in plugins.steppers
+    assert "scaled" not in tvsolve.builtin_plugins().problems
+    r = tvsolve.run(problem="scaled", settings={"scale": 2.5}, stepper="calm-mni", tf=1,
+                    plugins=plugins)
+    assert r.summary.status == "completed" and made == [(2.5, "rot")]
+    direct = tvsolve.run(problem="rotation2x2", stepper="mni", gains={"theta": 0.5}, tf=1)
+    assert r.summary.mssre == direct.summary.mssre  # the preset's gains, bit for bit
+    with pytest.raises(ValueError, match="'scale'"):
+        tvsolve.run(problem="scaled", settings={"scale": "x"}, plugins=plugins)
+    with pytest.raises(ValueError, match="theta"):
+        plugins.add_stepper("bad", "mni", gains={"theta": 7})

@@ -7,6 +7,7 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/experiments/batch.hpp"
 #include "tvsolve/report/files.hpp"
+#include "tvsolve/report/output_plan.hpp"
 #include "tvsolve/report/progress_bar.hpp"
 
 #include <atomic>
@@ -41,6 +42,7 @@ void run(BatchArgs& a, int& exit_code) {
   a.run.settings.check_clashes(*a.cmd, plugins, spec.base);
   spec.settings = a.run.settings.collect();
   for (const std::string& text : a.grid) spec.grid.push_back(parse_grid_axis(text));
+  report::OutputPlan().output("--out file", a.out).check();  // before the runs, not after
   spec.runs = a.runs;
   spec.threads = a.threads;
   spec.interrupt = &interrupted;

@@ -62,8 +62,14 @@ Config PluginFlags::collect() const {
 
 void PluginFlags::check_clashes(const CLI::App& cmd, const Plugins& plugins,
                                 const RunSpec& spec) const {
+  const Config given = collect();
   for (const std::string& key : clashes_) {
     if (cmd.count("--" + key) == 0) continue;
+    // The setting given in another form (--set seed=1, --problem.seed): --KEY is the option.
+    bool setting_given = given.has(key);
+    for (const char* kind : {"problem.", "stepper.", "backend."})
+      setting_given = setting_given || given.has(kind + key);
+    if (setting_given) continue;
     const RunField* field = find_run_field(key);
     const std::string option_form = field && !field->long_flag.empty()
                                         ? ", --" + field->long_flag + " for the option"

@@ -25,7 +25,8 @@ class PluginFlags {
   // std::invalid_argument on a malformed --set or a key given twice.
   Config collect() const;
   // Throws std::invalid_argument when an option of the command given on `cmd` has the name of a
-  // setting of `spec`'s plugins, naming both and the long form to write instead.
+  // setting of `spec`'s plugins that no other form gives, naming both and the long form to
+  // write instead (with `--set seed=1` beside it, `--seed` can only be the option).
   void check_clashes(const CLI::App& cmd, const Plugins& plugins, const RunSpec& spec) const;
 
  private:

@@ -8,6 +8,7 @@
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/checkpoint.hpp"
+#include "tvsolve/run_checks.hpp"
 #include "tvsolve/run_description.hpp"
 #include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/report/files.hpp"
@@ -69,96 +70,6 @@ void refuse_description_flags(const CLI::App& cmd) {
 Experiment experiment_of(const RunArgs& a, const Plugins& plugins) {
   Experiment e = a.file.empty() ? Experiment{} : load_experiment(a.file, plugins);
   return a.run.resolve(plugins, *a.cmd, std::move(e));
-}
-
-// The trace of samples first … count−1, refused up front when it would not
-// fit the limits or the free space of its folder.
-void check_trace_size(const RunOutputs& out, const SimulateOptions& options,
-                      const Problem& problem, long first) {
-  const long rows = options.sample_count() - first;
-  const long columns = 4 + (out.trace_state ? problem.cols() : 0);
-  WorkEstimate trace;
-  trace.samples_per_run = static_cast<double>(rows);
-  trace.output_bytes = static_cast<double>(rows) * CsvTraceWriter::row_bytes(columns);
-  check_work_budget("--trace (" + format_number(static_cast<double>(rows)) + " rows of " +
-                        std::to_string(columns) + " columns)",
-                    trace);
-  const double free = free_bytes_beside(out.trace);
-  if (free >= 0 && trace.output_bytes > free)
-    throw std::invalid_argument("--trace '" + out.trace + "' would take about " +
-                                format_bytes(trace.output_bytes) + " (" +
-                                format_number(static_cast<double>(rows)) + " rows of " +
-                                std::to_string(columns) + " columns); its folder has " +
-                                format_bytes(free) + " free");
-}
-
-// What a run spread over several MPI ranks cannot do (docs/distributed.md).
-void distributed_run_checks(const Problem& problem, const ProcessGroup& processes,
-                            const RunOutputs& outputs, const RunArgs& a) {
-  const std::string ranks = std::to_string(processes.size) + " MPI ranks";
-  if (problem.distribution() == nullptr)
-    throw std::invalid_argument("problem '" + problem.name() + "' runs in one process and is " +
-                                "not spread over the " + ranks +
-                                " (run it without mpirun; docs/distributed.md names the "
-                                "problems that are)");
-  if (outputs.trace_state)
-    throw std::invalid_argument("--trace-state: each of the " + ranks +
-                                " holds only its block of x");
-  if (!a.checkpoint.empty() || !a.resume.empty())
-    throw std::invalid_argument("--checkpoint and --resume: each of the " + ranks +
-                                " holds only its block of the state");
-}
-
-// Ends a rank that stops because another said why: exit code 2, nothing printed.
-struct StoppedByAnotherRank {};
-
-// An error whose line names its ranks already.
-struct RanksError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
-
-// The ranks' refusals before the run (`refused`: this rank's, or none), agreed on by every
-// rank: where any refused, all stop with exit code 2 and one line, the lowest refusing rank's
-// (the same refusal on every rank is said once), and none is left waiting in a collective.
-void stop_if_any_refused(const ProcessGroup& processes, const std::exception_ptr& refused) {
-  if (processes.size <= 1) {
-    if (refused) std::rethrow_exception(refused);
-    return;
-  }
-  const long first = processes.minimum(refused ? processes.rank : processes.size);
-  if (first == processes.size) return;
-  if (first != processes.rank) throw StoppedByAnotherRank{};
-  if (processes.rank == 0) std::rethrow_exception(refused);
-  try {
-    std::rethrow_exception(refused);
-  } catch (const RanksError&) {
-    throw;
-  } catch (const std::exception& error) {
-    throw RanksError(std::string(error.what()) + " (on rank " + std::to_string(processes.rank) +
-                     ")");
-  }
-}
-
-// Under mpirun every rank must run rank 0's description (an MPMD launch may give each its
-// own flags): a mixed run would be silently wrong, or deadlock in the first collective sized
-// by n. Compared before anything is built; `mine` is null where this rank's did not parse.
-void agree_on_description(const ProcessGroup& processes, const RunSpec* mine,
-                          std::exception_ptr refused) {
-  if (processes.size > 1) {
-    const std::string first =
-        processes.broadcast(processes.rank == 0 && mine ? description_text(*mine) : "");
-    if (processes.rank != 0 && mine && !first.empty() && first != description_text(*mine)) {
-      try {
-        refused = std::make_exception_ptr(RanksError(
-            "the MPI ranks run different descriptions: rank " + std::to_string(processes.rank) +
-            "'s differs from rank 0's (" +
-            description_difference(*mine, parse_description(first)) + ")"));
-      } catch (...) {
-        refused = std::current_exception();
-      }
-    }
-  }
-  stop_if_any_refused(processes, refused);  // rank 0's own error, if it had one, comes first
 }
 
 // The ranks past 0 print nothing: their stdout goes nowhere (errors still reach stderr).
@@ -228,7 +139,9 @@ void run(RunArgs& a, int& exit_code) {
   try {
     if (!outputs.plot.empty()) report::check_figure_path(outputs.plot, "--plot");
     parts = make_run(plugins, e.spec);  // collective for a distributed problem
-    if (processes.size > 1) distributed_run_checks(*parts.problem, processes, outputs, a);
+    if (processes.size > 1)
+      check_distributed_outputs(*parts.problem, processes, outputs,
+                                !a.checkpoint.empty() || !a.resume.empty());
   } catch (...) {
     refused = std::current_exception();
   }

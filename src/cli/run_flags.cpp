@@ -4,10 +4,12 @@
 
 namespace tvsolve::cli {
 
-void RunFlags::add_to(CLI::App& cmd, bool outputs) {
+void RunFlags::add_to(CLI::App& cmd, bool outputs, const std::set<std::string>& skip) {
   const Experiment defaults;
   for (const RunField& f : run_fields()) {
-    if (f.kind == FieldKind::Settings || (f.role == FieldRole::Output && !outputs)) continue;
+    if (f.kind == FieldKind::Settings || (f.role == FieldRole::Output && !outputs) ||
+        skip.count(f.key))
+      continue;
     const std::string flag = "--" + f.key;
     if (f.kind == FieldKind::Flag) {
       cmd.add_flag(flag, flags_[f.key], f.help);
@@ -28,12 +30,18 @@ void RunFlags::add_to(CLI::App& cmd, bool outputs) {
 }
 
 Experiment RunFlags::resolve(const Plugins& plugins, const CLI::App& cmd, Experiment e) const {
+  e = resolve_fields(cmd, std::move(e));
+  settings.check_clashes(cmd, plugins, e.spec);
+  assign_settings(plugins, e.spec, settings.collect());
+  return e;
+}
+
+Experiment RunFlags::resolve_fields(const CLI::App& cmd, Experiment e) const {
   for (const RunField& f : run_fields()) {
     const std::string flag = "--" + f.key;
     const std::string other = "--" + (f.long_flag.empty() ? f.key : f.long_flag);
-    if (f.kind == FieldKind::Settings || cmd.get_option_no_throw(flag) == nullptr ||
-        cmd.count(flag) + cmd.count(other) == 0)
-      continue;
+    const bool ours = values_.count(f.key) || flags_.count(f.key);  // not a skipped field
+    if (!ours || cmd.count(flag) + cmd.count(other) == 0) continue;
     const FieldValue v = f.kind == FieldKind::Flag ? parse_field_text(f, {"true"})
                                                    : parse_field_text(f, values_.at(f.key), flag);
     try {
@@ -42,8 +50,6 @@ Experiment RunFlags::resolve(const Plugins& plugins, const CLI::App& cmd, Experi
       throw std::invalid_argument(flag + ": " + error.what());
     }
   }
-  settings.check_clashes(cmd, plugins, e.spec);
-  assign_settings(plugins, e.spec, settings.collect());
   return e;
 }
 

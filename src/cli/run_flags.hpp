@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,12 @@ class RunFlags {
  public:
   PluginFlags settings;
 
-  // Adds a flag for each description field (and each output field with `outputs`) to `cmd`.
+  // Adds a flag for each description field (and each output field with `outputs`) to `cmd`,
+  // but those in `skip` (fields a command sets its own way: a study's several steppers).
   // Add the plugin settings last, after the command's own options.
-  void add_to(CLI::App& cmd, bool outputs = false);
+  void add_to(CLI::App& cmd, bool outputs = false, const std::set<std::string>& skip = {});
+  // `base` with the flags of the fields given on `cmd` on top; the settings are not placed.
+  Experiment resolve_fields(const CLI::App& cmd, Experiment base = {}) const;
   // `base` (a TOML file's run, or the defaults) with every flag given on `cmd` on top, the
   // settings placed with their plugins. Throws std::invalid_argument naming the flag.
   Experiment resolve(const Plugins& plugins, const CLI::App& cmd, Experiment base = {}) const;

@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 
+#include "tvsolve/report/output_plan.hpp"
 #include "tvsolve/report/run_figure.hpp"
 #ifdef TVSOLVE_HAVE_TOML
 #include "tvsolve/experiment_file.hpp"
@@ -58,6 +59,9 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--title", a->title, "title of the figure")->capture_default_str();
   cmd->callback([a, &exit_code] {
     report::check_figure_path(a->out, "--out");
+    report::OutputPlan plan;
+    for (const std::string& trace : a->traces) plan.input("trace '" + trace + "'", trace);
+    plan.output("--out file", a->out).check();
     if (!a->labels.empty() && a->labels.size() != a->traces.size())
       throw std::invalid_argument("--label is given " + std::to_string(a->labels.size()) +
                                   " times for " + std::to_string(a->traces.size()) + " traces");

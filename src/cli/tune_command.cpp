@@ -7,9 +7,11 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/config.hpp"
 #include "tvsolve/experiments/tune.hpp"
-#include "tvsolve/report/figure.hpp"
+#include "tvsolve/experiments/tune_report.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/report/output_plan.hpp"
+#include "tvsolve/report/run_figure.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -54,77 +56,6 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   return seeds;
 }
 
-// Six significant digits for reading; --json and --history keep every digit.
-std::string gains_text(const TuneResult& r, const std::vector<double>& values) {
-  std::ostringstream text;
-  text.precision(6);
-  for (std::size_t i = 0; i < r.names.size(); ++i)
-    text << (i ? ", " : "") << r.names[i] << " = " << values[i];
-  return text.str();
-}
-
-// evaluation, objective, best so far, the gains, failed — one row per point.
-std::string history_csv(const TuneResult& r) {
-  std::ostringstream csv;
-  csv << "evaluation,objective,best";
-  for (const auto& name : r.names) csv << ',' << name;
-  csv << ",failed\n";
-  double best = 0.0;
-  for (std::size_t i = 0; i < r.history.size(); ++i) {
-    const TuneEvaluation& e = r.history[i];
-    best = i == 0 ? e.objective : std::min(best, e.objective);
-    csv << i << ',' << format_number(e.objective) << ',' << format_number(best);
-    for (double g : e.gains) csv << ',' << format_number(g);
-    csv << ',' << (e.failed ? 1 : 0) << '\n';
-  }
-  return csv.str();
-}
-
-// The objective along the way, with the figure's own data (no file but the PNG).
-void draw_history(const TuneResult& r, const std::string& png) {
-  Figure figure = make_figure(png, "tvsolve tune: " + gains_text(r, r.gains), "", 1, 800, 500);
-  DataTable& table = figure.data["history"];
-  table.columns = {"evaluation", "objective", "best"};
-  double best = 0.0;
-  for (std::size_t i = 0; i < r.history.size(); ++i) {
-    best = i == 0 ? r.history[i].objective : std::min(best, r.history[i].objective);
-    table.add_row({static_cast<double>(i), r.history[i].objective, best});
-  }
-  Plot plot;
-  plot.title = r.stepper + " on " + r.problem + ": " + r.objective_text;
-  plot.xlabel = "evaluation";
-  plot.ylabel = "objective";
-  plot.log_y = true;
-  plot.series = {{"history", "objective at the point", "1", "2", "", "points pt 7 ps 0.8"},
-                 {"history", "best so far", "1", "3", "", "steps lw 2"}};
-  figure.plots = {plot};
-  write_file_atomically(png, draw_figure(figure));
-}
-
-void print(const TuneResult& r, std::ostream& out) {
-  const TuneEvaluation& best = r.best();
-  const TuneEvaluation& start = r.history.front();
-  out << "tvsolve tune: " << r.stepper << " on " << r.problem << ", " << r.objective_text << "\n"
-      << "  search  " << r.algorithm << ", " << r.evaluations << " points evaluated (" << r.runs
-      << " runs); stopped: " << r.stop_reason << "\n"
-      << "  start   " << gains_text(r, r.start) << (r.start_moved ? " (moved into the region)" : "")
-      << ": objective " << sci(r.objective_start, 4)
-      << (start.failed ? " (" + start.failure + ")" : "") << "\n"
-      << "  tuned   " << gains_text(r, r.gains) << ": objective " << sci(r.objective, 4)
-      << (best.failed ? " (" + best.failure + ")" : "") << "\n";
-  if (r.every_point_failed) return;
-  if (start.failed) {
-    out << "  the start fails; the tuned gains complete\n";
-  } else if (r.objective < r.objective_start) {
-    out << "  better than the start by " << sci(r.objective_start - r.objective, 3) << ": "
-        << format_number(std::round(1000.0 * (1.0 - r.objective / r.objective_start)) / 10.0)
-        << "% lower, " << format_number(std::round(100.0 * r.objective_start / r.objective) / 100.0)
-        << " times smaller\n";
-  } else {
-    out << "  no point improved on the start\n";
-  }
-}
-
 void tune(TuneArgs& a, int& exit_code) {
   const Plugins& plugins = builtin_plugins();
   TuneOptions& o = a.options;
@@ -135,6 +66,13 @@ void tune(TuneArgs& a, int& exit_code) {
   o.algorithm = parse_tune_algorithm(a.algorithm);
   o.robust_noise = a.robust_noise;
   if (!a.robust_seeds.empty()) o.robust_seeds = parse_seeds(a.robust_seeds);
+  // Every file tune writes, checked together before the search.
+  if (!a.plot.empty()) check_figure_path(a.plot, "--plot");
+  OutputPlan()
+      .output("--json file", a.json)
+      .output("--plot file", a.plot)
+      .output("--history file", a.history)
+      .check();
   if (!a.plot.empty() && !gnuplot_available())
     throw std::invalid_argument("--plot needs gnuplot (Debian: gnuplot-nox), which cannot be run");
 
@@ -142,14 +80,14 @@ void tune(TuneArgs& a, int& exit_code) {
   o.progress = progress.callback();
   const TuneResult result = tvsolve::tune(plugins, o);  // bad input throws before any run
   progress.finish();
-  print(result, std::cout);
+  std::cout << tune_report_text(result);
   if (!a.json.empty()) {
     write_file_atomically(a.json, tune_json(result));
     std::cout << "  json written to " << a.json << "\n";
   }
-  if (!a.history.empty()) write_file_atomically(a.history, history_csv(result));
+  if (!a.history.empty()) write_file_atomically(a.history, tune_history_csv(result));
   if (!a.plot.empty()) {
-    draw_history(result, a.plot);
+    draw_tune_history(result, a.plot);
     std::cout << "  plot written to " << a.plot << "\n";
   }
   exit_code = 0;
@@ -157,7 +95,7 @@ void tune(TuneArgs& a, int& exit_code) {
     const TuneEvaluation& best = result.best();
     std::cerr << "tvsolve: tune: every one of the " << result.evaluations
               << " points evaluated failed (" << best.failure << "); kept the best found, "
-              << gains_text(result, result.gains) << "\n";
+              << tune_gains_text(result, result.gains) << "\n";
     exit_code = best.refused ? kExitBadInput : process_exit_code(best.status);
   }
 }

@@ -9,6 +9,7 @@ target_sources(tvsolve_core PRIVATE
   linear_problem.cpp
   plugins.cpp
   problem.cpp
+  run_checks.cpp
   run_description.cpp
   run_spec.cpp
   pseudo_inverse.cpp

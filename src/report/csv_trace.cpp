@@ -1,5 +1,8 @@
 #include "tvsolve/report/csv_trace.hpp"
 
+#include "tvsolve/report/output_file.hpp"
+#include "tvsolve/work_budget.hpp"
+
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -59,5 +62,24 @@ void CsvTraceWriter::on_sample(const Sample& sample, const Eigen::VectorXd& x_k)
 }
 
 void CsvTraceWriter::on_finish(const Summary&) { file_->commit(); }
+
+void check_trace_size(const RunOutputs& out, const SimulateOptions& options,
+                      const Problem& problem, long first) {
+  const long rows = options.sample_count() - first;
+  const long columns = 4 + (out.trace_state ? problem.cols() : 0);
+  WorkEstimate trace;
+  trace.samples_per_run = static_cast<double>(rows);
+  trace.output_bytes = static_cast<double>(rows) * CsvTraceWriter::row_bytes(columns);
+  check_work_budget("trace (" + format_number(static_cast<double>(rows)) + " rows of " +
+                        std::to_string(columns) + " columns)",
+                    trace);
+  const double free = report::free_bytes_beside(out.trace);
+  if (free >= 0 && trace.output_bytes > free)
+    throw std::invalid_argument("trace '" + out.trace + "' would take about " +
+                                format_bytes(trace.output_bytes) + " (" +
+                                format_number(static_cast<double>(rows)) + " rows of " +
+                                std::to_string(columns) + " columns); its folder has " +
+                                format_bytes(free) + " free");
+}
 
 }  // namespace tvsolve

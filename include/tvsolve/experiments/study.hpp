@@ -91,6 +91,12 @@ struct StudyOptions {
   std::string command;             // the command line that regenerates the report, quoted in it
 };
 
+// Where each key of a flat settings map belongs in a study (the command line's --set and
+// --KEY): `problem.k`, `backend.k` and `stepper.k` (a gain of each stepper that declares it) in
+// the long form; a short key to the problem, else the backend, else the steppers' gains, as
+// their schemas declare it. Throws std::invalid_argument naming the key and the nearest one.
+void assign_study_settings(const Plugins& plugins, StudyOptions& options, const Config& flat);
+
 // MSSRE against the ladder Δ = dt_max·ratio^i, i < count: the convergence order.
 struct OrderStudyOptions : StudyOptions {
   double dt_max = 0.04;

@@ -9,6 +9,8 @@
 // the stop). The path is checked when the writer is made, before any work.
 #pragma once
 
+#include "tvsolve/experiment.hpp"
+
 #include "tvsolve/report/output_file.hpp"
 #include "tvsolve/simulate.hpp"
 
@@ -47,5 +49,10 @@ class CsvTraceWriter final : public Observer {
   long rows_ = 0;
   std::string line_;
 };
+
+// The trace of samples first … count−1, refused up front (std::invalid_argument) when it would
+// not fit the work budget or the free space of its folder.
+void check_trace_size(const RunOutputs& outputs, const SimulateOptions& options,
+                      const Problem& problem, long first);
 
 }  // namespace tvsolve
