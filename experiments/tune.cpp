@@ -51,17 +51,24 @@ TuneAlgorithm parse_tune_algorithm(const std::string& text) {
                               "' is not one of auto, bobyqa, cobyla, direct, crs2");
 }
 
-std::vector<std::string> default_tuned_gains(const std::string& stepper) {
-  if (stepper == "mni") return {"theta"};
-  if (stepper == "nsn") return {"a1", "a2"};
-  if (stepper == "znn" || stepper == "zdt") return {"eta"};
-  return {};
+std::vector<std::string> default_tuned_gains(const Schema& schema) {
+  std::vector<std::string> names;
+  for (const Setting& s : schema.settings())
+    if (s.tuned) names.push_back(s.key);
+  return names;
 }
 
-std::vector<GainConstraint> stability_constraints(const std::string& stepper) {
-  // The other edges of NSN's triangle (a1 > 0, a2 > 0) are bounds.
-  if (stepper == "nsn") return {GainConstraint{{{"a1", 2.0}, {"a2", 1.0}}, 4.0, "2*a1 + a2 < 4"}};
-  return {};
+std::vector<GainConstraint> stability_constraints(const Schema& schema) {
+  std::vector<GainConstraint> out;
+  for (const Rule& rule : schema.rules()) {
+    if (!rule.linear()) continue;  // a rule the tuner cannot project onto: its points are refused
+    GainConstraint c;
+    for (const auto& [key, coefficient] : rule.terms) c.coefficients[key] += coefficient;
+    c.bound = rule.bound;
+    c.text = rule.description;
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 bool tune_available() {
@@ -304,7 +311,7 @@ void check_options(const TuneOptions& o) {
 
 // The value of every real gain of the start: given in the base run, or the schema's default.
 std::map<std::string, double> start_gains(const Schema& schema, const RunSpec& base) {
-  schema.check(base.gains, "stepper '" + base.stepper + "'");
+  schema.check_values(base.gains, "stepper '" + base.stepper + "'");  // the rules: make_region
   const Settings settings(schema, base.gains);
   std::map<std::string, double> values;
   for (const Setting& s : schema.settings())

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -26,10 +27,48 @@ std::string interval(double lo, double hi) {
 
 std::string owner(const std::string& stepper) { return "stepper '" + stepper + "'"; }
 
-// The box of one gain: the given range or the schema's, inside the schema's.
-void add_gain(Region& region, const std::string& stepper, const Setting& s,
+// A finite end for an unbounded side of a gain's schema range, from the
+// schema's linear rules: from Σ c·x < h, with every other term bounded (a
+// tuned gain by its range, an untuned one at its value), c_i·x_i < h − the
+// least of the others (NSN: a2 < 4 − 2·a1 < 4). Open, as the rule is strict.
+Range derived_range(const Setting& s, const Schema& schema, const std::vector<std::string>& tuned,
+                    const TuneOptions& options, const std::map<std::string, double>& fixed) {
+  Range valid = s.range;
+  for (const Rule& rule : schema.rules()) {
+    if (!rule.linear()) continue;
+    double own = 0.0, rest = 0.0;
+    for (const auto& [key, c] : rule.terms) {
+      if (key == s.key) {
+        own += c;
+        continue;
+      }
+      double lo = 0.0, hi = 0.0;
+      if (std::find(tuned.begin(), tuned.end(), key) != tuned.end()) {
+        const auto given = options.ranges.find(key);
+        const Range& r = schema.find(key)->range;
+        lo = given != options.ranges.end() ? given->second.lo : r.min;
+        hi = given != options.ranges.end() ? given->second.hi : r.max;
+      } else if (fixed.count(key)) {
+        lo = hi = fixed.at(key);
+      } else {
+        rest = std::numeric_limits<double>::quiet_NaN();  // unset: no bound from this rule
+      }
+      rest += c * (c > 0 ? lo : hi);
+    }
+    if (own == 0.0 || !std::isfinite(rest)) continue;
+    const double end = (rule.bound - rest) / own;
+    if (own > 0 && std::isinf(valid.max) && end < valid.max) valid.max = end, valid.max_open = true;
+    if (own < 0 && std::isinf(valid.min) && end > valid.min) valid.min = end, valid.min_open = true;
+  }
+  return valid;
+}
+
+// The box of one gain: the given range or the schema's (its unbounded ends
+// bounded by the linear rules where they can be), inside the schema's.
+void add_gain(Region& region, const std::string& stepper, const Setting& s, const Range& derived,
               const TuneOptions& options) {
-  const Range& valid = s.range;
+  const Range& declared = s.range;
+  Range valid = declared;
   double lo = valid.min, hi = valid.max;
   const auto given = options.ranges.find(s.key);
   if (given != options.ranges.end()) {
@@ -42,10 +81,17 @@ void add_gain(Region& region, const std::string& stepper, const Setting& s,
       throw std::invalid_argument("tune: range " + s.key + " = " + interval(lo, hi) +
                                   " leaves the stability region of " + owner(stepper) + ": " +
                                   s.key + " must lie in " + valid.text());
-  } else if (!std::isfinite(lo) || !std::isfinite(hi)) {
-    throw std::invalid_argument("tune: gain '" + s.key + "' of " + owner(stepper) +
-                                " is unbounded, " + valid.text() + ": give its range (--range " +
-                                s.key + "=LO,HI)");
+  } else {
+    valid = derived;
+    lo = valid.min;
+    hi = valid.max;
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+      throw std::invalid_argument("tune: gain '" + s.key + "' of " + owner(stepper) +
+                                  " is unbounded, " + valid.text() + ": give its range (--range " +
+                                  s.key + "=LO,HI)");
+    if (!(lo < hi))
+      throw std::invalid_argument("tune: gain '" + s.key + "' of " + owner(stepper) +
+                                  " has no value its rules allow, with the other gains as given");
   }
   const double pull = kMargin * (hi - lo);
   if (valid.min_open && lo <= valid.min) lo = valid.min + pull;
@@ -142,7 +188,7 @@ std::string Region::box_text() const {
 Region make_region(const std::string& stepper, const Schema& schema, const TuneOptions& options,
                    const std::map<std::string, double>& fixed) {
   const std::vector<std::string> names =
-      options.gains.empty() ? default_tuned_gains(stepper) : options.gains;
+      options.gains.empty() ? default_tuned_gains(schema) : options.gains;
   std::vector<std::string> reals;
   for (const Setting& s : schema.settings())
     if (s.type == SettingType::Real) reals.push_back(s.key);
@@ -166,13 +212,16 @@ Region make_region(const std::string& stepper, const Schema& schema, const TuneO
                                   to_string(s->type) + ": only real gains can be tuned");
     if (!seen.insert(key).second)
       throw std::invalid_argument("tune: gain '" + key + "' is named twice");
-    add_gain(region, stepper, *s, options);
+  }
+  for (const std::string& key : names) {
+    const Setting& s = *schema.find(key);
+    add_gain(region, stepper, s, derived_range(s, schema, names, options, fixed), options);
   }
   for (const auto& [key, range] : options.ranges)
     if (!seen.count(key))
       throw std::invalid_argument("tune: a range is given for '" + key +
                                   "', which is not tuned (tuned: " + region.box_text() + ")");
-  std::vector<GainConstraint> all = stability_constraints(stepper);
+  std::vector<GainConstraint> all = stability_constraints(schema);
   all.insert(all.end(), options.constraints.begin(), options.constraints.end());
   for (const GainConstraint& c : all) add_constraint(region, stepper, schema, c, fixed);
   return region;

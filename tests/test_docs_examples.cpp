@@ -37,7 +37,8 @@ TEST_CASE("the docs show the example programs CI runs, verbatim", "[docs]") {
   const fs::path root(TVSOLVE_SOURCE_DIR);
   for (const auto& [doc, example] : std::initializer_list<std::pair<const char*, const char*>>{
            {"docs/library.md", "examples/consumer/first_run.cpp"},
-           {"docs/python.md", "examples/first_run.py"}}) {
+           {"docs/python.md", "examples/first_run.py"},
+           {"docs/extending.md", "tests/docs_settings_example.hpp"}}) {
     INFO(doc << " shows " << example);
     const std::string code = read(root / example);
     CHECK(block_after(read(root / doc), std::string("<!-- ") + example + " -->") == code);

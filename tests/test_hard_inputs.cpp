@@ -268,9 +268,10 @@ TEST_CASE("hard input: gains at and past the stability boundaries, with the allo
        {{"run", "--stepper", "zdt", "--eta", "0"}, "stepper 'zdt': eta = 0 is outside (0, 1)"},
        {{"run", "--stepper", "nsn", "--a1", "0"}, "stepper 'nsn': a1 = 0 is outside (0, 2)"},
        {{"run", "--stepper", "nsn", "--a1", "2"}, "stepper 'nsn': a1 = 2 is outside (0, 2)"},
-       {{"run", "--stepper", "nsn", "--a2", "0"}, "stepper 'nsn': a2 = 0 is outside (0, 4)"},
+       {{"run", "--stepper", "nsn", "--a2", "0"}, "stepper 'nsn': a2 = 0 is outside (0, inf)"},
        {{"run", "--stepper", "nsn", "--a1", "1", "--a2", "2"},
-        "a1 = 1, a2 = 2 is outside the stable region 0 < a1 < 2, a2 > 0, 2*a1 + a2 < 4"},
+        "stepper 'nsn': a1 = 1, a2 = 2 is outside the stable region (Jury's test, "
+        "docs/theory.md) (rule: 2*a1 + a2 < 4)"},
        {{"run", "--stepper", "nsn", "--a1", "1.9", "--a2", "0.2"},
         "a1 = 1.9, a2 = 0.2 is outside the stable region"}},
       out);

@@ -43,7 +43,7 @@ TEST_CASE("petsc: a kept AMG preconditioner and a warm start still converge, in 
   const auto total = [](const Result& r) { return r.summary.solver_iterations; };
   // A smooth right-hand side from sample to sample (constant noise): y_k is near y_{k-1}.
   const Result warm = run(problem, "petsc", kept, "mni", "constant:1");
-  const Result cold = run(problem, "petsc", Config(kept).set("warm_start", "no"), "mni", "constant:1");
+  const Result cold = run(problem, "petsc", Config(kept).set("warm_start", "false"), "mni", "constant:1");
   const Result rebuilt =
       run(problem, "petsc", Config(kept).set("refresh", 0.0), "mni", "constant:1");
   REQUIRE(warm.summary.status == RunStatus::Completed);

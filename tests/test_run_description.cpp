@@ -63,8 +63,17 @@ class Draw {
     const std::vector<std::string> names = registry.names();
     return names[index(names.size())];
   }
-  // Each setting of `schema` given or not, with a value it accepts, in its canonical text.
+  // Each setting of `schema` given or not, with a value it accepts, in its canonical text;
+  // drawn again until the schema's rules (NSN's 2*a1 + a2 < 4) accept the whole.
   Config settings(const Schema& schema) {
+    for (int tries = 0; tries < 100; ++tries) {
+      Config c = some_settings(schema);
+      if (schema.problem(c, "draw").empty()) return c;
+    }
+    FAIL("no settings drawn that the rules of the schema accept");
+    return {};
+  }
+  Config some_settings(const Schema& schema) {
     Config c;
     for (const Setting& s : schema.settings()) {
       if (!coin()) continue;
@@ -80,6 +89,7 @@ class Draw {
         }
         case SettingType::Choice: c.set(s.key, s.choices[index(s.choices.size())]); break;
         case SettingType::Text: c.set(s.key, text()); break;
+        case SettingType::Bool: c.set(s.key, coin() ? "true" : "false"); break;
         case SettingType::RealList: {
           std::string list;
           for (std::size_t i = 0, n = 1 + index(3); i < n; ++i)

@@ -174,7 +174,7 @@ TEST_CASE("cg warm-starts from the previous sample's solution", "[sparse][backen
   const VectorXd r = random_vector(problem->rows(), 2);
   int later_iterations[2] = {0, 0};
   for (const bool warm : {true, false}) {
-    auto cg = plugins().backends.create("cg", Config().set("warm_start", warm ? "yes" : "no"));
+    auto cg = plugins().backends.create("cg", Config().set("warm_start", warm ? "true" : "false"));
     cg->analyze(eval.J_f_x_sparse);
     int later = 0;
     for (int k = 0; k < 4; ++k) {

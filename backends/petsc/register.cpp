@@ -25,7 +25,7 @@ void register_petsc_backends(BackendRegistry& registry) {
                 "cg: rebuild the preconditioner once a solve takes more than refresh * (its "
                 "iterations when built) + 2; 0: at every sample",
                 Range::at_least(0.0))
-          .choice("warm_start", "yes", {"yes", "no"}, "cg: start y from the previous samples' solves")
+          .boolean("warm_start", defaults.warm_start, "cg: start y from the previous samples' solves")
           .integer("history", defaults.history,
                    "cg with warm_start: y starts from the combination of the last `history` "
                    "solutions whose right-hand sides best fit the new one (least squares); 0: "
@@ -42,7 +42,7 @@ void register_petsc_backends(BackendRegistry& registry) {
         o.tolerance = s.real("tolerance");
         o.max_iterations = static_cast<int>(s.integer("max_iterations"));
         o.refresh = s.real("refresh");
-        o.warm_start = s.text("warm_start") == "yes";
+        o.warm_start = s.boolean("warm_start");
         o.history = static_cast<int>(s.integer("history"));
         o.options = s.text("options");
         return make_petsc_pseudo_inverse(o);

@@ -146,21 +146,30 @@ struct generic_product_impl<tvsolve::NormalOperator, Rhs, SparseShape, DenseShap
 
 namespace tvsolve {
 
-bool CgOptions::IsValid(std::string* why) const {
-  auto fail = [why](const std::string& text) {
-    if (why) *why = "CgOptions::" + text;
-    return false;
-  };
-  if (!(tolerance > 0.0 && tolerance < 1.0))
-    return fail("tolerance = " + format_number(tolerance) + " must be in (0, 1)");
-  if (max_iterations < 1)
-    return fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 1");
-  if (refresh_iterations < 1)
-    return fail("refresh_iterations = " + std::to_string(refresh_iterations) + " must be >= 1");
-  if (history < 0 || history > kMaxHistory)
-    return fail("history = " + std::to_string(history) + " must be in [0, " +
-                std::to_string(kMaxHistory) + "]");
-  return true;
+const OptionsSchema<CgOptions>& CgOptions::settings() {
+  static const auto schema =
+      OptionsSchema<CgOptions>("cg")
+          .real("tolerance", &CgOptions::tolerance,
+                "stop when ||b - G y|| <= tolerance * ||b|| (G = J J^T, b = r)",
+                Range::open(0.0, 1.0))
+          .integer("max_iterations", &CgOptions::max_iterations,
+                   "iterations per solve before it counts as not converged", Range::at_least(1))
+          .choice("preconditioner", &CgOptions::preconditioner,
+                  {{"none", CgPreconditioner::None},
+                   {"jacobi", CgPreconditioner::Jacobi},
+                   {"lagged", CgPreconditioner::Lagged}},
+                  "none; jacobi: the diagonal of J J^T; lagged: a CHOLMOD factor of an earlier "
+                  "sample's normal matrix (needs CHOLMOD)")
+          .integer("refresh_iterations", &CgOptions::refresh_iterations,
+                   "lagged: refactor at the next sample once a solve takes more iterations",
+                   Range::at_least(1))
+          .boolean("warm_start", &CgOptions::warm_start,
+                   "start from the previous samples' solutions (m <= n; see history)")
+          .integer("history", &CgOptions::history,
+                   "warm_start: start from the combination of the last `history` solutions whose "
+                   "right-hand sides best fit the new one (least squares); 0: the previous y",
+                   Range::closed(0, CgOptions::kMaxHistory));
+  return schema;
 }
 
 const char* to_string(CgPreconditioner preconditioner) {

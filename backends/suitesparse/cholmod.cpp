@@ -14,16 +14,15 @@
 
 namespace tvsolve {
 
-bool CholmodOptions::IsValid(std::string* why) const {
-  if (!(damping >= 0.0 && std::isfinite(damping))) {
-    if (why) *why = "CholmodOptions::damping = " + format_number(damping) + " must be finite and >= 0";
-    return false;
-  }
-  if (!(max_condition > 1.0)) {
-    if (why) *why = "CholmodOptions::max_condition = " + format_number(max_condition) + " must be > 1";
-    return false;
-  }
-  return true;
+const OptionsSchema<CholmodOptions>& CholmodOptions::settings() {
+  static const auto schema =
+      OptionsSchema<CholmodOptions>("cholmod")
+          .real("damping", &CholmodOptions::damping,
+                "the damping lambda: factor J J^T + lambda^2 I (0: exact J^+ r)",
+                Range::at_least(0.0))
+          .real("max_condition", &CholmodOptions::max_condition,
+                "undamped: refuse J whose estimated cond(J) exceeds this", Range::above(1.0));
+  return schema;
 }
 
 namespace {

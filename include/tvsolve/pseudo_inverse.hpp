@@ -17,11 +17,13 @@
 #include <Eigen/SparseCore>
 
 #include "tvsolve/problem.hpp"
+#include "tvsolve/schema.hpp"
 #include "tvsolve/sparse_pattern.hpp"
 
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tvsolve {
 
@@ -34,7 +36,13 @@ struct PseudoInverseOptions {
   // Normal-equations Cholesky only: above this estimated condition number of
   // J (not of J Jᵀ) the fast path hands over to the default backend.
   double max_condition = 1e4;
-  bool IsValid(std::string* why) const;
+  // The settings of these fields, each declared once (key, range, help): all
+  // of them, or the ones a backend reads (`keys`, from rank_tolerance,
+  // damping, max_condition): cod and svd take rank_tolerance; cholesky adds
+  // max_condition, dls damping. IsValid checks the fields by all of them.
+  static const OptionsSchema<PseudoInverseOptions>& settings();
+  static OptionsSchema<PseudoInverseOptions> settings(const std::vector<std::string>& keys);
+  bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 
 enum class FactorStatus { Ok, NotFactorized, Singular, NonFinite, Unsupported, NotConverged };

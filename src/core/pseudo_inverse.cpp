@@ -1,31 +1,38 @@
 #include "tvsolve/pseudo_inverse.hpp"
 
-#include <cmath>
-#include <sstream>
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
 
 namespace tvsolve {
 
-namespace {
-
-bool explain(std::string* why, const std::string& field, const std::string& rule, double value) {
-  if (why) {
-    std::ostringstream text;
-    text << "PseudoInverseOptions::" << field << " must be " << rule << ", got " << value;
-    *why = text.str();
-  }
-  return false;
+OptionsSchema<PseudoInverseOptions> PseudoInverseOptions::settings(
+    const std::vector<std::string>& keys) {
+  using O = PseudoInverseOptions;
+  auto wanted = [&keys](const char* key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  };
+  for (const std::string& key : keys)
+    if (key != "rank_tolerance" && key != "damping" && key != "max_condition")
+      throw std::logic_error("PseudoInverseOptions has no setting '" + key + "'");
+  OptionsSchema<O> schema("PseudoInverseOptions");
+  if (wanted("rank_tolerance"))
+    schema.real("rank_tolerance", &O::rank_tolerance,
+                "singular values below this times sigma_max count as zero; "
+                "negative: max(m, n) * machine epsilon",
+                Range{-std::numeric_limits<double>::infinity(), 1.0, false, true});
+  if (wanted("max_condition"))
+    schema.real("max_condition", &O::max_condition,
+                "above this estimated cond(J) the fast path hands over to cod", Range::above(1.0));
+  if (wanted("damping"))
+    schema.real("damping", &O::damping, "the damping lambda", Range::at_least(0.0));
+  return schema;
 }
 
-}  // namespace
-
-bool PseudoInverseOptions::IsValid(std::string* why) const {
-  // Written so that NaN fails every test.
-  if (!(rank_tolerance < 1.0))
-    return explain(why, "rank_tolerance", "negative (the default) or in [0, 1)", rank_tolerance);
-  if (!(damping >= 0.0 && std::isfinite(damping)))
-    return explain(why, "damping", "finite and >= 0", damping);
-  if (!(max_condition > 1.0)) return explain(why, "max_condition", "> 1", max_condition);
-  return true;
+const OptionsSchema<PseudoInverseOptions>& PseudoInverseOptions::settings() {
+  static const OptionsSchema<PseudoInverseOptions> all =
+      settings({"rank_tolerance", "damping", "max_condition"});
+  return all;
 }
 
 const char* to_string(FactorStatus status) {

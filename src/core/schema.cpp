@@ -14,8 +14,16 @@ const char* to_string(SettingType type) {
     case SettingType::Text: return "text";
     case SettingType::Choice: return "choice";
     case SettingType::RealList: return "list of numbers";
+    case SettingType::Bool: return "boolean";
   }
   return "?";
+}
+
+bool parse_bool(const std::string& text, const std::string& what) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  const std::string hint = text == "yes" ? " (write true)" : text == "no" ? " (write false)" : "";
+  throw std::invalid_argument(what + " = '" + text + "' is not a boolean: true or false" + hint);
 }
 
 bool Range::contains(double v) const {
@@ -98,12 +106,53 @@ Schema& Schema::choice(const std::string& key, const std::string& fallback,
   return add({key, SettingType::Choice, fallback, {}, std::move(choices), help});
 }
 
+Schema& Schema::gain(const std::string& key, double fallback, const std::string& help, Range range) {
+  Setting s{key, SettingType::Real, number_text(fallback), range, {}, help};
+  s.tuned = true;
+  return add(std::move(s));
+}
+
+Schema& Schema::boolean(const std::string& key, bool fallback, const std::string& help) {
+  return add({key, SettingType::Bool, bool_text(fallback), {}, {}, help});
+}
+
+Schema& Schema::rule(std::string description, std::function<std::string(const Settings&)> check) {
+  rules_.push_back(Rule{std::move(description), std::move(check), {}, 0.0});
+  return *this;
+}
+
+Schema& Schema::linear_rule(std::vector<std::pair<std::string, double>> terms, double bound,
+                            const std::string& reason) {
+  std::string text;
+  for (const auto& [key, c] : terms) {
+    const Setting* s = find(key);
+    if (!s || s->type != SettingType::Real)
+      throw std::logic_error("linear rule on '" + key + "', which is no real setting declared before it");
+    text += (text.empty() ? "" : " + ") + (c == 1.0 ? key : format_number(c) + "*" + key);
+  }
+  text += " < " + format_number(bound);
+  auto check = [terms, bound, reason](const Settings& s) -> std::string {
+    double sum = 0.0;
+    std::string values;
+    for (const auto& [key, c] : terms) {
+      if (!s.has_value(key)) return "";  // an optional setting left unset: nothing to check
+      const double v = s.real(key);
+      sum += c * v;
+      values += (values.empty() ? "" : ", ") + key + " = " + format_number(v);
+    }
+    return sum < bound ? "" : values + " " + reason;
+  };
+  rules_.push_back(Rule{text, check, std::move(terms), bound});
+  return *this;
+}
+
 Schema& Schema::real_list(const std::string& key, const std::string& help, Range range) {
   return add({key, SettingType::RealList, "", range, {}, help});
 }
 
 Schema& Schema::include(const Schema& other) {
   for (const Setting& s : other.settings_) add(s);
+  rules_.insert(rules_.end(), other.rules_.begin(), other.rules_.end());
   return *this;
 }
 
@@ -139,12 +188,13 @@ void check_value(const Setting& s, const std::string& text, const std::string& o
     case SettingType::Text:
       if (text.empty()) throw std::invalid_argument(what + " is empty");
       break;
+    case SettingType::Bool: parse_bool(text, what); break;
   }
 }
 
 }  // namespace
 
-void Schema::check(const Config& config, const std::string& owner) const {
+void Schema::check_values(const Config& config, const std::string& owner) const {
   std::vector<std::string> known;
   for (const Setting& s : settings_) known.push_back(s.key);
   for (const auto& [key, value] : config.entries()) {
@@ -158,6 +208,26 @@ void Schema::check(const Config& config, const std::string& owner) const {
     }
     check_value(*s, value, owner);
   }
+}
+
+void Schema::check(const Config& config, const std::string& owner) const {
+  check_values(config, owner);
+  if (rules_.empty()) return;
+  const Settings settings(*this, config);
+  for (const Rule& rule : rules_) {
+    const std::string why = rule.check(settings);
+    if (!why.empty())
+      throw std::invalid_argument(owner + ": " + why + " (rule: " + rule.description + ")");
+  }
+}
+
+std::string Schema::problem(const Config& config, const std::string& owner) const {
+  try {
+    check(config, owner);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
 }
 
 Settings::Settings(const Schema& schema, const Config& config) : schema_(schema), config_(config) {
@@ -192,6 +262,11 @@ const std::string& Settings::text(const std::string& key) const {
   static const std::string none;  // a text setting whose default is empty, left unset
   const auto it = values_.find(key);
   return it == values_.end() ? none : it->second;
+}
+
+bool Settings::boolean(const std::string& key) const {
+  setting(key, SettingType::Bool);
+  return parse_bool(values_.at(key), key);
 }
 
 std::vector<double> Settings::reals(const std::string& key) const {

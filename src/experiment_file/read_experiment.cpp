@@ -107,6 +107,7 @@ class Reader {
       case SettingType::Real: return format_number(parse_double(text, setting.key));
       case SettingType::Integer: return std::to_string(parse_integer(text, setting.key));
       case SettingType::RealList: return joined(parse_doubles(text, setting.key));
+      case SettingType::Bool: return bool_text(parse_bool(text, setting.key));
       case SettingType::Text:
       case SettingType::Choice: return text;
     }

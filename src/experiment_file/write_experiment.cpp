@@ -56,6 +56,7 @@ std::string setting_value(const Setting* s, const std::string& text) {
     case SettingType::Real: return real(parse_double(text, s->key));
     case SettingType::Integer: return std::to_string(parse_integer(text, s->key));
     case SettingType::RealList: return reals(parse_doubles(text, s->key));
+    case SettingType::Bool: return bool_text(parse_bool(text, s->key));  // a TOML boolean
     case SettingType::Text:
     case SettingType::Choice: return quoted(text);
   }

@@ -18,6 +18,7 @@ std::string json_settings(const Schema& schema, const Config& config) {
     if (s && s->type == SettingType::Real) v = json_number(parse_double(value, key));
     if (s && s->type == SettingType::Integer) v = std::to_string(parse_integer(value, key));
     if (s && s->type == SettingType::RealList) v = json_numbers(parse_doubles(value, key));
+    if (s && s->type == SettingType::Bool) v = bool_text(parse_bool(value, key));
     out += (out.size() > 1 ? ", " : "") + json_string(key) + ": " + v;
   }
   return out + "}";

@@ -71,7 +71,10 @@ struct CgOptions {
   // Lagged: the factor of an earlier G is refreshed at the next sample once a
   // solve takes more than this many iterations, and at once when it fails.
   int refresh_iterations = 10;
-  bool IsValid(std::string* why) const;
+  // The one declaration of cg's settings: the registry's schema, its factory's
+  // reading and IsValid all come from it.
+  static const OptionsSchema<CgOptions>& settings();
+  bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 const char* to_string(CgPreconditioner preconditioner);
 

@@ -23,7 +23,8 @@ struct CholmodOptions {
   // factorization is refused as Singular: the normal equations lose about
   // cond(J)² · eps of the answer (1e-4 at the default).
   double max_condition = 1e6;
-  bool IsValid(std::string* why) const;
+  static const OptionsSchema<CholmodOptions>& settings();  // the one declaration
+  bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 
 std::unique_ptr<SparseBackend> make_spqr_pseudo_inverse();

@@ -5,11 +5,14 @@
 // inside the rule's stability region (docs/tuning.md).
 //
 // The search region is a box, from the stepper schema's ranges (open ends
-// pulled in by 1e-6 of the width) or narrower ranges given, and the linear
-// constraints of the stability region (NSN: 2·a1 + a2 < 4) handed to NLopt as
+// pulled in by 1e-6 of the width; an unbounded end bounded by the schema's
+// linear rules where they can, NSN's a2 < 4 − 2·a1) or narrower ranges given,
+// and the schema's linear rules (NSN: 2·a1 + a2 < 4) handed to NLopt as
 // inequality constraints. No run is ever made outside the region: a method
 // that probes an infeasible point (COBYLA, DIRECT) is given the objective at
-// that point's projection onto the region.
+// that point's projection onto the region. A point that breaks a rule of the
+// schema that is not linear is refused by the stepper's schema check (a
+// failed point, scored as such: TuneEvaluation::refused), never run.
 #pragma once
 
 #include "tvsolve/plugins.hpp"
@@ -58,7 +61,7 @@ struct TuneOptions {
   RunSpec base;
   std::vector<std::string> gains;           // the gains to tune; empty: the rule's own
   std::map<std::string, GainRange> ranges;  // narrower than the stability region
-  std::vector<GainConstraint> constraints;  // beside the rule's own (stability_constraints)
+  std::vector<GainConstraint> constraints;  // beside the schema's own (stability_constraints)
   TuneObjective objective = TuneObjective::Mssre;
   double settling_tolerance = 1e-3;  // SettlingTime: ‖e_k‖ ≤ this from then on
   double effort_weight = 0.0;        // adds weight · Σ_k ‖x_{k+1} − x_k‖ to the objective
@@ -108,11 +111,11 @@ struct TuneResult {
 // threshold), better the longer it lasted.
 inline constexpr double kFailedRunScore = 1e10;
 
-// The gains the built-in rules tune by default (mni: theta; nsn: a1, a2;
-// znn, zdt: eta), and their stability constraints (docs/theory.md); empty
-// for other steppers.
-std::vector<std::string> default_tuned_gains(const std::string& stepper);
-std::vector<GainConstraint> stability_constraints(const std::string& stepper);
+// The gains a stepper's schema marks as tuned by default (Schema::gain: mni's
+// theta, nsn's a1 and a2, eta of znn and zdt), and its linear rules as
+// constraints (nsn: 2*a1 + a2 < 4). Nothing here knows a stepper by name.
+std::vector<std::string> default_tuned_gains(const Schema& schema);
+std::vector<GainConstraint> stability_constraints(const Schema& schema);
 
 // False when tvsolve was built without NLopt; tune() then throws std::runtime_error.
 bool tune_available();

@@ -1,6 +1,9 @@
 // The update rules of the seed papers, each a CommonFormStepper with its
 // options (Ceres style: defaults and IsValid). Construct one directly to run
-// it with a backend of your choice; the registry builds them by name.
+// it with a backend of your choice; the registry builds them by name. Each
+// options struct's settings() is the one declaration of its settings: the
+// registry's schema, the factory's reading and IsValid come from it, so a
+// range or a stability rule is written once (docs/architecture.md).
 //
 // | rule | base_k                               | u_k (before d_k)     |
 // |------|--------------------------------------|----------------------|
@@ -11,6 +14,7 @@
 // | MNI  | x_k                                  | e_k + ϑ Σ e_j        |
 #pragma once
 
+#include "tvsolve/schema.hpp"
 #include "tvsolve/steppers/common_form.hpp"
 
 namespace tvsolve {
@@ -23,14 +27,16 @@ struct NriOptions {
 // ZNN with Euler discretization, seed 000 eq. (9) ("ZDE" in seed 001): u_k = Δ f_t + η e_k.
 struct ZnnOptions {
   double eta = 0.25;  // stable for 0 < η < 2 (error recursion e_{k+1} = (1 − η) e_k)
-  bool IsValid(std::string* why) const;
+  static const OptionsSchema<ZnnOptions>& settings();
+  bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 
 // ZNN with the Taylor 3-step rule, seed 001 Table I (ZDT):
 // base_k = 3/2 x_k − x_{k−1} + 1/2 x_{k−2}, u_k = Δ f_t + η e_k.
 struct ZdtOptions {
   double eta = 0.25;  // stable for 0 < η < 1 (Jury test of its error recursion, docs/theory.md)
-  bool IsValid(std::string* why) const;
+  static const OptionsSchema<ZdtOptions>& settings();
+  bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 
 // NSN / DTNSN, seed 001 eq. (8): u_k = a1 e_k + a2 Σ_{j≤k} e_j.
@@ -45,15 +51,18 @@ struct NsnOptions {
   double a1 = 1.0;   // a1 = lς
   double a2 = 0.25;  // a2 = lκ
   double accumulator_limit = 0.0;  // L ≥ 0; 0: unbounded
-  // Stable iff 0 < a1 < 2, a2 > 0 and 2 a1 + a2 < 4 (Jury test, docs/theory.md).
-  bool IsValid(std::string* why) const;
+  // Stable iff 0 < a1 < 2, a2 > 0 and 2 a1 + a2 < 4 (Jury test, docs/theory.md):
+  // two ranges and a linear rule of settings().
+  static const OptionsSchema<NsnOptions>& settings();
+  bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 
 // MNI, seed 000 eq. (8): u_k = e_k + ϑ Σ_{i≤k} e_i, NSN with a1 = 1, a2 = ϑ.
 struct MniOptions {
   double theta = 0.25;  // the paper's domain 0 < ϑ < 1 (ϑ = βΔ²)
   double accumulator_limit = 0.0;  // as NsnOptions'
-  bool IsValid(std::string* why) const;
+  static const OptionsSchema<MniOptions>& settings();
+  bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 
 // Each constructor throws std::invalid_argument with the options' own message

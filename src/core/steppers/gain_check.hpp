@@ -1,5 +1,4 @@
-// One-line messages for gains outside their valid range, and the check every
-// rule's constructor makes.
+// The check every rule's constructor makes.
 #pragma once
 
 #include "tvsolve/config.hpp"
@@ -12,18 +11,8 @@
 
 namespace tvsolve {
 
-// True when lo < value < hi; otherwise writes "<name> = <value> is outside (lo, hi): <why>".
-inline bool gain_in_open_interval(const char* name, double value, double lo, double hi,
-                                  const char* reason, std::string* why) {
-  if (std::isfinite(value) && value > lo && value < hi) return true;
-  if (why) {
-    *why = std::string(name) + " = " + format_number(value) + " is outside (" + format_number(lo) +
-           ", " + format_number(hi) + "): " + reason;
-  }
-  return false;
-}
-
-// Throws "RULE: why" unless the options are valid (or, unchecked, the gains finite).
+// Throws IsValid's message (which names the rule) unless the options are
+// valid, or, unchecked, unless the gains are finite.
 template <class Options>
 void check_gains(const char* rule, const Options& options, GainCheck check,
                  std::initializer_list<double> gains) {
@@ -31,7 +20,7 @@ void check_gains(const char* rule, const Options& options, GainCheck check,
     if (!std::isfinite(g)) throw std::invalid_argument(std::string(rule) + ": gains must be finite");
   std::string why;
   if (check == GainCheck::StableRegion && !options.IsValid(&why))
-    throw std::invalid_argument(std::string(rule) + ": " + why);
+    throw std::invalid_argument(why);
 }
 
 }  // namespace tvsolve

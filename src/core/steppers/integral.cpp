@@ -7,29 +7,43 @@ namespace tvsolve {
 
 namespace {
 
+// Shared by the two integral rules (docs/theory.md §9).
+const char* const kLimitHelp =
+    "anti-windup: clamp each component of the sum of e_j to [-L, L]; 0: unbounded (the papers')";
+const Range kLimitRange = Range::at_least(0.0);
+
 // The anti-windup bound is not a gain: it is checked whatever GainCheck says.
 void check_limit(const char* rule, double limit) {
-  if (!(std::isfinite(limit) && limit >= 0.0))
+  if (!(std::isfinite(limit) && kLimitRange.contains(limit)))
     throw std::invalid_argument(std::string(rule) + ": accumulator_limit = " +
                                 format_number(limit) + " must be finite and >= 0 (0: unbounded)");
 }
 
 }  // namespace
 
-bool MniOptions::IsValid(std::string* why) const {
-  return gain_in_open_interval("theta", theta, 0.0, 1.0,
-                               "seed 000 defines MNI for 0 < theta = beta*Delta^2 < 1", why);
+const OptionsSchema<MniOptions>& MniOptions::settings() {
+  static const auto schema =
+      OptionsSchema<MniOptions>("mni")
+          .gain("theta", &MniOptions::theta,
+                "integral gain theta = beta*Delta^2; seed 000: 0 < theta < 1",
+                Range::open(0.0, 1.0))
+          .real("accumulator_limit", &MniOptions::accumulator_limit, kLimitHelp, kLimitRange);
+  return schema;
 }
 
-bool NsnOptions::IsValid(std::string* why) const {
-  // Jury test of e_{k+1} = (2 − a1 − a2) e_k − (1 − a1) e_{k−1} (docs/theory.md).
-  const bool finite = std::isfinite(a1) && std::isfinite(a2);
-  if (finite && a1 > 0.0 && a1 < 2.0 && a2 > 0.0 && 2.0 * a1 + a2 < 4.0) return true;
-  if (why) {
-    *why = "a1 = " + format_number(a1) + ", a2 = " + format_number(a2) +
-           " is outside the stable region 0 < a1 < 2, a2 > 0, 2*a1 + a2 < 4";
-  }
-  return false;
+const OptionsSchema<NsnOptions>& NsnOptions::settings() {
+  // Jury test of e_{k+1} = (2 − a1 − a2) e_k − (1 − a1) e_{k−1} (docs/theory.md):
+  // the open triangle 0 < a1 < 2, a2 > 0, 2 a1 + a2 < 4.
+  static const auto schema =
+      OptionsSchema<NsnOptions>("nsn")
+          .gain("a1", &NsnOptions::a1, "proportional gain; stable region 0 < a1 < 2, 2*a1 + a2 < 4",
+                Range::open(0.0, 2.0))
+          .gain("a2", &NsnOptions::a2, "integral gain; stable region a2 > 0, 2*a1 + a2 < 4",
+                Range::above(0.0))
+          .linear_rule({{"a1", 2.0}, {"a2", 1.0}}, 4.0,
+                       "is outside the stable region (Jury's test, docs/theory.md)")
+          .real("accumulator_limit", &NsnOptions::accumulator_limit, kLimitHelp, kLimitRange);
+  return schema;
 }
 
 Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, double a1, double a2, double limit)
@@ -37,14 +51,14 @@ Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, double a1, double a2, double li
 
 Nsn::Nsn(std::unique_ptr<PseudoInverse> backend, const NsnOptions& options, GainCheck check)
     : Nsn(std::move(backend), options.a1, options.a2, options.accumulator_limit) {
-  check_gains("nsn", options, check, {options.a1, options.a2});
   check_limit("nsn", options.accumulator_limit);
+  check_gains("nsn", options, check, {options.a1, options.a2});
 }
 
 Mni::Mni(std::unique_ptr<PseudoInverse> backend, const MniOptions& options, GainCheck check)
     : Nsn(std::move(backend), 1.0, options.theta, options.accumulator_limit) {
-  check_gains("mni", options, check, {options.theta});
   check_limit("mni", options.accumulator_limit);
+  check_gains("mni", options, check, {options.theta});
 }
 
 void Nsn::observe_residual(const Eigen::VectorXd& e_k) {

@@ -5,11 +5,12 @@
 
 namespace tvsolve {
 
-bool ZdtOptions::IsValid(std::string* why) const {
-  return gain_in_open_interval(
-      "eta", eta, 0.0, 1.0,
-      "the 3-step error recursion then has a root on or outside the unit circle (docs/theory.md)",
-      why);
+const OptionsSchema<ZdtOptions>& ZdtOptions::settings() {
+  static const auto schema = OptionsSchema<ZdtOptions>("zdt").gain(
+      "eta", &ZdtOptions::eta,
+      "gain; stable for 0 < eta < 1 (Jury test of the 3-step error recursion, docs/theory.md)",
+      Range::open(0.0, 1.0));
+  return schema;
 }
 
 Zdt::Zdt(std::unique_ptr<PseudoInverse> backend, const ZdtOptions& options, GainCheck check)

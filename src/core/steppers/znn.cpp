@@ -5,9 +5,12 @@
 
 namespace tvsolve {
 
-bool ZnnOptions::IsValid(std::string* why) const {
-  return gain_in_open_interval("eta", eta, 0.0, 2.0,
-                               "the error recursion e_{k+1} = (1 - eta) e_k is unstable", why);
+const OptionsSchema<ZnnOptions>& ZnnOptions::settings() {
+  static const auto schema = OptionsSchema<ZnnOptions>("znn").gain(
+      "eta", &ZnnOptions::eta,
+      "gain; stable for 0 < eta < 2 (the error recursion e_{k+1} = (1 - eta) e_k)",
+      Range::open(0.0, 2.0));
+  return schema;
 }
 
 Znn::Znn(std::unique_ptr<PseudoInverse> backend, const ZnnOptions& options, GainCheck check)
