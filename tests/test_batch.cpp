@@ -154,9 +154,9 @@ TEST_CASE("batch: a bad grid is refused before any run, with one line", "[batch]
   CHECK(refused({"theta=0.1,7"}, "theta"));  // outside (0, 1)
   CHECK(refused({"dt=0.1,x"}, "grid dt"));
   CHECK(refused({"theta=0.1", "theta=0.2"}, "given twice"));
-  CHECK(refused({"noise.half_width=1"}, "several --noise terms have 'half_width'"));
-  CHECK(refused({"noise3.center=1"}, "no --noise term 3"));
-  CHECK(refused({"noise.sigma=1"}, "no --noise term has a parameter 'sigma'"));
+  CHECK(refused({"noise.half_width=1"}, "several noise terms have 'half_width'"));
+  CHECK(refused({"noise3.center=1"}, "no noise term 3"));
+  CHECK(refused({"noise.sigma=1"}, "no noise term has a parameter 'sigma'"));
   CHECK(refused({"noise0.c=1"}, "counted from 1"));
   CHECK(refused({"stepper=mni,nope"}, "unknown stepper 'nope'"));
   CHECK_THROWS_WITH(parse_grid_axis("theta"), Catch::Contains("expected KEY=V1,V2"));

@@ -155,10 +155,14 @@ TEST_CASE("SIGINT and SIGTERM stop a run cleanly: trace, summary, checkpoint, ex
 
 TEST_CASE("a second signal ends the run at once and removes its temporaries", "[cli][signal]") {
   ScratchFolder dir;
-  // Samples of seconds each (a 1500 x 2000 system): the first signal's stop is far away.
-  CliProcess p({"run", "--m", "1500", "--n", "2000", "--tf", "1", "--trace", dir / "t.csv"},
+  // Updates of a second or more each (a 2000 x 2600 system): the first signal's stop is far
+  // away. The trace's temporary appears just before the first sample; the pause lets the run
+  // reach its first update, so that the first signal does not stop it before any (a race the
+  // test once lost on a quiet machine).
+  CliProcess p({"run", "--m", "2000", "--n", "2600", "--tf", "1", "--trace", dir / "t.csv"},
                dir / "p.out");
   REQUIRE(wait_until([&] { return holds_temporary(dir); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   p.signal(SIGINT);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   p.signal(SIGINT);

@@ -149,7 +149,7 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
   for (const auto& [text, message] : std::initializer_list<std::pair<const char*, const char*>>{
            {"stepr = \"mni\"", "e.toml:1:1: unknown key 'stepr' (did you mean 'stepper'?)"},
            {"dt = 0.01\ntheta = 0.2",
-            "e.toml:2:1: unknown key 'theta' ('theta' is a gain of stepper 'mni': put it under "
+            "e.toml:2:1: unknown key 'theta' ('theta' is a setting of stepper 'mni': put it under "
             "[gains])"},
            {"m = 4", "put it under [settings]"},
            {"dt = \"x\"", "e.toml:1:6: dt: expected a number, got text"},

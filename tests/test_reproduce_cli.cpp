@@ -54,7 +54,7 @@ TEST_CASE("a reproduction that cannot run writes nothing and exits 2",
   for (const auto& [args, message] : std::initializer_list<std::pair<std::string, std::string>>{
            {"reproduce puma560 --backend nope", "unknown backend 'nope'"},
            {"reproduce table1 --gain 1.5", "theta = 1.5 is outside (0, 1)"},
-           {"reproduce stewart --seed x", "--seed"}}) {
+           {"reproduce stewart --seed x", "reproduction 'stewart': seed: 'x' is not a number"}}) {
     const fs::path out = fresh("tvsolve_reproduce_refused");
     const auto run = tvsolve_test::run_cli(args + " --out " + out.string());
     INFO(args << "\n" << run.text);

@@ -44,14 +44,14 @@ void bind_registry(py::module_& m, const char* name) {
 }
 
 // The schema of settings given from Python as {key: default}: the default's type is the
-// setting's (float: real, int: integer, str: text); None for a real with no default.
+// setting's (bool, float: real, int: integer, str: text).
 Schema schema_of(const py::object& defaults) {
   Schema schema;
   if (defaults.is_none()) return schema;
   for (const auto& [key, value] : defaults.cast<py::dict>()) {
     const std::string k = key.cast<std::string>();
     if (py::isinstance<py::bool_>(value))
-      schema.choice(k, value.cast<bool>() ? "true" : "false", {"true", "false"}, k);
+      schema.boolean(k, value.cast<bool>(), k);
     else if (py::isinstance<py::int_>(value))
       schema.integer(k, value.cast<long>(), k);
     else if (py::isinstance<py::float_>(value))
@@ -73,13 +73,8 @@ py::dict keywords_of(const Schema& schema, const Settings& settings) {
       case SettingType::Real: d[key] = settings.real(s.key); break;
       case SettingType::Integer: d[key] = settings.integer(s.key); break;
       case SettingType::RealList: d[key] = settings.reals(s.key); break;
-      case SettingType::Choice:
-        if (s.choices == std::vector<std::string>{"true", "false"}) {
-          d[key] = settings.text(s.key) == "true";
-          break;
-        }
-        d[key] = settings.text(s.key);
-        break;
+      case SettingType::Bool: d[key] = settings.boolean(s.key); break;
+      case SettingType::Choice: d[key] = settings.text(s.key); break;
       case SettingType::Text: d[key] = settings.text(s.key); break;
     }
   }

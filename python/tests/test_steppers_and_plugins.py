@@ -168,7 +168,7 @@ def test_a_plugin_set_of_ones_own_reaches_run_and_keeps_the_builtin_set_whole():
     assert r.summary.status == "completed" and made == [(2.5, "rot")]
     direct = tvsolve.run(problem="rotation2x2", stepper="mni", gains={"theta": 0.5}, tf=1)
     assert r.summary.mssre == direct.summary.mssre  # the preset's gains, bit for bit
-    with pytest.raises(ValueError, match="'scale'"):
+    with pytest.raises(ValueError, match="scale: 'x' is not a number"):
         tvsolve.run(problem="scaled", settings={"scale": "x"}, plugins=plugins)
     with pytest.raises(ValueError, match="theta"):
         plugins.add_stepper("bad", "mni", gains={"theta": 7})
