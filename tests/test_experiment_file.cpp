@@ -152,6 +152,7 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
             "e.toml:2:1: unknown key 'theta' ('theta' is a setting of stepper 'mni': put it under "
             "[gains])"},
            {"m = 4", "put it under [settings]"},
+           {"trace = \"\"", "e.toml:1:9: trace: the path is empty"},
            {"dt = \"x\"", "e.toml:1:6: dt: expected a number, got text"},
            {"problem = \"paper-lin\"",
             "e.toml:1:11: unknown problem 'paper-lin' (did you mean 'paper-linear'?)"},

@@ -215,7 +215,19 @@ TEST_CASE("hard input: paths — missing folder, a directory, unwritable, not a 
                                                 "directory; refusing to replace it"},
        {{"run", "--json", places / "missing/s.json"}, "does not exist"},
        {{"run", "--json", places / "link.csv"}, "is a symbolic link; refusing to replace it"},
-       {{"run", "--dump", places / "fifo"}, "is a FIFO; refusing to replace it"}},
+       {{"run", "--dump", places / "fifo"}, "is a FIFO; refusing to replace it"},
+       // An empty path names no file: refused, not read as "no output".
+       {{"run", "--trace", ""}, "--trace: the path is empty"},
+       {{"run", "--json", ""}, "--json: the path is empty"},
+       {{"run", "--plot", ""}, "--plot: the path is empty"},
+       {{"run", "--dump", ""}, "--dump: the path is empty"},
+       {{"run", "--checkpoint", ""}, "--checkpoint: the path is empty"},
+       {{"run", "--resume", ""}, "--resume: the path is empty"},
+       // Two outputs onto one file, or an output onto an input, before any sample.
+       {{"run", "--trace", places / "same", "--checkpoint", places / "same"},
+        "trace file and checkpoint file name the same file"},
+       {{"run", "--trace", places / "same.png", "--plot", places / "same.png"},
+        "trace file and --plot file name the same file"}},
       out);
   CHECK(only(places, {"folder", "file", "link.csv", "fifo", "not-a-checkpoint.csv"}));
   CHECK(read_text(places / "file") == "x");

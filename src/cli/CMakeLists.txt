@@ -7,10 +7,11 @@ target_link_libraries(tvsolve_cli PRIVATE tvsolve_cli_flags)
 target_sources(tvsolve_cli PRIVATE
   main.cpp
   batch_command.cpp
+  experiment_files.cpp
   list_command.cpp
   reproduce_command.cpp
+  plot_command.cpp
   run_command.cpp
-  run_outputs.cpp
   signals.cpp
   study_command.cpp
   tune_command.cpp

@@ -21,6 +21,8 @@ void add_run_command(CLI::App& app, int& exit_code);
 void add_batch_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);
 void add_tune_command(CLI::App& app, int& exit_code);
+// `tvsolve plot A.csv B.csv … --out FILE.png`: traces of earlier runs, overlaid.
+void add_plot_command(CLI::App& app, int& exit_code);
 // `reproduce table1|puma560|panda-clover|serial-butterfly|stewart`; the tracking
 // reproductions' runs that fail are results, not errors.
 void add_reproduce_commands(CLI::App& app, int& exit_code);

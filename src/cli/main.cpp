@@ -1,6 +1,5 @@
 // tvsolve: solve time-varying equations f(x, t) = 0 under noise, from the command line.
 #include "commands.hpp"
-#include "run_outputs.hpp"
 #include "signals.hpp"
 
 #include "tvsolve/report/output_file.hpp"

@@ -3,7 +3,7 @@
 // the command instead; `--resume FILE` continues a run from its checkpoint.
 #include "commands.hpp"
 #include "run_flags.hpp"
-#include "run_outputs.hpp"
+#include "experiment_files.hpp"
 #include "signals.hpp"
 
 #include "tvsolve/builtin.hpp"
@@ -85,6 +85,13 @@ void silence_standard_output() {
 // checks of the flags that need no work.
 void describe(RunArgs& a, const Plugins& plugins, Checkpoint& saved, Experiment& e) {
   const CLI::App& cmd = *a.cmd;
+  // A path given empty names no file: refused, never read as "none" (the description's own
+  // outputs are refused so by their fields).
+  for (const auto& [flag, path] : {std::pair<const char*, const std::string*>{"--dump", &a.dump},
+                                   {"--checkpoint", &a.checkpoint},
+                                   {"--resume", &a.resume}})
+    if (cmd.count(flag) > 0 && path->empty())
+      throw std::invalid_argument(std::string(flag) + ": the path is empty");
   const bool resuming = !a.resume.empty();
   if (resuming) {
     refuse_description_flags(cmd);

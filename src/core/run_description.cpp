@@ -51,7 +51,7 @@ RunField output_path(std::string key, std::string help, std::string RunOutputs::
           [member](const E& e) { return !(e.outputs.*member).empty(); },
           [member](const E& e) { return text_value(e.outputs.*member); },
           [member](E& e, const V& v) {
-            if (v.text.empty()) throw std::invalid_argument("is empty: give a file name");
+            if (v.text.empty()) throw std::invalid_argument("the path is empty");
             e.outputs.*member = v.text;
           }, ""};
 }

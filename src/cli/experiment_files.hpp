@@ -1,10 +1,8 @@
-// Experiment files for `tvsolve run` (with or without TOML support built in), and `tvsolve plot`.
+// Experiment files for `tvsolve run`, with or without TOML support built in.
 #pragma once
 
 #include "tvsolve/experiment.hpp"
 #include "tvsolve/plugins.hpp"
-
-#include <CLI/CLI.hpp>
 
 #include <string>
 
@@ -14,8 +12,5 @@ namespace tvsolve::cli {
 // std::invalid_argument when this build has no TOML support.
 Experiment load_experiment(const std::string& path, const Plugins& plugins);
 std::string experiment_toml(const Experiment& experiment, const Plugins& plugins);
-
-// `tvsolve plot A.csv B.csv … --out FILE.png`: traces of earlier runs, overlaid.
-void add_plot_command(CLI::App& app, int& exit_code);
 
 }  // namespace tvsolve::cli

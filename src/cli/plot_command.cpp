@@ -1,46 +1,16 @@
-#include "run_outputs.hpp"
-
+// `tvsolve plot A.csv B.csv … --out FILE.png`: traces of earlier runs, overlaid.
 #include "commands.hpp"
 
 #include "tvsolve/report/output_plan.hpp"
 #include "tvsolve/report/run_figure.hpp"
-#ifdef TVSOLVE_HAVE_TOML
-#include "tvsolve/experiment_file.hpp"
-#endif
 
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace tvsolve::cli {
-namespace {
-
-#ifndef TVSOLVE_HAVE_TOML
-[[noreturn]] void no_toml() {
-  throw std::invalid_argument(
-      "this tvsolve was built without TOML support (install libtomlplusplus-dev and rebuild)");
-}
-#endif
-
-}  // namespace
-
-Experiment load_experiment(const std::string& path, const Plugins& plugins) {
-#ifdef TVSOLVE_HAVE_TOML
-  return read_experiment_file(path, plugins);
-#else
-  (void)path, (void)plugins;
-  no_toml();
-#endif
-}
-
-std::string experiment_toml(const Experiment& experiment, const Plugins& plugins) {
-#ifdef TVSOLVE_HAVE_TOML
-  return experiment_to_toml(experiment, plugins);
-#else
-  (void)experiment, (void)plugins;
-  no_toml();
-#endif
-}
 
 void add_plot_command(CLI::App& app, int& exit_code) {
   struct Args {
