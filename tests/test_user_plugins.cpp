@@ -52,22 +52,22 @@ class WrappedMni final : public Stepper {
       : inner_(std::move(backend), MniOptions{theta}) {}
   std::string name() const override { return "my-mni"; }
   std::string backend_name() const override { return inner_.backend_name(); }
-  void reset(const Problem& problem, const Eigen::VectorXd& x0) override {
-    inner_.reset(problem, x0);
-  }
-  StepReport step(const Problem& problem, double t_k, double dt,
-                  const Eigen::Ref<const Eigen::VectorXd>& d) override {
+  StepReport step(double t_k, double dt, const Eigen::Ref<const Eigen::VectorXd>& d) override {
     ++g_steps;
-    return inner_.step(problem, t_k, dt, d);
+    return inner_.step(t_k, dt, d);
   }
-  double residual_norm(const Problem& problem, double t) override {
-    return inner_.residual_norm(problem, t);
-  }
+  double residual_norm(double t) override { return inner_.residual_norm(t); }
   const Eigen::VectorXd& x() const override { return inner_.x(); }
   long steps() const override { return inner_.steps(); }
   StepperState save() const override { return inner_.save(); }
   void restore(const StepperState& state) override { inner_.restore(state); }
-  ProblemWorkspace* problem_workspace() override { return inner_.problem_workspace(); }
+
+ protected:
+  // The run's workspace goes on to the inner rule, which evaluates with it.
+  void bind(const Problem& problem, const Eigen::VectorXd& x0,
+            std::shared_ptr<ProblemWorkspace> workspace) override {
+    inner_.reset(problem, x0, std::move(workspace));
+  }
 
  private:
   Mni inner_;
@@ -176,3 +176,4 @@ TEST_CASE("a user's stepper takes PUMA 560's MNI row", "[plugins][user][puma560]
             experiments::max_error(builtin.run(level, "MNI", noise.key), 0, o.duration));
   CHECK(user.sweep == builtin.sweep);
 }
+
