@@ -6,11 +6,14 @@
 #include "tvsolve/experiments/study.hpp"
 #include "tvsolve/experiments/table1.hpp"
 #include "tvsolve/run_spec.hpp"
+#include "tvsolve/simulate.hpp"
 #include "tvsolve/steppers/rules.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <new>
+#include <stdexcept>
 
 namespace {
 
@@ -76,11 +79,10 @@ class WrappedMni final : public Stepper {
 // The built-in set plus the two, as a user would make it.
 Plugins user_plugins() {
   Plugins p = builtin_plugins();
-  const BackendRegistry* builtin = &builtin_plugins().backends;
+  // A maker owns what it needs: no pointer into a plugin set.
+  const BackendMaker cod = builtin_plugins().backend("cod");
   p.backends.add("counting-cod", "cod, counting its factorizations", Schema(),
-                 [builtin](const Settings&) {
-                   return std::make_unique<CountingBackend>(builtin->create("cod", Config()));
-                 });
+                 [cod](const Settings&) { return std::make_unique<CountingBackend>(cod()); });
   p.steppers.add("my-mni", "MNI wrapped by a user",
                  Schema().real("theta", 0.25, "integral gain", Range::open(0.0, 1.0)),
                  [](const Settings& s, const BackendMaker& backend) -> std::unique_ptr<Stepper> {
@@ -177,3 +179,37 @@ TEST_CASE("a user's stepper takes PUMA 560's MNI row", "[plugins][user][puma560]
   CHECK(user.sweep == builtin.sweep);
 }
 
+TEST_CASE("a backend maker, and a problem that keeps one, outlive their plugin set",
+          "[plugins][user][lifetimes]") {
+  // The set lives in storage of the test's own, so that after it is destroyed another set can
+  // take its place, with an impostor under the same name: a maker holding a pointer into the
+  // first set would reach the second one ([basic.life]: such a pointer names the new object)
+  // and make the impostor; one that owns its copies makes the counting backend still.
+  alignas(Plugins) unsigned char storage[sizeof(Plugins)];
+  Plugins* set = new (storage) Plugins(user_plugins());
+  const BackendMaker maker = set->backend("counting-cod");
+  const std::unique_ptr<Problem> stewart =
+      set->problem("stewart-cylinder", Config(), set->backend("counting-cod"));
+  const std::unique_ptr<Stepper> stepper = set->stepper("mni", {}, "counting-cod");
+  set->~Plugins();
+  set = new (storage) Plugins(builtin_plugins());
+  set->backends.add("counting-cod", "an impostor", Schema(),
+                    [](const Settings&) -> std::unique_ptr<PseudoInverse> {
+                      throw std::logic_error("made from a plugin set that was destroyed");
+                    });
+
+  CHECK(maker()->name() == "counting-cod");
+  // The Stewart problem's inner solve makes its backend at each run's workspace, after the
+  // set is gone; its forward kinematics then factorize with the counting backend.
+  const long factorizations = g_factorizations;
+  SimulateOptions options;
+  options.tf = 0.2;
+  const auto noise = make_zero_disturbance();
+  const Result result = simulate(*stewart, *stepper, *noise, stewart->default_initial_state(),
+                                 options);
+  CHECK(result.summary.status == RunStatus::Completed);
+  CHECK(result.summary.backend == "counting-cod");
+  // More than the outer rule's one per update: the inner Newton steps count too.
+  CHECK(g_factorizations - factorizations > result.summary.steps);
+  set->~Plugins();
+}
