@@ -8,7 +8,6 @@
 #include <atomic>
 #include <functional>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -145,12 +144,7 @@ class Formulation {
   virtual std::string describe() const = 0;
   // Rows of the equation the stepper solves: the size of the disturbance term.
   virtual int equation_rows() const = 0;
-  // Resets the stepper for a run from the state x0 (throws std::invalid_argument
-  // on a bad x0). The formulation makes the run's workspace of the equation the
-  // stepper solves and hands it to the stepper (Stepper::reset): per-sample
-  // parameters reach the problem through it, not through the stepper. The
-  // stepper is bound to a problem the formulation holds: the formulation
-  // outlives the run.
+  // Resets the stepper for a run from the state x0 (throws std::invalid_argument on a bad x0).
   virtual void start(Stepper& stepper, const Eigen::VectorXd& x0) = 0;
   // Measures sample k — its residual into the report's residual_norm and the
   // run's state x_k into state() — and, unless `last`, makes its update with
@@ -159,13 +153,9 @@ class Formulation {
                              const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) = 0;
   // x_k of the sample last measured.
   virtual const Eigen::VectorXd& state() const = 0;
-  // True when the stepper and workspace() hold the whole state of a run, so
-  // that RunState can continue it (checkpoints, resume()).
+  // True when the stepper and the problem's workspace hold the whole state of
+  // a run, so that RunState can continue it (checkpoints, resume()).
   virtual bool resumable() const { return false; }
-  // The run's workspace of problem(), made by start() and shared with the
-  // stepper, which a checkpoint saves and resume() restores; nullptr when the
-  // problem needs none (or before start()). Asked of resumable formulations only.
-  virtual ProblemWorkspace* workspace() { return nullptr; }
 };
 
 // The stepper solves f(x, t) = 0 of the problem itself.
@@ -180,11 +170,9 @@ class PositionLevel final : public Formulation {
                      const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) override;
   const Eigen::VectorXd& state() const override { return x_k_; }
   bool resumable() const override { return true; }
-  ProblemWorkspace* workspace() override { return workspace_.get(); }
 
  private:
   const Problem& problem_;
-  std::shared_ptr<ProblemWorkspace> workspace_;  // the run's, shared with the stepper
   Eigen::VectorXd x_k_;
 };
 

@@ -248,38 +248,35 @@ void bind_plugins(py::module_& m) {
           [](Stepper& s, const std::shared_ptr<Problem>& p, const py::object& x0) {
             s.reset(*p, x0.is_none() ? p->default_initial_state() : x0.cast<Eigen::VectorXd>());
           },
-          // The stepper keeps a reference to the problem: keep_alive holds it as long.
           py::arg("problem"), py::arg("x0") = py::none(), py::keep_alive<1, 2>(),
-          "bind the stepper to `problem` and start a run at x0 (default: the problem's)")
+          "start a run of `problem` at x0 (default: the problem's)")
       .def(
           "step",
-          [](Stepper& s, double t, double dt, const py::object& d) {
-            const Problem& p = s.problem();  // throws before reset
+          [](Stepper& s, const std::shared_ptr<Problem>& p, double t, double dt,
+             const py::object& d) {
             const Eigen::VectorXd term =
-                d.is_none() ? Eigen::VectorXd::Zero(p.rows()) : d.cast<Eigen::VectorXd>();
-            if (term.size() != p.rows())
+                d.is_none() ? Eigen::VectorXd::Zero(p->rows()) : d.cast<Eigen::VectorXd>();
+            if (term.size() != p->rows())
               throw std::invalid_argument("d has " + std::to_string(term.size()) +
-                                          " values, problem '" + p.name() + "' has " +
-                                          std::to_string(p.rows()) + " equations");
+                                          " values, problem '" + p->name() + "' has " +
+                                          std::to_string(p->rows()) + " equations");
             StepReport report;
             {
               py::gil_scoped_release release;
-              report = s.step(t, dt, term);
+              report = s.step(*p, t, dt, term);
             }
-            if (const auto* fp = dynamic_cast<const FunctionProblem*>(&p)) fp->rethrow_error();
+            if (const auto* fp = dynamic_cast<const FunctionProblem*>(p.get())) fp->rethrow_error();
             return report;
           },
-          py::arg("t"), py::arg("dt"), py::arg("d") = py::none(),
-          "one update of the problem given to reset, from (x_k, t_k) with step dt and "
-          "disturbance term d (default zero)")
+          py::arg("problem"), py::arg("t"), py::arg("dt"), py::arg("d") = py::none(),
+          "one update from (x_k, t_k) with step dt and disturbance term d (default zero)")
       .def(
           "residual_norm",
-          [](Stepper& s, double t) {
-            s.problem();  // throws before reset, with the GIL held
+          [](Stepper& s, const std::shared_ptr<Problem>& p, double t) {
             py::gil_scoped_release release;
-            return s.residual_norm(t);
+            return s.residual_norm(*p, t);
           },
-          py::arg("t"))
+          py::arg("problem"), py::arg("t"))
       .def_property_readonly("x", &Stepper::x)
       .def_property_readonly("steps", &Stepper::steps)
       .def("save", &Stepper::save)

@@ -21,7 +21,7 @@ def stepped(stepper, problem, samples, dt=0.01, start=0, noise=None):
     residuals = []
     for k in range(start, samples):
         d = None if noise is None else dt * noise.evaluate(k, k * dt, problem.rows)
-        residuals.append(stepper.step(k * dt, dt, d).residual_norm)
+        residuals.append(stepper.step(problem, k * dt, dt, d).residual_norm)
     return np.array(residuals)
 
 

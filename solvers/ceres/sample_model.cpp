@@ -70,10 +70,9 @@ class SparseRow final : public ceres::CostFunction {
 
 }  // namespace
 
-SampleEvaluation::SampleEvaluation(const Problem& problem, Eigen::VectorXd& x,
-                                   std::shared_ptr<ProblemWorkspace> workspace)
+SampleEvaluation::SampleEvaluation(const Problem& problem, Eigen::VectorXd& x)
     : problem_(problem), x_(x) {
-  prepare_evaluation(problem_, eval_, std::move(workspace));
+  prepare_evaluation(problem_, eval_);
   if (problem_.storage() == JacobianStorage::Sparse) {
     eval_.J_f_x_sparse.makeCompressed();
     pattern_ = eval_.J_f_x_sparse;

@@ -19,7 +19,6 @@ target_sources(tvsolve_core PRIVATE
   sparse_linear_problem.cpp
   sparse_pattern.cpp
   sparse_products.cpp
-  stepper.cpp
   steppers/common_form.cpp
   steppers/nri.cpp
   steppers/znn.cpp

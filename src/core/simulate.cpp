@@ -142,8 +142,7 @@ std::string Summary::brief_report() const {
 }
 
 void PositionLevel::start(Stepper& stepper, const Eigen::VectorXd& x0) {
-  workspace_ = problem_.make_workspace();
-  stepper.reset(problem_, x0, workspace_);
+  stepper.reset(problem_, x0);
   x_k_ = x0;
 }
 
@@ -152,10 +151,10 @@ StepReport PositionLevel::advance(Stepper& stepper, long, double t, double dt,
   x_k_ = stepper.x();
   if (last) {  // the last sample is measured, not followed by an update
     StepReport report;
-    report.residual_norm = stepper.residual_norm(t);
+    report.residual_norm = stepper.residual_norm(problem_, t);
     return report;
   }
-  return stepper.step(t, dt, d_k);  // e_k is measured inside the step, before the update
+  return stepper.step(problem_, t, dt, d_k);  // e_k is measured inside the step, before the update
 }
 
 void check_serves_distribution(const Problem& problem, const Stepper& stepper) {
@@ -280,14 +279,13 @@ class Recorder {
 };
 
 // The run's state before sample k, for a checkpoint.
-RunState progress_before(long k, const Stepper& stepper, Formulation& formulation,
-                         const Summary& s, double window_max, double update_seconds,
-                         double wall_seconds) {
+RunState progress_before(long k, Stepper& stepper, const Problem& problem, const Summary& s,
+                         double window_max, double update_seconds, double wall_seconds) {
   RunState p;
   p.next_sample = k;
   p.stepper = stepper.save();
-  if (const ProblemWorkspace* ws = formulation.workspace())
-    formulation.problem().save_workspace(*ws, p.problem_state);
+  if (const ProblemWorkspace* ws = stepper.problem_workspace())
+    problem.save_workspace(*ws, p.problem_state);
   p.samples = s.samples;
   p.window_samples = s.window_samples;
   p.window_max = window_max;
@@ -325,7 +323,7 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   formulation.start(stepper, x0);
   if (from) {
     stepper.restore(from->stepper);
-    if (ProblemWorkspace* ws = formulation.workspace())
+    if (ProblemWorkspace* ws = stepper.problem_workspace())
       formulation.problem().restore_workspace(*ws, from->problem_state);
     else if (!from->problem_state.empty())
       throw std::invalid_argument("resume: the saved problem state has no workspace to go to");
@@ -357,7 +355,7 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   };
   auto save = [&](long k) {
     const auto save_start = Clock::now();
-    options.checkpoint(progress_before(k, stepper, formulation, s, recorder.window_max(),
+    options.checkpoint(progress_before(k, stepper, formulation.problem(), s, recorder.window_max(),
                                        update_seconds(), wall_before + seconds_since(wall_start)));
     not_updating_seconds += seconds_since(save_start);
   };

@@ -42,16 +42,12 @@ class LegLengthEquation final : public Problem {
   LegLengthUnknowns unknowns_;
 };
 
-// Owns the equation, its workspace (the target) and its NRI stepper, solving
-// with the given backend (the run's, so that --backend reaches the inner
-// solve; null: COD). The stepper is bound to the equation member: not copied
-// or moved.
+// Owns the equation and its NRI stepper, solving with the given backend
+// (the run's, so that --backend reaches the inner solve; null: COD).
 class LegLengthSolver {
  public:
   LegLengthSolver(const StewartPlatform& platform, LegLengthUnknowns unknowns,
                   std::unique_ptr<PseudoInverse> backend = nullptr);
-  LegLengthSolver(const LegLengthSolver&) = delete;
-  LegLengthSolver& operator=(const LegLengthSolver&) = delete;
   // Solves from `pose` (updated in place to the last iterate). Converged when
   // the largest leg residual (full pose) or the largest step entry (held
   // orientation, whose residual need not vanish) is below options.tolerance.
@@ -60,7 +56,6 @@ class LegLengthSolver {
 
  private:
   LegLengthEquation equation_;
-  std::shared_ptr<ProblemWorkspace> target_;  // of equation_, shared with newton_: aim() sets it
   std::unique_ptr<Stepper> newton_;
   StepperState start_;  // x = the warm start, no updates made
   Eigen::VectorXd x_, no_disturbance_;

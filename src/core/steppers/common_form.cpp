@@ -3,7 +3,6 @@
 #include <map>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 namespace {
 // The backend's parts of a saved state (cg's warm start "backend.y").
@@ -23,8 +22,7 @@ bool CommonFormStepper::serves_distributed(std::string* why) const {
   return false;
 }
 
-void CommonFormStepper::bind(const Problem& problem, const Eigen::VectorXd& x0,
-                             std::shared_ptr<ProblemWorkspace> workspace) {
+void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0) {
   const int m = problem.rows(), n = problem.cols();
   if (x0.size() != n)
     throw std::invalid_argument("x0 has " + std::to_string(x0.size()) + " entries, problem '" +
@@ -36,7 +34,7 @@ void CommonFormStepper::bind(const Problem& problem, const Eigen::VectorXd& x0,
                                 problem.name() + "': " + why);
   check_serves_distribution(problem, *this);  // before the backend is told the distribution
   backend_->set_distribution(problem.distribution());
-  prepare_evaluation(problem, eval_, std::move(workspace));
+  prepare_evaluation(problem, eval_);
   if (storage_ == JacobianStorage::Sparse) backend_->analyze(eval_.J_f_x_sparse);
   x_ = x0;
   base_.setZero(n);
@@ -46,9 +44,10 @@ void CommonFormStepper::bind(const Problem& problem, const Eigen::VectorXd& x0,
   reset_state(m, n);
 }
 
-StepReport CommonFormStepper::step(double t_k, double dt,
+StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt,
                                    const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) {
-  const Problem& problem = this->problem();  // throws before reset()
+  if (x_.size() != problem.cols() || eval_.f.size() != problem.rows())
+    throw std::logic_error(name() + ": step() before reset() with this problem");
   EvalRequest request;
   request.jacobian = true;
   request.time_derivative = needs_time_derivative();
@@ -108,8 +107,7 @@ StepReport CommonFormStepper::step(double t_k, double dt,
   return report;
 }
 
-double CommonFormStepper::residual_norm(double t) {
-  const Problem& problem = this->problem();
+double CommonFormStepper::residual_norm(const Problem& problem, double t) {
   eval_.failed = false;
   problem.evaluate(x_, t, EvalRequest{}, eval_);
   return problem.norm(eval_.f);
