@@ -82,12 +82,6 @@ void PluginFlags::check_clashes(const CLI::App& cmd, const Plugins& plugins,
   }
 }
 
-Window parse_window(const std::string& text) {
-  const auto w = parse_doubles(text, "--window");
-  if (w.size() != 2) throw std::invalid_argument("--window: expected T0,T1, got '" + text + "'");
-  return Window{w[0], w[1]};
-}
-
 CLI::Validator finite_number() {
   return CLI::Validator(
       [](std::string& text) {

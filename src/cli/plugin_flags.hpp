@@ -35,9 +35,6 @@ class PluginFlags {
   std::set<std::string> clashes_;  // keys that are also options of the command
 };
 
-// "T0,T1" → a window; throws std::invalid_argument naming --window.
-Window parse_window(const std::string& text);
-
 // Validators for options bound to numbers, so that the flag's text is judged
 // by the library's strict parsers (config.hpp) before CLI11 converts it:
 // "1e400" is "too large for a double", not inf; "-1" is no seed.
