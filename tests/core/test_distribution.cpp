@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
+
 #include <cmath>
 #include <condition_variable>
 #include <limits>
@@ -289,6 +291,9 @@ TEST_CASE("core: every rank refuses a one-process stepper before any sample",
   for (int which = 0; which < 2; ++which) {
     ThreadGroup group(ranks);
     std::vector<std::string> errors(ranks);
+    // Each rank's local columns, global columns and global rows, checked after the join
+    // (Catch2's assertions are not for other threads).
+    std::vector<std::array<Eigen::Index, 3>> sizes(ranks);
     std::vector<std::thread> threads;
     for (int r = 0; r < ranks; ++r)
       threads.emplace_back([&, r] {
@@ -297,10 +302,8 @@ TEST_CASE("core: every rank refuses a one-process stepper before any sample",
         layout.first_row = layout.first_col = r * n / ranks;
         ThreadRank rank(group, r, layout);
         Diagonal problem(r * n / ranks, n / ranks, &rank);
-        // The local sizes are the rank's, the global ones the whole system's.
-        CHECK(problem.cols() == n / ranks);
-        CHECK(global_cols(problem) == n);
-        CHECK(global_rows(problem) == n);
+        sizes[static_cast<std::size_t>(r)] = {problem.cols(), global_cols(problem),
+                                              global_rows(problem)};
         std::unique_ptr<Stepper> stepper;
         if (which == 0) stepper = std::make_unique<Mni>(std::make_unique<OneProcess>());
         else stepper = std::make_unique<OwnSolver>();
@@ -311,6 +314,9 @@ TEST_CASE("core: every rank refuses a one-process stepper before any sample",
         }
       });
     for (auto& t : threads) t.join();
+    // The local sizes are the rank's, the global ones the whole system's.
+    for (const auto& size : sizes)
+      CHECK(size == std::array<Eigen::Index, 3>{n / ranks, n, n});
     for (const std::string& error : errors) {
       CHECK_THAT(error, Catch::Contains("spread over 2 processes"));
       CHECK_THAT(error, Catch::Contains(which == 0 ? "stepper 'mni'" : "stepper 'own'"));
