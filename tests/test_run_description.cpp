@@ -234,8 +234,14 @@ TEST_CASE("run description: no field is unreachable from any surface", "[run-des
       if (std::string(c.name) == "checkpoint" && f.role == FieldRole::Output) continue;
       CHECK(first_difference(defaults, c.codec(e), true) == f.key);
     }
-    const std::string json = report::summary_json(e, Summary{}, plugins);
-    CHECK(json.find("\"" + f.key + "\": ") != std::string::npos);
+    // JSON has no reader here: its line for the field must show the new value, not the default's.
+    const auto json_line = [&f, &plugins](const Experiment& x) {
+      const std::string json = report::experiment_json(x, plugins);
+      const std::size_t at = json.find("\"" + f.key + "\": ");
+      REQUIRE(at != std::string::npos);
+      return json.substr(at, json.find('\n', at) - at);
+    };
+    CHECK(json_line(e) != json_line(defaults));
   }
 }
 
