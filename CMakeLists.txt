@@ -152,6 +152,9 @@ function(tvsolve_layer target alias)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>  # the generated tvsolve/version.hpp
+    # Implementation headers shared inside the tree (internal/tvsolve/): never installed, so an
+    # in-tree target may include them and an installed consumer cannot (docs/library.md).
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/internal>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:tvsolve_warnings>)

@@ -100,7 +100,7 @@ void bench_step(benchmark::State& state, const Problem& problem, const std::stri
   long k = 0, iterations = 0;
   for (auto _ : state) {
     const tvsolve::StepReport report =
-        stepper->step(problem, 0.01 * static_cast<double>(k), 0.01, none);
+        stepper->step(0.01 * static_cast<double>(k), 0.01, none);
     iterations += report.solve.iterations;
     if (++k == 500) {
       k = 0;

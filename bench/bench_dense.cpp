@@ -74,7 +74,7 @@ void tvsolve_update(benchmark::State& state, const std::string& backend, int m) 
   stepper->reset(problem, Eigen::VectorXd::Zero(m + 1));
   const Eigen::VectorXd d = Eigen::VectorXd::Constant(m, kNoise);
   long k = 0;
-  for (auto _ : state) stepper->step(problem, paper_time(k++), kPaperDt, d);
+  for (auto _ : state) stepper->step(paper_time(k++), kPaperDt, d);
   benchmark::DoNotOptimize(stepper->x().data());
 }
 
@@ -155,7 +155,7 @@ void tvsolve_puma_sample(benchmark::State& state, const std::string& backend) {
   stepper->reset(task.problem, task.q0);
   const Eigen::VectorXd d = Eigen::VectorXd::Constant(3, kNoise);
   long k = 0;
-  for (auto _ : state) stepper->step(task.problem, puma_time(k++), kPumaDt, d);
+  for (auto _ : state) stepper->step(puma_time(k++), kPumaDt, d);
   benchmark::DoNotOptimize(stepper->x().data());
 }
 
@@ -282,7 +282,7 @@ void kdl_puma_sample(benchmark::State& state, KdlSolve solve) {
     // The same task as tvsolve's: its first step must agree with tvsolve's.
     const auto stepper = builtin_plugins().stepper("mni", Config(), "cod");
     stepper->reset(task.problem, task.q0);
-    stepper->step(task.problem, 0.3, kPumaDt, Eigen::VectorXd::Constant(3, kNoise));
+    stepper->step(0.3, kPumaDt, Eigen::VectorXd::Constant(3, kNoise));
     KdlPuma first(task);
     const Eigen::VectorXd step = first.step(task.problem.path(), 0.3, solve);
     const double error = (task.q0 - step - stepper->x()).norm() / step.norm();
@@ -320,8 +320,8 @@ void puma_step_loop(benchmark::State& state, const std::string& backend) {
     stepper->reset(task.problem, task.q0);
     double worst = 0.0;
     for (long k = 0; k + 1 < kPumaSamples; ++k)
-      worst = std::max(worst, stepper->step(task.problem, puma_time(k), kPumaDt, zero).residual_norm);
-    worst = std::max(worst, stepper->residual_norm(task.problem, puma_time(kPumaSamples - 1)));
+      worst = std::max(worst, stepper->step(puma_time(k), kPumaDt, zero).residual_norm);
+    worst = std::max(worst, stepper->residual_norm(puma_time(kPumaSamples - 1)));
     benchmark::DoNotOptimize(worst);
   }
 }

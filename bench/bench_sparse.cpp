@@ -222,7 +222,7 @@ void sample_cost(benchmark::State& state, const Solver& solver, const std::strin
   const VectorXd d = VectorXd::Constant(problem->rows(), kDt * 1.0);  // Δ·ω, ω = constant:1
   long k = 0, iterations = 0;
   for (auto _ : state) {
-    const StepReport report = stepper.step(*problem, static_cast<double>(k) * kDt, kDt, d);
+    const StepReport report = stepper.step(static_cast<double>(k) * kDt, kDt, d);
     if (!report.updated) {
       state.SkipWithError(report.message.c_str());
       break;
@@ -239,7 +239,7 @@ void sample_cost(benchmark::State& state, const Solver& solver, const std::strin
   state.counters["factorizations"] = cg ? static_cast<double>(cg->preconditioner_factorizations()) : 0;
   state.counters["setup_s"] = setup;
   state.counters["peak_mb"] = peak_memory_mb();
-  state.counters["final_residual"] = stepper.residual_norm(*problem, static_cast<double>(k) * kDt);
+  state.counters["final_residual"] = stepper.residual_norm(static_cast<double>(k) * kDt);
 }
 
 // ------------------------------------------------------------- the report

@@ -19,7 +19,7 @@ void update(benchmark::State& state, const char* stepper_name, const char* backe
   const Eigen::VectorXd noise = Eigen::VectorXd::Constant(m, 2.0);
   long k = 0;
   for (auto _ : state) {
-    stepper->step(problem, 1e-3 * static_cast<double>(k % 1000), 1e-3, noise);
+    stepper->step(1e-3 * static_cast<double>(k % 1000), 1e-3, noise);
     ++k;
   }
   benchmark::DoNotOptimize(stepper->x().data());

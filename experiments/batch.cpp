@@ -1,4 +1,5 @@
 #include "tvsolve/experiments/batch.hpp"
+#include "tvsolve/c_locale.hpp"
 #include "tvsolve/work_budget.hpp"
 
 #include <Eigen/Core>
@@ -36,7 +37,10 @@ bool noise_key(const std::string& key, long& term, std::string& parameter) {
   if (dot == std::string::npos || dot + 1 == key.size()) return false;
   parameter = key.substr(dot + 1);
   const std::string number = key.substr(5, dot - 5);
-  term = number.empty() ? -1 : parse_integer(number, "grid " + key) - 1;
+  term = number.empty()
+             ? -1
+             : static_cast<long>(parse_count(number, "grid " + key,
+                                             std::numeric_limits<long>::max())) - 1;
   if (!number.empty() && term < 0)
     throw std::invalid_argument("grid " + key + ": noise terms are counted from 1");
   return true;
@@ -162,7 +166,15 @@ std::vector<Point> make_points(const Plugins& plugins, const BatchSpec& spec,
     // Every check make_run makes, before any run; the problem is kept once per key.
     RunParts parts = make_run(plugins, point.spec);
     auto& shared = problems[problem_key(point.spec)];
-    if (!shared) shared = std::move(parts.problem);
+    if (!shared) {
+      shared = std::move(parts.problem);
+      // The distinct problems are all held at once: refused as they add up, not after.
+      WorkEstimate held;
+      for (const auto& [key, problem] : problems)
+        if (problem) held.memory_bytes += estimated_run_bytes(*problem);
+      check_work_budget("batch: its " + std::to_string(problems.size()) + " distinct problems",
+                        held);
+    }
     point.problem = shared.get();
     point.backend = plugins.backend(point.spec.backend, point.spec.backend_settings);
     point.x0 = parts.x0;
@@ -184,7 +196,7 @@ int thread_count(int requested) {
 std::string number_text(double v, const char* format) {
   if (std::isnan(v)) return "nan";
   char text[40];
-  std::snprintf(text, sizeof text, format, v);
+  c_snprintf(text, sizeof text, format, v);
   return text;
 }
 
@@ -227,7 +239,20 @@ BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
   for (const Point& point : points)
     samples += static_cast<double>(point.spec.options.sample_count()) * spec.runs;
   work.samples_per_run = samples / work.runs;
-  check_work_budget("batch", work);
+  // Memory: each busy thread holds one run (the largest point's, to be safe) beside the
+  // shared problems, each about as large as a run's own buffers.
+  const double busy = std::min(static_cast<double>(threads), work.runs);
+  double per_run = 0, shared = 0;
+  for (const auto& [key, problem] : problems) {
+    const double bytes = estimated_run_bytes(*problem);
+    per_run = std::max(per_run, bytes);
+    shared += bytes;
+  }
+  work.memory_bytes = busy * per_run + shared;
+  check_work_budget("batch (" + format_number(busy) + " runs at once, about " +
+                        format_bytes(per_run) + " each, beside " + format_bytes(shared) +
+                        " of problems; fewer threads hold less)",
+                    work);
 
   BatchResult result;
   for (const GridAxis& axis : spec.grid) result.keys.push_back(axis.key);

@@ -1,15 +1,31 @@
 #include "tvsolve/experiments/reproductions.hpp"
 
-#include "tvsolve/experiments/panda_clover.hpp"
-#include "tvsolve/experiments/puma560.hpp"
-#include "tvsolve/experiments/serial_butterfly.hpp"
-#include "tvsolve/experiments/stewart.hpp"
-#include "tvsolve/experiments/table1.hpp"
+#include "reproduction_data.hpp"
 
 #include <stdexcept>
 
 namespace tvsolve::experiments {
 namespace {
+
+// The methods setting, LABEL=STEPPER,LABEL=STEPPER: the rows a reproduction runs instead of its
+// own. Throws std::invalid_argument naming the entry that is not of that form.
+std::vector<Method> parse_methods(const std::string& text) {
+  std::vector<Method> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::size_t equals = item.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == item.size() ||
+        item.find('=', equals + 1) != std::string::npos)
+      throw std::invalid_argument("methods: '" + item + "' is not LABEL=STEPPER");
+    out.push_back(Method{item.substr(0, equals), item.substr(equals + 1)});
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
 
 // The settings every reproduction has.
 Schema common_settings() {
@@ -17,7 +33,19 @@ Schema common_settings() {
   return Schema()
       .text("backend", defaults.backend, "pseudo-inverse backend of the rules")
       .integer("seed", static_cast<long>(defaults.seed), "seed of the random noise",
-               Range::at_least(0));
+               Range::at_least(0))
+      .text("methods", "",
+            "the rows to run instead of the reproduction's own, LABEL=STEPPER,... (the labels "
+            "its assessment reads must be there; empty: its own)")
+      .rule("methods is LABEL=STEPPER,...", [](const Settings& s) -> std::string {
+        if (s.text("methods").empty()) return "";
+        try {
+          parse_methods(s.text("methods"));
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+        return "";
+      });
 }
 
 template <class Options>
@@ -25,6 +53,7 @@ Options options_of(const Settings& s) {
   Options o;
   o.backend = s.text("backend");
   o.seed = static_cast<std::uint64_t>(s.integer("seed"));
+  if (!s.text("methods").empty()) o.methods = parse_methods(s.text("methods"));
   return o;
 }
 
@@ -41,7 +70,8 @@ struct NoOwnSettings {
   void operator()(const Settings&, Options&) const {}
 };
 
-// An entry whose compute, assess and render are the experiment's own functions.
+// An entry whose compute, assess and render are the experiment's own functions, and whose data
+// is data_of its results (reproduction_data.hpp).
 template <class Options, class Compute, class Assess, class Render, class Own = NoOwnSettings,
           class Status = FailuresAreResults>
 Reproduction entry(std::string name, std::string description, std::string out, Schema settings,
@@ -51,11 +81,12 @@ Reproduction entry(std::string name, std::string description, std::string out, S
   r.run = [=](const Plugins& plugins, const Settings& s, const Progress& progress) {
     Options o = options_of<Options>(s);
     own(s, o);
-    const auto results = compute(plugins, o, progress);
+    auto results = compute(plugins, o, progress);
     ReproductionOutcome outcome;
     outcome.claims = assess(results);
     outcome.report = render(results, outcome.claims);
     outcome.status = status(results);
+    outcome.data = data_of(std::move(results));  // last: it takes the traces
     return outcome;
   };
   return r;

@@ -1,12 +1,14 @@
 // The tuner: the region and the objective (tune_region.*, tune_objective.*)
 // handed to an NLopt method, every point it asks for evaluated once and kept.
 #include "tvsolve/experiments/tune.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tune_objective.hpp"
 #include "tune_region.hpp"
 
 #include "tvsolve/config.hpp"
 #include "tvsolve/report/json.hpp"
+#include "tvsolve/work_budget.hpp"
 
 #ifdef TVSOLVE_HAVE_NLOPT
 #include <nlopt.hpp>
@@ -181,6 +183,21 @@ struct Callback {
   const tune_detail::Region& region;
   bool epigraph;             // the point is (gains, z): minimize z subject to every term ≤ z
   std::exception_ptr error;  // kept whole: NLopt's wrapper would reduce it to a code
+  // The search asked for a point with a NaN or an infinity (COBYLA's linear model breaks down
+  // in rounding when the terms are huge, e.g. under noise uniform:200,2): no run can be made
+  // there, and no projection finds a point near it. A stop from rounding, not an error: the
+  // best point found so far stands.
+  bool non_finite_probe = false;
+
+  bool finite(unsigned n, const double* x) {
+    for (unsigned i = 0; i < n; ++i)
+      if (!std::isfinite(x[i])) {
+        non_finite_probe = true;
+        opt.force_stop();
+        return false;
+      }
+    return true;
+  }
 
   // Runs `body`, turning an exception into a stop of the search that rethrows after it.
   template <class Body>
@@ -200,6 +217,7 @@ struct Callback {
 
 double objective(unsigned n, const double* x, double* /*gradient: derivative-free*/, void* data) {
   auto& call = *static_cast<Callback*>(data);
+  if (!call.finite(n, x)) return 2.0 * kFailedRunScore;
   if (call.epigraph) return x[n - 1];  // z
   return call.guarded([&] { return call.search.at(call.gains(x)).objective; });
 }
@@ -208,6 +226,10 @@ double objective(unsigned n, const double* x, double* /*gradient: derivative-fre
 void terms_below_z(unsigned m, double* result, unsigned n, const double* x, double* /*gradient*/,
                    void* data) {
   auto& call = *static_cast<Callback*>(data);
+  if (!call.finite(n, x)) {
+    for (unsigned j = 0; j < m; ++j) result[j] = 0.0;
+    return;
+  }
   call.guarded([&] {
     const std::vector<double>* terms = nullptr;
     call.search.at(call.gains(x), &terms);
@@ -284,6 +306,10 @@ std::string optimize(TuneAlgorithm algorithm, const tune_detail::Region& region,
     } catch (const std::exception& e) {
       reason = std::string("NLopt stopped: ") + e.what();
     }
+    if (call.non_finite_probe) {
+      reason = "rounding errors limited the progress (the search asked for a non-finite point)";
+      break;
+    }
     if (call.error || search.interrupted || !local) break;
     if (!(search.best_objective() < before * (1.0 - 1e-9))) break;  // the round gained nothing
     for (std::size_t i = 0; i < region.size(); ++i) step[i] *= (rounds % 2 == 0 ? 0.2 : 5.0);
@@ -307,6 +333,21 @@ void check_options(const TuneOptions& o) {
   if (!(std::isfinite(o.effort_weight) && o.effort_weight >= 0.0))
     throw std::invalid_argument("tune: the effort weight " + format_number(o.effort_weight) +
                                 " must be >= 0");
+}
+
+// A tune is refused up front when its runs together exceed the work budget that batch and
+// study apply (work_budget.hpp): the start and each evaluation run every scenario.
+void check_tune_work(const TuneOptions& o) {
+  std::string why;
+  if (!o.base.options.IsValid(&why)) throw std::invalid_argument("tune: " + why);
+  WorkEstimate w;
+  w.runs = (static_cast<double>(o.max_evaluations) + 1.0) *
+           static_cast<double>(std::max<std::size_t>(1, o.robust_noise.size())) *
+           static_cast<double>(std::max<std::size_t>(1, o.robust_seeds.size()));
+  w.samples_per_run = static_cast<double>(o.base.options.sample_count());
+  check_work_budget("tune (" + format_number(static_cast<double>(o.max_evaluations) + 1.0) +
+                        " evaluations at most)",
+                    w);
 }
 
 // The value of every real gain of the start: given in the base run, or the schema's default.
@@ -345,6 +386,7 @@ TuneResult tune(const Plugins& plugins, const TuneOptions& options) {
   const std::vector<double> start = region.project(result.start);
   result.start_moved = start != result.start;
   result.start = start;
+  check_tune_work(options);  // before the scenarios are built: --robust-seeds 1e6 is a slip
   tune_detail::Scorer scorer(plugins, options, region.names, start);
   result.objective_text = scorer.describe();
 
@@ -386,7 +428,7 @@ std::string json_gains(const std::vector<std::string>& names, const std::vector<
 }  // namespace
 
 std::string tune_json(const TuneResult& r) {
-  std::ostringstream out;
+  TextStream out;
   const double improvement = 1.0 - r.objective / r.objective_start;
   out << "{\n"
       << "  \"problem\": " << json_string(r.problem) << ",\n"

@@ -1,4 +1,5 @@
 #include "tune_objective.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/config.hpp"
 
@@ -187,7 +188,7 @@ TuneEvaluation Scorer::evaluate(const std::vector<double>& gains, std::vector<do
 }
 
 std::string Scorer::describe() const {
-  std::ostringstream text;
+  TextStream text;
   const SimulateOptions& o = options_.base.options;
   if (options_.objective == TuneObjective::Mssre) {
     const Window w = o.effective_window();

@@ -87,7 +87,7 @@ void add_gain(Region& region, const std::string& stepper, const Setting& s, cons
     hi = valid.max;
     if (!std::isfinite(lo) || !std::isfinite(hi))
       throw std::invalid_argument("tune: gain '" + s.key + "' of " + owner(stepper) +
-                                  " is unbounded, " + valid.text() + ": give its range (--range " +
+                                  " is unbounded, " + valid.text() + ": give its range (ranges: " +
                                   s.key + "=LO,HI)");
     if (!(lo < hi))
       throw std::invalid_argument("tune: gain '" + s.key + "' of " + owner(stepper) +
@@ -197,7 +197,7 @@ Region make_region(const std::string& stepper, const Schema& schema, const TuneO
     for (const auto& k : reals) known += (known.empty() ? "" : ", ") + k;
     throw std::invalid_argument("tune: " + owner(stepper) + " has no gains to tune by default" +
                                 (known.empty() ? std::string(" (it declares no real settings)")
-                                               : "; name them with --gain (its real settings: " +
+                                               : "; name them in gains (its real settings: " +
                                                      known + ")"));
   }
   Region region;

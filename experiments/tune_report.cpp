@@ -1,4 +1,5 @@
 #include "tvsolve/experiments/tune_report.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/config.hpp"
 #include "tvsolve/report/figure.hpp"
@@ -13,7 +14,7 @@ namespace tvsolve {
 
 // Six significant digits for reading; --json and --history keep every digit.
 std::string tune_gains_text(const TuneResult& r, const std::vector<double>& values) {
-  std::ostringstream text;
+  TextStream text;
   text.precision(6);
   for (std::size_t i = 0; i < r.names.size(); ++i)
     text << (i ? ", " : "") << r.names[i] << " = " << values[i];
@@ -22,7 +23,7 @@ std::string tune_gains_text(const TuneResult& r, const std::vector<double>& valu
 
 // evaluation, objective, best so far, the gains, failed — one row per point.
 std::string tune_history_csv(const TuneResult& r) {
-  std::ostringstream csv;
+  TextStream csv;
   csv << "evaluation,objective,best";
   for (const auto& name : r.names) csv << ',' << name;
   csv << ",failed\n";
@@ -59,7 +60,7 @@ void draw_tune_history(const TuneResult& r, const std::string& png) {
 }
 
 std::string tune_report_text(const TuneResult& r) {
-  std::ostringstream out;
+  TextStream out;
   const TuneEvaluation& best = r.best();
   const TuneEvaluation& start = r.history.front();
   out << "tvsolve tune: " << r.stepper << " on " << r.problem << ", " << r.objective_text << "\n"

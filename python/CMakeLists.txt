@@ -50,7 +50,7 @@ pybind11_add_module(tvsolve_python MODULE NO_EXTRAS
 target_link_libraries(tvsolve_python PRIVATE tvsolve tvsolve_warnings)
 set_target_properties(tvsolve_python PROPERTIES OUTPUT_NAME _tvsolve
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-foreach(file __init__.py numpy_problems.py)
+foreach(file __init__.py numpy_problems.py one_line_errors.py)
   configure_file(tvsolve/${file} ${package_dir}/${file} COPYONLY)
 endforeach()
 
@@ -61,7 +61,7 @@ set(TVSOLVE_PYTHON_INSTALL_DIR
 file(RELATIVE_PATH to_libdir "/${TVSOLVE_PYTHON_INSTALL_DIR}/tvsolve" "/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(tvsolve_python PROPERTIES INSTALL_RPATH "$ORIGIN/${to_libdir}")
 install(TARGETS tvsolve_python LIBRARY DESTINATION ${TVSOLVE_PYTHON_INSTALL_DIR}/tvsolve)
-install(FILES tvsolve/__init__.py tvsolve/numpy_problems.py
+install(FILES tvsolve/__init__.py tvsolve/numpy_problems.py tvsolve/one_line_errors.py
         DESTINATION ${TVSOLVE_PYTHON_INSTALL_DIR}/tvsolve)
 
 # The pytest suite and the Python examples, run by CTest (so by scripts/test.sh and CI).

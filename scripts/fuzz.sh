@@ -14,22 +14,29 @@ source scripts/generator.sh
 seconds="${FUZZ_SECONDS:-60}"
 jobs="${JOBS:-$(nproc)}"
 targets=(fuzz_disturbance_spec fuzz_config fuzz_experiment_file fuzz_backends fuzz_stepper
-         fuzz_checkpoint)
+         fuzz_checkpoint fuzz_gnuplot_string)
 [ $# -gt 0 ] && targets=("$@")
 
-# Without the PETSc layer: PETSc and Open MPI are not instrumented, MPI_Init keeps allocations
-# for the process's life that LeakSanitizer would report on every input that reaches the petsc
-# backend, and MPI cannot be started again after it ends. The petsc backend is held to its own
-# tests (tests/test_petsc_backend.cpp, tests/mpi) in the normal suite.
+# With every layer, PETSc's included: PETSc (and MPI with it) is started once per fuzz process,
+# before the first input (tests/fuzz/fuzz_support.hpp's LLVMFuzzerInitialize), and finalized at
+# exit. Leaks are checked input by input (libFuzzer's -detect_leaks, on by default): what PETSc
+# and MPI allocate inside an input and keep for the process's life is suppressed by
+# scripts/lsan-suppressions.txt, which names their libraries only, so that a leak of tvsolve's
+# own code is still reported. Not at exit (leak_check_at_exit=0): MPI_Finalize unloads Open
+# MPI's components, after which LeakSanitizer cannot say which library allocated what it keeps
+# ("<unknown module>"), and no suppression could match it.
 CXX=clang++-15 cmake -S . -B build-fuzz -DTVSOLVE_FUZZ=ON -DTVSOLVE_BUILD_TESTS=OFF \
     -DTVSOLVE_BUILD_BENCHMARKS=OFF -DTVSOLVE_BUILD_EXAMPLES=OFF -DTVSOLVE_PYTHON=OFF \
-    -DTVSOLVE_WITH_PETSC=OFF \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" > /dev/null
 cmake --build build-fuzz -j "$jobs" --target "${targets[@]}"
 
-export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:leak_check_at_exit=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0"
+# A fuzz process runs the petsc backend alone, outside any launcher (no mpirun): MPI's
+# shared-memory and loopback transports only.
+export OMPI_MCA_btl=self,vader OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export GLOG_minloglevel=3  # Ceres logs every failed step of fuzz_stepper's hostile problems
 mkdir -p build-fuzz/findings
 # One target: new inputs go to a scratch corpus, the committed seeds are only read.

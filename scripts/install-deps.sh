@@ -14,17 +14,27 @@ packages=(
   # The PETSc layer (petsc backend, distributed runs under mpirun; docs/distributed.md):
   # Debian's PETSc 3.18 is built with OpenMPI, hypre, MUMPS and SuiteSparse.
   libpetsc-real-dev libopenmpi-dev openmpi-bin
+  locales  # localedef: the comma locale de_DE.UTF-8 of the locale tests (below)
 )
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+# The tests run parsing and writing under a locale whose decimal separator is a comma
+# (tests/test_locale.cpp, python/tests/test_locale.py) and fail where it is missing.
+make_comma_locale() {
+  locale -a 2>/dev/null | grep -qix 'de_DE.utf-\?8' && return 0
+  echo "install-deps: making the locale de_DE.UTF-8"
+  $sudo localedef -i de_DE -f UTF-8 de_DE.UTF-8
+}
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  make_comma_locale
   exit 0
 fi
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
 echo "install-deps: installing ${missing[*]}"
 $sudo apt-get update -q
 DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+make_comma_locale

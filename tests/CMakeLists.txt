@@ -38,6 +38,8 @@ target_compile_definitions(tvsolve_tests PRIVATE
 add_dependencies(tvsolve_tests tvsolve_cli)
 if(TVSOLVE_HAVE_SUITESPARSE)
   target_compile_definitions(tvsolve_tests PRIVATE TVSOLVE_HAVE_SUITESPARSE)
+  # test_heap_independence.cpp reads SuiteSparse's allocator through SuiteSparse_config.h.
+  target_link_libraries(tvsolve_tests PRIVATE SuiteSparse::SuiteSparse_config)
 endif()
 # The sparse tests set the thread count (omp_set_num_threads) to compare 1 and 2 threads.
 tvsolve_use_openmp(tvsolve_tests)

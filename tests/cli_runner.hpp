@@ -15,8 +15,10 @@ struct CliOutput {
   std::string text;  // stdout and stderr together
 };
 
-inline CliOutput run_cli(const std::string& args) {
-  const std::string command = std::string(TVSOLVE_CLI_PATH) + " " + args + " 2>&1";
+// `shell` runs before the tool in the same shell: a limit (`ulimit -v 1500000;`), a variable
+// (`PETSC_OPTIONS='-ksp_type x'`).
+inline CliOutput run_cli(const std::string& args, const std::string& shell = "") {
+  const std::string command = shell + " " + std::string(TVSOLVE_CLI_PATH) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::string text;

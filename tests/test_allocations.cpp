@@ -163,9 +163,9 @@ TEST_CASE("allocations: a dense step allocates nothing after the first, at any s
       for (const std::string& rule : common_form_rules(plugins)) {
         const auto stepper = plugins.stepper(rule, {}, backend);
         stepper->reset(problem, problem.default_initial_state());
-        stepper->step(problem, 0.5, 0.01, noise);
+        stepper->step(0.5, 0.01, noise);
         allocation_counter::start();
-        for (int k = 1; k <= 3; ++k) stepper->step(problem, 0.5 + 0.01 * k, 0.01, noise);
+        for (int k = 1; k <= 3; ++k) stepper->step(0.5 + 0.01 * k, 0.01, noise);
         const allocation_counter::Counts counts = allocation_counter::stop();
         INFO(size.m << " x " << size.n << ", " << rule << ", backend " << backend);
         CHECK(counts.allocations == 0);

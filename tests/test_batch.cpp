@@ -5,6 +5,7 @@
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/experiments/batch.hpp"
+#include "tvsolve/work_budget.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -209,4 +210,47 @@ TEST_CASE("tvsolve batch refuses bad input with exit code 2", "[batch][cli][bad-
   const auto runs = tvsolve_test::run_cli("batch --runs 0");
   CHECK(runs.code == 2);
   CHECK_THAT(runs.text, Catch::Contains("runs must be >= 1"));
+}
+
+// Issue 23, item 6: 64 threads of grid-linear at n = 2·10⁶ with cg allocated until
+// std::bad_alloc (about 27 GB measured, on a 23 GB machine). A batch's memory is the runs held
+// at once (threads × one run's) beside its problems, refused up front with the figure.
+TEST_CASE("tvsolve batch refuses, up front, the memory of its threads together",
+          "[batch][cli][bad-input][work-budget]") {
+  const auto many = tvsolve_test::run_cli(
+      "batch --problem grid-linear --set n=2000000 --backend cg --runs 64 --threads 64 --tf .02");
+  INFO(many.text);
+  CHECK(many.code == 2);
+  CHECK_THAT(many.text,
+             Catch::StartsWith("tvsolve: error: batch (64 runs at once, about ") &&
+                 Catch::Contains(" MiB each, beside ") &&
+                 Catch::Contains("; fewer threads hold less) would hold about ") &&
+                 Catch::Contains("GiB in memory, more than the limit of 16 GiB"));
+  CHECK(std::count(many.text.begin(), many.text.end(), '\n') == 1);
+  // Two runs on those 64 threads hold two runs at once, and fit: it is the runs held
+  // together that were refused, not the problem or the thread count.
+  const auto few = tvsolve_test::run_cli(
+      "batch --problem grid-linear --set n=2000000 --backend cg --runs 2 --threads 64 --tf .02");
+  INFO(few.text);
+  CHECK(few.code == 0);
+}
+
+TEST_CASE("batch: the memory estimate counts threads, runs and the grid's problems",
+          "[batch][work-budget]") {
+  const auto problem =
+      builtin_plugins().problem("grid-linear", Config().set("n", "2000000"), nullptr);
+  const double one = estimated_run_bytes(*problem);
+  // Measured (docs/reliability.md): one more run of this problem with cg adds about 420 MB of
+  // resident memory; the estimate is above it and within a factor of two.
+  CHECK(one > 420e6);
+  CHECK(one < 840e6);
+  BatchSpec spec;
+  spec.base.problem = "grid-linear";
+  spec.base.backend = "cg";
+  spec.base.options.tf = 0.02;
+  spec.settings.set("n", "2000000");
+  spec.threads = 64;
+  spec.runs = 64;
+  CHECK_THROWS_WITH(run_batch(builtin_plugins(), spec),
+                    Catch::Contains("batch (64 runs at once") && Catch::Contains("in memory"));
 }

@@ -114,14 +114,14 @@ TEST_CASE("ceres: each step solves the sample's equation, noise included", "[cer
   const Eigen::VectorXd none = Eigen::VectorXd::Zero(10);
   for (int k = 0; k < 20; ++k) {
     const double t = 0.05 * k;
-    const auto report = stepper.step(problem, t, 0.05, none);
+    const auto report = stepper.step(t, 0.05, none);
     REQUIRE(report.updated);
     CHECK(report.solve.iterations >= (k == 0 ? 0 : 1));  // it starts at the solution of t = 0
     CHECK((stepper.x() - problem.exact_solution(t)).norm() < 1e-9);
   }
   // Under a disturbance term it solves f + d_k = 0: it follows the noisy equation.
   const Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(10, -0.3, 0.4);
-  REQUIRE(stepper.step(problem, 1.0, 0.05, d).updated);
+  REQUIRE(stepper.step(1.0, 0.05, d).updated);
   CHECK(equation_residual(problem, stepper.x(), 1.0, d) < 1e-10);
   CHECK(equation_residual(problem, stepper.x(), 1.0, none) > 0.5 * d.norm());
 }
@@ -141,7 +141,7 @@ TEST_CASE("ceres: identity damping keeps an underdetermined sample's correction 
   double drift = 0.0;
   for (int k = 0; k < 50; ++k) {
     for (auto* s : {nri.get(), identity.get(), scaled.get()})
-      REQUIRE(s->step(problem, 0.02 * k, 0.02, d).updated);
+      REQUIRE(s->step(0.02 * k, 0.02, d).updated);
     CHECK((identity->x() - nri->x()).norm() < 1e-9 * (1.0 + nri->x().norm()));
     drift = std::max(drift, (scaled->x() - nri->x()).norm());
   }
@@ -154,7 +154,7 @@ TEST_CASE("ceres: on a nonlinear arm it converges where one Newton step does not
   for (const char* rule : {"ceres", "nri"}) {
     const auto stepper = tvsolve::builtin_plugins().stepper(rule);
     stepper->reset(*problem, problem->default_initial_state());
-    REQUIRE(stepper->step(*problem, 2.5, 0.01, d).updated);
+    REQUIRE(stepper->step(2.5, 0.01, d).updated);
     const double left = equation_residual(*problem, stepper->x(), 2.5, d);
     INFO(rule << " leaves " << left);
     if (std::string(rule) == "ceres") CHECK(left < 1e-10);
@@ -195,8 +195,8 @@ TEST_CASE("ceres: sparse problems are solved on their pattern (sparse normal Cho
   CHECK(b->backend_name() == "ceres-dense-qr");
   for (int k = 0; k < 30; ++k) {
     const double t = 0.1 * k;
-    REQUIRE(a->step(sparse, t, 0.1, none).updated);
-    REQUIRE(b->step(dense, t, 0.1, none).updated);
+    REQUIRE(a->step(t, 0.1, none).updated);
+    REQUIRE(b->step(t, 0.1, none).updated);
     CHECK(equation_residual(sparse, a->x(), t, none) < 1e-10);
     CHECK((a->x() - b->x()).norm() < 1e-9 * (1.0 + b->x().norm()));
   }
@@ -235,17 +235,22 @@ TEST_CASE("ceres: what it cannot do, it says before or at the sample", "[ceres][
     const auto problem = tvsolve::builtin_plugins().problem("puma560-tricuspid");
     const auto stepper = ceres_stepper(tvsolve::Config().set("max_num_iterations", "1"));
     stepper->reset(*problem, problem->default_initial_state());
-    const auto report = stepper->step(*problem, 2.5, 0.01, Eigen::Vector3d(0.05, 0.0, 0.0));
+    const auto report = stepper->step(2.5, 0.01, Eigen::Vector3d(0.05, 0.0, 0.0));
     CHECK_FALSE(report.updated);
     CHECK(report.status == tvsolve::FactorStatus::NotConverged);
     CHECK_THAT(report.message, Catch::Contains("did not converge in 1 iterations"));
     CHECK(stepper->x() == problem->default_initial_state());
   }
-  SECTION("another problem than the one it was reset with") {
-    const tvsolve::PaperLinearSystem p(3, 3), q(3, 3);
+  SECTION("a step before reset, or after a reset that threw") {
+    const tvsolve::PaperLinearSystem p(3, 3);
     CeresStepper stepper;
+    CHECK_THROWS_AS(stepper.step(0.0, 0.01, Eigen::VectorXd::Zero(3)), std::logic_error);
     stepper.reset(p, Eigen::VectorXd::Zero(3));
-    CHECK_THROWS_AS(stepper.step(q, 0.0, 0.01, Eigen::VectorXd::Zero(3)), std::logic_error);
+    CHECK(&stepper.problem() == &p);
+    CHECK(stepper.step(0.0, 0.01, Eigen::VectorXd::Zero(3)).updated);
+    CHECK_THROWS_AS(stepper.reset(p, Eigen::VectorXd::Zero(4)), std::invalid_argument);
+    CHECK_THROWS_AS(stepper.step(0.0, 0.01, Eigen::VectorXd::Zero(3)), std::logic_error);
+    CHECK_THROWS_AS(stepper.residual_norm(0.0), std::logic_error);
   }
 }
 
@@ -254,12 +259,12 @@ TEST_CASE("ceres: save and restore continue a run bit for bit", "[ceres]") {
   CeresStepper stepper;
   stepper.reset(problem, Eigen::VectorXd::Zero(11));
   const Eigen::VectorXd d = Eigen::VectorXd::Constant(10, 0.01);
-  for (int k = 0; k < 5; ++k) stepper.step(problem, 0.01 * k, 0.01, d);
+  for (int k = 0; k < 5; ++k) stepper.step(0.01 * k, 0.01, d);
   const tvsolve::StepperState saved = stepper.save();
   CHECK(saved.stepper == "ceres");
   CHECK(saved.steps == 5);
   auto continue_run = [&] {
-    for (int k = 5; k < 10; ++k) stepper.step(problem, 0.01 * k, 0.01, d);
+    for (int k = 5; k < 10; ++k) stepper.step(0.01 * k, 0.01, d);
     return Eigen::VectorXd(stepper.x());
   };
   const Eigen::VectorXd first = continue_run();

@@ -43,6 +43,7 @@ Checkpoint example() {
   c.spec.options.window_set = true;
   c.spec.options.window = {1.0 / 3.0, 7.5};
   c.spec.options.divergence_threshold = 1e300;
+  c.spec.options.divergence_growth = 12345.5;
   c.spec.x0 = {1.0, -2.5, 4.9406564584124654e-324, 0.1, 1e-310};
   c.every = 250;
   RunState& p = c.progress;
@@ -50,6 +51,7 @@ Checkpoint example() {
   p.samples = 37;
   p.window_samples = 4;
   p.window_max = 0.30000000000000004;
+  p.residual_scale = 2.2360679774997898;
   p.solver_iterations = 12;
   p.max_solver_iterations = 5;
   p.update_seconds = 1.25e-3;
@@ -68,7 +70,7 @@ Checkpoint example() {
 TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
   const Checkpoint c = example();
   const std::string text = format_checkpoint(c);
-  CHECK(text.rfind("tvsolve-checkpoint 2\n", 0) == 0);
+  CHECK(text.rfind("tvsolve-checkpoint 3\n", 0) == 0);
   const Checkpoint back = parse_checkpoint(text);
   CHECK(format_checkpoint(back) == text);
   CHECK(back.spec.problem == c.spec.problem);
@@ -84,14 +86,15 @@ TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
   CHECK(back.spec.options.window_set);
   CHECK(same_bits(back.spec.options.window.t_begin, c.spec.options.window.t_begin));
   CHECK(same_bits(back.spec.options.divergence_threshold, 1e300));
+  CHECK(same_bits(back.spec.options.divergence_growth, 12345.5));
   REQUIRE(back.spec.x0.size() == c.spec.x0.size());
   for (std::size_t i = 0; i < c.spec.x0.size(); ++i)
     CHECK(same_bits(back.spec.x0[i], c.spec.x0[i]));
   CHECK(back.every == 250);
   // Every field by name: one added to RunState stops this compiling until it is checked.
   const auto& [next_sample, stepper, problem_state, samples, window_samples, window_max,
-               solver_iterations, max_solver_iterations, update_seconds, wall_seconds] =
-      back.progress;
+               solver_iterations, max_solver_iterations, update_seconds, wall_seconds,
+               residual_scale] = back.progress;
   CHECK(next_sample == 37);
   CHECK(samples == 37);
   CHECK(window_samples == 4);
@@ -100,6 +103,7 @@ TEST_CASE("a checkpoint round-trips every value exactly", "[checkpoint]") {
   CHECK(max_solver_iterations == 5);
   CHECK(same_bits(update_seconds, 1.25e-3));
   CHECK(same_bits(wall_seconds, 2.0));
+  CHECK(same_bits(residual_scale, 2.2360679774997898));
   CHECK(stepper.stepper == "nsn");
   CHECK(stepper.steps == 37);
   CHECK(same_bits(stepper.x, c.progress.stepper.x));
@@ -176,25 +180,26 @@ TEST_CASE("a damaged, cut-off or foreign checkpoint is refused with its line",
            {good.substr(0, good.size() - 1), "cut off"},
            {std::string(good).replace(good.find("next-sample 37"), 14, "next-sample 38"),
             "does not match its hash"},
-           {replaced("tvsolve-checkpoint 2", "tvsolve-checkpoint 1"),
-            "version 1 is not the version 2"},
-           {replaced("tvsolve-checkpoint 2", "tvsolve-checkpoint 3"),
-            "version 3 is not the version 2"},
-           {replaced("tvsolve-checkpoint 2", "something-else 2"), "not a tvsolve checkpoint"},
+           {replaced("tvsolve-checkpoint 3", "tvsolve-checkpoint 2"),
+            "version 2 is not the version 3"},
+           {replaced("tvsolve-checkpoint 3", "tvsolve-checkpoint 4"),
+            "version 4 is not the version 3"},
+           {replaced("tvsolve-checkpoint 3", "something-else 3"), "not a tvsolve checkpoint"},
+           {replaced("residual-scale ", "residual-scale 1 "), "expected 1 value(s), got 2"},
            {replaced("next-sample 37\n", "next-sample 37\nnext-sample 38\n"),
             "(next-sample): given twice"},
-           {replaced("next-sample 37\n", "next-sample 3x\n"), "'3x' is not an integer"},
-           {replaced("next-sample 37\n", "next-sample -1\n"), "the count -1 is negative"},
+           {replaced("next-sample 37\n", "next-sample 3x\n"), "'3x' is not a count"},
+           {replaced("next-sample 37\n", "next-sample -1\n"), "'-1' is not a count"},
            {replaced("next-sample 37\n", ""), "lacks its 'next-sample' record"},
            {replaced("max-solver-iterations 5\n", ""), "lacks its 'max-solver-iterations' record"},
            {replaced("max-solver-iterations 5\n", "max-solver-iterations 2147483648\n"),
             "the count 2147483648 is too large"},
            {replaced("state-x 5 ", "state-x 6 "), "declares 6 values, holds 5"},
-           {replaced("state-x 5 ", "state-x 99999999999999999999 "), "is not an integer"},
+           {replaced("state-x 5 ", "state-x 99999999999999999999 "), "is more than 9223372036854775807"},
            {replaced("window-max ", "window-max 1 "), "expected 1 value(s), got 2"},
            {replaced("injection raw", "injection sideways"),
             "noise injection 'sideways' is unknown"},
-           {replaced("seed 18446744073709551615", "seed -1"), "not an unsigned 64-bit integer"},
+           {replaced("seed 18446744073709551615", "seed -1"), "'-1' is not a count"},
            {replaced("stepper nsn", "stepper ns%4"), "a cut-off %-escape"},
            {replaced("stepper nsn", "stepper ns%zz"), "a malformed %-escape"},
            {replaced("every 250\n", "every 250\nbogus 1\n"), "(bogus): unknown record"},
@@ -381,6 +386,42 @@ TEST_CASE("a resumed run equals the uninterrupted one on the robots", "[checkpoi
   }
 }
 
+// A checkpoint inside the MSSRE window, after the window's largest residual: only the saved
+// window maximum can carry that residual into the resumed summary (the resumed samples are all
+// smaller). The other resume tests checkpoint before the window (the default window is the
+// second half) or before its maximum, where a resumed run that forgot the maximum would still
+// report the right MSSRE.
+TEST_CASE("a run resumed inside the window after its maximum keeps the maximum",
+          "[checkpoint]") {
+  for (const std::string& stepper : builtin_plugins().steppers.names()) {
+    RunSpec spec;
+    spec.problem = "random-smooth";
+    spec.problem_settings.set("m", "3").set("n", "5").set("seed", "4");
+    spec.stepper = stepper;
+    // The window is the whole run, so its maximum is the initial error of x0, which every
+    // rule then shrinks below what the noise keeps up.
+    spec.x0 = {2.0, -2.0, 2.0, -2.0, 2.0};
+    spec.noise = {"uniform:0,1"};
+    spec.options.tf = 3.0;
+    spec.options.dt = 0.01;
+    spec.options.window_set = true;
+    spec.options.window = {0.0, 3.0};
+    if (!serves(spec)) continue;
+    INFO(stepper);
+    const long k0 = 137;
+    const Split split = run_split(spec, k0);
+    // The premise: the whole run's maximum lies in the window before k0, above every
+    // sample the resumed run computes.
+    double before = -1, after = -1;
+    for (const Sample& s : split.whole.trace) {
+      (s.k < k0 ? before : after) = std::max(s.k < k0 ? before : after, s.residual);
+    }
+    REQUIRE(before > after);
+    REQUIRE(split.whole.summary.mssre == before);
+    check_same_run(split);
+  }
+}
+
 TEST_CASE("an interrupted run saves where it stopped and resumes from there", "[checkpoint]") {
   RunSpec spec;
   spec.noise = {"constant:200"};
@@ -455,6 +496,9 @@ TEST_CASE("progress that does not fit the run is refused", "[checkpoint][bad-inp
   refused(q, "keeps no state between samples");
   q = p;
   q.window_max = std::nan("");
+  refused(q, "non-finite summary value");
+  q = p;
+  q.residual_scale = std::numeric_limits<double>::infinity();
   refused(q, "non-finite summary value");
   q = p;
   q.solver_iterations = 3;

@@ -196,3 +196,24 @@ TEST_CASE("a checkpoint that cannot be written stops the run; the previous one s
   CHECK(lines(read_text(dir / "t.csv")).size() == 22);  // the rows up to the stop, kept
   CHECK_FALSE(holds_temporary(dir));
 }
+
+TEST_CASE("SIGINT and SIGTERM stop a batch: its rows written, the rest marked, exit 130",
+          "[cli][signal][batch]") {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    INFO("signal " << sig);
+    ScratchFolder dir;
+    // About 20 s of runs on one thread; the signal comes long before the end.
+    CliProcess p({"batch", "--runs", "5000", "--threads", "1", "--tf", "10", "--out", dir / "b.csv"},
+                 dir / "p.out");
+    // The handler is installed once the batch's points are checked, milliseconds after the start.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    p.signal(sig);
+    const Finished f = p.wait();
+    INFO(f.text);
+    REQUIRE_FALSE(f.signaled);
+    CHECK(f.code == 130);
+    const std::string rows = read_text(dir / "b.csv");
+    CHECK_THAT(rows, Catch::Contains(",completed,") && Catch::Contains(",interrupted,"));
+    CHECK_FALSE(holds_temporary(dir));
+  }
+}

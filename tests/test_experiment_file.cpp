@@ -167,6 +167,18 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
            {"trace-state = 1", "trace-state: expected true or false"},
            {"injection = \"rw\"", "noise injection 'rw' is unknown"},
            {"gains = 3", "gains: expected a table [gains]"},
+           // A number wrong whatever the others are, at its place.
+           {"dt = nan", "e.toml:1:6: dt: dt = nan must be > 0"},
+           {"dt = 0", "e.toml:1:6: dt: dt = 0 must be > 0"},
+           {"dt = 0.01\ntf = inf", "e.toml:2:6: tf: tf = inf must be finite"},
+           {"window = [5, 4]", "e.toml:1:10: window: window [5, 4) is empty"},
+           {"divergence-threshold = 0",
+            "e.toml:1:24: divergence-threshold: divergence-threshold = 0 must be > 0"},
+           {"noise = [\"\"]", "e.toml:1:10: noise: unknown noise ''"},
+           {"noise = [\"zero\", \"uniform:1\"]", "e.toml:1:18: noise: noise 'uniform:1'"},
+           {"noise = \"bogus:1\"", "e.toml:1:9: noise: unknown noise 'bogus'"},
+           {"stepper = \"nsn\"\n[gains]\na1 = 1.9\na2 = 1",
+            "e.toml:3:6: [gains] stepper 'nsn': a1 = 1.9, a2 = 1 is outside the stable region"},
            {"dt = 0.01\ndt = 0.02", "e.toml:2:"},
            {"x = ", "e.toml:1:"}}) {
     INFO(text);
@@ -178,7 +190,19 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
 
 TEST_CASE("a missing experiment file is an error naming it", "[toml]") {
   CHECK_THROWS_WITH(tvsolve::read_experiment_file("no/such.toml", tvsolve::builtin_plugins()),
-                    "cannot read experiment file 'no/such.toml'");
+                    "cannot read experiment file 'no/such.toml': No such file or directory");
+  // A folder is no experiment (it read as the defaults), nor is a device that never ends.
+  CHECK_THROWS_WITH(tvsolve::read_experiment_file(".", tvsolve::builtin_plugins()),
+                    "cannot read experiment file '.': it is a directory");
+  CHECK_THROWS_WITH(tvsolve::read_experiment_file("/dev/zero", tvsolve::builtin_plugins()),
+                    "cannot read experiment file '/dev/zero': it is a device");
+}
+
+TEST_CASE("a rule across a table's settings is judged on the table's values, not defaults",
+          "[toml]") {
+  // 2·1.9 + 0.1 < 4: inside NSN's stable region, though a1 = 1.9 beside a2's default is not.
+  const Experiment e = parse("stepper = \"nsn\"\n[gains]\na1 = 1.9\na2 = 0.1");
+  CHECK(e.spec.gains.get_string("a1", "") == "1.9");
 }
 
 #endif  // TVSOLVE_HAVE_TOML

@@ -58,7 +58,7 @@ TEST_CASE("compute_table1 reports each run, up to the total of its cells",
 TEST_CASE("a study reports each sweep of its ladder", "[experiments][progress]") {
   OrderStudyOptions o;
   o.steppers = {"nri", "mni"};
-  o.tf = 2.0;
+  o.run.options.tf = 2.0;
   o.count = 5;
   Calls calls;
   compute_order_study(tvsolve::builtin_plugins(), o, calls.callback());

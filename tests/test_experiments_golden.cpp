@@ -1,23 +1,23 @@
-// Golden tests of every experiment's assess step: each reproduction (through the registry of
-// reproductions, as `tvsolve reproduce` and Python run them, where only its claims are checked)
-// and study runs at full size through its library API, and its claims' verdicts and the
-// numbers behind them are pinned (values from docs/results/, to the stated
-// tolerance), so that a change that flips a verdict or moves a number fails
-// here. Timing claims are machine-dependent: their numbers are checked for
-// sense, their verdicts are not pinned (except "within the task's T", which no
-// machine misses).
+// Golden tests of every experiment's assess step: each reproduction of the registry of
+// reproductions runs at full size through the registry (as `tvsolve reproduce` and Python run
+// it), and its claims' verdicts, the numbers behind them and a few of its runs (read from the
+// outcome's data, as Python reads them) are pinned (values from docs/results/, to the stated
+// tolerance), so that a change that flips a verdict or moves a number fails here. The test
+// iterates the registry: a reproduction without a golden check fails it. The studies run
+// through their library API. Timing claims are machine-dependent: their numbers are checked
+// for sense, their verdicts are not pinned (except "within the task's T", which no machine
+// misses).
 #include "tvsolve/builtin.hpp"
-#include "tvsolve/experiments/panda_clover.hpp"
-#include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/experiments/baseline.hpp"
 #include "tvsolve/experiments/reproductions.hpp"
-#include "tvsolve/experiments/serial_butterfly.hpp"
-#include "tvsolve/experiments/stewart.hpp"
 #include "tvsolve/experiments/study.hpp"
 #include "tvsolve/experiments/table1.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
+#include <map>
 
 namespace {
 
@@ -37,11 +37,68 @@ void check_number(const std::vector<Claim>& claims, const std::string& key,
 
 constexpr double kValue = 1e-3;  // a deterministic error, pinned to 0.1 % (4 digits of the report)
 
-}  // namespace
+#ifdef TVSOLVE_HAVE_CERES
+// The `ceres` row (docs/ceres.md): where solving each sample to convergence
+// wins and loses, on the same runs as the paper's rows.
+void golden_table1_baseline(const ReproductionOutcome& o) {
+  const std::vector<Claim> c = claims_of(o.claims, kBaselineSource);
+  REQUIRE(c.size() == 6);
+  // Its own equation to Ceres' tolerances; MNI and ZNN leave a remainder, NRI's step is exact.
+  check_verdict(c, "ceres-own-equation", Verdict::Partly);
+  CHECK(find_claim(c, "ceres-own-equation").number("ceres_0") < 1e-10);
+  CHECK(find_claim(c, "ceres-own-equation").number("ceres_1") < 1e-10);
+  CHECK(find_claim(c, "ceres-own-equation").number("nri_0") < 1e-13);
+  check_number(c, "ceres-own-equation", "mni_0", 3.166e-2, kValue);
+  check_number(c, "ceres-own-equation", "znn_0", 3.129e-2, kValue);
+  // The lag: NRI's error and order, MNI and ZNN ahead.
+  check_verdict(c, "ceres-lag", Verdict::Confirmed);
+  CHECK(find_claim(c, "ceres-lag").number("order") == Approx(1.0).margin(0.01));
+  CHECK(find_claim(c, "ceres-lag").number("from_nri") < 1e-9);
+  // Near the singular episodes it wins at Δ = 0.01 only.
+  check_verdict(c, "ceres-near-singular", Verdict::Partly);
+  check_number(c, "ceres-near-singular", "ceres_0", 1.312, kValue);
+  check_number(c, "ceres-near-singular", "mni_0", 1.550, kValue);
+  check_number(c, "ceres-near-singular", "znn_0", 1.563, kValue);
+  check_number(c, "ceres-near-singular", "ceres_1", 1.658e-1, kValue);
+  check_number(c, "ceres-near-singular", "mni_1", 2.359e-2, kValue);
+  // It follows the noisy equation: the offset Δ·ω·√m, thousands of times MNI's.
+  check_verdict(c, "ceres-noise", Verdict::Confirmed);
+  check_number(c, "ceres-noise", "ceres_0", 6.377, kValue);
+  check_number(c, "ceres-noise", "ceres_1", 6.342e-1, kValue);
+  CHECK(find_claim(c, "ceres-noise").number("over_mni_0") > 1e3);
+  // Iterations are deterministic; time is machine-dependent (sense only).
+  check_verdict(c, "ceres-iterations", Verdict::Confirmed);
+  check_number(c, "ceres-iterations", "lowest", 2.68, 5e-3);
+  check_number(c, "ceres-iterations", "highest", 2.99, 5e-3);
+  check_number(c, "ceres-iterations", "zero_coarse", 2.96, 5e-3);
+  CHECK(find_claim(c, "ceres-time").number("over_nri") > 1.0);
+  CHECK(o.data.run({{"label", "NRI"}, {"noise", "zero"}}, {{"dt", 0.01}})
+            .number("iterations_per_update") == 0.0);
+  CHECK(o.data.run({{"label", kBaselineLabel}, {"noise", "zero"}}, {{"dt", 0.01}})
+            .number("iterations_per_update") > 1.0);
+}
 
-TEST_CASE("Table I: the claims, their verdicts and numbers", "[golden][table1][long]") {
-  const Table1Results r = compute_table1(builtin_plugins());
-  const std::vector<Claim> c = assess_table1(r);
+void golden_puma560_baseline(const ReproductionOutcome& o) {
+  const std::vector<Claim> c = claims_of(o.claims, kBaselineSource);
+  REQUIRE(c.size() == 5);
+  check_verdict(c, "ceres-lag", Verdict::Confirmed);
+  check_number(c, "ceres-lag", "ceres", 3.158e-3, kValue);
+  check_number(c, "ceres-lag", "lag", 3.158e-3, kValue);
+  check_verdict(c, "ceres-velocity-level", Verdict::Confirmed);
+  check_number(c, "ceres-velocity-level", "ceres", 2.319e-3, kValue);
+  check_verdict(c, "ceres-noise", Verdict::Confirmed);
+  check_number(c, "ceres-noise", "constant", 1.187, kValue);
+  check_number(c, "ceres-noise", "linear", 1.248, kValue);
+  check_number(c, "ceres-noise", "random", 1.189, kValue);
+  check_verdict(c, "ceres-iterations", Verdict::Confirmed);
+  check_number(c, "ceres-iterations", "zero", 2.93, 5e-3);
+  check_number(c, "ceres-iterations", "noisy", 17.2, 5e-3);
+  CHECK(find_claim(c, "ceres-time").number("over_nri") > 1.0);
+}
+#endif
+
+void golden_table1(const ReproductionOutcome& o) {
+  const std::vector<Claim>& c = o.claims;
   REQUIRE(claims_of(c, "").size() == 9);
   check_verdict(c, "nri-least-accurate", Verdict::Confirmed);
   check_verdict(c, "znn-most-accurate", Verdict::Confirmed);
@@ -73,15 +130,20 @@ TEST_CASE("Table I: the claims, their verdicts and numbers", "[golden][table1][l
   // The table itself: the paper's constants and a cell over both windows.
   CHECK(table1_paper_mssre("MNI", 0.01, "zero") == 1.054e-3);
   CHECK(std::isnan(table1_paper_mssre("Ceres", 0.01, "zero")));
-  const Table1Cell& cell = r.cell(0, "MNI", "zero");
-  CHECK(cell.mssre(r.options.steady_state) == Approx(1.549960259).epsilon(1e-8));
-  CHECK(cell.mssre(r.options.well_conditioned) == Approx(2.053037245e-3).epsilon(1e-8));
-  CHECK(r.first_failure() == tvsolve::RunStatus::Completed);
+  REQUIRE(o.data.runs_key == "cells");
+  const RunRecord& cell = o.data.run({{"label", "MNI"}, {"noise", "zero"}}, {{"dt", 0.01}});
+  CHECK(cell.number("mssre_steady") == Approx(1.549960259).epsilon(1e-8));
+  CHECK(cell.number("mssre_well_conditioned") == Approx(2.053037245e-3).epsilon(1e-8));
+  CHECK(cell.number("paper_mssre") == 1.054e-3);
+  CHECK(cell.trace.size() == static_cast<std::size_t>(cell.summary.samples));
+  CHECK(o.status == tvsolve::RunStatus::Completed);
+#ifdef TVSOLVE_HAVE_CERES
+  golden_table1_baseline(o);
+#endif
 }
 
-TEST_CASE("PUMA 560: the claims, their verdicts and numbers", "[golden][puma560]") {
-  const Puma560Results r = compute_puma560(builtin_plugins());
-  const std::vector<Claim> c = assess_puma560(r);
+void golden_puma560(const ReproductionOutcome& o) {
+  const std::vector<Claim>& c = o.claims;
   REQUIRE(claims_of(c, "").size() == 6);
   check_verdict(c, "zero-noise", Verdict::Partly);
   check_verdict(c, "mni-bound", Verdict::NotConfirmed);
@@ -94,75 +156,18 @@ TEST_CASE("PUMA 560: the claims, their verdicts and numbers", "[golden][puma560]
   CHECK(find_claim(c, "mni-joint-rates").number("spread") > 1.0);
   CHECK(find_claim(c, "table2-znn-noise").number("ratio") > 0.0);
   // The sweep: ω* where MNI's error crosses 3 mm, position and velocity level, constant noise.
-  CHECK(r.omega_star[0][0] == Approx(1.73e-1).epsilon(0.01));
-  CHECK(r.omega_star[1][0] == Approx(3.65).epsilon(0.01));
-  CHECK(r.run(tvsolve::experiments::Level::Velocity, "ZNN", "constant").summary.status ==
-        tvsolve::RunStatus::NonFinite);
-}
-
+  CHECK(o.data.number("omega_star.position.constant") == Approx(1.73e-1).epsilon(0.01));
+  CHECK(o.data.number("omega_star.velocity.constant") == Approx(3.65).epsilon(0.01));
+  CHECK(o.data.run({{"level", "velocity"}, {"label", "ZNN"}, {"noise", "constant"}})
+            .summary.status == tvsolve::RunStatus::NonFinite);
 #ifdef TVSOLVE_HAVE_CERES
-// The `ceres` row (docs/ceres.md): where solving each sample to convergence
-// wins and loses, on the same runs as the paper's rows.
-TEST_CASE("Table I: the ceres baseline's claims, verdicts and numbers", "[golden][table1][ceres][long]") {
-  const Table1Results r = compute_table1(builtin_plugins());
-  REQUIRE(r.has_baseline());
-  const std::vector<Claim> c = claims_of(assess_table1(r), kBaselineSource);
-  REQUIRE(c.size() == 6);
-  // Its own equation to Ceres' tolerances; MNI and ZNN leave a remainder, NRI's step is exact.
-  check_verdict(c, "ceres-own-equation", Verdict::Partly);
-  CHECK(find_claim(c, "ceres-own-equation").number("ceres_0") < 1e-10);
-  CHECK(find_claim(c, "ceres-own-equation").number("ceres_1") < 1e-10);
-  CHECK(find_claim(c, "ceres-own-equation").number("nri_0") < 1e-13);
-  check_number(c, "ceres-own-equation", "mni_0", 3.166e-2, kValue);
-  check_number(c, "ceres-own-equation", "znn_0", 3.129e-2, kValue);
-  // The lag: NRI's error and order, MNI and ZNN ahead.
-  check_verdict(c, "ceres-lag", Verdict::Confirmed);
-  CHECK(find_claim(c, "ceres-lag").number("order") == Approx(1.0).margin(0.01));
-  CHECK(find_claim(c, "ceres-lag").number("from_nri") < 1e-9);
-  // Near the singular episodes it wins at Δ = 0.01 only.
-  check_verdict(c, "ceres-near-singular", Verdict::Partly);
-  check_number(c, "ceres-near-singular", "ceres_0", 1.312, kValue);
-  check_number(c, "ceres-near-singular", "mni_0", 1.550, kValue);
-  check_number(c, "ceres-near-singular", "znn_0", 1.563, kValue);
-  check_number(c, "ceres-near-singular", "ceres_1", 1.658e-1, kValue);
-  check_number(c, "ceres-near-singular", "mni_1", 2.359e-2, kValue);
-  // It follows the noisy equation: the offset Δ·ω·√m, thousands of times MNI's.
-  check_verdict(c, "ceres-noise", Verdict::Confirmed);
-  check_number(c, "ceres-noise", "ceres_0", 6.377, kValue);
-  check_number(c, "ceres-noise", "ceres_1", 6.342e-1, kValue);
-  CHECK(find_claim(c, "ceres-noise").number("over_mni_0") > 1e3);
-  // Iterations are deterministic; time is machine-dependent (sense only).
-  check_verdict(c, "ceres-iterations", Verdict::Confirmed);
-  check_number(c, "ceres-iterations", "lowest", 2.68, 5e-3);
-  check_number(c, "ceres-iterations", "highest", 2.99, 5e-3);
-  check_number(c, "ceres-iterations", "zero_coarse", 2.96, 5e-3);
-  CHECK(find_claim(c, "ceres-time").number("over_nri") > 1.0);
-  CHECK(iterations_per_update(r.cell(0, "NRI", "zero").summary) == 0.0);
-}
-
-TEST_CASE("PUMA 560: the ceres baseline's claims, verdicts and numbers",
-          "[golden][puma560][ceres]") {
-  const Puma560Results r = compute_puma560(builtin_plugins());
-  const std::vector<Claim> c = claims_of(assess_puma560(r), kBaselineSource);
-  REQUIRE(c.size() == 5);
-  check_verdict(c, "ceres-lag", Verdict::Confirmed);
-  check_number(c, "ceres-lag", "ceres", 3.158e-3, kValue);
-  check_number(c, "ceres-lag", "lag", 3.158e-3, kValue);
-  check_verdict(c, "ceres-velocity-level", Verdict::Confirmed);
-  check_number(c, "ceres-velocity-level", "ceres", 2.319e-3, kValue);
-  check_verdict(c, "ceres-noise", Verdict::Confirmed);
-  check_number(c, "ceres-noise", "constant", 1.187, kValue);
-  check_number(c, "ceres-noise", "linear", 1.248, kValue);
-  check_number(c, "ceres-noise", "random", 1.189, kValue);
-  check_verdict(c, "ceres-iterations", Verdict::Confirmed);
-  check_number(c, "ceres-iterations", "zero", 2.93, 5e-3);
-  check_number(c, "ceres-iterations", "noisy", 17.2, 5e-3);
-  CHECK(find_claim(c, "ceres-time").number("over_nri") > 1.0);
-}
+  golden_puma560_baseline(o);
 #endif
+}
 
-TEST_CASE("Panda clover: the claims, their verdicts and numbers", "[golden][panda-clover]") {
-  const std::vector<Claim> c = reproduce(builtin_plugins(), "panda-clover").claims;
+
+void golden_panda_clover(const ReproductionOutcome& o) {
+  const std::vector<Claim>& c = o.claims;
   REQUIRE(c.size() == 2);
   check_verdict(c, "mni-tiny-error", Verdict::Confirmed);
   check_verdict(c, "nri-presses", Verdict::Partly);
@@ -172,9 +177,8 @@ TEST_CASE("Panda clover: the claims, their verdicts and numbers", "[golden][pand
   check_number(c, "nri-presses", "z_velocity", -2.70e-2, 0.01);
 }
 
-TEST_CASE("Serial butterfly: the claims, their verdicts and numbers",
-          "[golden][serial-butterfly]") {
-  const std::vector<Claim> c = reproduce(builtin_plugins(), "serial-butterfly").claims;
+void golden_serial_butterfly(const ReproductionOutcome& o) {
+  const std::vector<Claim>& c = o.claims;
   REQUIRE(c.size() == 4);
   check_verdict(c, "dtnsns-as-low-as", Verdict::Partly);
   check_verdict(c, "dtnsns-coincides", Verdict::Confirmed);
@@ -185,9 +189,8 @@ TEST_CASE("Serial butterfly: the claims, their verdicts and numbers",
   check_number(c, "others-diverge", "smallest", 4.672e-3, kValue);
 }
 
-TEST_CASE("Stewart platform: the claims, their verdicts and numbers", "[golden][stewart][long]") {
-  const StewartResults r = compute_stewart(builtin_plugins());
-  const std::vector<Claim> c = assess_stewart(r);
+void golden_stewart(const ReproductionOutcome& o) {
+  const std::vector<Claim>& c = o.claims;
   REQUIRE(c.size() == 5);
   check_verdict(c, "dtnsnp-bias", Verdict::Confirmed);
   check_verdict(c, "nrip-bias", Verdict::NotConfirmed);
@@ -199,13 +202,45 @@ TEST_CASE("Stewart platform: the claims, their verdicts and numbers", "[golden][
   CHECK(find_claim(c, "dtnsnp-linear-order").number("survived") == 1);
   CHECK(find_claim(c, "dtnsnp-random").number("survived") == 1);
   // The forward kinematics reports failure as a status, not as NaN.
-  CHECK(r.run("bias", 0, 1, "DTNSNP").summary.status == tvsolve::RunStatus::EvaluationFailed);
+  CHECK(o.data.run({{"experiment", "bias"}, {"injection", "raw"}, {"label", "DTNSNP"}})
+            .summary.status == tvsolve::RunStatus::EvaluationFailed);
+}
+
+// Each reproduction's golden check, by its name in the registry.
+const std::map<std::string, std::function<void(const ReproductionOutcome&)>>& golden_checks() {
+  static const std::map<std::string, std::function<void(const ReproductionOutcome&)>> checks = {
+      {"table1", golden_table1},
+      {"puma560", golden_puma560},
+      {"panda-clover", golden_panda_clover},
+      {"serial-butterfly", golden_serial_butterfly},
+      {"stewart", golden_stewart}};
+  return checks;
+}
+
+}  // namespace
+
+TEST_CASE("every reproduction of the registry: its claims, their verdicts and numbers",
+          "[golden][reproduce][long]") {
+  std::size_t checked = 0;
+  for (const Reproduction& r : reproductions()) {
+    INFO("reproduction " << r.name);
+    const auto check = golden_checks().find(r.name);
+    REQUIRE(check != golden_checks().end());  // a new reproduction comes with its golden check
+    const ReproductionOutcome outcome = reproduce(builtin_plugins(), r.name);
+    check->second(outcome);
+    // Its runs as data, each with its whole trace (what Python's reproduce_NAME gives).
+    CHECK_FALSE(outcome.data.runs.empty());
+    for (const RunRecord& run : outcome.data.runs)
+      CHECK(run.trace.size() == static_cast<std::size_t>(run.summary.samples));
+    ++checked;
+  }
+  CHECK(checked == golden_checks().size());  // and a check goes with its reproduction
 }
 
 TEST_CASE("study order: the fitted orders of docs/results/study-order-rotation2x2.md",
           "[golden][study]") {
   OrderStudyOptions o;
-  o.gains.set("a1", 0.7).set("a2", 0.3);
+  o.run.gains.set("a1", 0.7).set("a2", 0.3);
   const std::vector<SlopeFinding> s = assess_study(compute_order_study(builtin_plugins(), o));
   REQUIRE(s.size() == 5);
   // Slopes to ±0.005 of the report's; the orders the theory gives, to ±0.02.
@@ -224,7 +259,7 @@ TEST_CASE("study order: the fitted orders of docs/results/study-order-rotation2x
 TEST_CASE("study noise: the slopes of docs/results/study-noise-constant-rotation2x2.md",
           "[golden][study]") {
   NoiseStudyOptions o;
-  o.gains.set("a1", 0.7).set("a2", 0.3);
+  o.run.gains.set("a1", 0.7).set("a2", 0.3);
   o.count = 8;
   const std::vector<SlopeFinding> s = assess_study(compute_noise_study(builtin_plugins(), o));
   REQUIRE(s.size() == 5);
@@ -246,4 +281,10 @@ TEST_CASE("the registry of reproductions: names, settings checked, nearest name"
   CHECK_THROWS_WITH(reproduce(builtin_plugins(), "puma560", tvsolve::Config().set("gain", "1")),
                     Catch::Contains("reproduction 'puma560'") && Catch::Contains("gain"));
   CHECK(find_reproduction("table1").settings.find("gain") != nullptr);
+  // Every reproduction takes the rows it runs as LABEL=STEPPER,...; others are refused up front.
+  for (const char* bad : {"MNI", "MNI=mni,", "=mni", "MNI=", "MNI=mni=nri"})
+    CHECK_THROWS_WITH(
+        reproduce(builtin_plugins(), "serial-butterfly", tvsolve::Config().set("methods", bad)),
+        Catch::Contains("reproduction 'serial-butterfly'") && Catch::Contains("methods: '") &&
+            Catch::Contains("is not LABEL=STEPPER"));
 }

@@ -5,12 +5,14 @@
 #include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/output_file.hpp"
+#include "tvsolve/report/output_plan.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <csignal>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace {
 
@@ -78,6 +80,55 @@ TEST_CASE("an uncommitted file leaves nothing behind, and a committed one keeps 
   struct stat st {};
   REQUIRE(::stat(target.c_str(), &st) == 0);
   CHECK((st.st_mode & 0777) == (0666 & ~mask));
+}
+
+TEST_CASE("a replaced file keeps its mode", "[files]") {
+  ScratchFolder dir;
+  const std::string target = dir / "trace.csv";
+  tvsolve::report::write_file_atomically(target, "version 1\n");
+  // Modes no umask gives a new file: group-readable only, and owner-only.
+  for (const mode_t mode : {mode_t{0640}, mode_t{0600}, mode_t{0604}}) {
+    INFO("mode " << std::oct << mode);
+    REQUIRE(::chmod(target.c_str(), mode) == 0);
+    tvsolve::report::write_file_atomically(target, "version 2\n");
+    struct stat st {};
+    REQUIRE(::stat(target.c_str(), &st) == 0);
+    CHECK((st.st_mode & 07777) == mode);
+    CHECK(read_text(target) == "version 2\n");
+  }
+}
+
+TEST_CASE("an output folder is checked before any work", "[files][output-plan]") {
+  using tvsolve::report::OutputPlan;
+  ScratchFolder dir;
+  write(dir / "file", "x");
+  auto refused = [](const std::string& path, const std::string& message) {
+    INFO(path);
+    CHECK_THROWS_AS(OutputPlan().folder("--out folder", path).check(), UnusableOutputPath);
+    CHECK_THROWS_WITH(OutputPlan().folder("--out folder", path).check(), message);
+  };
+  refused("", "--out folder: the path is empty");
+  refused(dir / "file", "--out folder '" + (dir / "file") + "' is not a folder");
+  refused(dir / "file/sub/deeper",
+          "--out folder '" + (dir / "file/sub/deeper") + "': '" + (dir / "file") +
+              "' is not a folder");
+  // Missing folders are made, however deep; an existing one is written into.
+  CHECK_NOTHROW(OutputPlan().folder("--out folder", dir / "a/b/c").check());
+  CHECK_NOTHROW(OutputPlan().folder("--out folder", dir.path()).check());
+  CHECK(dir.names() == std::vector<std::string>{"file"});  // the check made nothing
+  // The same path as another output, in either order.
+  CHECK_THROWS_WITH(
+      OutputPlan().output("--json file", dir / "r").folder("--out folder", dir / "r").check(),
+      "--json file and --out folder name the same file '" + (dir / "r") +
+          "': give each output a file of its own");
+  if (::geteuid() != 0) {  // root writes anywhere
+    const std::string locked = dir / "locked";
+    std::filesystem::create_directory(locked);
+    ::chmod(locked.c_str(), 0500);
+    CHECK_THROWS_WITH(OutputPlan().folder("--out folder", locked + "/new").check(),
+                      Catch::Contains("cannot make it in '" + locked + "'"));
+    ::chmod(locked.c_str(), 0700);
+  }
 }
 
 TEST_CASE("a target that is not a regular file is refused, never replaced", "[files]") {

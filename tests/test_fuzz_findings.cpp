@@ -118,6 +118,31 @@ TEST_CASE("fuzz_backends: scaling is exact and leaves ordinary J bit-identical",
   }
 }
 
+// dls's λ is absolute, so the scaling that brings a huge or tiny J near 1 must scale λ with it:
+// J with λ and 2^600 J with 2^600 λ are the same problem, dx and 2^-600 dx (all the scalings
+// are powers of two, so exactly). Left unscaled, λ would be 2^600 times too large for the
+// scaled J (a mutant that survived the suite: docs/reliability.md, "Mutation testing").
+TEST_CASE("dls scales its damping with the J it scales", "[backends][fuzz-finding]") {
+  Eigen::MatrixXd J(3, 4);
+  J << 1, 2, 0, -1, 0.5, 0, 3, 1, 2, -1, 1, 0.25;
+  const Eigen::VectorXd r = Eigen::Vector3d(1, -2, 0.5);
+  for (const double lambda : {1e-3, 0.5}) {
+    INFO("lambda " << lambda);
+    auto a = builtin_plugins().backends.create("dls", Config().set("damping", lambda));
+    auto b = builtin_plugins().backends.create("dls", Config().set("damping", lambda * 0x1p600));
+    auto c = builtin_plugins().backends.create("dls", Config().set("damping", lambda * 0x1p-600));
+    Eigen::VectorXd dx(4), dx_big(4), dx_small(4);
+    REQUIRE(a->factorize(J) == FactorStatus::Ok);
+    REQUIRE(b->factorize(J * 0x1p600) == FactorStatus::Ok);
+    REQUIRE(c->factorize(J * 0x1p-600) == FactorStatus::Ok);
+    a->solve(r, dx);
+    b->solve(r, dx_big);
+    c->solve(r, dx_small);
+    CHECK((dx_big * 0x1p600).cwiseEqual(dx).all());
+    CHECK((dx_small * 0x1p-600).cwiseEqual(dx).all());
+  }
+}
+
 TEST_CASE("fuzz_backends: a solve that overflows does not report an Ok dx",
           "[backends][fuzz-finding]") {
   // Found: dls factorized this J (Ok), then solved to dx = NaN with converged = true.
@@ -150,6 +175,31 @@ TEST_CASE("fuzz_backends: a step whose correction overflows stops the run as non
   CHECK_THAT(r.summary.message, Catch::Contains("the correction J^+ u is not finite"));
   CHECK(r.x_final.allFinite());
   CHECK(r.summary.samples == 1);
+}
+
+TEST_CASE("fuzz_backends: a sparse J of denormals is a status, not a crash",
+          "[backends][petsc][fuzz-finding]") {
+  // Found with the PETSc layer in (tests/fuzz/fuzz_backends/petsc-denormal-diagonal): J =
+  // diag(4.9e-324, 4.9e-324) makes J Jᵀ exactly zero, and petsc's preconditioner was built on
+  // that zero matrix: a SEGV inside PETSc. dx = J⁺ r = 2^1074 (1, 1) is past the doubles, so
+  // the one right answer is a status: not Ok, or a solve that says it did not converge.
+  const double d = std::numeric_limits<double>::denorm_min();
+  const Eigen::SparseMatrix<double> J =
+      (Eigen::MatrixXd(2, 2) << d, 0, 0, d).finished().sparseView(0.0, 0.0);
+  int served = 0;
+  for (const std::string& name : builtin_plugins().backends.names()) {
+    auto backend = builtin_plugins().backends.create(name, {});
+    if (!backend->accepts(JacobianStorage::Sparse, 2, 2, nullptr)) continue;
+    INFO(name);
+    ++served;
+    backend->analyze(J);
+    const FactorStatus status = backend->factorize(J);
+    Eigen::VectorXd dx(2);
+    const SolveReport report = backend->solve(Eigen::Vector2d(1, 1), dx);
+    CHECK((status != FactorStatus::Ok || !report.converged || dx.allFinite()));
+    if (status != FactorStatus::Ok) CHECK_FALSE(backend->message().empty());
+  }
+  CHECK(served >= 2);  // cg at least, and petsc or the SuiteSparse ones where built
 }
 
 // The committed seeds of fuzz_checkpoint are checkpoints of the version this tvsolve reads (the

@@ -104,9 +104,9 @@ TEST_CASE("hard input: numbers — NaN, inf, 0, negative, out of range, trailing
        {{"run", "--theta", "nan"}, "stepper 'mni': theta: 'nan' is not a finite number"},
        {{"run", "--theta", "0.25abc"}, "theta: '0.25abc' is not a number"},
        {{"run", "--theta", ""}, "theta: expected a number, got nothing"},
-       {{"run", "--seed", "-1"}, "--seed: '-1' is not a non-negative integer"},
-       {{"run", "--seed", "1e3"}, "--seed: '1e3' is not a non-negative integer"},
-       {{"run", "--seed", "18446744073709551616"}, "out of the range of a 64-bit unsigned integer"},
+       {{"run", "--seed", "-1"}, "--seed: '-1' is not a count (an integer >= 0)"},
+       {{"run", "--seed", "1e3"}, "--seed: '1e3' is not a count (an integer >= 0)"},
+       {{"run", "--seed", "18446744073709551616"}, "is more than 18446744073709551615"},
        {{"run", "--m", "2.5"}, "problem 'paper-linear': m: '2.5' is not an integer"},
        {{"run", "--m", "1e30"}, "m: '1e30' is out of the range of a 64-bit integer"},
        {{"run", "--m", "99999999999999999999"},
@@ -160,7 +160,7 @@ TEST_CASE("hard input: sizes — 0, mismatched, and more than is sane, refused w
        {{"run", "--checkpoint", out / "c", "--checkpoint-every", "0"},
         "--checkpoint-every = 0 must be at least 1"},
        {{"run", "--checkpoint", out / "c", "--checkpoint-every", "-5"},
-        "--checkpoint-every = -5 must be at least 1"},
+        "--checkpoint-every: '-5' is not a count (an integer >= 0)"},
        {{"run", "--checkpoint-every", "5"}, "--checkpoint-every needs --checkpoint FILE"}},
       out);
   CHECK(only(out, {}));

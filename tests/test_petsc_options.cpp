@@ -37,8 +37,7 @@ TEST_CASE("petsc: a backend's options reach no other backend", "[petsc]") {
   // Options PETSc reads in objects it makes inside the backend's (gamg's level
   // smoothers) come from the backend's own options too, and from no one else's.
   auto odd = plugins().backend("petsc", Config().set("options", "-mg_levels_ksp_type nonesuch"))();
-  CHECK_FALSE(solve_once(*odd, problem).converged);
-  CHECK_THAT(odd->message(), Catch::Contains("KSPSolve"));
+  CHECK_THROWS_WITH(solve_once(*odd, problem), Catch::Contains("KSPSolve"));
   auto gamg = plugins().backend("petsc", Config())();
   const SolveReport amg = solve_once(*gamg, problem);
   CHECK(amg.converged);
@@ -66,11 +65,10 @@ TEST_CASE("petsc: PETSC_OPTIONS reaches each backend, under its options setting"
   CHECK(full.converged);
   CHECK(full.iterations > 1);
   // Over the backend's BoomerAMG defaults: the user's coarsening (here one hypre refuses)
-  // is the one tried, not HMIS.
+  // is the one tried, not HMIS: refused when the backend is made (bad input, not a status).
   const Config hypre = Config().set("preconditioner", "hypre");
-  auto refused = plugins().backend("petsc", Config(hypre).set("options", "-ksp_max_it 10000"))();
-  CHECK_FALSE(solve_once(*refused, problem).converged);
-  CHECK(refused->status() == FactorStatus::Singular);
+  CHECK_THROWS_WITH(plugins().backend("petsc", Config(hypre).set("options", "-ksp_max_it 10000")),
+                    Catch::Contains("nonesuch") || Catch::Contains("KSPSetFromOptions"));
   auto hmis = plugins().backend(
       "petsc", Config(hypre).set("options",
                                  "-ksp_max_it 10000 -pc_hypre_boomeramg_coarsen_type HMIS"))();

@@ -53,6 +53,9 @@ inline tvsolve::StudyCase study(const Rule& rule, double dt, double tf) {
   c.gains = rule.gains;
   c.options.dt = dt;
   c.options.tf = tf;
+  // The properties hold for any noise, far past the problem's own scale (c = 2e7, v = -5000):
+  // the growth rule, which would call those runs diverged, is off, as in the studies.
+  c.options.divergence_growth = 0;
   return c;
 }
 

@@ -79,6 +79,7 @@ TEST_CASE("MNI: any constant is rejected exactly when m = n, up to O(c dt^4) whe
     tvsolve::SimulateOptions o;
     o.dt = dt;
     o.tf = 10.0;
+    o.divergence_growth = 0;  // c = 2e7 is far past the problem's scale on purpose
     o.keep_trace = false;
     return tvsolve::simulate(problem, *stepper, *tvsolve::builtin_plugins().disturbance(noise, 1),
                              problem.default_initial_state(), o)

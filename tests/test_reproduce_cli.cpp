@@ -82,3 +82,51 @@ TEST_CASE("an --out of shell syntax is a folder name, never a command",
   CHECK_FALSE(fs::exists(base / "dir" / "X"));
   fs::remove_all(base);
 }
+
+TEST_CASE("a report folder that cannot be made is refused before any work, exit 2",
+          "[cli][reproduce][study][bad-input]") {
+  const fs::path base = fresh("tvsolve_out_refused");
+  fs::create_directories(base);
+  std::ofstream(base / "file") << "x";
+  const std::string file = (base / "file").string();
+  for (const auto& [args, message] : std::initializer_list<std::pair<std::string, std::string>>{
+           {"reproduce table1 --out ''", "tvsolve: error: --out folder: the path is empty"},
+           {"reproduce table1 --out " + file,
+            "tvsolve: error: --out folder '" + file + "' is not a folder"},
+           {"reproduce puma560 --out " + file + "/sub",
+            "tvsolve: error: --out folder '" + file + "/sub': '" + file + "' is not a folder"},
+           {"study order --no-plots --out ''", "tvsolve: error: --out folder: the path is empty"},
+           {"study noise --no-plots --out " + file + "/a/b",
+            "tvsolve: error: --out folder '" + file + "/a/b': '" + file + "' is not a folder"}}) {
+    const auto run = tvsolve_test::run_cli(args);
+    INFO(args << "\n" << run.text);
+    CHECK(run.code == 2);
+    CHECK(run.text == message + "\n");  // one line, and no progress or report before it
+  }
+  CHECK(read(base / "file") == "x");
+  fs::remove_all(base);
+}
+
+TEST_CASE("the command a study's report quotes runs, and gives the same table", "[cli][study]") {
+  const fs::path first = fresh("tvsolve_study_first");
+  const fs::path again = fresh("tvsolve_study_again");
+  const auto run = tvsolve_test::run_cli("study order --stepper nri --stepper nsn --tf 2 --count 5 "
+                                         "--set a1=0.7 --no-plots --out " + first.string());
+  INFO(run.text);
+  REQUIRE(run.code == 0);
+  const std::string md = read(first / "study-order-rotation2x2.md");
+  const std::string quote = "Regenerate: `tvsolve ";
+  const std::size_t begin = md.find(quote);
+  REQUIRE(begin != std::string::npos);
+  std::string command = md.substr(begin + quote.size());
+  command = command.substr(0, command.find('`'));
+  const std::string out = " --out " + first.string();
+  REQUIRE(command.find(out) != std::string::npos);
+  command.replace(command.find(out), out.size(), " --out " + again.string());
+  const auto rerun = tvsolve_test::run_cli(command + " --no-plots");
+  INFO(command << "\n" << rerun.text);
+  CHECK(rerun.code == 0);
+  CHECK(read(again / "study-order-rotation2x2.csv") == read(first / "study-order-rotation2x2.csv"));
+  fs::remove_all(first);
+  fs::remove_all(again);
+}

@@ -2,7 +2,7 @@
 // through every format — TOML, checkpoint, command line — and every pair of them, equal field
 // by field (doubles bit for bit); and no field is unreachable from any surface. The JSON and
 // Python round trips are in python/tests/test_run_description.py.
-#include "run_flags.hpp"
+#include "command_line_round_trip.hpp"
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/checkpoint.hpp"
@@ -34,6 +34,10 @@ class Draw {
       case 2: return (coin() ? 1 : -1) * std::pow(10.0, std::uniform_real_distribution<double>(-300, 300)(rng_));
       default: return 1.0 / 3.0 * static_cast<double>(index(100) + 1);
     }
+  }
+  double positive() {
+    const double v = std::fabs(real());
+    return v > 0 ? v : 1.0;
   }
   double real_in(const Range& r) {
     for (int tries = 0; tries < 100; ++tries) {
@@ -111,15 +115,23 @@ class Draw {
     s.problem_settings = settings(plugins.problems.schema(s.problem));
     s.gains = settings(plugins.steppers.schema(s.stepper));
     s.backend_settings = settings(plugins.backends.schema(s.backend));
-    s.options.dt = real();
+    // Each number as its field accepts it alone (dt and the threshold > 0, a window not empty;
+    // what depends on several is the run's check, not the formats'), each noise spec a model's.
+    s.options.dt = positive();
     s.options.t0 = real();
     s.options.tf = real();
-    if (coin()) s.options.window = Window{real(), real()}, s.options.window_set = true;
-    for (std::size_t i = 0, n = index(4); i < n; ++i) s.noise.push_back(text());
+    if (coin()) {
+      const double a = real(), b = real();
+      if (a != b) s.options.window = Window{std::min(a, b), std::max(a, b)}, s.options.window_set = true;
+    }
+    for (std::size_t i = 0, n = index(4); i < n; ++i)
+      s.noise.push_back(coin() ? "constant:" + format_number(real())
+                               : "uniform:" + format_number(real()) + "," + format_number(positive()));
     s.options.injection = coin() ? NoiseInjection::Raw : NoiseInjection::ScaledBySamplingPeriod;
     s.seed = std::uniform_int_distribution<std::uint64_t>(0, (1ull << 63) - 1)(rng_);
     for (std::size_t i = 0, n = coin() ? index(5) : 0; i < n; ++i) s.x0.push_back(real());
-    s.options.divergence_threshold = real();
+    s.options.divergence_threshold = positive();
+    s.options.divergence_growth = coin() ? 0.0 : 1.0 + positive();
     if (coin()) e.outputs.trace = text();
     e.outputs.trace_state = coin();
     if (coin()) e.outputs.json = text();
@@ -149,19 +161,7 @@ Experiment through_checkpoint(const Experiment& e) {
   return back;
 }
 
-Experiment through_command_line(const Experiment& e) {
-  CLI::App app("tvsolve");
-  CLI::App* cmd = app.add_subcommand("run");
-  cli::RunFlags flags;
-  flags.add_to(*cmd, true);
-  flags.settings.add_to(*cmd, builtin_plugins());
-  std::vector<std::string> args = command_line_of(e);
-  args.insert(args.begin(), "run");
-  std::vector<const char*> argv = {"tvsolve"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  return flags.resolve(builtin_plugins(), *cmd);
-}
+using tvsolve_test::through_command_line;
 
 using Codec = Experiment (*)(const Experiment&);
 struct NamedCodec {
@@ -215,7 +215,7 @@ TEST_CASE("run description: no field is unreachable from any surface", "[run-des
                                      : f.key == "injection"            ? "raw"
                                                                        : "out/x";
         break;
-      case FieldKind::Real: v.real = 0.125; break;
+      case FieldKind::Real: v.real = f.key == "divergence-growth" ? 2.0 : 0.125; break;  // >= 1
       case FieldKind::Count: v.count = 77; break;
       case FieldKind::Flag: v.flag = true; break;
       case FieldKind::Reals: v.reals = {0.25, 0.5}; break;

@@ -2,12 +2,12 @@
 // declaration reaches every surface — `tvsolve list`, TOML, JSON, checkpoints, flags — and the
 // rules of a schema are what the options' IsValid, the registry and the tuner all refuse.
 #include "docs_settings_example.hpp"
-#include "list_text.hpp"
 #include "run_flags.hpp"
 
 #include "tvsolve/backends/sparse.hpp"
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/checkpoint.hpp"
+#include "tvsolve/report/plugin_list.hpp"
 #include "tvsolve/report/summary_json.hpp"
 #include "tvsolve/run_description.hpp"
 #include "tvsolve/steppers/rules.hpp"
@@ -62,12 +62,12 @@ Experiment through_flags(const Plugins& plugins, std::vector<std::string> args) 
 TEST_CASE("settings once: a declared setting reaches list, TOML, JSON, checkpoint and flags",
           "[schema][settings-once]") {
   const Plugins plugins = with_leaky();
-  const std::string list = cli::list_text(plugins);
+  const std::string list = report::plugin_list_text(plugins);
   CHECK_THAT(list, Catch::Contains("verbose (boolean, default false) — say more"));
   CHECK_THAT(list, Catch::Contains("gain (number in (0, 2), default 0.5) — its gain"));
   CHECK_THAT(list, Catch::Contains("rule: gain + leak < 2"));
   CHECK_THAT(list, Catch::Contains("warm_start (boolean, default true)"));
-  CHECK_THAT(cli::list_text(builtin_plugins()), !Catch::Contains("leaky"));
+  CHECK_THAT(report::plugin_list_text(builtin_plugins()), !Catch::Contains("leaky"));
 
   const Experiment e = leaky_experiment();
 #ifdef TVSOLVE_HAVE_TOML

@@ -131,6 +131,7 @@ TEST_CASE("a sparse backend analyzes a pattern once per backend, and once per pl
     second->analyze(J);
     CHECK(as_sparse(*first).analyses() == 1);
     CHECK(as_sparse(*second).analyses() == 0);
+    CHECK(set.analyses->analyses_made() == 1);
     CHECK(set.analyses->reuses() >= 1);
     // and answer alike.
     REQUIRE(first->factorize(J) == FactorStatus::Ok);

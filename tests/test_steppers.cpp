@@ -5,6 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <memory>
+#include <stdexcept>
+
 using namespace tvsolve;
 
 namespace {
@@ -33,17 +36,73 @@ std::unique_ptr<Stepper> make(const std::string& name, Config config = {}) {
 
 Eigen::VectorXd some_state() { return Eigen::VectorXd::LinSpaced(11, -1.0, 1.0); }
 
+// f(x) = x − c, with c a parameter of the run in its workspace (as the velocity level's θ_k).
+struct Offset final : ProblemWorkspace {
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(2);
+};
+
+class OffsetProblem final : public Problem {
+ public:
+  std::string name() const override { return "offset"; }
+  int rows() const override { return 2; }
+  int cols() const override { return 2; }
+  std::unique_ptr<ProblemWorkspace> make_workspace() const override {
+    return std::make_unique<Offset>();
+  }
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double, const EvalRequest& request,
+                Evaluation& out) const override {
+    const auto* ws = workspace_as<Offset>(out.workspace.get());
+    if (ws == nullptr) throw std::logic_error("offset: evaluation was not prepared for it");
+    out.f = x - ws->c;
+    if (request.jacobian) out.J_f_x.setIdentity();
+    if (request.time_derivative) out.f_t.setZero();
+  }
+};
+
 }  // namespace
+
+TEST_CASE("a stepper is bound to its problem at reset and evaluates with the run's workspace",
+          "[stepper]") {
+  const OffsetProblem problem;
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(2);
+  auto nri = make("nri");
+  CHECK_FALSE(nri->bound());
+  CHECK_THROWS_AS(nri->step(0.0, 0.01, none), std::logic_error);
+  CHECK_THROWS_AS(nri->residual_norm(0.0), std::logic_error);
+
+  const std::shared_ptr<ProblemWorkspace> workspace = problem.make_workspace();
+  Offset& offset = static_cast<Offset&>(*workspace);
+  nri->reset(problem, Eigen::VectorXd::Zero(2), workspace);
+  CHECK(&nri->problem() == &problem);
+  // The caller sets the parameter between steps; NRI on f = x − c lands on c.
+  offset.c << 3.0, -1.0;
+  CHECK(nri->residual_norm(0.0) == Approx(offset.c.norm()));
+  REQUIRE(nri->step(0.0, 0.01, none).updated);
+  CHECK((nri->x() - offset.c).norm() < 1e-12);
+  offset.c << -2.0, 5.0;
+  REQUIRE(nri->step(0.01, 0.01, none).updated);
+  CHECK((nri->x() - offset.c).norm() < 1e-12);
+
+  // A reset that throws leaves the stepper bound to nothing.
+  CHECK_THROWS_AS(nri->reset(problem, Eigen::VectorXd::Zero(3), workspace), std::invalid_argument);
+  CHECK_FALSE(nri->bound());
+  CHECK_THROWS_AS(nri->step(0.0, 0.01, none), std::logic_error);
+
+  // Without the caller's workspace it makes its own (c = 0 there): the caller's is not seen.
+  nri->reset(problem, Eigen::VectorXd::Constant(2, 1.0));
+  REQUIRE(nri->step(0.0, 0.01, none).updated);
+  CHECK(nri->x().norm() < 1e-12);
+}
 
 TEST_CASE("NRI solves the current equation exactly: P_k x_{k+1} = q_k - d", "[stepper]") {
   auto nri = make("nri");
   nri->reset(kProblem, some_state());
   const double t = 0.3;
   const Eigen::VectorXd d = Eigen::VectorXd::Constant(10, 0.5);
-  nri->step(kProblem, t, 0.01, Eigen::VectorXd::Zero(10));
+  nri->step(t, 0.01, Eigen::VectorXd::Zero(10));
   const Snapshot s = snapshot(some_state(), t);
   CHECK((s.P * nri->x() - s.q).norm() < 1e-12);
-  nri->step(kProblem, t, 0.01, d);
+  nri->step(t, 0.01, d);
   CHECK((s.P * nri->x() - (s.q - d)).norm() < 1e-12);
 }
 
@@ -52,7 +111,7 @@ TEST_CASE("ZNN moves by P_k dx = -(dt f_t + eta e_k)", "[stepper]") {
   const Eigen::VectorXd x0 = some_state();
   znn->reset(kProblem, x0);
   const double t = 1.1, dt = 0.01;
-  znn->step(kProblem, t, dt, Eigen::VectorXd::Zero(10));
+  znn->step(t, dt, Eigen::VectorXd::Zero(10));
   const Snapshot s = snapshot(x0, t);
   CHECK((s.P * (znn->x() - x0) + dt * s.f_t + 0.4 * s.e).norm() < 1e-12);
 }
@@ -61,13 +120,13 @@ TEST_CASE("ZDT takes base 3/2 x_k - x_{k-1} + 1/2 x_{k-2}", "[stepper]") {
   auto zdt = make("zdt", Config().set("eta", 0.3));
   zdt->reset(kProblem, some_state());
   const double dt = 0.01;
-  for (int k = 0; k < 2; ++k) zdt->step(kProblem, k * dt, dt, Eigen::VectorXd::Zero(10));
+  for (int k = 0; k < 2; ++k) zdt->step(k * dt, dt, Eigen::VectorXd::Zero(10));
   const StepperState before = zdt->save();
   REQUIRE(before.parts.size() == 2);
   const Eigen::VectorXd& x_km1 = before.parts.at("x_km1");
   const Eigen::VectorXd& x_km2 = before.parts.at("x_km2");
   const double t = 2 * dt;
-  zdt->step(kProblem, t, dt, Eigen::VectorXd::Zero(10));
+  zdt->step(t, dt, Eigen::VectorXd::Zero(10));
   const Eigen::VectorXd base = 1.5 * before.x - x_km1 + 0.5 * x_km2;
   const Snapshot s = snapshot(before.x, t);
   CHECK((s.P * (zdt->x() - base) + dt * s.f_t + 0.3 * s.e).norm() < 1e-12);
@@ -86,7 +145,7 @@ TEST_CASE("MNI's accumulator is the sum of the residuals it saw", "[stepper]") {
     const Snapshot s = snapshot(mni->x(), t);
     sum += s.e;
     const Eigen::VectorXd x_k = mni->x();
-    mni->step(kProblem, t, dt, Eigen::VectorXd::Zero(10));
+    mni->step(t, dt, Eigen::VectorXd::Zero(10));
     // and the update uses it: P_k (x_{k+1} - x_k) = -(e_k + theta * sum)
     CHECK((s.P * (mni->x() - x_k) + s.e + 0.25 * sum).norm() < 1e-11);
   }
@@ -100,8 +159,8 @@ TEST_CASE("NSN with a1 = 1, a2 = theta is MNI, bit for bit", "[stepper]") {
   nsn->reset(kProblem, Eigen::VectorXd::Zero(11));
   for (int k = 0; k < 100; ++k) {
     const Eigen::VectorXd d = Eigen::VectorXd::Constant(10, 0.01 * k);
-    mni->step(kProblem, 0.01 * k, 0.01, d);
-    nsn->step(kProblem, 0.01 * k, 0.01, d);
+    mni->step(0.01 * k, 0.01, d);
+    nsn->step(0.01 * k, 0.01, d);
   }
   CHECK((mni->x().array() == nsn->x().array()).all());
 }
@@ -112,14 +171,14 @@ TEST_CASE("a restored state continues the run exactly", "[stepper]") {
     auto a = make(name);
     a->reset(kProblem, Eigen::VectorXd::Zero(11));
     const Eigen::VectorXd d = Eigen::VectorXd::Constant(10, 2.0);
-    for (int k = 0; k < 40; ++k) a->step(kProblem, 0.01 * k, 0.01, d);
+    for (int k = 0; k < 40; ++k) a->step(0.01 * k, 0.01, d);
     const StepperState saved = a->save();
-    for (int k = 40; k < 80; ++k) a->step(kProblem, 0.01 * k, 0.01, d);
+    for (int k = 40; k < 80; ++k) a->step(0.01 * k, 0.01, d);
 
     auto b = make(name);
     b->reset(kProblem, Eigen::VectorXd::Zero(11));
     b->restore(saved);
-    for (int k = 40; k < 80; ++k) b->step(kProblem, 0.01 * k, 0.01, d);
+    for (int k = 40; k < 80; ++k) b->step(0.01 * k, 0.01, d);
     CHECK((a->x().array() == b->x().array()).all());
     CHECK(a->steps() == b->steps());
   }

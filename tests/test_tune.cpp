@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -282,6 +283,32 @@ TEST_CASE("tvsolve tune: the issue's command, its JSON and its plot", "[tune][cl
   std::remove("tune_failed.json");
 }
 
+// Issue 23, item 14: under noise uniform:200,2 with xtol 0, COBYLA's model breaks down in
+// rounding and asks for theta = NaN; that probe was projected onto the region, found no point
+// there, and the whole tune ended "the constraints have no common point" (exit 2) after all its
+// runs. A non-finite probe is a stop from rounding: the best point found is kept and reported.
+TEST_CASE("tvsolve tune: a non-finite probe of the search stops it and keeps the best point",
+          "[tune][cli][hard-input]") {
+  const std::string json = "tune_non_finite_probe.json";
+  std::remove(json.c_str());
+  const auto out = tvsolve_test::run_cli(
+      "tune --problem paper-linear --stepper mni --dt .01 --tf 2 --noise uniform:200,2 --xtol 0 "
+      "--max-evaluations 2000 --json " + json);
+  INFO(out.text);
+  CHECK(out.code == 0);
+  CHECK_THAT(out.text, !Catch::Contains("no common point") &&
+                           Catch::Contains("stopped: rounding errors limited the progress (the "
+                                           "search asked for a non-finite point)") &&
+                           Catch::Contains("better than the start by"));
+  std::ifstream in(json);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK_THAT(text.str(), Catch::Contains("\"stop_reason\": \"rounding errors limited") &&
+                             Catch::Contains("\"every_point_failed\": false") &&
+                             !Catch::Contains("nan"));
+  std::remove(json.c_str());
+}
+
 #ifdef TVSOLVE_HAVE_CERES
 #include "tvsolve/autodiff.hpp"
 
@@ -333,4 +360,54 @@ TEST_CASE("tune reports each call of the objective against its bound", "[tune][p
   // The callback changes nothing in the search.
   o.progress = nullptr;
   CHECK(tvsolve::tune(plugins, o).gains == r.gains);
+}
+
+TEST_CASE("tune: the gains tuned by default are told from the steppers' schemas",
+          "[tune][schema]") {
+  const std::string builtin = tvsolve::default_tuned_gains_text(tvsolve::builtin_plugins());
+  CHECK_THAT(builtin, Catch::Contains("theta for mni") && Catch::Contains("a1 and a2 for nsn") &&
+                          Catch::Contains("eta for zdt and znn"));
+  CHECK_THAT(builtin, !Catch::Contains("nri"));  // no gain of its own
+  // A user's rule joins the steppers that tune the same gains, or makes a group of its own.
+  tvsolve::Plugins plugins = tvsolve::builtin_plugins();
+  auto none = [](const tvsolve::Settings&,
+                 const tvsolve::BackendMaker&) -> std::unique_ptr<tvsolve::Stepper> {
+    return nullptr;  // never made: only the schema is read
+  };
+  plugins.steppers.add("my-euler", "a user's ZNN", tvsolve::Schema().gain("eta", 0.5, "gain"),
+                       none);
+  plugins.steppers.add("my-pid", "three gains",
+                       tvsolve::Schema()
+                           .gain("kp", 1, "p")
+                           .real("fixed", 1, "not tuned")
+                           .gain("ki", 0.1, "i")
+                           .gain("kd", 0.01, "d"),
+                       none);
+  const std::string text = tvsolve::default_tuned_gains_text(plugins);
+  CHECK_THAT(text, Catch::Contains("eta for my-euler, zdt and znn") &&
+                       Catch::Contains("kp, ki and kd for my-pid") && !Catch::Contains("fixed"));
+  // `tvsolve tune --help` says it, from the same function.
+  const auto help = tvsolve_test::run_cli("tune --help");
+  CHECK_THAT(help.text, Catch::Contains("(default: " + builtin + ")"));
+}
+
+TEST_CASE("tune: its own settings are one schema, read into TuneOptions", "[tune][schema]") {
+  const tvsolve::Schema& schema = tvsolve::tune_settings().schema();
+  tvsolve::Config given;
+  given.set("objective", "settling").set("max-evaluations", "7").set("xtol", "0.5");
+  schema.check(given, "tune");
+  const tvsolve::TuneOptions o = tvsolve::tune_settings().read(tvsolve::Settings(schema, given));
+  CHECK(o.objective == tvsolve::TuneObjective::SettlingTime);
+  CHECK(o.max_evaluations == 7);
+  CHECK(o.xtol_rel == 0.5);
+  CHECK(o.algorithm == tvsolve::TuneAlgorithm::Auto);  // the struct's default
+  CHECK(o.settling_tolerance == tvsolve::TuneOptions{}.settling_tolerance);
+  // Every setting is a flag of `tvsolve tune`, and a bad value is one line, exit 2.
+  const auto help = tvsolve_test::run_cli("tune --help");
+  for (const tvsolve::Setting& s : schema.settings())
+    CHECK_THAT(help.text, Catch::Contains("--" + s.key));
+  const auto bad = tvsolve_test::run_cli("tune --stepper mni --objective fast");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.text, Catch::Contains("objective") && Catch::Contains("mssre"));
+  CHECK(std::count(bad.text.begin(), bad.text.end(), '\n') == 1);
 }

@@ -6,11 +6,14 @@
 #include "tvsolve/experiments/study.hpp"
 #include "tvsolve/experiments/table1.hpp"
 #include "tvsolve/run_spec.hpp"
+#include "tvsolve/simulate.hpp"
 #include "tvsolve/steppers/rules.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <new>
+#include <stdexcept>
 
 namespace {
 
@@ -52,22 +55,22 @@ class WrappedMni final : public Stepper {
       : inner_(std::move(backend), MniOptions{theta}) {}
   std::string name() const override { return "my-mni"; }
   std::string backend_name() const override { return inner_.backend_name(); }
-  void reset(const Problem& problem, const Eigen::VectorXd& x0) override {
-    inner_.reset(problem, x0);
-  }
-  StepReport step(const Problem& problem, double t_k, double dt,
-                  const Eigen::Ref<const Eigen::VectorXd>& d) override {
+  StepReport step(double t_k, double dt, const Eigen::Ref<const Eigen::VectorXd>& d) override {
     ++g_steps;
-    return inner_.step(problem, t_k, dt, d);
+    return inner_.step(t_k, dt, d);
   }
-  double residual_norm(const Problem& problem, double t) override {
-    return inner_.residual_norm(problem, t);
-  }
+  double residual_norm(double t) override { return inner_.residual_norm(t); }
   const Eigen::VectorXd& x() const override { return inner_.x(); }
   long steps() const override { return inner_.steps(); }
   StepperState save() const override { return inner_.save(); }
   void restore(const StepperState& state) override { inner_.restore(state); }
-  ProblemWorkspace* problem_workspace() override { return inner_.problem_workspace(); }
+
+ protected:
+  // The run's workspace goes on to the inner rule, which evaluates with it.
+  void bind(const Problem& problem, const Eigen::VectorXd& x0,
+            std::shared_ptr<ProblemWorkspace> workspace) override {
+    inner_.reset(problem, x0, std::move(workspace));
+  }
 
  private:
   Mni inner_;
@@ -76,11 +79,10 @@ class WrappedMni final : public Stepper {
 // The built-in set plus the two, as a user would make it.
 Plugins user_plugins() {
   Plugins p = builtin_plugins();
-  const BackendRegistry* builtin = &builtin_plugins().backends;
+  // A maker owns what it needs: no pointer into a plugin set.
+  const BackendMaker cod = builtin_plugins().backend("cod");
   p.backends.add("counting-cod", "cod, counting its factorizations", Schema(),
-                 [builtin](const Settings&) {
-                   return std::make_unique<CountingBackend>(builtin->create("cod", Config()));
-                 });
+                 [cod](const Settings&) { return std::make_unique<CountingBackend>(cod()); });
   p.steppers.add("my-mni", "MNI wrapped by a user",
                  Schema().real("theta", 0.25, "integral gain", Range::open(0.0, 1.0)),
                  [](const Settings& s, const BackendMaker& backend) -> std::unique_ptr<Stepper> {
@@ -115,12 +117,12 @@ TEST_CASE("a user's stepper and backend reach tvsolve::run", "[plugins][user]") 
 TEST_CASE("a user's stepper and backend reach the studies", "[plugins][user][study]") {
   const Plugins plugins = user_plugins();
   experiments::OrderStudyOptions o;
-  o.tf = 4.0;
+  o.run.options.tf = 4.0;
   o.count = 5;
   o.steppers = {"mni"};
   const auto builtin = experiments::compute_order_study(plugins, o);
   o.steppers = {"my-mni"};
-  o.backend = "counting-cod";
+  o.run.backend = "counting-cod";
   const long steps = g_steps;
   const auto user = experiments::compute_order_study(plugins, o);
   CHECK(g_steps > steps);
@@ -152,7 +154,11 @@ TEST_CASE("a user's stepper takes Table I's MNI row, and a new row is one line",
   const auto user_claims = experiments::assess_table1(user);
   REQUIRE(user_claims.size() == builtin_claims.size());
   for (std::size_t i = 0; i < user_claims.size(); ++i)
-    if (user_claims[i].key != "actpu") CHECK(user_claims[i].verdict == builtin_claims[i].verdict);
+    if (user_claims[i].key != "actpu") {
+      INFO("claim " << user_claims[i].key << ": " << user_claims[i].ours << " vs "
+                    << builtin_claims[i].ours);
+      CHECK(user_claims[i].verdict == builtin_claims[i].verdict);
+    }
   const auto report = experiments::render_table1(user, user_claims);
   CHECK_THAT(report.markdown, Catch::Contains("| 0.01 | mine |") && Catch::Contains("paper n/a"));
   CHECK_THAT(report.csv, Catch::Contains("0.01,my-mni,zero,"));
@@ -175,4 +181,39 @@ TEST_CASE("a user's stepper takes PUMA 560's MNI row", "[plugins][user][puma560]
       CHECK(experiments::max_error(user.run(level, "MNI", noise.key), 0, o.duration) ==
             experiments::max_error(builtin.run(level, "MNI", noise.key), 0, o.duration));
   CHECK(user.sweep == builtin.sweep);
+}
+
+TEST_CASE("a backend maker, and a problem that keeps one, outlive their plugin set",
+          "[plugins][user][lifetimes]") {
+  // The set lives in storage of the test's own, so that after it is destroyed another set can
+  // take its place, with an impostor under the same name: a maker holding a pointer into the
+  // first set would reach the second one ([basic.life]: such a pointer names the new object)
+  // and make the impostor; one that owns its copies makes the counting backend still.
+  alignas(Plugins) unsigned char storage[sizeof(Plugins)];
+  Plugins* set = new (storage) Plugins(user_plugins());
+  const BackendMaker maker = set->backend("counting-cod");
+  const std::unique_ptr<Problem> stewart =
+      set->problem("stewart-cylinder", Config(), set->backend("counting-cod"));
+  const std::unique_ptr<Stepper> stepper = set->stepper("mni", {}, "counting-cod");
+  set->~Plugins();
+  set = new (storage) Plugins(builtin_plugins());
+  set->backends.add("counting-cod", "an impostor", Schema(),
+                    [](const Settings&) -> std::unique_ptr<PseudoInverse> {
+                      throw std::logic_error("made from a plugin set that was destroyed");
+                    });
+
+  CHECK(maker()->name() == "counting-cod");
+  // The Stewart problem's inner solve makes its backend at each run's workspace, after the
+  // set is gone; its forward kinematics then factorize with the counting backend.
+  const long factorizations = g_factorizations;
+  SimulateOptions options;
+  options.tf = 0.2;
+  const auto noise = make_zero_disturbance();
+  const Result result = simulate(*stewart, *stepper, *noise, stewart->default_initial_state(),
+                                 options);
+  CHECK(result.summary.status == RunStatus::Completed);
+  CHECK(result.summary.backend == "counting-cod");
+  // More than the outer rule's one per update: the inner Newton steps count too.
+  CHECK(g_factorizations - factorizations > result.summary.steps);
+  set->~Plugins();
 }

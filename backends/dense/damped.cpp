@@ -5,6 +5,7 @@
 // singular configurations. A Cholesky of the shifted normal matrix gives the
 // step (normal_equations.hpp); one of the unshifted matrix, the rank.
 #include "tvsolve/backends/dense.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "dense_backend.hpp"
 #include "normal_equations.hpp"
@@ -37,7 +38,7 @@ class DampedPseudoInverse final : public detail::DenseBackend {
     const double lambda = options_.damping * scale();  // λ for the scaled J (dense_backend.hpp)
     if (!normal_equations_.factor(lambda * lambda)) {
       char text[kMessageCapacity];
-      std::snprintf(text, sizeof text,
+      c_snprintf(text, sizeof text,
                     "dls: the damped normal matrix is not positive definite (J is rank-deficient "
                     "and lambda = %g is too small), dx = 0",
                     options_.damping);

@@ -9,6 +9,7 @@
 // not, a sharper bound (one O(k²) sweep), and only then Hager's estimate (a
 // dozen solves with the factor) decide.
 #include "tvsolve/backends/dense.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "cod.hpp"
 #include "normal_equations.hpp"
@@ -43,11 +44,11 @@ class NormalCholeskyPseudoInverse final : public detail::DenseBackend {
       if (normal_equations_.sharper_condition_bound() <= limit) return fast_path();
       const double estimate = normal_equations_.condition_estimate();
       if (estimate <= limit) return fast_path();
-      std::snprintf(text, sizeof text,
+      c_snprintf(text, sizeof text,
                     "cholesky: J is ill-conditioned (estimated cond %.1e > %g), used cod",
                     estimate, limit);
     } else {
-      std::snprintf(text, sizeof text,
+      c_snprintf(text, sizeof text,
                     "cholesky: the normal matrix %s is not positive definite (J is "
                     "rank-deficient or nearly so), used cod",
                     normal_equations_.wide() ? "J J^T" : "J^T J");

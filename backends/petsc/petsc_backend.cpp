@@ -61,7 +61,9 @@ void destroy(T& object, Destroy how) {
 class PetscPseudoInverse final : public PseudoInverse {
  public:
   explicit PetscPseudoInverse(const PetscOptions& options)
-      : o_(options), options_(options.options), guess_(options.warm_start ? options.history : 0) {}
+      : o_(options), options_(options.options), guess_(options.warm_start ? options.history : 0) {
+    try_options();
+  }
   ~PetscPseudoInverse() override { release(); }
 
   std::string name() const override { return "petsc"; }
@@ -125,7 +127,10 @@ class PetscPseudoInverse final : public PseudoInverse {
     check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
     return out;
   }
+  void configure(KSP ksp);
+  void try_options();
   void set_up_solver();
+  bool normal_diagonal();
   FactorStatus factorize_values(const Eigen::SparseMatrix<double>& J);
   SolveReport solve_values(const Eigen::Ref<const Eigen::VectorXd>& r,
                            Eigen::Ref<Eigen::VectorXd> dx);
@@ -220,6 +225,36 @@ void PetscPseudoInverse::analyze(const Eigen::SparseMatrix<double>& pattern) {
   values_.assign(entries.size(), 0.0);
 }
 
+// J Jᵀ's diagonal holds ‖row i of J‖², and the preconditioners (Jacobi, the smoothers of
+// GAMG and BoomerAMG) and the Cholesky pivots divide by it. Where a row's square is 0, a
+// subnormal or inf in doubles (a zero row, or one too small or too large to square), J Jᵀ is
+// singular in doubles: refused here, as a status. PETSc 3.18's GAMG, given the zero J Jᵀ of
+// J = diag(4.9e-324, 4.9e-324), failed its set-up and then crashed destroying it
+// (tests/test_fuzz_findings.cpp). Summed as PETSc sums them; 0 and inf come out the same in
+// any order.
+bool PetscPseudoInverse::normal_diagonal() {
+  const Eigen::Index first_row = distribution_ ? distribution_->layout().first_row : 0;
+  for (PetscInt i = 0; i < rows_; ++i) {
+    double square = 0.0;
+    for (PetscInt k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      const double v = values_[static_cast<std::size_t>(k)];
+      square += v * v;
+    }
+    for (PetscInt k = off_start_[i]; k < off_start_[i + 1]; ++k) {
+      const double v = values_[own_entries_ + static_cast<std::size_t>(k)];
+      square += v * v;
+    }
+    if (!std::isnormal(square)) {
+      message_ = "petsc: row " + std::to_string(first_row + i) + " of J has squared norm " +
+                 format_number(square) +
+                 " in doubles (zero, subnormal or infinite): J J^T is singular in doubles "
+                 "(scale the problem's rows towards norm 1)";
+      return false;
+    }
+  }
+  return true;
+}
+
 // BoomerAMG as hypre's authors advise for 2-D and 3-D problems (HMIS coarsening,
 // ext+i interpolation truncated to 4 entries), with Chebyshev smoothing: on grid-linear
 // kind=laplacian at 10⁶ a sample costs 0.85 s against 1.1 s with PETSc's defaults, and
@@ -233,15 +268,15 @@ void use_boomeramg_defaults(petsc::OwnOptions& options) {
   options.set_default("-pc_hypre_boomeramg_relax_type_all", "Chebyshev");
 }
 
-void PetscPseudoInverse::set_up_solver() {
-  check(KSPCreate(comm_, &ksp_), "KSPCreate");
+// The solver and preconditioner this backend's settings choose, on `ksp`, before its operators.
+void PetscPseudoInverse::configure(KSP ksp) {
   // Before KSPGetPC, which gives the PC the KSP's database.
-  check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(ksp_), options_.get()),
+  check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(ksp), options_.get()),
         "PetscObjectSetOptions");
   PC pc = nullptr;
-  check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+  check(KSPGetPC(ksp, &pc), "KSPGetPC");
   if (o_.solver == PetscSolver::Direct) {
-    check(KSPSetType(ksp_, KSPPREONLY), "KSPSetType");
+    check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
     check(PCSetType(pc, PCCHOLESKY), "PCSetType");
     const char* solver = o_.factorization == "mumps"     ? MATSOLVERMUMPS
                          : o_.factorization == "cholmod" ? MATSOLVERCHOLMOD
@@ -250,10 +285,10 @@ void PetscPseudoInverse::set_up_solver() {
     if (o_.factorization == "petsc")
       check(PCFactorSetMatOrderingType(pc, MATORDERINGND), "PCFactorSetMatOrderingType");
   } else {
-    check(KSPSetType(ksp_, KSPCG), "KSPSetType");
+    check(KSPSetType(ksp, KSPCG), "KSPSetType");
     // The tolerance means what cg's does: ‖r − J Jᵀ y‖ / ‖r‖.
-    check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
-    check(KSPSetTolerances(ksp_, o_.tolerance, 0.0, PETSC_DEFAULT, o_.max_iterations),
+    check(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    check(KSPSetTolerances(ksp, o_.tolerance, 0.0, PETSC_DEFAULT, o_.max_iterations),
           "KSPSetTolerances");
     const std::string& p = o_.preconditioner;
     if (p == "hypre") {
@@ -264,8 +299,34 @@ void PetscPseudoInverse::set_up_solver() {
       check(PCSetType(pc, p == "gamg" ? PCGAMG : p == "jacobi" ? PCJACOBI : PCNONE), "PCSetType");
     }
   }
+}
+
+// PETSc's options (PETSC_OPTIONS, the `options` setting) tried once when the backend is made,
+// on a solver of its own, so that one PETSc refuses (-ksp_type nonsense) is a refusal before
+// the run, not a failed factorization at its first sample: std::invalid_argument.
+void PetscPseudoInverse::try_options() {
+  const petsc::AsDefaultOptions in_use(options_);
+  KSP ksp = nullptr;
+  try {
+    check(KSPCreate(PETSC_COMM_SELF, &ksp), "KSPCreate");
+    configure(ksp);
+    petsc::check_options(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+  } catch (const std::runtime_error& e) {
+    if (ksp) KSPDestroy(&ksp);
+    throw std::invalid_argument(std::string("petsc: ") + e.what());
+  } catch (...) {
+    if (ksp) KSPDestroy(&ksp);
+    throw;
+  }
+  KSPDestroy(&ksp);
+}
+
+void PetscPseudoInverse::set_up_solver() {
+  check(KSPCreate(comm_, &ksp_), "KSPCreate");
+  configure(ksp_);
   check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
-  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");  // -ksp_type, -pc_type, ... override
+  // -ksp_type, -pc_type, ... override
+  petsc::check_options(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
 }
 
 FactorStatus PetscPseudoInverse::factorize(const Eigen::SparseMatrix<double>& J) {
@@ -273,6 +334,13 @@ FactorStatus PetscPseudoInverse::factorize(const Eigen::SparseMatrix<double>& J)
   try {
     const petsc::AsDefaultOptions in_use(options_);
     return status_ = factorize_values(J);
+  } catch (const std::invalid_argument&) {  // PETSc refused its options: bad input
+    release();
+    throw;
+  } catch (const std::bad_alloc& e) {  // PETSC_ERR_MEM, or our own arrays: a status
+    release();
+    message_ = std::string("petsc: out of memory: ") + e.what();
+    return status_ = FactorStatus::OutOfMemory;
   } catch (const std::runtime_error& e) {  // PETSc refused (check()): a status, not a crash
     release();  // the next factorize starts afresh
     message_ = e.what();
@@ -295,6 +363,11 @@ FactorStatus PetscPseudoInverse::factorize_values(const Eigen::SparseMatrix<doub
   // J = 0: J⁺ r = 0, and nothing for PETSc to factorize.
   zero_ = agree(std::all_of(values_.begin(), values_.end(), [](double x) { return x == 0.0; }));
   if (zero_) return FactorStatus::Ok;
+  const bool normal = normal_diagonal();
+  if (!agree(normal)) {
+    if (normal) message_ = "petsc: a row of J on another rank squares to zero, a subnormal or inf";
+    return FactorStatus::Singular;
+  }
   const bool first = J_ == nullptr;
   if (first) {
     if (ranks_ > 1) {
@@ -319,7 +392,7 @@ FactorStatus PetscPseudoInverse::factorize_values(const Eigen::SparseMatrix<doub
     if (ranks_ > 1)
       check(MatProductSetAlgorithm(A_, MATPRODUCTALGORITHMSCALABLE), "MatProductSetAlgorithm");
     check(MatProductSetFill(A_, PETSC_DEFAULT), "MatProductSetFill");
-    check(MatProductSetFromOptions(A_), "MatProductSetFromOptions");
+    petsc::check_options(MatProductSetFromOptions(A_), "MatProductSetFromOptions");
     check(MatProductSymbolic(A_), "MatProductSymbolic");
     check(MatProductNumeric(A_), "MatProductNumeric");
     check(MatSetOption(A_, MAT_SPD, PETSC_TRUE), "MatSetOption");
@@ -381,6 +454,8 @@ SolveReport PetscPseudoInverse::solve(const Eigen::Ref<const Eigen::VectorXd>& r
   try {
     const petsc::AsDefaultOptions in_use(options_);
     return solve_values(r, dx);
+  } catch (const std::invalid_argument&) {  // PETSc refused its options (check_options): bad input
+    throw;
   } catch (const std::runtime_error& e) {
     message_ = e.what();
     have_y_ = false;

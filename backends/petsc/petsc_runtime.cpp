@@ -1,6 +1,7 @@
 #include "petsc_runtime.hpp"
 
 #include "tvsolve/backends/petsc.hpp"
+#include "tvsolve/pseudo_inverse.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -34,6 +35,31 @@ class WorldCollectives final : public ProcessCollectives {
   }
 };
 
+// The text PETSc raised an error with ("Unable to find requested KSP type nonsense"), which
+// PetscErrorMessage's generic one for the code lacks: kept by the handler, for check()'s line.
+// PETSc's own handler would print a traceback of 16 lines (on every rank) instead.
+thread_local std::string raised;
+
+PetscErrorCode keep_message(MPI_Comm, int, const char*, const char*, PetscErrorCode code,
+                            PetscErrorType type, const char* message, void*) {
+  if (type == PETSC_ERROR_INITIAL) raised = message ? message : "";
+  return code;
+}
+
+// One line: PETSc's generic text for the code, and the text it was raised with.
+std::string error_line(PetscErrorCode code, const char* what) {
+  const char* generic = nullptr;
+  PetscErrorMessage(code, &generic, nullptr);
+  std::string line = std::string("PETSc: ") + what + " failed: " +
+                     (generic ? generic : "error " + std::to_string(code));
+  if (!raised.empty() && (!generic || raised != generic)) line += ": " + raised;
+  raised.clear();
+  for (char& c : line)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
 void finalize() {
   PetscBool finalized = PETSC_FALSE;
   PetscFinalized(&finalized);
@@ -48,11 +74,13 @@ void ensure_initialized() {
     PetscBool started = PETSC_FALSE;
     PetscInitialized(&started);
     if (started) return;  // a host program started PETSc itself: it finalizes it too
+    // Errors come back as codes (check() turns them into exceptions of one line), not printed
+    // tracebacks: from before PetscInitialize on, whose own errors (a PETSC_OPTIONS naming an
+    // options file that does not exist) would print one otherwise.
+    check(PetscPushErrorHandler(keep_message, nullptr), "PetscPushErrorHandler");
     // Before PetscInitialize: options that must hold from the start.
     check(PetscOptionsSetValue(nullptr, "-no_signal_handler", nullptr), "PetscOptionsSetValue");
     check(PetscInitializeNoArguments(), "PetscInitialize");
-    // Errors come back as codes (check() turns them into exceptions), not printed tracebacks.
-    check(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
     std::atexit(finalize);
   });
 }
@@ -68,11 +96,22 @@ ProcessGroup world() {
 }
 
 void check(PetscErrorCode code, const char* what) {
+  if (code == 0) {
+    if (!raised.empty()) raised.clear();  // an error some call ignored: not this one's
+    return;
+  }
+  if (code == PETSC_ERR_MEM) throw OutOfMemory(error_line(code, what));
+  // A type name PETSc does not know comes from the options, wherever they are read (gamg reads
+  // its levels' -mg_levels_ksp_type only when it is set up, inside KSPSolve).
+  if (code == PETSC_ERR_ARG_UNKNOWN_TYPE) check_options(code, what);
+  throw std::runtime_error(error_line(code, what));
+}
+
+void check_options(PetscErrorCode code, const char* what) {
   if (code == 0) return;
-  const char* text = nullptr;
-  PetscErrorMessage(code, &text, nullptr);
-  throw std::runtime_error(std::string("PETSc: ") + what + " failed: " +
-                           (text ? text : "error " + std::to_string(code)));
+  if (code == PETSC_ERR_MEM) throw OutOfMemory(error_line(code, what));
+  throw std::invalid_argument(error_line(code, what) +
+                              " (PETSc's options: PETSC_OPTIONS, the backend's options setting)");
 }
 
 MpiDistribution::MpiDistribution(MPI_Comm comm, BlockLayout layout)

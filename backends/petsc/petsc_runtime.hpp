@@ -17,8 +17,13 @@ void ensure_initialized();
 // This process's rank and the number of ranks of PETSC_COMM_WORLD (starting PETSc).
 ProcessGroup world();
 
-// Throws std::runtime_error with PETSc's message when `code` is an error.
+// Throws std::runtime_error with PETSc's message, in one line, when `code` is an error;
+// tvsolve::OutOfMemory when PETSc could not allocate (PETSC_ERR_MEM); as check_options for a
+// type name PETSc does not know (PETSC_ERR_ARG_UNKNOWN_TYPE), which only options give.
 void check(PetscErrorCode code, const char* what);
+// The same for a call that reads PETSc's options (KSPSetFromOptions): an error there is the
+// user's options refused, std::invalid_argument (bad input: the tool's exit code 2).
+void check_options(PetscErrorCode code, const char* what);
 
 // The ranks of `comm` (PETSC_COMM_WORLD in a run, PETSC_COMM_SELF alone).
 class MpiDistribution final : public Distribution {

@@ -153,7 +153,9 @@ const OptionsSchema<CgOptions>& CgOptions::settings() {
                 "stop when ||b - G y|| <= tolerance * ||b|| (G = J J^T, b = r)",
                 Range::open(0.0, 1.0))
           .integer("max_iterations", &CgOptions::max_iterations,
-                   "iterations per solve before it counts as not converged", Range::at_least(1))
+                   "iterations per solve (a retry with a fresh lagged factor included) before it "
+                   "counts as not converged",
+                   Range::at_least(1))
           .choice("preconditioner", &CgOptions::preconditioner,
                   {{"none", CgPreconditioner::None},
                    {"jacobi", CgPreconditioner::Jacobi},
@@ -311,12 +313,16 @@ class Cg final : public CgBackend {
     const bool may_retry = factor_ && !factored_now_;
     if (may_retry) guess_ = y_;
     SolveReport report = iterate();
-    if (!report.converged && may_retry) {
-      // A stale factor may be what failed: refresh it and try again.
+    // A stale factor may be what failed: refresh it and try again, within what is left of
+    // the solve's max_iterations (the retry is part of the solve, not a second budget).
+    const int left = options_.max_iterations - report.iterations;
+    if (!report.converged && may_retry && left > 0) {
       if (refresh(J) == FactorStatus::Ok) {
         preconditioning().use(nullptr, factor_.get());
         y_ = guess_;
+        cg_.setMaxIterations(left);
         const SolveReport again = iterate();
+        cg_.setMaxIterations(options_.max_iterations);
         report.iterations += again.iterations;
         report.relative_residual = again.relative_residual;
         report.converged = again.converged;

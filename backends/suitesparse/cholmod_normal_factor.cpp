@@ -54,9 +54,8 @@ class CholmodNormalFactor final : public NormalFactor {
     cholmod_sparse A = a->A.view(nullptr);
     a->L = cholmod_l_analyze(&A, a->common.get());
     if (!a->L)
-      throw std::runtime_error("cholmod: the analysis of J J^T failed (" +
-                               suitesparse::status_text(a->common->status) + ") for a " +
-                               p.describe() + " J");
+      suitesparse::throw_failure(a->common->status,
+                                 "cholmod: the analysis of J J^T for a " + p.describe() + " J");
     return a;
   }
 
@@ -64,7 +63,7 @@ class CholmodNormalFactor final : public NormalFactor {
     symbolic_ = std::static_pointer_cast<const CholmodSymbolic>(analysis);
     if (L_) cholmod_l_free_factor(&L_, c_.get());
     L_ = cholmod_l_copy_factor(symbolic_->L, c_.get());
-    if (!L_) throw std::runtime_error("cholmod: out of memory copying the symbolic factor");
+    if (!L_) suitesparse::throw_failure(c_->status, "cholmod: copying the symbolic factor");
     if (!symbolic_->wide) transposed_.resize(symbolic_->A.indices.size());
   }
 
@@ -87,8 +86,10 @@ class CholmodNormalFactor final : public NormalFactor {
       return FactorStatus::Singular;
     }
     if (!ok || c_->status < CHOLMOD_OK) {
-      message_ = "CHOLMOD failed: " + suitesparse::status_text(c_->status);
-      return FactorStatus::Unsupported;
+      message_ = "CHOLMOD's numeric factorization of " +
+                 std::string(symbolic_->wide ? "J J^T" : "J^T J") + " (" + std::to_string(L_->n) +
+                 " x " + std::to_string(L_->n) + ") failed: " + suitesparse::status_text(c_->status);
+      return suitesparse::failure_status(c_->status);
     }
     rcond_ = cholmod_l_rcond(L_, c_.get());
     return FactorStatus::Ok;
@@ -97,7 +98,7 @@ class CholmodNormalFactor final : public NormalFactor {
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> y) override {
     cholmod_dense B = suitesparse::dense_view(b.data(), b.size());
     if (!cholmod_l_solve2(CHOLMOD_A, L_, &B, nullptr, &X_, nullptr, &Y_, &E_, c_.get()))
-      throw std::runtime_error("cholmod: solve failed (" + suitesparse::status_text(c_->status) + ")");
+      suitesparse::throw_failure(c_->status, "cholmod: the solve");
     y = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(X_->x), y.size());
   }
 

@@ -1,9 +1,13 @@
 // spqr and cholmod by name, with their declared settings.
 #include "tvsolve/backends/suitesparse.hpp"
 
+#include "reproducible.hpp"
+
 namespace tvsolve {
 
 void register_suitesparse_backends(BackendRegistry& registry) {
+  // From here on, Ceres' own CHOLMOD calls get aligned blocks as well (reproducible.hpp).
+  suitesparse::align_suitesparse_memory();
   using S = const Settings&;
   registry
       .add("spqr",

@@ -92,8 +92,7 @@ class Spqr final : public SparseBackend {
     SuiteSparseQR_factorization<double>* qr =
         SuiteSparseQR_symbolic<double>(SPQR_ORDERING_DEFAULT, 1, &A, c.get());
     if (!qr)
-      throw std::runtime_error("spqr: the analysis failed (" + suitesparse::status_text(c->status) +
-                               ") for a " + p.describe() + " J");
+      suitesparse::throw_failure(c->status, "spqr: the analysis of a " + p.describe() + " J");
     a->permutation.resize(static_cast<std::size_t>(a_cols));
     for (Long k = 0; k < a_cols; ++k) a->permutation[k] = qr->Q1fill ? qr->Q1fill[k] : k;
     SuiteSparseQR_free<double>(&qr, c.get());
@@ -108,8 +107,9 @@ class Spqr final : public SparseBackend {
     cholmod_sparse A = ordering_->A.view(values_.data());
     qr_ = SuiteSparseQR_symbolic<double>(SPQR_ORDERING_FIXED, 1, &A, c_.get());
     if (!qr_)
-      throw std::runtime_error("spqr: the symbolic analysis failed (" +
-                               suitesparse::status_text(c_->status) + ")");
+      suitesparse::throw_failure(c_->status, "spqr: the symbolic QR of a " +
+                                                 std::to_string(ordering_->A.rows) + " x " +
+                                                 std::to_string(ordering_->A.cols) + " J");
     permuted_.setZero(ordering_->A.cols);
   }
 
@@ -122,8 +122,10 @@ class Spqr final : public SparseBackend {
     for (long k = 0; k < nnz; ++k) to[k] = from[source[k]];
     cholmod_sparse A = ordering_->A.view(values_.data());
     if (!SuiteSparseQR_numeric<double>(SPQR_DEFAULT_TOL, &A, qr_, c_.get())) {
-      message_ = name() + ": SuiteSparseQR failed (" + suitesparse::status_text(c_->status) + ")";
-      return FactorStatus::Unsupported;
+      message_ = name() + ": SuiteSparseQR's numeric QR of the " + std::to_string(J.rows()) +
+                 " x " + std::to_string(J.cols()) + " J (" + std::to_string(J.nonZeros()) +
+                 " entries) failed (" + suitesparse::status_text(c_->status) + ")";
+      return suitesparse::failure_status(c_->status);
     }
     rank_ = static_cast<int>(qr_->rank);
     const Eigen::Index full = std::min(J.rows(), J.cols());
@@ -160,7 +162,7 @@ class Spqr final : public SparseBackend {
       if (solved) dx = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(q->x), dx.size());
       cholmod_l_free_dense(&w, c);  // sets w to null
       cholmod_l_free_dense(&q, c);
-      if (!solved) throw std::runtime_error("spqr: solve failed (" + suitesparse::status_text(c->status) + ")");
+      if (!solved) suitesparse::throw_failure(c->status, "spqr: the solve");
     } else {
       // C = Qᵀ r, w = R⁻¹ C, dx = Π w.
       cholmod_dense B = suitesparse::dense_view(r.data(), r.size());
@@ -173,7 +175,7 @@ class Spqr final : public SparseBackend {
       }
       cholmod_l_free_dense(&qt, c);
       cholmod_l_free_dense(&w, c);
-      if (!solved) throw std::runtime_error("spqr: solve failed (" + suitesparse::status_text(c->status) + ")");
+      if (!solved) suitesparse::throw_failure(c->status, "spqr: the solve");
     }
     return SolveReport{};
   }

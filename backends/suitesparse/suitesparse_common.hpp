@@ -5,6 +5,8 @@
 // past 2^31 entries; the values are read where they are.
 #pragma once
 
+#include "reproducible.hpp"
+#include "tvsolve/pseudo_inverse.hpp"
 #include "tvsolve/sparse_products.hpp"
 
 #include <cholmod.h>
@@ -12,6 +14,7 @@
 #include <Eigen/Dense>
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,13 +22,17 @@ namespace tvsolve::suitesparse {
 
 using Long = SuiteSparse_long;
 
-// One cholmod_common, 64-bit, supernodal, silent (statuses are read, not printed).
+// One cholmod_common, 64-bit, supernodal, silent (statuses are read, not printed),
+// in a process whose SuiteSparse results depend on neither the heap nor threads
+// (reproducible.hpp).
 class Common {
  public:
   Common() {
+    make_suitesparse_reproducible();
     cholmod_l_start(&c_);
     c_.supernodal = CHOLMOD_SUPERNODAL;
     c_.print = 0;
+    c_.SPQR_grain = 1;  // one task: SPQR's TBB parallelism, where it is built with TBB, stays off
   }
   ~Common() { cholmod_l_finish(&c_); }
   Common(const Common&) = delete;
@@ -50,6 +57,18 @@ inline std::string status_text(int status) {
     case CHOLMOD_DSMALL: return "tiny diagonal entry";
     default: return "status " + std::to_string(status);
   }
+}
+
+// A SuiteSparse call that failed, `what` naming it: running out of memory is its own error
+// (OutOfMemory, a std::bad_alloc: the run's status says so), anything else a runtime_error.
+[[noreturn]] inline void throw_failure(int status, const std::string& what) {
+  const std::string text = what + " failed (" + status_text(status) + ")";
+  if (status == CHOLMOD_OUT_OF_MEMORY) throw OutOfMemory(text);
+  throw std::runtime_error(text);
+}
+// The status of a factorization that failed so.
+inline FactorStatus failure_status(int status) {
+  return status == CHOLMOD_OUT_OF_MEMORY ? FactorStatus::OutOfMemory : FactorStatus::Unsupported;
 }
 
 // A compressed column-major matrix with 64-bit indices, its structure owned

@@ -1,9 +1,8 @@
 // A problem of your own beside the built-in ones: the square root of a moving
 // target, f(x, t) = x^2 - (2 + sin t) = 0, registered in a copy of the built-in
 // plugin set and solved by every stepper under constant noise.
-#include <tvsolve/builtin.hpp>
-#include <tvsolve/run_spec.hpp>
-#include <tvsolve/version.hpp>
+// The umbrella header: the whole public API, as a program outside the tree sees it installed.
+#include <tvsolve/tvsolve.hpp>
 
 #include <cmath>
 #include <cstdio>

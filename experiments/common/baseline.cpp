@@ -1,4 +1,5 @@
 #include "tvsolve/experiments/baseline.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/files.hpp"
 
@@ -58,7 +59,7 @@ Claim baseline_time_claim(const std::string& measure, double baseline,
     if (seconds > slowest) slowest = seconds, slowest_rule = rule;
     if (rule == "NRI") nri = seconds;
   }
-  std::ostringstream ours;
+  TextStream ours;
   ours << measure << " " << report::sci(baseline, 2) << " s: " << significant(baseline / nri, 2)
        << " times NRI's, " << significant(baseline / slowest, 2) << " times the slowest rule's ("
        << slowest_rule << ")";

@@ -1,4 +1,5 @@
 #include "tvsolve/experiments/claims.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,7 +44,7 @@ std::string verdict_lines(const std::vector<Claim>& claims) {
 std::string verdict_counts(const std::vector<Claim>& claims) {
   int counts[3] = {0, 0, 0};
   for (const Claim& c : claims) ++counts[static_cast<int>(c.verdict)];
-  std::ostringstream line;
+  TextStream line;
   line << counts[0] << " of " << claims.size() << " claims confirmed, " << counts[1]
        << " partly, " << counts[2] << " not confirmed";
   return line.str();
@@ -54,7 +55,7 @@ std::string status_line(const std::vector<Claim>& claims) {
 }
 
 std::string claims_table(const std::vector<Claim>& claims, const std::string& said) {
-  std::ostringstream md;
+  TextStream md;
   md << "| " << said << " | we measure | verdict | why |\n|---|---|---|---|\n";
   // A '|' inside a cell (|ṙ_d|) would end it.
   auto cell = [](const std::string& text) {
@@ -90,7 +91,7 @@ double measured_order(double x1, double y1, double x2, double y2) {
 }
 
 std::string comparison_text(double ours, double paper, double tolerance) {
-  std::ostringstream text;
+  TextStream text;
   text.precision(3);
   if (agrees(ours, paper, tolerance))
     text << "agreed within " << 100 * tolerance << " %";
@@ -103,7 +104,7 @@ std::string comparison_text(double ours, double paper, double tolerance) {
 
 std::string power_text(double v, int digits) {
   if (!(v > 0) || !std::isfinite(v)) {
-    std::ostringstream text;
+    TextStream text;
     text << v;
     return text.str();
   }
@@ -112,7 +113,7 @@ std::string power_text(double v, int digits) {
   static const char* const superscript[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
   std::string exponent = e < 0 ? "⁻" : "";
   for (char c : std::to_string(std::abs(e))) exponent += superscript[c - '0'];
-  std::ostringstream text;
+  TextStream text;
   if (std::abs(mantissa - 1.0) > 1e-12)
     text << std::fixed << std::setprecision(digits - 1) << mantissa << "·";
   text << "10" << exponent;
@@ -120,13 +121,13 @@ std::string power_text(double v, int digits) {
 }
 
 std::string number_text(double v, int digits) {
-  std::ostringstream text;
+  TextStream text;
   text << std::setprecision(digits) << v;
   return text.str();
 }
 
 std::string significant(double v, int digits) {
-  std::ostringstream text;
+  TextStream text;
   if (!(v != 0) || !std::isfinite(v)) {
     text << v;
     return text.str();

@@ -1,4 +1,5 @@
 #include "tvsolve/experiments/tracking.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/problems/serial_chain.hpp"
 #include "tvsolve/problems/tracking.hpp"
@@ -144,7 +145,7 @@ double max_error(const TrackingRun& run, double t_begin, double t_end) {
 std::string error_text(const TrackingRun& run, double t_begin, double t_end) {
   if (run.summary.status == RunStatus::Completed)
     return report::sci(max_error(run, t_begin, t_end)) + " m";
-  std::ostringstream text;
+  TextStream text;
   text << "stopped at t = " << (run.trace.empty() ? 0.0 : run.trace.back().t) << " ("
        << to_string(run.summary.status) << ")";
   return text.str();
@@ -162,7 +163,7 @@ double worst(const std::vector<double>& values) {
 }
 
 std::string limits_text(const std::vector<std::pair<std::string, const TrackingRun*>>& runs) {
-  std::ostringstream inside, outside;
+  TextStream inside, outside;
   inside.precision(3);
   outside.precision(3);
   int n_inside = 0, n_outside = 0;
@@ -180,7 +181,7 @@ std::string limits_text(const std::vector<std::pair<std::string, const TrackingR
               << " by up to " << -run->limit_margin << " rad, at t = " << run->limit_time << " s)";
     }
   }
-  std::ostringstream text;
+  TextStream text;
   text.precision(3);
   text << "**Joint limits.** " << n_inside << " of " << runs.size() << " runs stay inside";
   if (tightest)

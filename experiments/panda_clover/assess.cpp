@@ -1,6 +1,7 @@
 // The Panda's claims (seed 000 Section V-B, Fig. 11), decided on the maximum
 // position error over t ∈ [0, T) and the pen's height at the end.
 #include "tvsolve/experiments/panda_clover.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/files.hpp"
 
@@ -16,7 +17,7 @@ std::vector<Claim> assess_panda_clover(const PandaCloverResults& r) {
   auto whole = [&](Level level, const char* rule, bool ramp) {
     return max_error(r.run(level, rule, ramp), 0.0, T);
   };
-  std::ostringstream span;
+  TextStream span;
   span << "t ∈ [0, " << T << ")";
   std::vector<Claim> out;
 
@@ -52,7 +53,7 @@ std::vector<Claim> assess_panda_clover(const PandaCloverResults& r) {
       "reflex aborts the motion (Fig. 11b)";
   const double z_pos = r.run(Level::Position, "NRI", true).final_offset.z();
   const double z_vel = r.run(Level::Velocity, "NRI", true).final_offset.z();
-  std::ostringstream ours;
+  TextStream ours;
   ours << std::setprecision(3) << "max error: position level "
        << error_text(r.run(Level::Position, "NRI", true), 0, T) << ", velocity level "
        << error_text(r.run(Level::Velocity, "NRI", true), 0, T) << "; the pen ends " << -1e3 * z_pos

@@ -1,5 +1,6 @@
 // The Panda's runs: MNI and NRI, both levels, without noise and under the ramp.
 #include "tvsolve/experiments/panda_clover.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/problems/tracking.hpp"
 
@@ -21,7 +22,7 @@ PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaClove
   const auto& arm = dynamic_cast<const PositionTrackingProblem&>(*problem);
   PandaCloverResults r;
   r.options = o;
-  std::ostringstream ramp;  // ω = kΔ/T = t_k/T: λ = 1/T, v = 0
+  TextStream ramp;  // ω = kΔ/T = t_k/T: λ = 1/T, v = 0
   ramp.precision(12);
   ramp << "linear:" << 1.0 / o.duration << ",0";
   r.ramp = ramp.str();

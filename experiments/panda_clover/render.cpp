@@ -1,6 +1,7 @@
 // The Panda's report: the claims, the joint limits, the errors and the pen's
 // height, the explanation (every number and verdict word computed), figures.
 #include "tvsolve/experiments/panda_clover.hpp"
+#include "tvsolve/c_locale.hpp"
 #include "tvsolve/experiments/puma560.hpp"
 #include "tvsolve/experiments/reporting.hpp"
 
@@ -35,7 +36,7 @@ std::string explanation(const PandaCloverResults& r) {
   const bool below = mni_pos < max_error(r.run(Level::Position, "MNI", false), 0, T) &&
                      mni_vel < max_error(r.run(Level::Velocity, "MNI", false), 0, T);
   const double puma_omega = Puma560Options{}.noises[1].a;
-  std::ostringstream md;
+  TextStream md;
   md << std::setprecision(3) << "\n## Why\n\n"
      << "- **NRI** passes the injected term straight through: e_{k+1} ≈ −Δ·ω_k in every row, "
         "so at the end the pen is Δ·ω = "
@@ -115,7 +116,7 @@ std::vector<report::Figure> figures(const PandaCloverResults& r) {
           o.methods[m].label + ", " + to_string(kLevels[f]) + ": (q − q_{min})/(q_{max} − q_{min})";
       p.yrange = "[-0.05:1.05]";
       for (Eigen::Index j = 0; j < r.lower.size(); ++j) {
-        std::ostringstream y;
+        TextStream y;
         y.precision(10);
         y << "(($" << col.angle(static_cast<int>(j)) << " - (" << r.lower[j] << "))/("
           << r.upper[j] - r.lower[j] << "))";
@@ -142,7 +143,7 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
         labelled.emplace_back(
             o.methods[m].label + " " + key_of(kLevels[f]) + " " + kPandaNoiseKeys[n],
             &r.runs[f][m][n]);
-  std::ostringstream md;
+  TextStream md;
   md << std::setprecision(3);
   md << report_head(
             "panda-clover",
@@ -175,7 +176,7 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
          << "** | " << 1e3 * r.runs[f][m][1].final_offset.z() << " mm |\n";
   md << explanation(r) << "## Figures\n\n" << figure_links(figs);
 
-  std::ostringstream csv, console;
+  TextStream csv, console;
   csv << "form,method,noise,max_error,final_z_error,limit_margin,status\n";
   csv.precision(10);
   for (int f = 0; f < 2; ++f)

@@ -1,6 +1,7 @@
 // PUMA 560's claims, from seed 000 Section V-A's text and Table II, each
 // decided on the maximum position error over t ∈ [0, T) with the tolerances below.
 #include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "baseline.hpp"
 #include "tvsolve/report/files.hpp"
@@ -30,7 +31,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
   auto whole = [&](Level level, const char* rule, const char* noise) {
     return max_error(r.run(level, rule, noise), 0.0, T);
   };
-  std::ostringstream span;
+  TextStream span;
   span << "t ∈ [0, " << T << ")";
   const double kick_per_row = o.dt * o.noises[1].a;  // Δ·ω of the constant noise, m per row
   std::vector<Claim> out;
@@ -42,7 +43,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
               power_text(std::pow(10.0, kPaperDecade)) + " m";
     double hi = 0.0;
     std::vector<std::string> of_order[2];  // by level: the rules of the paper's order
-    std::ostringstream ours;
+    TextStream ours;
     for (const char* rule : kRules) {
       ours << (rule == kRules[0] ? "" : ", ") << rule << " "
            << sci(whole(Level::Position, rule, "zero")) << " / "
@@ -80,7 +81,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
     c.key = "mni-bound";
     c.paper = "MNI's position error stays below " + power_text(o.bound) +
               " m under the constant, linear and random noise (Figs. 8–10)";
-    std::ostringstream ours;
+    TextStream ours;
     int meets = 0, runs = 0;
     for (Level level : kPumaLevels) {
       ours << (level == Level::Position ? "position level " : "; velocity level ");
@@ -97,7 +98,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
     c.verdict = meets == runs ? Verdict::Confirmed
                 : meets > 0   ? Verdict::Partly
                               : Verdict::NotConfirmed;
-    std::ostringstream why;
+    TextStream why;
     why << std::setprecision(3) << "with Δ·ω injected, ω = " << o.noises[1].a << " puts "
         << kick_per_row << " m per step into each row of the bracket; an integral rule rejects it "
         << "only after a start-up transient of that size (position level) or integrates the "
@@ -130,7 +131,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
     Claim c;
     c.key = "mni-joint-rates";
     c.paper = "MNI's joint velocities under noise are basically those under zero noise";
-    std::ostringstream ours;
+    TextStream ours;
     double spread = 0.0;
     for (Level level : kPumaLevels) {
       const double ref = r.run(level, "MNI", "zero").peak_rate;
@@ -163,7 +164,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
         paper_lo = std::min(paper_lo, r.paper_seconds(rule, n.key));
         paper_hi = std::max(paper_hi, r.paper_seconds(rule, n.key));
       }
-    std::ostringstream paper, ours;
+    TextStream paper, ours;
     paper << std::setprecision(2) << "Table II: every MNI and NRI run computes in less than the "
           << "task's T = " << T << " s (" << paper_lo << "–" << paper_hi << " s)";
     ours << "slowest run " << std::fixed << std::setprecision(2) << 1e3 * slowest << " ms";
@@ -182,7 +183,7 @@ std::vector<Claim> assess_puma560(const Puma560Results& r) {
       lo = std::min(lo, r.paper_seconds("ZNN", noise));
       hi = std::max(hi, r.paper_seconds("ZNN", noise));
     }
-    std::ostringstream paper, ours;
+    TextStream paper, ours;
     paper << std::fixed << std::setprecision(1) << "Table II: ZNN needs " << lo << "–" << hi
           << " s under noise, " << lo / zero << "–" << hi / zero << "× its zero-noise time";
     // The median of the three noisy runs, so that one run slowed by a busy machine moves nothing.

@@ -2,6 +2,7 @@
 // solved to convergence, against the rules' one step per sample. Every number
 // is read from the runs; every verdict is decided here with the tolerances below.
 #include "baseline.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/files.hpp"
 
@@ -92,7 +93,7 @@ std::vector<Claim> assess_baseline(const Puma560Results& r) {
     const double kick = o.dt * o.noises[1].a * std::sqrt(static_cast<double>(r.rows));
     std::size_t missed = 0;
     double smallest = 1e300;
-    std::ostringstream ours;
+    TextStream ours;
     ours << "position level, max error: ";
     for (const char* noise : kNoisy) {
       const double mine = in.error(Level::Position, ceres, noise);
@@ -128,7 +129,7 @@ std::vector<Claim> assess_baseline(const Puma560Results& r) {
     double noisy = 0.0;
     for (const char* noise : kNoisy)
       noisy = std::max(noisy, in.iterations(Level::Position, ceres, noise));
-    std::ostringstream ours;
+    TextStream ours;
     ours << std::setprecision(3) << "position level, Ceres iterations per update: " << zero
          << " without noise, up to " << noisy << " under noise";
     c.ours = ours.str();
@@ -143,7 +144,7 @@ std::string baseline_section(const Puma560Results& r, const std::vector<Claim>& 
   if (!has_method(r.options.methods, kBaselineLabel)) return "";
   const Reader in{r};
   const Puma560Options& o = r.options;
-  std::ostringstream md;
+  TextStream md;
   md << "## The `ceres` baseline: each sample solved to convergence\n\n"
      << "The row labelled Ceres is the `ceres` stepper (docs/ceres.md): at every sample it solves "
         "min ‖f(θ, t_k) + d_k‖² with Ceres, warm-started from θ_k, and takes the answer as "
@@ -168,7 +169,7 @@ std::string baseline_section(const Puma560Results& r, const std::vector<Claim>& 
         const double it = in.iterations(level, m.label, n.key);
         if (std::isfinite(it)) lo = std::min(lo, it), hi = std::max(hi, it);
       }
-      std::ostringstream it;
+      TextStream it;
       it << std::setprecision(3) << lo;
       if (hi > lo) it << "–" << hi;
       md << ' ' << sci(in.actpu(level, m.label, o.noises.front().key), 2) << " | " << it.str()

@@ -1,6 +1,7 @@
 // PUMA 560's runs: every (level, method, noise) case with its trajectory, and
 // the sweep of MNI against the seed's noises scaled down.
 #include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/problems/tracking.hpp"
 
@@ -41,7 +42,7 @@ double crossing(const Puma560Options& o, double omega, const std::vector<double>
 }  // namespace
 
 std::string PumaNoise::spec(double scale) const {
-  std::ostringstream text;
+  TextStream text;
   text.precision(12);
   text << kind;
   if (a != 0.0 || b >= 0.0) text << ':' << a * scale;

@@ -2,6 +2,7 @@
 // explanation of what the noise does in each form (each number and verdict
 // word computed from the results), and the figures with their data.
 #include "tvsolve/experiments/puma560.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/experiments/reporting.hpp"
 
@@ -25,7 +26,7 @@ constexpr double kAlike = 0.1;  // zero-noise errors "about the same for all thr
 const char* const kNoisy[] = {"constant", "linear", "random"};
 
 std::string span_text(double a, double b) {
-  std::ostringstream s;
+  TextStream s;
   s << "t ∈ [" << a << ", " << b << ")";
   return s.str();
 }
@@ -67,7 +68,7 @@ std::string scaled_text(const PumaNoise& n) {
 
 std::string error_table(const View& v) {
   const Puma560Results& r = v.r;
-  std::ostringstream md;
+  TextStream md;
   md << "| method | form |";
   for (const PumaNoise& n : v.o.noises) md << ' ' << n.label << " |";
   md << "\n|---|---|";
@@ -87,7 +88,7 @@ std::string error_table(const View& v) {
 }
 
 std::string timing_table(const View& v) {
-  std::ostringstream md;
+  TextStream md;
   md << "| method |";
   for (const PumaNoise& n : v.o.noises) md << ' ' << n.label << " |";
   md << "\n|---|";
@@ -116,7 +117,7 @@ std::string timing_table(const View& v) {
 std::string sweep_table(const View& v) {
   const auto noisy = v.noisy();
   const double omega = v.noise("constant").a;
-  std::ostringstream md;
+  TextStream md;
   md << "| s | seed's ω (constant) | injected Δ·ω |";
   for (int f = 0; f < 2; ++f)
     for (std::size_t n = 0; n < noisy.size(); ++n)
@@ -210,7 +211,7 @@ std::string explanation(const View& v) {
   const double mni_velocity = total_update_seconds(r.run(Level::Velocity, "MNI", "zero").summary);
   const int row = delta_squared_row(o);
 
-  std::ostringstream x;
+  TextStream x;
   x << std::setprecision(3);
   x << "## Why: what the noise does in each form\n\n"
     << "1. **Its size.** Δ·ω = " << dt * omega << " m per step in each row, " << sci(kick)
@@ -302,7 +303,7 @@ report::Figure noise_figure(const View& v, std::size_t n) {
   report::Figure f = report::make_figure("puma560-" + v.o.noises[n].key + ".png",
                                          v.o.noises[n].figure + ": " + v.o.noises[n].label,
                                          v.o.noises[n].figure, 3, 400, 350);
-  std::ostringstream bound_value;
+  TextStream bound_value;
   bound_value << v.o.bound;
   for (std::size_t m = 0; m < v.o.methods.size(); ++m) {
     const std::string& label = v.o.methods[m].label;
@@ -364,7 +365,7 @@ report::Figure sweep_figure(const View& v) {
       p.series.push_back({"sweep", std::string(to_string(kPumaLevels[l])) + ", " + noisy[n]->key,
                           "1", std::to_string(3 + noisy.size() * l + n), "",
                           std::string("linespoints lw 2 pt ") + (l ? "6" : "7")});
-  std::ostringstream bound;
+  TextStream bound;
   bound << v.o.bound;
   p.series.push_back({"", sci(v.o.bound, 1) + " m", "", bound.str(), "", "lines lc rgb 'gray50'"});
   f.plots.push_back(p);
@@ -383,7 +384,7 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
   for (std::size_t n = 0; n < o.noises.size(); ++n) figs.push_back(noise_figure(v, n));
   figs.push_back(sweep_figure(v));
 
-  std::ostringstream md;
+  TextStream md;
   md << report_head("puma560",
                     "Seed 000 Section V-A (Figs. 7–10, Table II), reproduced: PUMA 560 on the "
                     "tricuspid",
@@ -445,7 +446,7 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
         "the joint velocities at velocity level, the position error of both forms.\n\n"
      << figure_links(figs);
 
-  std::ostringstream csv, console;
+  TextStream csv, console;
   csv << "form,method,noise,max_error,max_error_settled,peak_joint_rate,limit_margin,"
          "update_seconds,wall_seconds,paper_seconds,status,iterations_per_update\n";
   csv.precision(10);

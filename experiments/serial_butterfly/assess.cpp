@@ -1,6 +1,7 @@
 // The butterfly's claims (seed 001, Figs. 1–2), decided on the steady-state
 // error (t ∈ [settled, T)) with the thresholds below.
 #include "tvsolve/experiments/serial_butterfly.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/files.hpp"
 
@@ -26,7 +27,7 @@ std::vector<Claim> assess_serial_butterfly(const SerialButterflyResults& r) {
   const double T = o.duration;
   auto settled = [&](const TrackingRun& run) { return max_error(run, o.settled, T); };
   auto settled_text = [&](const TrackingRun& run) { return error_text(run, o.settled, T); };
-  std::ostringstream window;
+  TextStream window;
   window << "t ∈ [" << o.settled << ", " << T << ")";
   const TrackingRun& dtnsn = r.run(1, "DTNSNS");
   std::vector<Claim> out;
@@ -81,7 +82,7 @@ std::vector<Claim> assess_serial_butterfly(const SerialButterflyResults& r) {
   diverge.paper =
       "NRIS's path completely diverges from the butterfly, its steady-state error "
       "almost 10 m, and so do ZDES's and ZDTS's (Fig. 2)";
-  std::ostringstream ours;
+  TextStream ours;
   ours << "steady state, injected l·Ξ: NRIS " << settled_text(r.run(1, "NRIS")) << ", ZDES "
        << settled_text(r.run(1, "ZDES")) << ", ZDTS " << settled_text(r.run(1, "ZDTS"))
        << "; injected raw: " << settled_text(r.run(2, "NRIS")) << ", "

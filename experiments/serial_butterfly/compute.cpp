@@ -1,5 +1,6 @@
 // The butterfly's runs: every method under each condition, position level.
 #include "tvsolve/experiments/serial_butterfly.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/problems/tracking.hpp"
 
@@ -29,7 +30,7 @@ SerialButterflyResults compute_serial_butterfly(const Plugins& plugins,
   r.lower = arm.chain().lower_limits();
   r.upper = arm.chain().upper_limits();
   r.rows = problem->rows();
-  std::ostringstream bias;
+  TextStream bias;
   bias.precision(17);
   bias << "constant:" << o.bias;
   RunCounter ran(progress, static_cast<long>(std::size(kButterflyConditions) * o.methods.size()));

@@ -1,6 +1,7 @@
 // The butterfly's report: the claims, the joint limits, the error table, the
 // explanation (every number and verdict word computed), the figures.
 #include "tvsolve/experiments/serial_butterfly.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/experiments/reporting.hpp"
 
@@ -79,7 +80,7 @@ report::Plot errors_plot(const std::vector<std::string>& labels, const std::stri
 
 std::vector<report::Figure> figures(const SerialButterflyResults& r) {
   const int n = static_cast<int>(r.home.size());
-  std::ostringstream dt;
+  TextStream dt;
   dt << r.options.dt;
   const std::string bias = "Ξ = " + number_text(r.options.bias);
   report::Figure fig1 =
@@ -115,7 +116,7 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
   std::string home;
   for (Eigen::Index j = 0; j < r.home.size(); ++j) home += (j ? ", " : "") + pi_text(r.home[j]);
 
-  std::ostringstream md;
+  TextStream md;
   md << report_head("serial-butterfly",
                     "Seed 001 Figs. 1–2, reproduced: the redundant arm tracks the butterfly "
                     "under Ξ = " +
@@ -199,7 +200,7 @@ report::Report render_serial_butterfly(const SerialButterflyResults& r,
      << "## Figures\n\n"
      << figure_links(figs);
 
-  std::ostringstream csv, console;
+  TextStream csv, console;
   csv << "condition,solution,max_error,steady_state_error,limit_margin,status\n";
   csv.precision(10);
   for (std::size_t c = 0; c < r.runs.size(); ++c)

@@ -1,6 +1,7 @@
 // The platform's claims (seed 001, Figs. 3–5), decided on the steady-state
 // error (t ∈ [settled, T)) with the thresholds below.
 #include "tvsolve/experiments/stewart.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/files.hpp"
 
@@ -20,7 +21,7 @@ constexpr double kHundredfold = 100.0;  // the seed's "at least 10² times less"
 constexpr double kBelow = 0.1;          // the seed's "below 0.1"
 
 std::string gap_text(double l) {
-  std::ostringstream s;
+  TextStream s;
   s << "l = " << l;
   return s.str();
 }
@@ -72,7 +73,7 @@ std::vector<Claim> assess_stewart(const StewartResults& r) {
               sqrt_m + (raw_fails ? " and it fails, as the seed shows" : ", and even so it tracks");
   out.push_back(fails);
 
-  std::ostringstream ours, ratios;
+  TextStream ours, ratios;
   bool order_l = true, hundredfold = true;
   int survived = 0;  // the gaps at which DTNSNP completes
   std::string expected_text;

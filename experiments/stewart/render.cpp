@@ -1,6 +1,7 @@
 // The platform's report: the claims, the tables (l·Ξ and raw), the
 // explanation (every number and verdict word computed), the figures.
 #include "tvsolve/experiments/stewart.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/experiments/reporting.hpp"
 
@@ -49,7 +50,7 @@ std::string survival_text(const StewartResults& r) {
         else
           stopped = std::min(stopped, k);
       }
-  std::ostringstream text;
+  TextStream text;
   if (stopped <= survived) {
     text << "The first kick alone does not decide which DTNSNP runs complete (tables).";
     return text.str();
@@ -64,7 +65,7 @@ std::string survival_text(const StewartResults& r) {
 
 std::string table(const StewartResults& r, int injection) {
   const StewartOptions& o = r.options;
-  std::ostringstream md;
+  TextStream md;
   md << "| experiment | l (s) | injected per step and row |";
   for (const Method& m : o.methods) md << ' ' << m.label << " |";
   md << "\n|---|---|---|";
@@ -161,7 +162,7 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
   const std::vector<report::Figure> figs = figures(r);
 
   // The injected term per step and row of every experiment and gap, l·Ξ and raw.
-  std::ostringstream scaled_kicks;
+  TextStream scaled_kicks;
   std::string noises;
   double raw_lo = 1e300, raw_hi = 0.0;
   for (std::size_t e = 0; e < o.experiments.size(); ++e) {
@@ -181,7 +182,7 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
   for (std::size_t g = 0; g < linear.gaps.size(); ++g)
     all_gaps += (g ? ", " : "") + number_text(linear.gaps[g]);
 
-  std::ostringstream md;
+  TextStream md;
   md << report_head("stewart",
                     "Seed 001 Figs. 3–5, reproduced: the Gough–Stewart platform on the "
                     "cylindrical path",
@@ -219,7 +220,7 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
      << table(r, 1) << "\n";
 
   // Linear noise: the offsets the two conventions leave, against the seed's values.
-  std::ostringstream scaled_offsets, raw_offsets, measured, paper;
+  TextStream scaled_offsets, raw_offsets, measured, paper;
   bool match = true;
   for (std::size_t g = 0; g < linear.gaps.size(); ++g) {
     const double l = linear.gaps[g];
@@ -259,7 +260,7 @@ report::Report render_stewart(const StewartResults& r, const std::vector<Claim>&
      << "## Figures\n\n"
      << figure_links(figs);
 
-  std::ostringstream csv, console;
+  TextStream csv, console;
   csv << "experiment,l,injection,solution,steady_state_error,max_error,status\n";
   csv.precision(10);
   for (std::size_t e = 0; e < o.experiments.size(); ++e)

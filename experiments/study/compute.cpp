@@ -18,18 +18,21 @@ namespace {
 StudyCase study_case(const Plugins& plugins, const StudyOptions& o, const std::string& stepper) {
   StudyCase c;
   c.stepper = stepper;
-  c.backend = o.backend;
-  c.backend_settings = o.backend_settings;
+  c.backend = o.run.backend;
+  c.backend_settings = o.run.backend_settings;
   const Schema& schema = plugins.steppers.schema(stepper);
-  for (const auto& [key, value] : o.gains.entries())
+  for (const auto& [key, value] : o.run.gains.entries())
     if (schema.find(key)) c.gains.set(key, value);
-  c.noise = o.noise;
-  c.seed = o.seed;
-  c.options.t0 = o.t0;
-  c.options.tf = o.tf;
-  c.options.injection = o.injection;
-  c.options.window_set = o.window_set;
-  c.options.window = o.window;
+  c.noise = o.run.noise;
+  c.seed = o.run.seed;
+  c.options.t0 = o.run.options.t0;
+  c.options.tf = o.run.options.tf;
+  c.options.injection = o.run.options.injection;
+  c.options.window_set = o.run.options.window_set;
+  c.options.window = o.run.options.window;
+  // A study drives the noise (or dt) far past the problem's own scale on purpose, to measure the
+  // response there: its runs keep the absolute divergence-threshold only, not the growth rule.
+  c.options.divergence_growth = 0;
   std::string why;
   if (!c.options.IsValid(&why)) throw std::invalid_argument(why);
   plugins.stepper(c.stepper, c.gains, c.backend, c.backend_settings);  // bad gains: now
@@ -49,7 +52,7 @@ std::string label(const Plugins& plugins, const StudyCase& c) {
 StudyResults start(const Plugins& plugins, const StudyOptions& o, const std::string& kind,
                    std::unique_ptr<Problem>& problem) {
   if (o.steppers.empty()) throw std::invalid_argument(kind + " study: no stepper to study");
-  problem = plugins.problem(o.problem, o.problem_settings);
+  problem = plugins.problem(o.run.problem, o.run.problem_settings);
   StudyResults r;
   r.kind = kind;
   r.problem = problem->name();
@@ -61,7 +64,7 @@ StudyResults start(const Plugins& plugins, const StudyOptions& o, const std::str
 // Samples of one run over [t0, tf) at `dt` (0 where the span or dt is invalid: the run's
 // own check names that).
 double samples_of(const StudyOptions& o, double dt) {
-  return dt > 0 ? std::max(0.0, std::ceil((o.tf - o.t0) / dt)) : 0.0;
+  return dt > 0 ? std::max(0.0, std::ceil((o.run.options.tf - o.run.options.t0) / dt)) : 0.0;
 }
 
 // A study is refused up front when its runs together exceed the work budget
@@ -82,7 +85,7 @@ const StudyOptions& StudyResults::common() const {
 }
 
 std::string StudyResults::stem() const {
-  return common().name.empty() ? "study-" + kind + "-" + common().problem : common().name;
+  return common().name.empty() ? "study-" + kind + "-" + common().run.problem : common().name;
 }
 
 RunStatus StudyResults::first_failure() const {
@@ -162,7 +165,7 @@ StudyResults compute_noise_study(const Plugins& plugins, const NoiseStudyOptions
     s.mean.assign(magnitudes.size(), 0.0);
     s.status.assign(magnitudes.size(), RunStatus::Completed);
     for (int k = 0; k < o.seeds; ++k) {
-      c.seed = o.seed + static_cast<std::uint64_t>(k);
+      c.seed = o.run.seed + static_cast<std::uint64_t>(k);
       const auto points = sweep_noise_magnitude(plugins, *problem, c, o.noise_template, magnitudes);
       for (std::size_t i = 0; i < points.size(); ++i) {
         const Summary& run = points[i].summary;

@@ -1,21 +1,43 @@
 #include "tvsolve/experiments/study.hpp"
+#include "tvsolve/c_locale.hpp"
+#include "tvsolve/work_budget.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace tvsolve {
+namespace {
+
+// Samples of one run over [t0, tf) at `dt`; 0 where they are not a count (the run's own check
+// names a bad dt or span).
+double samples_over(const SimulateOptions& o, double dt) {
+  const double samples = std::ceil((o.tf - o.t0) / dt);
+  return std::isfinite(samples) && samples > 0 ? samples : 0.0;
+}
+
+}  // namespace
 
 std::vector<double> geometric_ladder(double first, double ratio, int count) {
   if (!(std::isfinite(first) && first > 0) || !(std::isfinite(ratio) && ratio > 0) ||
       ratio == 1.0 || count < 2) {
-    std::ostringstream text;
+    TextStream text;
     text << "geometric ladder: need first > 0, ratio > 0, ratio != 1 and count >= 2, got first = "
          << first << ", ratio = " << ratio << ", count = " << count;
     throw std::invalid_argument(text.str());
   }
+  // A ladder feeds one run per rung: more rungs than that are a slip, not a study.
+  constexpr int kMaxRungs = 100000;
+  if (count > kMaxRungs)
+    throw std::invalid_argument("geometric ladder: count = " + std::to_string(count) +
+                                " is more than the " + std::to_string(kMaxRungs) +
+                                " rungs a ladder may have");
   std::vector<double> out;
   for (int i = 0; i < count; ++i) out.push_back(first * std::pow(ratio, i));
+  if (!(std::isfinite(out.back()) && out.back() > 0))
+    throw std::invalid_argument("geometric ladder: rung " + std::to_string(count) + " of " +
+                                format_number(first) + " * " + format_number(ratio) + "^i is " +
+                                format_number(out.back()) + ", not a positive finite number");
   return out;
 }
 
@@ -68,6 +90,12 @@ std::vector<StudyPoint> sweep_sampling_period(const Plugins& plugins, const Prob
   StudyCase c = study;
   c.options.window = study.options.effective_window();
   c.options.window_set = true;
+  WorkEstimate work;
+  work.runs = static_cast<double>(dts.size());
+  double samples = 0;
+  for (double dt : dts) samples += samples_over(study.options, dt);
+  work.samples_per_run = work.runs > 0 ? samples / work.runs : 0;
+  check_work_budget("sweep of " + std::to_string(dts.size()) + " values of dt", work);
   std::vector<StudyPoint> out;
   for (double dt : dts) {
     c.options.dt = dt;
@@ -81,7 +109,7 @@ std::string instantiate_noise(const std::string& noise_template, double magnitud
   if (noise_template.find(hole) == std::string::npos)
     throw std::invalid_argument("noise template '" + noise_template +
                                 "' has no {} for the magnitude (e.g. constant:{})");
-  std::ostringstream value;
+  TextStream value;
   value.precision(17);
   value << magnitude;
   std::string out = noise_template;
@@ -95,6 +123,10 @@ std::vector<StudyPoint> sweep_noise_magnitude(const Plugins& plugins, const Prob
                                               const StudyCase& study,
                                               const std::string& noise_template,
                                               const std::vector<double>& magnitudes) {
+  WorkEstimate work;
+  work.runs = static_cast<double>(magnitudes.size());
+  work.samples_per_run = samples_over(study.options, study.options.dt);
+  check_work_budget("sweep of " + std::to_string(magnitudes.size()) + " noise magnitudes", work);
   std::vector<StudyPoint> out;
   for (double magnitude : magnitudes) {
     StudyCase c = study;

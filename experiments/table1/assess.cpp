@@ -2,6 +2,7 @@
 // MSSRE over the well-conditioned window (the paper's values are of that
 // size; render.cpp's explanation, item 1) with the tolerances named below.
 #include "tvsolve/experiments/table1.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "baseline.hpp"
 #include "tolerances.hpp"
@@ -43,7 +44,7 @@ struct Reader {
     return sci(paper(0, label, noise)) + " and " + sci(paper(1, label, noise));
   }
   std::string steps() const {
-    std::ostringstream s;
+    TextStream s;
     s << "Δ = " << coarse() << " and " << fine();
     return s.str();
   }
@@ -69,7 +70,7 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
   const Reader in{r};
   const Window& w = r.options.well_conditioned;
   std::vector<Claim> out;
-  std::ostringstream window;
+  TextStream window;
   window << " (t ∈ [" << w.t_begin << ", " << w.t_end << "))";
 
   {  // Zero noise: NRI the least accurate.
@@ -129,7 +130,7 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
       if (std::string(rule) != "NRI") others = std::min(others, a);
     }
     const double nri = r.median_actpu("NRI");
-    std::ostringstream ours;
+    TextStream ours;
     ours << "median over each rule's cells: " << sci(lo, 2) << " to " << sci(hi, 2)
          << " s per update; the fastest other rule over NRI: " << number_text(others / nri, 2);
     c.ours = ours.str();
@@ -187,7 +188,7 @@ std::vector<Claim> assess_table1(const Table1Results& r) {
     // times larger over the whole steady state than over the well-conditioned part.
     const double expected = (a.t_end + 1) / (w.t_end + 1);
     bool grows = true, stopped = true;
-    std::ostringstream ours;
+    TextStream ours;
     ours << "finite over the window, and growing with t: the maximum over t ∈ [" << a.t_begin
          << ", " << a.t_end << ") over that over t ∈ [" << w.t_begin << ", " << w.t_end << ") is";
     for (const char* rule : {"NRI", "ZNN"}) {

@@ -3,6 +3,7 @@
 // is read from the runs; every verdict is decided here with the tolerances of
 // tolerances.hpp.
 #include "baseline.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tolerances.hpp"
 #include "tvsolve/report/files.hpp"
@@ -44,7 +45,7 @@ struct Reader {
     return out;
   }
   std::string steps_text() const {
-    std::ostringstream s;
+    TextStream s;
     s << "Δ = ";
     for (std::size_t d = 0; d < steps(); ++d)
       s << (d == 0 ? "" : d + 1 == steps() ? " and " : ", ") << dt(d);
@@ -69,7 +70,7 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
     Claim c = baseline_claim("ceres-own-equation",
                              "Without noise it solves each sample's own equation f(x, t_k) = 0 to "
                              "its tolerances, where a rule's one step leaves a remainder");
-    std::ostringstream ours;
+    TextStream ours;
     ours << "max ‖f(x_{k+1}, t_k)‖ over " << window_text(in.B) << " at " << in.steps_text()
          << ": Ceres " << in.per_step([&](std::size_t d) { return in.solved(d, ceres); });
     std::vector<std::string> tied;
@@ -141,7 +142,7 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
       if (mine < std::min(mni, znn)) {
         ++wins;
       } else {
-        std::ostringstream s;
+        TextStream s;
         s << "at Δ = " << in.dt(d) << " MNI's " << sci(mni) << " and ZNN's " << sci(znn)
           << " are below its " << sci(mine) << ": their O(Δ²) error shrinks faster than the "
           << "spike they carry on";
@@ -169,7 +170,7 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
                              "integral removes it");
     const double level = in.constant_level(), root = std::sqrt(static_cast<double>(r.rows));
     std::size_t follows = 0;
-    std::ostringstream ours;
+    TextStream ours;
     ours << "constant ω = " << level << ", MSSRE over " << window_text(in.B) << ":";
     for (std::size_t d = 0; d < in.steps(); ++d) {
       const double mine = in.mssre(d, ceres, "constant", in.B);
@@ -204,7 +205,7 @@ std::vector<Claim> assess_baseline(const Table1Results& r) {
         hi = std::max(hi, it);
       }
     const double zero = iterations_per_update(in.cell(0, ceres, "zero").summary);
-    std::ostringstream ours;
+    TextStream ours;
     ours << std::setprecision(3) << lo << " to " << hi << " Ceres iterations per update over its "
          << r.options.dts.size() * r.options.noises.size() << " cells (" << zero
          << " at Δ = " << in.dt(0) << ", zero noise)";
@@ -220,7 +221,7 @@ std::string baseline_section(const Table1Results& r, const std::vector<Claim>& c
   if (!r.has_baseline()) return "";
   const Reader in{r};
   const Table1Options& o = r.options;
-  std::ostringstream md;
+  TextStream md;
   md << "## The `ceres` baseline: each sample solved to convergence\n\n"
      << "The row labelled Ceres is the `ceres` stepper (docs/ceres.md): at every sample it solves "
         "min ‖f(x, t_k) + d_k‖² with Ceres, warm-started from x_k, and takes the answer as "
@@ -251,7 +252,7 @@ std::string baseline_section(const Table1Results& r, const std::vector<Claim>& c
       const std::size_t n = actpu.size();
       const double median = n % 2 ? actpu[n / 2] : 0.5 * (actpu[n / 2 - 1] + actpu[n / 2]);
       const std::string bold = m.label == kBaselineLabel ? "**" : "";
-      std::ostringstream it;
+      TextStream it;
       it << std::setprecision(3) << *lo;
       if (*hi > *lo) it << "–" << *hi;
       md << "| " << in.dt(d) << " | " << bold << m.label << bold << " | "

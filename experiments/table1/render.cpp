@@ -2,6 +2,7 @@
 // closed-form offsets, the explanation of every difference (each number and
 // verdict word computed from the results), and the figures with their data.
 #include "tvsolve/experiments/table1.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/experiments/reporting.hpp"
 
@@ -18,7 +19,7 @@
 namespace tvsolve::experiments {
 
 std::string table1::window_text(const Window& w) {
-  std::ostringstream s;
+  TextStream s;
   s << "t ∈ [" << w.t_begin << ", " << w.t_end << ")";
   return s.str();
 }
@@ -35,7 +36,7 @@ std::size_t index_of(const Table1Options& o, const std::string& label) {
 // The paper's values are for the paper's rules only; a row of another plugin shows "n/a".
 std::string table(const Table1Results& r, const Window& window, bool with_actpu) {
   const Table1Options& o = r.options;
-  std::ostringstream md;
+  TextStream md;
   md << "| Δ (s) | algorithm |";
   for (const auto& n : o.noises) md << ' ' << n.label << " |";
   md << "\n|---|---|";
@@ -74,7 +75,7 @@ std::string order_text(double p) {
   static const char* const names[] = {"O(1)", "O(Δ)", "O(Δ²)", "O(Δ³)"};
   const long q = std::lround(p);
   if (q >= 0 && q <= 3 && std::abs(p - static_cast<double>(q)) <= kOrder) return names[q];
-  std::ostringstream s;
+  TextStream s;
   s << std::setprecision(3) << "O(Δ^" << p << ")";
   return s.str();
 }
@@ -122,7 +123,7 @@ std::string explanation(const Table1Results& r) {
       }
 
   const std::vector<std::size_t> dips = near_singular(r);
-  std::ostringstream dip_text;
+  TextStream dip_text;
   dip_text << std::setprecision(3);
   for (std::size_t i = 0; i < dips.size(); ++i) {
     const std::size_t k = dips[i];
@@ -165,7 +166,7 @@ std::string explanation(const Table1Results& r) {
     if (a > slow) slow = a, slowest = rule;
   }
 
-  std::ostringstream x;
+  TextStream x;
   x << std::setprecision(3);
   x << "## Where our numbers differ from the paper's, and why\n\n"
     << "1. **The window.** The paper gives t ∈ [0, " << o.tf << ") and a \"steady state\" but no "
@@ -294,7 +295,7 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
   const Window& A = o.steady_state;
   const Window& B = o.well_conditioned;
 
-  std::ostringstream csv, console;
+  TextStream csv, console;
   csv << "dt,stepper,noise,mssre_steady,mssre_well_conditioned,paper_mssre,actpu_s,paper_actpu_s,"
          "status,iterations_per_update\n";
   csv.precision(10);
@@ -331,7 +332,7 @@ report::Report render_table1(const Table1Results& r, const std::vector<Claim>& c
     if (n.key == "linear") lambda = n.slope;
   }
   const std::size_t znn = index_of(o, "ZNN");
-  std::ostringstream md;
+  TextStream md;
   md << report_head("table1", "Seed 000 Table I and Figs. 3–6, reproduced", claims)
      << "Problem: the " << r.rows << "×" << r.cols << " system of seed 000 Section IV (`"
      << r.problem << "`), x₀ = 0, t ∈ [0, " << o.tf << "), ϑ = η = " << o.gain << ", backend `"

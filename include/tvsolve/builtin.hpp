@@ -16,5 +16,11 @@ ProcessGroup run_processes();
 // Ends every process of that run with `code` (MPI_Abort): what a rank that fails alone
 // does, so that no other waits for it forever. Without MPI it returns.
 void abort_run_processes(int code);
+// True in a rank past 0 of an MPI launch whose ranks all run one command line (Open MPI's
+// mpirun with one program: no `:`), known from the launcher's environment alone, before MPI
+// starts: a refusal of that line is rank 0's too, and rank 0 alone prints it. False in one
+// process, in an MPMD launch and under a launcher that does not say, where each rank prints
+// its own.
+bool error_printed_by_rank_zero();
 
 }  // namespace tvsolve

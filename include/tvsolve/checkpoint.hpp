@@ -22,8 +22,10 @@ namespace tvsolve {
 // The version written and read. Version 2: the description through the run's field list
 // (records named as TOML's keys: `gains`, not `stepper-setting`; the window as a vector) and
 // `max-solver-iterations` (Summary::max_solver_iterations), without which a resumed summary
-// could differ from the uninterrupted run's. Version 1 files are refused by their version line.
-constexpr int kCheckpointVersion = 2;
+// could differ from the uninterrupted run's. Version 3: `divergence-growth` and
+// `residual-scale` (RunState::residual_scale), the scale the divergence rule measures against.
+// Older files are refused by their version line.
+constexpr int kCheckpointVersion = 3;
 
 struct Checkpoint {
   RunSpec spec;    // its options' interrupt and checkpoint hooks are not saved

@@ -2,6 +2,8 @@
 // config files reach every plugin without a switch on its name.
 #pragma once
 
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -40,5 +42,14 @@ double parse_double(const std::string& text, const std::string& what);
 // Parses one integer in [−2⁶³, 2⁶³); a number out of that range, or with a
 // fraction, is refused with a message saying which.
 long parse_integer(const std::string& text, const std::string& what);
+
+// Counts — samples, runs, threads, seeds, evaluations — have one parser: decimal digits
+// only (no sign, blank, exponent, or base prefix), at most `most`. A count beyond it is
+// refused, never clamped to it. Empty where `text` is a count (set in `value`), otherwise why
+// not: "'-1' is not a count (an integer >= 0)", "'99999999999999999999' is more than 4096".
+std::string count_fault(const std::string& text, std::uint64_t most, std::uint64_t& value);
+// The count of `text`; throws std::invalid_argument "WHAT: " + count_fault's reason.
+std::uint64_t parse_count(const std::string& text, const std::string& what,
+                          std::uint64_t most = std::numeric_limits<std::uint64_t>::max());
 
 }  // namespace tvsolve

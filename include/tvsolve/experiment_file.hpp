@@ -7,8 +7,8 @@
 //     [gains]     theta = 0.25
 //     [settings]  m = 10   n = 11          ([backend-settings] for the backend)
 //
-// Part of the optional layer tvsolve::experiment_file (built when toml++ is found;
-// TVSOLVE_HAVE_TOML is then defined for its users).
+// The layer tvsolve::experiment_file. Built without toml++, each function throws
+// std::invalid_argument saying so; with it, TVSOLVE_HAVE_TOML is defined for its users.
 #pragma once
 
 #include "tvsolve/experiment.hpp"

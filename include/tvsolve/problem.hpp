@@ -37,7 +37,10 @@ struct Evaluation {
   Eigen::MatrixXd J_f_x;                      // dense Jacobian, m x n
   Eigen::SparseMatrix<double> J_f_x_sparse;   // sparse Jacobian, fixed pattern
   Eigen::VectorXd f_t;                        // time derivative ∂f/∂t, size m
-  std::unique_ptr<ProblemWorkspace> workspace;  // made by Problem::make_workspace
+  // The run's workspace, made by Problem::make_workspace. Shared: the one who
+  // drives the run (a Formulation) may hold it too, to set per-sample
+  // parameters in it or save it for a checkpoint, while a stepper evaluates.
+  std::shared_ptr<ProblemWorkspace> workspace;
 
   // A problem that cannot evaluate at (x, t) — an inner solve that did not
   // converge, a configuration it cannot reach — says so here instead of
@@ -73,7 +76,8 @@ class Problem {
   virtual std::unique_ptr<ProblemWorkspace> make_workspace() const { return nullptr; }
 
   // Fills out.f and, when asked, out.J_f_x (or out.J_f_x_sparse) and out.f_t at (x, t).
-  // Must be safe to call concurrently on one Problem with distinct Evaluations.
+  // Must be safe to call concurrently on one Problem with distinct Evaluations
+  // that share no workspace.
   virtual void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
                         const EvalRequest& request, Evaluation& out) const = 0;
 
@@ -119,9 +123,13 @@ Eigen::Index global_cols(const Problem& problem);
 // process): how the steppers and the driver agree on each decision to stop.
 bool on_all_ranks(const Problem& problem, bool local);
 
-// Makes an Evaluation ready for `problem`: sizes its buffers and its workspace.
+// Makes an Evaluation ready for `problem`: sizes its buffers and makes its workspace.
 // A sparse problem gets J_f_x_sparse with its pattern and no dense J.
 void prepare_evaluation(const Problem& problem, Evaluation& eval);
+// The same with the run's `workspace` (one problem.make_workspace() made; null
+// when the problem needs none), shared with the caller instead of a new one.
+void prepare_evaluation(const Problem& problem, Evaluation& eval,
+                        std::shared_ptr<ProblemWorkspace> workspace);
 
 // `ws` as the exact type T that a problem's make_workspace made, or nullptr
 // when it is another (or null). One comparison of types, not dynamic_cast's

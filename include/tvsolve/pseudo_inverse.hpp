@@ -22,6 +22,7 @@
 
 #include <map>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -45,8 +46,22 @@ struct PseudoInverseOptions {
   bool IsValid(std::string* why) const { return settings().valid(*this, why); }
 };
 
-enum class FactorStatus { Ok, NotFactorized, Singular, NonFinite, Unsupported, NotConverged };
+// OutOfMemory: the factorization's memory could not be had (SuiteSparse's out-of-memory
+// status, PETSc's PETSC_ERR_MEM); message() names what ran out.
+enum class FactorStatus { Ok, NotFactorized, Singular, NonFinite, Unsupported, NotConverged, OutOfMemory };
 const char* to_string(FactorStatus status);
+
+// Memory that could not be had, naming what it was for ("spqr: the symbolic analysis of a
+// 10^7 x 2·10^7 J"). A std::bad_alloc, so that whatever catches those catches this too; the
+// driver makes either a run's status (RunStatus::OutOfMemory), and the tool exit code 8.
+class OutOfMemory : public std::bad_alloc {
+ public:
+  explicit OutOfMemory(std::string what) : what_(std::move(what)) {}
+  const char* what() const noexcept override { return what_.c_str(); }
+
+ private:
+  std::string what_;
+};
 
 // What one solve did. Direct backends report no iterations and converged,
 // unless dx came out non-finite from a finite r (the solve overflowed).

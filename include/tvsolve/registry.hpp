@@ -25,6 +25,8 @@ template <class T, class... Args>
 class Registry {
  public:
   using Factory = std::function<std::unique_ptr<T>(const Settings&, Args...)>;
+  // What maker() returns: create() of one name and config, for later.
+  using Maker = std::function<std::unique_ptr<T>(Args...)>;
 
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
 
@@ -54,6 +56,18 @@ class Registry {
     const Entry& e = entry(name);
     e.schema.check(config, kind_ + " '" + name + "'");
     return e.factory(Settings(e.schema, config), args...);
+  }
+
+  // create(name, config, …) as a function to call later, the config checked
+  // now (std::invalid_argument as create()). It holds copies of the entry's
+  // settings and factory, no pointer into this registry: it keeps working
+  // after the registry (and the plugin set holding it) is gone.
+  Maker maker(const std::string& name, const Config& config) const {
+    const Entry& e = entry(name);
+    e.schema.check(config, kind_ + " '" + name + "'");
+    return [settings = Settings(e.schema, config), factory = e.factory](Args... args) {
+      return factory(settings, args...);
+    };
   }
 
   std::vector<std::string> names() const {

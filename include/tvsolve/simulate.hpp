@@ -8,6 +8,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct RunState {
   int max_solver_iterations = 0;  // the most in one update so far
   double update_seconds = 0.0;  // Σ of the update times (ACTPU's numerator)
   double wall_seconds = 0.0;    // wall time of the run so far
+  // The residual scale the divergence rule measures growth against (SimulateOptions::
+  // divergence_growth), fixed at the first sample; −1: not yet.
+  double residual_scale = -1.0;
 };
 
 struct SimulateOptions {
@@ -55,10 +59,22 @@ struct SimulateOptions {
   Window window;
   // A residual above this (or non-finite) stops the run as diverged.
   double divergence_threshold = 1e10;
+  // And so does a residual above divergence_growth times the problem's own scale: the larger
+  // of the first residual ‖f(x0, t0)‖ and the residual of x = 0, ‖f(0, t0)‖ (‖q‖ of P x = q;
+  // for a tracking problem, how far its path starts from the zero pose). 0: no such rule.
+  // The default separates the runs of the seed papers, under their largest noises (at most
+  // 7·10¹ times their scale), from runs that leave the problem (docs/reliability.md).
+  double divergence_growth = 1e4;
   bool keep_trace = true;  // keep every sample in Result::trace
   // When set and raised (by a signal handler, another thread), the run stops
   // before its next sample with RunStatus::Interrupted, keeping what it computed.
   const std::atomic<bool>* interrupt = nullptr;
+  // When set, asked between samples at most every poll_seconds (by time, not by samples: one
+  // sample takes from a microsecond to seconds), from the thread of the run; true stops the
+  // run as `interrupt` does. For hosts whose interrupts arrive by asking (Python's
+  // PyErr_CheckSignals). The driver reads a steady clock each sample only when it is set.
+  std::function<bool()> poll;
+  double poll_seconds = 0.05;
   // When set, the driver hands its progress to `checkpoint` before every
   // sample k > its first with k % checkpoint_every == 0 (0: never), and before
   // it stops for an interrupt. Only formulations whose state lives in the
@@ -79,10 +95,12 @@ enum class RunStatus {
   EvaluationFailed,  // the problem could not be evaluated (Evaluation::fail)
   NotConverged,      // an iterative backend stopped before its tolerance
   Interrupted,       // SimulateOptions::interrupt was raised
+  OutOfMemory,       // memory could not be had (a std::bad_alloc, a backend's status)
 };
 const char* to_string(RunStatus status);
 // The exit status of a program whose run ended so: 0 completed, 3 diverged, 4 non-finite,
-// 5 singular, 6 evaluation failed, 7 not converged, 130 interrupted (as by SIGINT).
+// 5 singular, 6 evaluation failed, 7 not converged, 8 out of memory, 130 interrupted (as by
+// SIGINT).
 int process_exit_code(RunStatus status);
 
 struct Sample {
@@ -144,7 +162,12 @@ class Formulation {
   virtual std::string describe() const = 0;
   // Rows of the equation the stepper solves: the size of the disturbance term.
   virtual int equation_rows() const = 0;
-  // Resets the stepper for a run from the state x0 (throws std::invalid_argument on a bad x0).
+  // Resets the stepper for a run from the state x0 (throws std::invalid_argument
+  // on a bad x0). The formulation makes the run's workspace of the equation the
+  // stepper solves and hands it to the stepper (Stepper::reset): per-sample
+  // parameters reach the problem through it, not through the stepper. The
+  // stepper is bound to a problem the formulation holds: the formulation
+  // outlives the run.
   virtual void start(Stepper& stepper, const Eigen::VectorXd& x0) = 0;
   // Measures sample k — its residual into the report's residual_norm and the
   // run's state x_k into state() — and, unless `last`, makes its update with
@@ -153,9 +176,13 @@ class Formulation {
                              const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) = 0;
   // x_k of the sample last measured.
   virtual const Eigen::VectorXd& state() const = 0;
-  // True when the stepper and the problem's workspace hold the whole state of
-  // a run, so that RunState can continue it (checkpoints, resume()).
+  // True when the stepper and workspace() hold the whole state of a run, so
+  // that RunState can continue it (checkpoints, resume()).
   virtual bool resumable() const { return false; }
+  // The run's workspace of problem(), made by start() and shared with the
+  // stepper, which a checkpoint saves and resume() restores; nullptr when the
+  // problem needs none (or before start()). Asked of resumable formulations only.
+  virtual ProblemWorkspace* workspace() { return nullptr; }
 };
 
 // The stepper solves f(x, t) = 0 of the problem itself.
@@ -170,9 +197,11 @@ class PositionLevel final : public Formulation {
                      const Eigen::Ref<const Eigen::VectorXd>& d_k, bool last) override;
   const Eigen::VectorXd& state() const override { return x_k_; }
   bool resumable() const override { return true; }
+  ProblemWorkspace* workspace() override { return workspace_.get(); }
 
  private:
   const Problem& problem_;
+  std::shared_ptr<ProblemWorkspace> workspace_;  // the run's, shared with the stepper
   Eigen::VectorXd x_k_;
 };
 
@@ -196,6 +225,12 @@ Result simulate(const Problem& problem, Stepper& stepper, const Disturbance& dis
 Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
               const SimulateOptions& options, const RunState& progress,
               const std::vector<Observer*>& observers = {});
+
+// The checks resume() makes of `progress` against the run's options alone (the sample
+// where it continues inside the run, its counts consistent): std::invalid_argument
+// "resume: the saved progress …". `tvsolve run --resume` checks a checkpoint so when it
+// reads it, before what depends on its counts (the size of the trace still to write).
+void check_progress(const SimulateOptions& options, const RunState& progress);
 
 // MSSRE of a trace over a window (NaN when no sample falls inside).
 double mssre(const std::vector<Sample>& trace, const Window& window);

@@ -75,7 +75,5 @@ void multiply_transpose(const Eigen::SparseMatrix<double>& A,
 void multiply_transpose_add(const Eigen::SparseMatrix<double>& A,
                             const Eigen::Ref<const Eigen::VectorXd>& v,
                             Eigen::Ref<Eigen::VectorXd> y, double alpha = 1.0);
-// out_j = Σ_i A_ij², the diagonal of Aᵀ A.
-void column_squared_norms(const Eigen::SparseMatrix<double>& A, Eigen::Ref<Eigen::VectorXd> out);
 
 }  // namespace tvsolve

@@ -1,9 +1,10 @@
 // What an update rule is to a driver: the Stepper interface.
 //
-// A stepper holds the iterate x_k and whatever state its rule keeps; at each
-// sample it is handed the problem, t_k, Δ and the disturbance term d_k of the
-// sample, and makes x_{k+1}. How it does so is its own business: the rules of
-// the seed papers share the common form x_{k+1} = base_k − J_k⁺ u_k
+// A stepper holds the iterate x_k and whatever state its rule keeps. reset()
+// binds it to a problem; at each sample it is handed t_k, Δ and the
+// disturbance term d_k of the sample, and makes x_{k+1}. How it does so is
+// its own business: the rules of the seed papers share the common form
+// x_{k+1} = base_k − J_k⁺ u_k
 // (steppers/common_form.hpp); a solve-to-convergence baseline or a distributed
 // rule implements this interface directly.
 #pragma once
@@ -12,6 +13,7 @@
 #include "tvsolve/pseudo_inverse.hpp"
 
 #include <map>
+#include <memory>
 #include <string>
 
 namespace tvsolve {
@@ -61,18 +63,35 @@ class Stepper {
     return false;
   }
 
-  // Starts a run of `problem` at x0. Throws std::invalid_argument on a size
-  // mismatch, or when the stepper cannot serve the problem (a dense backend
-  // given a sparse problem beyond its limit, say) — before any sample.
-  virtual void reset(const Problem& problem, const Eigen::VectorXd& x0) = 0;
+  // Binds the stepper to `problem` and starts a run of it at x0; step() and
+  // residual_norm() then evaluate that problem. Lifetimes: the stepper keeps
+  // a reference to `problem`, which the caller keeps alive (and in place) until
+  // the stepper is reset for another problem or destroyed. `workspace` is the
+  // run's ProblemWorkspace (made by problem.make_workspace(); null when the
+  // problem needs none): the stepper evaluates with it and shares it, so that
+  // the caller may set per-sample parameters in it between steps (the velocity
+  // level's θ_k) and save it for a checkpoint. Throws std::invalid_argument on a
+  // size mismatch, or when the stepper cannot serve the problem (a dense backend
+  // given a sparse problem beyond its limit, say) — before any sample; the
+  // stepper is then bound to nothing.
+  void reset(const Problem& problem, const Eigen::VectorXd& x0,
+             std::shared_ptr<ProblemWorkspace> workspace);
+  // The same with a workspace of the stepper's own, problem.make_workspace().
+  void reset(const Problem& problem, const Eigen::VectorXd& x0);
+
   // One update from (x_k, t_k) with step dt. `disturbance_term` (size m) is d_k,
   // the disturbance of this sample as the driver injects it (simulate() applies
   // the convention, Δ·ω_k by default): the rule sees the equation f + d_k.
-  // Common-form rules add d_k to u_k.
-  virtual StepReport step(const Problem& problem, double t_k, double dt,
+  // Common-form rules add d_k to u_k. Throws std::logic_error before reset().
+  virtual StepReport step(double t_k, double dt,
                           const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) = 0;
   // ‖f(x_k, t)‖₂ at the current iterate, without updating anything.
-  virtual double residual_norm(const Problem& problem, double t) = 0;
+  virtual double residual_norm(double t) = 0;
+
+  // The problem of the last successful reset(); throws std::logic_error when
+  // there is none.
+  const Problem& problem() const;
+  bool bound() const { return problem_ != nullptr; }
 
   virtual const Eigen::VectorXd& x() const = 0;
   virtual long steps() const = 0;
@@ -81,9 +100,15 @@ class Stepper {
   // Throws std::invalid_argument if the state was saved by another rule or has wrong sizes.
   virtual void restore(const StepperState& state) = 0;
 
-  // The per-run data of the problem given to reset(), where a driver sets
-  // per-sample parameters (the velocity level's θ_k); nullptr when there is none.
-  virtual ProblemWorkspace* problem_workspace() = 0;
+ protected:
+  // What reset() does for the rule: check, size and start its state, keeping
+  // `problem` and `workspace` as reset() documents. reset() records the
+  // binding (problem()) after this returns.
+  virtual void bind(const Problem& problem, const Eigen::VectorXd& x0,
+                    std::shared_ptr<ProblemWorkspace> workspace) = 0;
+
+ private:
+  const Problem* problem_ = nullptr;
 };
 
 // Throws std::invalid_argument, one line naming the stepper and the problem, when

@@ -3,6 +3,7 @@
 // stored tables, the same bits on any number of threads), and the refusal of
 // sizes whose memory would not be sane.
 #pragma once
+#include "tvsolve/c_locale.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +49,7 @@ constexpr double kMaxProblemBytes = 16e9;
 inline void check_size(const std::string& problem, const std::string& what, double m, double n,
                        double nnz) {
   const auto gb = [](double bytes) {
-    std::ostringstream text;
+    TextStream text;
     text << std::fixed << std::setprecision(1) << bytes / 1e9 << " GB";
     return text.str();
   };

@@ -4,6 +4,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "function_problem.hpp"
+#include "signal_poll.hpp"
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/experiments/study.hpp"
@@ -62,17 +63,21 @@ void bind_experiments(py::module_& m) {
 
   m.def(
       "sweep_sampling_period",
-      [](const std::shared_ptr<Problem>& problem, const std::vector<double>& dts,
+      [](const py::object& problem_object, const std::vector<double>& dts,
          const std::string& stepper, const py::object& gains, const std::string& backend,
          const py::object& backend_settings, const py::object& noise, std::uint64_t seed, double t0,
          double tf, const py::object& window, const std::string& injection) {
-        const StudyCase study = study_of(stepper, gains, backend, backend_settings, noise, seed, t0,
-                                         tf, window, injection);
+        const auto problem = object_of<Problem>(problem_object, "problem", "a tvsolve.Problem");
+        StudyCase study = study_of(stepper, gains, backend, backend_settings, noise, seed, t0, tf,
+                                   window, injection);
+        SignalPoll signals;
+        signals.install(study.options);
         std::vector<StudyPoint> points;
         {
           py::gil_scoped_release release;
           points = sweep_sampling_period(builtin_plugins(), *problem, study, dts);
         }
+        if (signals.raised()) signals.rethrow(points_and_fit(*problem, points));
         return points_and_fit(*problem, points);
       },
       py::arg("problem"), py::arg("dts"), py::arg("stepper") = "mni", py::arg("gains") = py::none(),
@@ -83,20 +88,24 @@ void bind_experiments(py::module_& m) {
 
   m.def(
       "sweep_noise_magnitude",
-      [](const std::shared_ptr<Problem>& problem, const std::string& noise_template,
+      [](const py::object& problem_object, const std::string& noise_template,
          const std::vector<double>& magnitudes, const std::string& stepper, const py::object& gains,
          const std::string& backend, const py::object& backend_settings, const py::object& noise,
          std::uint64_t seed, double dt, double t0, double tf, const py::object& window,
          const std::string& injection) {
+        const auto problem = object_of<Problem>(problem_object, "problem", "a tvsolve.Problem");
         StudyCase study = study_of(stepper, gains, backend, backend_settings, noise, seed, t0, tf,
                                    window, injection);
         study.options.dt = dt;
+        SignalPoll signals;
+        signals.install(study.options);
         std::vector<StudyPoint> points;
         {
           py::gil_scoped_release release;
           points =
               sweep_noise_magnitude(builtin_plugins(), *problem, study, noise_template, magnitudes);
         }
+        if (signals.raised()) signals.rethrow(points_and_fit(*problem, points));
         return points_and_fit(*problem, points);
       },
       py::arg("problem"), py::arg("noise_template"), py::arg("magnitudes"),

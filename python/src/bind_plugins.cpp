@@ -48,7 +48,11 @@ void bind_registry(py::module_& m, const char* name) {
 Schema schema_of(const py::object& defaults) {
   Schema schema;
   if (defaults.is_none()) return schema;
+  if (!py::isinstance<py::dict>(defaults))
+    throw py::type_error("settings: expected a dict {key: default}, got " + type_name(defaults));
   for (const auto& [key, value] : defaults.cast<py::dict>()) {
+    if (!py::isinstance<py::str>(key))
+      throw py::type_error("settings: keys must be text, got " + type_name(key));
     const std::string k = key.cast<std::string>();
     if (py::isinstance<py::bool_>(value))
       schema.boolean(k, value.cast<bool>(), k);
@@ -79,6 +83,12 @@ py::dict keywords_of(const Schema& schema, const Settings& settings) {
     }
   }
   return d;
+}
+
+// A sequence of numbers as a vector; a TypeError naming `what` otherwise.
+Eigen::VectorXd vector_of(const py::handle& values, const std::string& what) {
+  const std::vector<double> v = to_doubles(values, what);
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
 const Plugins& plugins_or_builtin(const Plugins* plugins) {
@@ -245,42 +255,51 @@ void bind_plugins(py::module_& m) {
       .def_property_readonly("needs_time_derivative", &Stepper::needs_time_derivative)
       .def(
           "reset",
-          [](Stepper& s, const std::shared_ptr<Problem>& p, const py::object& x0) {
-            s.reset(*p, x0.is_none() ? p->default_initial_state() : x0.cast<Eigen::VectorXd>());
+          [](Stepper& s, const py::object& problem, const py::object& x0) {
+            const auto p = object_of<Problem>(problem, "problem", "a tvsolve.Problem");
+            s.reset(*p, x0.is_none() ? p->default_initial_state() : vector_of(x0, "x0"));
           },
+          // The stepper keeps a reference to the problem: keep_alive holds it as long.
           py::arg("problem"), py::arg("x0") = py::none(), py::keep_alive<1, 2>(),
-          "start a run of `problem` at x0 (default: the problem's)")
+          "bind the stepper to `problem` and start a run at x0 (default: the problem's)")
       .def(
           "step",
-          [](Stepper& s, const std::shared_ptr<Problem>& p, double t, double dt,
-             const py::object& d) {
+          [](Stepper& s, double t, double dt, const py::object& d) {
+            const Problem& p = s.problem();  // throws before reset
             const Eigen::VectorXd term =
-                d.is_none() ? Eigen::VectorXd::Zero(p->rows()) : d.cast<Eigen::VectorXd>();
-            if (term.size() != p->rows())
+                d.is_none() ? Eigen::VectorXd::Zero(p.rows()) : vector_of(d, "d");
+            if (term.size() != p.rows())
               throw std::invalid_argument("d has " + std::to_string(term.size()) +
-                                          " values, problem '" + p->name() + "' has " +
-                                          std::to_string(p->rows()) + " equations");
+                                          " values, problem '" + p.name() + "' has " +
+                                          std::to_string(p.rows()) + " equations");
             StepReport report;
             {
               py::gil_scoped_release release;
-              report = s.step(*p, t, dt, term);
+              report = s.step(t, dt, term);
             }
-            if (const auto* fp = dynamic_cast<const FunctionProblem*>(p.get())) fp->rethrow_error();
+            if (const auto* fp = dynamic_cast<const FunctionProblem*>(&p)) fp->rethrow_error();
             return report;
           },
-          py::arg("problem"), py::arg("t"), py::arg("dt"), py::arg("d") = py::none(),
-          "one update from (x_k, t_k) with step dt and disturbance term d (default zero)")
+          py::arg("t"), py::arg("dt"), py::arg("d") = py::none(),
+          "one update of the problem given to reset, from (x_k, t_k) with step dt and "
+          "disturbance term d (default zero)")
       .def(
           "residual_norm",
-          [](Stepper& s, const std::shared_ptr<Problem>& p, double t) {
+          [](Stepper& s, double t) {
+            s.problem();  // throws before reset, with the GIL held
             py::gil_scoped_release release;
-            return s.residual_norm(*p, t);
+            return s.residual_norm(t);
           },
-          py::arg("problem"), py::arg("t"))
+          py::arg("t"))
       .def_property_readonly("x", &Stepper::x)
       .def_property_readonly("steps", &Stepper::steps)
       .def("save", &Stepper::save)
-      .def("restore", &Stepper::restore, py::arg("state"));
+      .def(
+          "restore",
+          [](Stepper& s, const py::object& state) {
+            s.restore(reference_of<StepperState>(state, "state", "a tvsolve.StepperState"));
+          },
+          py::arg("state"));
 
   m.def(
       "stepper",
@@ -299,6 +318,8 @@ void bind_plugins(py::module_& m) {
       .def(
           "evaluate",
           [](const Disturbance& d, long k, double t, int m_rows) {
+            if (m_rows < 1)
+              throw std::invalid_argument("m = " + std::to_string(m_rows) + " must be >= 1");
             Eigen::VectorXd omega(m_rows);
             d.evaluate(k, t, omega);
             return omega;

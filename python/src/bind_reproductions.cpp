@@ -1,20 +1,17 @@
-// The reproductions (table1, puma560, panda-clover, serial-butterfly, stewart)
-// and the two studies from Python: each computes with the built-in plugins,
-// assesses, and returns its data — runs with their summaries and traces as
-// numpy arrays, the claims with their verdicts decided in C++, and the report
-// `tvsolve reproduce` / `tvsolve study` would write (Markdown, CSV), without
-// writing it. Each takes `progress`, a callable(done, total) told after each run.
+// The reproductions and the two studies from Python. The reproductions are the registry's
+// (experiments/reproductions.hpp): `reproduce(name, **settings)` runs an entry, and each
+// `reproduce_NAME` is made here from the registry as that call with the name bound, so a new
+// entry needs no binding. Each computes (without the GIL), assesses, and returns its data —
+// runs with their summaries and traces as numpy arrays (ReproductionData), the claims with
+// their verdicts decided in C++, and the report `tvsolve reproduce` / `tvsolve study` would
+// write (Markdown, CSV), without writing it. Each takes `progress`, a callable(done, total)
+// told after each run.
 #include "bindings.hpp"
 #include "convert.hpp"
 
 #include "tvsolve/builtin.hpp"
-#include "tvsolve/experiments/panda_clover.hpp"
-#include "tvsolve/experiments/puma560.hpp"
 #include "tvsolve/experiments/reproductions.hpp"
-#include "tvsolve/experiments/serial_butterfly.hpp"
-#include "tvsolve/experiments/stewart.hpp"
 #include "tvsolve/experiments/study.hpp"
-#include "tvsolve/experiments/table1.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -60,29 +57,6 @@ py::dict report_of(const report::Report& r) {
                   py::arg("csv") = r.csv, py::arg("console") = r.console);
 }
 
-// [("MNI", "mni"), …] or None (the reproduction's defaults).
-void set_methods(const py::handle& methods, std::vector<Method>& out) {
-  if (methods.is_none()) return;
-  out.clear();
-  for (const py::handle& m : methods) {
-    const auto pair = m.cast<std::pair<std::string, std::string>>();
-    out.push_back(Method{pair.first, pair.second});
-  }
-}
-
-void set_common(ReproductionOptions& o, const std::string& backend, std::uint64_t seed) {
-  o.backend = backend;
-  o.seed = seed;
-}
-
-py::dict tracking_run(const TrackingRun& run, double t_begin, double t_end) {
-  return py::dict(py::arg("summary") = run.summary,
-                  py::arg("max_error") = max_error(run, t_begin, t_end),
-                  py::arg("peak_rate") = run.peak_rate,
-                  py::arg("iterations_per_update") = iterations_per_update(run.summary),
-                  py::arg("trace") = trace_of(run.trace));
-}
-
 // Computes without the GIL. `progress` (a Python callable(done, total), or None) is called
 // after each run, with the GIL held; an exception it raises is raised once the computation is
 // over (a compute step does not stop midway), and it is not called again.
@@ -90,6 +64,7 @@ template <class Results, class Compute>
 Results computed(const py::object& progress, Compute compute) {
   std::unique_ptr<py::error_already_set> error;
   Progress report;
+  callable_or_none(progress, "progress", "progress(done, total)");
   if (!progress.is_none())
     report = [&](long done, long total) {
       py::gil_scoped_acquire gil;
@@ -108,151 +83,85 @@ Results computed(const py::object& progress, Compute compute) {
   return results;
 }
 
-py::dict table1(double gain, const std::string& backend, std::uint64_t seed,
-                const py::object& methods, const py::object& progress) {
-  Table1Options o;
-  o.gain = gain;
-  set_common(o, backend, seed);
-  set_methods(methods, o.methods);
-  const auto r = computed<Table1Results>(progress, [&](const Progress& p) {
-    return compute_table1(builtin_plugins(), o, p);
-  });
-  const std::vector<Claim> claims = assess_table1(r);
-  py::list cells;
-  for (std::size_t d = 0; d < o.dts.size(); ++d)
-    for (std::size_t s = 0; s < o.methods.size(); ++s)
-      for (std::size_t w = 0; w < o.noises.size(); ++w) {
-        const Table1Cell& c = r.cells[d][s][w];
-        cells.append(py::dict(
-            py::arg("dt") = o.dts[d], py::arg("label") = o.methods[s].label,
-            py::arg("stepper") = o.methods[s].stepper, py::arg("noise") = o.noises[w].key,
-            py::arg("summary") = c.summary, py::arg("mssre_steady") = c.mssre(o.steady_state),
-            py::arg("mssre_well_conditioned") = c.mssre(o.well_conditioned),
-            py::arg("own_equation") = c.solved_residual(o.well_conditioned),
-            py::arg("paper_mssre") =
-                table1_paper_mssre(o.methods[s].label, o.dts[d], o.noises[w].key),
-            py::arg("iterations_per_update") = iterations_per_update(c.summary),
-            py::arg("trace") = trace_of(c.trace)));
-      }
-  return py::dict(py::arg("cells") = cells, py::arg("claims") = claims_of_list(claims),
-                  py::arg("report") = report_of(render_table1(r, claims)));
-}
-
-py::dict puma560(const std::string& backend, std::uint64_t seed, const py::object& methods,
-                  const py::object& progress) {
-  Puma560Options o;
-  set_common(o, backend, seed);
-  set_methods(methods, o.methods);
-  const auto r = computed<Puma560Results>(progress, [&](const Progress& p) {
-    return compute_puma560(builtin_plugins(), o, p);
-  });
-  const std::vector<Claim> claims = assess_puma560(r);
-  py::list runs;
-  for (int f = 0; f < 2; ++f)
-    for (std::size_t m = 0; m < o.methods.size(); ++m)
-      for (std::size_t n = 0; n < o.noises.size(); ++n) {
-        py::dict run = tracking_run(r.runs[f][m][n], 0.0, o.duration);
-        run["level"] = key_of(kPumaLevels[f]);
-        run["label"] = o.methods[m].label;
-        run["stepper"] = o.methods[m].stepper;
-        run["noise"] = o.noises[n].key;
-        runs.append(run);
-      }
-  py::dict sweep, omega_star;
-  sweep["scales"] = array_of(o.scales);
-  for (int f = 0; f < 2; ++f) {
-    py::dict errors, crossing;
-    std::size_t i = 0;
-    for (const PumaNoise& n : o.noises) {
-      if (n.key == "zero") continue;
-      errors[py::str(n.key)] = array_of(r.sweep[f][i]);
-      crossing[py::str(n.key)] = r.omega_star[f][i];
-      ++i;
-    }
-    sweep[py::str(key_of(kPumaLevels[f]))] = errors;
-    omega_star[py::str(key_of(kPumaLevels[f]))] = crossing;
+// out[a][b][c] = value for the dotted key "a.b.c".
+void put(py::dict out, const std::string& dotted, py::object value) {
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = dotted.find('.', start)) != std::string::npos; start = dot + 1) {
+    const py::str part(dotted.substr(start, dot - start));
+    if (!out.contains(part)) out[part] = py::dict();
+    out = out[part].cast<py::dict>();
   }
-  return py::dict(py::arg("runs") = runs, py::arg("sweep") = sweep,
-                  py::arg("omega_star") = omega_star, py::arg("claims") = claims_of_list(claims),
-                  py::arg("report") = report_of(render_puma560(r, claims)));
+  out[py::str(dotted.substr(start))] = std::move(value);
 }
 
-py::dict panda_clover(const std::string& backend, std::uint64_t seed, const py::object& methods,
-                  const py::object& progress) {
-  PandaCloverOptions o;
-  set_common(o, backend, seed);
-  set_methods(methods, o.methods);
-  const auto r = computed<PandaCloverResults>(progress, [&](const Progress& p) {
-    return compute_panda_clover(builtin_plugins(), o, p);
-  });
-  const std::vector<Claim> claims = assess_panda_clover(r);
-  const Level levels[] = {Level::Position, Level::Velocity};
-  py::list runs;
-  for (int f = 0; f < 2; ++f)
-    for (std::size_t m = 0; m < o.methods.size(); ++m)
-      for (int n = 0; n < 2; ++n) {
-        py::dict run = tracking_run(r.runs[f][m][n], 0.0, o.duration);
-        run["level"] = key_of(levels[f]);
-        run["label"] = o.methods[m].label;
-        run["stepper"] = o.methods[m].stepper;
-        run["noise"] = kPandaNoiseKeys[n];
-        runs.append(run);
-      }
-  return py::dict(py::arg("runs") = runs, py::arg("ramp") = r.ramp,
-                  py::arg("claims") = claims_of_list(claims),
-                  py::arg("report") = report_of(render_panda_clover(r, claims)));
+py::dict record_of(const RunRecord& r) {
+  py::dict d;
+  for (const auto& [key, text] : r.texts) d[py::str(key)] = text;
+  for (const auto& [key, number] : r.numbers) d[py::str(key)] = number;
+  d["summary"] = r.summary;
+  d["trace"] = trace_of(r.trace);
+  return d;
 }
 
-py::dict serial_butterfly(const std::string& backend, std::uint64_t seed,
-                          const py::object& methods, const py::object& progress) {
-  SerialButterflyOptions o;
-  set_common(o, backend, seed);
-  set_methods(methods, o.methods);
-  const auto r = computed<SerialButterflyResults>(progress, [&](const Progress& p) {
-    return compute_serial_butterfly(builtin_plugins(), o, p);
-  });
-  const std::vector<Claim> claims = assess_serial_butterfly(r);
+// {name, status, claims, report} and the reproduction's data: its runs under their key, the
+// further results nested by their dotted keys.
+py::dict outcome_of(const std::string& name, const ReproductionOutcome& outcome) {
+  py::dict out(py::arg("name") = name, py::arg("status") = to_string(outcome.status),
+               py::arg("claims") = claims_of_list(outcome.claims),
+               py::arg("report") = report_of(outcome.report));
+  const ReproductionData& data = outcome.data;
   py::list runs;
-  for (std::size_t c = 0; c < r.runs.size(); ++c)
-    for (std::size_t m = 0; m < o.methods.size(); ++m) {
-      const TrackingRun& run = r.runs[c][m];
-      py::dict d = tracking_run(run, 0.0, o.duration);
-      d["condition"] = kButterflyConditions[c].key;
-      d["label"] = o.methods[m].label;
-      d["stepper"] = o.methods[m].stepper;
-      d["steady_state_error"] = max_error(run, o.settled, o.duration);
-      runs.append(d);
+  for (const RunRecord& r : data.runs) runs.append(record_of(r));
+  out[py::str(data.runs_key)] = runs;
+  for (const auto& [key, number] : data.numbers) put(out, key, py::float_(number));
+  for (const auto& [key, values] : data.series) put(out, key, array_of(values));
+  for (const auto& [key, text] : data.texts) put(out, key, py::str(text));
+  return out;
+}
+
+// The settings as keywords; `methods` may also be [(label, stepper), ...] (None: the
+// reproduction's own), which the registry's setting spells LABEL=STEPPER,...
+Config reproduction_settings(const py::kwargs& settings) {
+  py::dict rest;
+  for (const auto& [key, value] : settings) {
+    if (py::str(key).cast<std::string>() != "methods" || py::isinstance<py::str>(value)) {
+      rest[key] = value;
+      continue;
     }
-  return py::dict(py::arg("runs") = runs, py::arg("claims") = claims_of_list(claims),
-                  py::arg("report") = report_of(render_serial_butterfly(r, claims)));
+    if (value.is_none()) continue;
+    const auto wrong = [](const py::handle& given) {
+      return py::type_error("methods: expected [(label, stepper), ...], got " + type_name(given));
+    };
+    if (!py::isinstance<py::sequence>(value)) throw wrong(value);
+    std::string text;
+    for (const py::handle& m : value) {
+      if (!py::isinstance<py::sequence>(m) || py::isinstance<py::str>(m) || py::len(m) != 2 ||
+          !py::isinstance<py::str>(m[py::int_(0)]) || !py::isinstance<py::str>(m[py::int_(1)]))
+        throw wrong(m);
+      text += (text.empty() ? "" : ",") + m[py::int_(0)].cast<std::string>() + "=" +
+              m[py::int_(1)].cast<std::string>();
+    }
+    rest[key] = text;
+  }
+  return to_config(rest, "settings");
 }
 
-py::dict stewart(const std::string& backend, std::uint64_t seed, const py::object& methods,
-                  const py::object& progress) {
-  StewartOptions o;
-  set_common(o, backend, seed);
-  set_methods(methods, o.methods);
-  const auto r = computed<StewartResults>(progress, [&](const Progress& p) {
-    return compute_stewart(builtin_plugins(), o, p);
+py::dict reproduce_entry(const std::string& name, const py::object& progress,
+                         const Plugins* plugins, const py::kwargs& settings) {
+  const Config config = reproduction_settings(settings);
+  const Plugins& set = plugins ? *plugins : builtin_plugins();
+  const auto outcome = computed<ReproductionOutcome>(progress, [&](const Progress& p) {
+    return experiments::reproduce(set, name, config, p);
   });
-  const std::vector<Claim> claims = assess_stewart(r);
-  py::list runs;
-  for (std::size_t e = 0; e < o.experiments.size(); ++e)
-    for (std::size_t g = 0; g < o.experiments[e].gaps.size(); ++g)
-      for (std::size_t i = 0; i < std::size(kStewartInjections); ++i)
-        for (std::size_t m = 0; m < o.methods.size(); ++m) {
-          const TrackingRun& run = r.runs[e][g][i][m];
-          py::dict d = tracking_run(run, 0.0, o.duration);
-          d["experiment"] = o.experiments[e].key;
-          d["l"] = o.experiments[e].gaps[g];
-          d["injection"] = kStewartInjectionKeys[i];
-          d["label"] = o.methods[m].label;
-          d["stepper"] = o.methods[m].stepper;
-          d["steady_state_error"] = max_error(run, o.settled, o.duration);
-          runs.append(d);
-        }
-  return py::dict(py::arg("runs") = runs, py::arg("claims") = claims_of_list(claims),
-                  py::arg("report") = report_of(render_stewart(r, claims)));
+  return outcome_of(name, outcome);
+}
+
+// "gain=0.25, backend='cod', seed=1, methods=''": an entry's keywords and their defaults.
+std::string keywords_of(const Reproduction& r) {
+  std::string out;
+  for (const Setting& s : r.settings.settings())
+    out += (out.empty() ? "" : ", ") + s.key + "=" + s.default_text;
+  return out;
 }
 
 // What both studies take from Python.
@@ -260,21 +169,17 @@ void set_study(StudyOptions& o, const std::string& problem, const py::object& se
                const std::vector<std::string>& steppers, const py::object& gains,
                const std::string& backend, double t0, double tf, const py::object& window,
                const py::object& noise, std::uint64_t seed, const std::string& injection) {
-  o.problem = problem;
-  o.problem_settings = to_config(settings, "settings");
+  o.run.problem = problem;
+  o.run.problem_settings = to_config(settings, "settings");
   if (!steppers.empty()) o.steppers = steppers;
-  if (!gains.is_none()) o.gains = to_config(gains, "gains");
-  o.backend = backend;
-  o.t0 = t0;
-  o.tf = tf;
-  if (!window.is_none()) {
-    const auto w = window.cast<std::pair<double, double>>();
-    o.window_set = true;
-    o.window = Window{w.first, w.second};
-  }
-  o.noise = to_specs(noise);
-  o.seed = seed;
-  o.injection = parse_noise_injection(injection);
+  if (!gains.is_none()) o.run.gains = to_config(gains, "gains");
+  o.run.backend = backend;
+  o.run.options.t0 = t0;
+  o.run.options.tf = tf;
+  set_window(window, o.run.options);
+  o.run.noise = to_specs(noise);
+  o.run.seed = seed;
+  o.run.options.injection = parse_noise_injection(injection);
 }
 
 py::dict study_dict(const StudyResults& r) {
@@ -304,49 +209,44 @@ py::dict study_dict(const StudyResults& r) {
 void bind_reproductions(py::module_& m) {
   std::string names;
   for (const Reproduction& r : reproductions()) names += (names.empty() ? "" : ", ") + r.name;
+  m.def("reproduce", &reproduce_entry, py::arg("name"), py::arg("progress") = py::none(),
+        py::arg("plugins") = nullptr,
+        ("a reproduction of the registry (`tvsolve reproduce NAME`: " + names +
+         ") with its settings as keywords (backend, seed, methods; table1: gain): {'name', "
+         "'status', 'claims', 'report'} and its runs ('runs', Table I's 'cells') with its "
+         "further results; methods: [(label, stepper), ...] replaces its rows; progress: "
+         "called (done, total) after each run")
+            .c_str());
   m.def(
-      "reproduce",
-      [](const std::string& name, const py::object& progress, const Plugins* plugins,
-         const py::kwargs& settings) {
-        const Config config = to_config(settings, "settings");
-        const Plugins& set = plugins ? *plugins : builtin_plugins();
-        const auto outcome = computed<ReproductionOutcome>(progress, [&](const Progress& p) {
-          return experiments::reproduce(set, name, config, p);
-        });
-        return py::dict(py::arg("name") = name, py::arg("status") = to_string(outcome.status),
-                        py::arg("claims") = claims_of_list(outcome.claims),
-                        py::arg("report") = report_of(outcome.report));
+      "reproductions",
+      [] {
+        py::list out;
+        for (const Reproduction& r : reproductions()) {
+          py::dict settings;
+          for (const Setting& s : r.settings.settings()) settings[py::str(s.key)] = s.default_text;
+          out.append(py::dict(py::arg("name") = r.name, py::arg("description") = r.description,
+                              py::arg("settings") = settings));
+        }
+        return out;
       },
-      py::arg("name"), py::arg("progress") = py::none(), py::arg("plugins") = nullptr,
-      ("a reproduction of the registry (`tvsolve reproduce NAME`: " + names +
-       ") with its settings as keywords (backend, seed; table1: gain): {'name', 'status', "
-       "'claims', 'report'}; the reproduce_NAME functions give each one's runs as well")
-          .c_str());
-  const char* methods_doc =
-      "; methods: [(label, stepper), ...] (None: the reproduction's, the paper's rules and, "
-      "where it is built in, the ceres baseline); progress: called (done, total) after each run";
-  m.def("reproduce_table1", &table1, py::arg("gain") = 0.25, py::arg("backend") = "cod",
-        py::arg("seed") = 1, py::arg("methods") = py::none(), py::arg("progress") = py::none(),
-        (std::string("seed 000 Table I (`tvsolve reproduce table1`): {'cells', 'claims', "
-                     "'report'}") +
-         methods_doc)
+      "the registry of reproductions, in its order: [{'name', 'description', 'settings' "
+      "(each keyword's default, as text)}]");
+  // reproduce_NAME for each entry: reproduce with the name bound (made here, not written).
+  for (const Reproduction& r : reproductions()) {
+    std::string alias = "reproduce_" + r.name;
+    for (char& c : alias)
+      if (c == '-') c = '_';
+    const std::string name = r.name;
+    m.def(
+        alias.c_str(),
+        [name](const py::object& progress, const Plugins* plugins, const py::kwargs& settings) {
+          return reproduce_entry(name, progress, plugins, settings);
+        },
+        py::arg("progress") = py::none(), py::arg("plugins") = nullptr,
+        (r.description + " (`tvsolve reproduce " + r.name + "`): tvsolve.reproduce('" + r.name +
+         "', ...) with its keywords " + keywords_of(r))
             .c_str());
-  m.def("reproduce_puma560", &puma560, py::arg("backend") = "cod", py::arg("seed") = 1,
-        py::arg("methods") = py::none(), py::arg("progress") = py::none(),
-        (std::string("seed 000 Section V-A, PUMA 560 (`tvsolve reproduce puma560`): {'runs', "
-                     "'sweep', 'omega_star', 'claims', 'report'}") +
-         methods_doc)
-            .c_str());
-  m.def("reproduce_panda_clover", &panda_clover, py::arg("backend") = "cod", py::arg("seed") = 1,
-        py::arg("methods") = py::none(), py::arg("progress") = py::none(),
-        "seed 000 Fig. 11 (`tvsolve reproduce panda-clover`): {'runs', 'ramp', 'claims', "
-        "'report'}");
-  m.def("reproduce_serial_butterfly", &serial_butterfly, py::arg("backend") = "cod",
-        py::arg("seed") = 1, py::arg("methods") = py::none(), py::arg("progress") = py::none(),
-        "seed 001 Figs. 1-2 (`tvsolve reproduce serial-butterfly`): {'runs', 'claims', 'report'}");
-  m.def("reproduce_stewart", &stewart, py::arg("backend") = "cod", py::arg("seed") = 1,
-        py::arg("methods") = py::none(), py::arg("progress") = py::none(),
-        "seed 001 Figs. 3-5 (`tvsolve reproduce stewart`): {'runs', 'claims', 'report'}");
+  }
 
   m.def(
       "order_study",

@@ -4,6 +4,7 @@
 #include "bindings.hpp"
 #include "convert.hpp"
 #include "function_problem.hpp"
+#include "signal_poll.hpp"
 
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/report/csv_trace.hpp"
@@ -61,29 +62,6 @@ class StateRecorder final : public Observer {
   std::vector<double> values_;
 };
 
-// Lets Ctrl-C stop a long run: every 1024 samples it asks Python for pending signals and,
-// when a handler raised, stops the run (RunStatus::Interrupted) and keeps the exception.
-class SignalWatcher final : public Observer {
- public:
-  explicit SignalWatcher(std::atomic<bool>& stop) : stop_(stop) {}
-  void on_sample(const Sample&, const Eigen::VectorXd&) override {
-    if (++count_ % 1024 != 0 || error_) return;
-    py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) {
-      error_ = std::make_unique<py::error_already_set>();
-      stop_ = true;
-    }
-  }
-  void rethrow() {
-    if (error_) throw std::move(*error_);
-  }
-
- private:
-  std::atomic<bool>& stop_;
-  long count_ = 0;
-  std::unique_ptr<py::error_already_set> error_;
-};
-
 void check_time_derivative(const Problem& problem, const Stepper& stepper) {
   const FunctionProblem* fp = function_problem(problem);
   if (fp && !fp->has_time_derivative() && stepper.needs_time_derivative())
@@ -92,13 +70,15 @@ void check_time_derivative(const Problem& problem, const Stepper& stepper) {
 }
 
 SimulateOptions options_of(double dt, double t0, double tf, const py::object& window,
-                           const std::string& injection, double divergence_threshold) {
+                           const std::string& injection, double divergence_threshold,
+                           double divergence_growth) {
   SimulateOptions o;
   o.dt = dt;
   o.t0 = t0;
   o.tf = tf;
   o.injection = parse_noise_injection(injection);
   o.divergence_threshold = divergence_threshold;
+  o.divergence_growth = divergence_growth;
   set_window(window, o);
   return o;
 }
@@ -109,13 +89,12 @@ RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturba
                         const std::string& trace, bool trace_state, Observer* extra = nullptr,
                         Result* whole = nullptr) {
   check_time_derivative(problem, stepper);
-  std::atomic<bool> stop{false};
-  options.interrupt = &stop;
   options.keep_trace = true;
   StateRecorder recorder;
-  SignalWatcher signals(stop);
+  SignalPoll signals;
+  signals.install(options);
   std::unique_ptr<CsvTraceWriter> writer;
-  std::vector<Observer*> observers{&signals};
+  std::vector<Observer*> observers;
   if (states) observers.push_back(&recorder);
   if (extra) observers.push_back(extra);
   if (!trace.empty()) {
@@ -128,7 +107,6 @@ RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturba
     result = simulate(problem, stepper, disturbance, x0, options, observers);
   }
   if (const FunctionProblem* fp = function_problem(problem)) fp->rethrow_error();
-  signals.rethrow();
   RunResult out{result.summary, {}, result.x_final};
   const auto n = static_cast<py::ssize_t>(result.trace.size());
   out.trace.k = py::array_t<long>(n);
@@ -143,6 +121,7 @@ RunResult simulate_here(const Problem& problem, Stepper& stepper, const Disturba
     out.trace.iterations.mutable_at(i) = s.iterations;
   }
   if (states) out.trace.x = recorder.array();
+  if (signals.raised()) signals.rethrow(py::cast(std::move(out)));
   if (whole) *whole = std::move(result);
   return out;
 }
@@ -162,21 +141,26 @@ FieldValue field_value(const RunField& f, const py::handle& value) {
   switch (f.kind) {
     case FieldKind::Text:
       if (!py::isinstance<py::str>(value) && !py::hasattr(value, "__fspath__"))
-        throw py::type_error(what + ": expected text or a path");
+        throw py::type_error(what + ": expected text or a path, got " + type_name(value));
       v.text = py::module_::import("os").attr("fspath")(value).cast<std::string>();
       break;
     case FieldKind::Real:
-      if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
-        throw py::type_error(what + ": expected a number");
+      if (py::isinstance<py::bool_>(value) ||
+          (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value)))
+        throw py::type_error(what + ": expected a number, got " + type_name(value));
       v.real = value.cast<double>();
       break;
     case FieldKind::Count:
-      if (!py::isinstance<py::int_>(value) || value.cast<py::int_>() < py::int_(0))
-        throw py::type_error(what + ": expected an integer >= 0");
+      if (py::isinstance<py::bool_>(value) || !py::isinstance<py::int_>(value))
+        throw py::type_error(what + ": expected an integer >= 0, got " + type_name(value));
+      if (value.cast<py::int_>() < py::int_(0))
+        throw std::invalid_argument(what + ": expected an integer >= 0, got " +
+                                    py::repr(value).cast<std::string>());
       v.count = value.cast<std::uint64_t>();
       break;
     case FieldKind::Flag:
-      if (!py::isinstance<py::bool_>(value)) throw py::type_error(what + ": expected True or False");
+      if (!py::isinstance<py::bool_>(value))
+        throw py::type_error(what + ": expected True or False, got " + type_name(value));
       v.flag = value.cast<bool>();
       break;
     case FieldKind::Reals: v.reals = to_doubles(value, what); break;
@@ -202,7 +186,7 @@ Experiment experiment_of(const py::object& problem, const py::kwargs& keywords, 
   if (py::isinstance<py::str>(problem)) {
     e.spec.problem = problem.cast<std::string>();
   } else {
-    auto object = problem.cast<std::shared_ptr<Problem>>();
+    auto object = object_of<Problem>(problem, "problem", "a problem name or a tvsolve.Problem");
     if (keywords.contains("settings") && !to_config(keywords["settings"], "settings").entries().empty())
       throw std::invalid_argument("settings are for a problem given by name; problem '" +
                                   object->name() + "' is an object already made");
@@ -215,8 +199,9 @@ Experiment experiment_of(const py::object& problem, const py::kwargs& keywords, 
   for (const RunField& f : run_fields()) {
     const std::string k = keyword(f);
     if (!keywords.contains(k) || keywords[k.c_str()].is_none()) continue;
+    const FieldValue value = field_value(f, keywords[k.c_str()]);  // its messages name k
     try {
-      f.set(e, field_value(f, keywords[k.c_str()]));
+      f.set(e, value);
     } catch (const std::invalid_argument& error) {
       throw std::invalid_argument(k + ": " + error.what());
     }
@@ -357,10 +342,12 @@ void bind_run(py::module_& m) {
 
   m.def(
       "simulate",
-      [](const std::shared_ptr<Problem>& problem, const std::shared_ptr<Stepper>& stepper,
+      [](const py::object& problem_object, const py::object& stepper_object,
          const py::object& noise, std::uint64_t seed, const py::object& x0, double dt, double t0,
          double tf, const py::object& window, const std::string& injection, bool states,
-         double divergence_threshold) {
+         double divergence_threshold, double divergence_growth) {
+        const auto problem = object_of<Problem>(problem_object, "problem", "a tvsolve.Problem");
+        const auto stepper = object_of<Stepper>(stepper_object, "stepper", "a tvsolve.Stepper");
         std::shared_ptr<Disturbance> disturbance;
         if (py::isinstance<Disturbance>(noise))
           disturbance = noise.cast<std::shared_ptr<Disturbance>>();
@@ -372,13 +359,15 @@ void bind_run(py::module_& m) {
           x = Eigen::Map<const Eigen::VectorXd>(start.data(),
                                                 static_cast<Eigen::Index>(start.size()));
         return simulate_here(*problem, *stepper, *disturbance, x,
-                             options_of(dt, t0, tf, window, injection, divergence_threshold),
+                             options_of(dt, t0, tf, window, injection, divergence_threshold,
+                                        divergence_growth),
                              states, "", false);
       },
       py::arg("problem"), py::arg("stepper"), py::arg("noise") = py::none(), py::arg("seed") = 1,
       py::arg("x0") = py::none(), py::arg("dt") = 0.01, py::arg("t0") = 0.0, py::arg("tf") = 10.0,
       py::arg("window") = py::none(), py::arg("injection") = "scaled", py::arg("states") = false,
       py::arg("divergence_threshold") = 1e10,
+      py::arg("divergence_growth") = SimulateOptions{}.divergence_growth,
       "drive `stepper` over `problem` (objects), resetting it first; noise: a Disturbance or "
       "specs");
 

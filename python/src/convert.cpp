@@ -5,16 +5,28 @@
 #include <stdexcept>
 
 namespace tvsolve::python {
-namespace {
 
 std::string type_name(const py::handle& value) {
   return py::str(py::type::handle_of(value).attr("__name__"));
 }
 
-// A Python number as a double, or false when it is none (bool is refused: it is no number here).
+py::object callable_or_none(const py::object& value, const std::string& what,
+                            const std::string& signature) {
+  if (!value.is_none() && !PyCallable_Check(value.ptr()))
+    throw py::type_error(what + ": expected a callable " + signature + " or None, got " +
+                         type_name(value));
+  return value;
+}
+
+namespace {
+
+// A Python number as a double, or false when it is none (bool is refused: it is no number
+// here, and so is a complex: its imaginary part would be dropped).
 bool as_number(const py::handle& value, double& out) {
   if (py::isinstance<py::bool_>(value) || py::isinstance<py::str>(value)) return false;
-  if (!PyNumber_Check(value.ptr())) return false;
+  if (PyComplex_Check(value.ptr()) || !PyNumber_Check(value.ptr())) return false;
+  if (py::hasattr(value, "dtype") && py::str(value.attr("dtype").attr("kind")).cast<std::string>() == "c")
+    return false;  // a numpy complex scalar
   out = value.cast<double>();
   return true;
 }
@@ -55,6 +67,9 @@ Config to_config(const py::handle& settings, const std::string& what) {
 std::vector<std::string> to_specs(const py::handle& noise) {
   if (noise.is_none()) return {};
   if (py::isinstance<py::str>(noise)) return {noise.cast<std::string>()};
+  if (!py::isinstance<py::sequence>(noise))
+    throw py::type_error("noise: expected a spec such as 'constant:200' or a list of them, got " +
+                         type_name(noise));
   std::vector<std::string> out;
   for (const py::handle& item : noise) {
     if (!py::isinstance<py::str>(item))
@@ -99,12 +114,34 @@ std::string shape_text(const Array& a) {
   return out + (a.ndim() == 1 ? ",)" : ")");
 }
 
+// The array a callback returned, as doubles. Its own dtype is looked at first: a cast to
+// double would drop an imaginary part without a word (numpy's ComplexWarning only), and read
+// text or booleans as numbers.
 Array as_array(const py::handle& value, const std::string& what) {
-  Array a = Array::ensure(value);
+  const auto not_numbers = [&] {
+    return std::invalid_argument(what + " returned " + type_name(value) +
+                                 ", not an array of numbers");
+  };
+  const py::array own = py::array::ensure(value);
+  if (!own) {
+    PyErr_Clear();
+    throw not_numbers();
+  }
+  const char kind = own.dtype().kind();
+  if (kind == 'c')
+    throw std::invalid_argument(what + " returned complex values (dtype " +
+                                py::str(own.dtype()).cast<std::string>() +
+                                "); f, J and f_t are real: return their real part if that is "
+                                "what is meant");
+  if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'O') {
+    if (!py::isinstance<py::array>(value)) throw not_numbers();  // text, True, …
+    throw std::invalid_argument(what + " returned an array of dtype " +
+                                py::str(own.dtype()).cast<std::string>() + ", not of numbers");
+  }
+  Array a = Array::ensure(own);
   if (!a) {
     PyErr_Clear();
-    throw std::invalid_argument(what + " returned " + type_name(value) +
-                                ", not an array of numbers");
+    throw not_numbers();
   }
   return a;
 }

@@ -24,11 +24,12 @@ FunctionProblem::FunctionProblem(std::string name, int rows, int cols, py::objec
                                 " and cols = " + std::to_string(cols) + " must be >= 1");
   for (const auto& [fn, what] : {std::pair{&f_, "f"}, {&J_, "J"}})
     if (!PyCallable_Check(fn->ptr()))
-      throw std::invalid_argument("problem '" + name_ + "': " + what + " must be callable as " +
+      throw py::type_error("problem '" + name_ + "': " + what + " must be callable as " +
                                   what + "(x, t)");
   if (has_f_t_ && !PyCallable_Check(f_t_.ptr()))
-    throw std::invalid_argument("problem '" + name_ +
-                                "': f_t must be callable as f_t(x, t) or None");
+    throw py::type_error("problem '" + name_ + "': f_t must be callable as f_t(x, t) or None");
+  if (has_exact_ && !PyCallable_Check(exact_.ptr()))
+    throw py::type_error("problem '" + name_ + "': exact must be callable as exact(t) or None");
   x0_ = Eigen::VectorXd::Zero(cols);
   if (!x0.is_none()) {
     const std::vector<double> values = to_doubles(x0, "problem '" + name_ + "': x0");

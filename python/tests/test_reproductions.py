@@ -211,3 +211,30 @@ def test_reproduce_by_name_runs_the_registry_entry():
         tvsolve.reproduce("puma56")
     with pytest.raises(ValueError, match="gain"):
         tvsolve.reproduce("puma560", gain=1.0)
+
+
+def test_each_entry_of_the_registry_has_its_reproduce_alias():
+    names = [r["name"] for r in tvsolve.reproductions()]
+    assert names == ["table1", "puma560", "panda-clover", "serial-butterfly", "stewart"]
+    for entry in tvsolve.reproductions():
+        alias = getattr(tvsolve, "reproduce_" + entry["name"].replace("-", "_"))
+        assert f"`tvsolve reproduce {entry['name']}`" in alias.__doc__
+        assert {"backend", "seed", "methods"} <= set(entry["settings"])
+    assert "gain" in tvsolve.reproductions()[0]["settings"]
+
+
+def test_an_alias_is_reproduce_with_its_name():
+    # The same runs, bit for bit, and the same keys, whichever way it is called; methods as
+    # pairs or as the CLI's text.
+    methods = [("DTNSNS", "nsn"), ("NRIS", "nri"), ("ZDES", "znn"), ("ZDTS", "zdt")]
+    named = tvsolve.reproduce_serial_butterfly(seed=2, methods=methods)
+    by_name = tvsolve.reproduce("serial-butterfly", seed=2,
+                                methods=",".join(f"{a}={b}" for a, b in methods))
+    assert named.keys() == by_name.keys() >= {"name", "status", "claims", "report", "runs"}
+    assert len(named["runs"]) == len(by_name["runs"]) > 0
+    for a, b in zip(named["runs"], by_name["runs"]):
+        assert a.keys() == b.keys()
+        np.testing.assert_array_equal(a["trace"]["residual"], b["trace"]["residual"])
+        assert a["max_error"] == b["max_error"] or (np.isnan(a["max_error"]) and np.isnan(b["max_error"]))
+    with pytest.raises(ValueError, match="is not LABEL=STEPPER"):
+        tvsolve.reproduce_serial_butterfly(methods="DTNSNS")

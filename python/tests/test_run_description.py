@@ -22,10 +22,13 @@ def random_keywords(rng):
         "dt": rng.choice([0.01, 1 / 3, 2.5e-7, 10.0]),
         "t0": rng.uniform(-5, 5),
         "tf": rng.uniform(5, 50),
-        "noise": [rng.choice(texts) for _ in range(rng.randrange(3))],
+        # Noise specs of real models: the experiment file's reader checks each (issue 23).
+        "noise": [rng.choice(["constant:200", "uniform:-1,2", "zero", "linear:0.5,1"])
+                  for _ in range(rng.randrange(3))],
         "injection": rng.choice(["scaled", "raw"]),
         "seed": rng.randrange(2**63),
         "divergence_threshold": rng.choice([1e10, 123.5]),
+        "divergence_growth": rng.choice([1e4, 0.0, 77.25]),
         "trace_state": rng.random() < 0.5,
     }
     if rng.random() < 0.5:

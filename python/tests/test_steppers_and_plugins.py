@@ -1,6 +1,7 @@
 """Steppers stepped by hand, saved and restored; the registries as `tvsolve list` shows them;
 disturbances with the CLI's specs; the progress bar on a terminal; Ctrl-C."""
 
+import gc
 import os
 import pickle
 import pty
@@ -21,7 +22,7 @@ def stepped(stepper, problem, samples, dt=0.01, start=0, noise=None):
     residuals = []
     for k in range(start, samples):
         d = None if noise is None else dt * noise.evaluate(k, k * dt, problem.rows)
-        residuals.append(stepper.step(problem, k * dt, dt, d).residual_norm)
+        residuals.append(stepper.step(k * dt, dt, d).residual_norm)
     return np.array(residuals)
 
 
@@ -59,6 +60,21 @@ def test_restore_continues_exactly_where_save_stopped(name):
     rest = stepped(second, problem, 300, start=120, noise=noise)
     np.testing.assert_array_equal(rest, reference[120:])
     np.testing.assert_array_equal(second.x, whole.x)
+
+
+def test_a_stepper_is_bound_to_its_problem_at_reset():
+    nri = tvsolve.stepper("nri")
+    with pytest.raises(RuntimeError, match="reset"):
+        nri.step(0.0, 0.01, None)
+    with pytest.raises(RuntimeError, match="reset"):
+        nri.residual_norm(0.0)
+    problem = tvsolve.problem("rotation2x2")
+    reference = tvsolve.stepper("nri")
+    reference.reset(problem)
+    expected = [reference.step(k * 0.01, 0.01, None).residual_norm for k in range(5)]
+    nri.reset(tvsolve.problem("rotation2x2"))  # no other reference: the stepper keeps it alive
+    gc.collect()
+    assert [nri.step(k * 0.01, 0.01, None).residual_norm for k in range(5)] == expected
 
 
 def test_restore_refuses_another_rule_state():

@@ -11,7 +11,11 @@ The keywords of run() mirror the flags of `tvsolve run`; errors arrive as ValueE
 input) or RuntimeError with the CLI's one-line messages. docs/python.md is the guide.
 """
 
-from ._tvsolve import *  # noqa: F401,F403
+from . import _tvsolve, one_line_errors
+
+one_line_errors.install(_tvsolve)  # before the names are taken: they get the wrapped ones
+
+from ._tvsolve import *  # noqa: E402,F401,F403
 from ._tvsolve import __version__, features, shared_libraries  # noqa: F401
 
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace tvsolve {
 
@@ -86,16 +87,11 @@ struct CeresStepper::Impl {
   CeresStepperOptions options;
   ceres::Solver::Options solver;
   CeresLinearSolver linear_solver = CeresLinearSolver::DenseQr;  // resolved at reset
-  const Problem* problem = nullptr;
   Eigen::VectorXd x, x_k;  // x: the memory Ceres' parameter blocks point into
   long steps = 0;
   // The model refers to the sample's evaluation: declared first, destroyed last.
   std::unique_ptr<ceres_detail::SampleEvaluation> sample;
   std::unique_ptr<ceres::Problem> model;
-
-  void check_reset(const Problem& p) const {
-    if (problem != &p) throw std::logic_error("ceres: step() before reset() with this problem");
-  }
 };
 
 CeresStepper::CeresStepper(const CeresStepperOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -136,7 +132,8 @@ std::string CeresStepper::backend_name() const {
   return name + to_string(impl_->linear_solver);
 }
 
-void CeresStepper::reset(const Problem& problem, const Eigen::VectorXd& x0) {
+void CeresStepper::bind(const Problem& problem, const Eigen::VectorXd& x0,
+                        std::shared_ptr<ProblemWorkspace> workspace) {
   Impl& s = *impl_;
   const int m = problem.rows(), n = problem.cols();
   if (x0.size() != n)
@@ -160,19 +157,18 @@ void CeresStepper::reset(const Problem& problem, const Eigen::VectorXd& x0) {
   s.model.reset();
   s.x = x0;
   s.x_k = x0;
-  s.sample = std::make_unique<ceres_detail::SampleEvaluation>(problem, s.x);
+  s.sample = std::make_unique<ceres_detail::SampleEvaluation>(problem, s.x, std::move(workspace));
   ceres::Problem::Options model_options;
   model_options.evaluation_callback = s.sample.get();
   s.model = std::make_unique<ceres::Problem>(model_options);
   ceres_detail::add_residual_blocks(*s.sample, s.x, *s.model);
-  s.problem = &problem;
   s.steps = 0;
 }
 
-StepReport CeresStepper::step(const Problem& problem, double t_k, double /*dt*/,
+StepReport CeresStepper::step(double t_k, double /*dt*/,
                               const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) {
+  problem();  // throws before reset()
   Impl& s = *impl_;
-  s.check_reset(problem);
   ceres_detail::SampleEvaluation& sample = *s.sample;
   // The measurement of the sample, noise-free: e_k = f(x_k, t_k); with J,
   // since Ceres' first request is at this point too.
@@ -219,9 +215,9 @@ StepReport CeresStepper::step(const Problem& problem, double t_k, double /*dt*/,
   return report;
 }
 
-double CeresStepper::residual_norm(const Problem& problem, double t) {
+double CeresStepper::residual_norm(double t) {
+  problem();  // throws before reset()
   Impl& s = *impl_;
-  s.check_reset(problem);
   s.sample->aim(t);
   s.sample->evaluate_now(/*jacobian=*/false);
   return s.sample->evaluation().f.norm();
@@ -248,10 +244,6 @@ void CeresStepper::restore(const StepperState& state) {
                                 std::to_string(impl_->x.size()));
   impl_->x = state.x;  // same size: the memory Ceres points into stays where it is
   impl_->steps = state.steps;
-}
-
-ProblemWorkspace* CeresStepper::problem_workspace() {
-  return impl_->sample ? impl_->sample->evaluation().workspace.get() : nullptr;
 }
 
 }  // namespace tvsolve

@@ -70,9 +70,10 @@ class SparseRow final : public ceres::CostFunction {
 
 }  // namespace
 
-SampleEvaluation::SampleEvaluation(const Problem& problem, Eigen::VectorXd& x)
+SampleEvaluation::SampleEvaluation(const Problem& problem, Eigen::VectorXd& x,
+                                   std::shared_ptr<ProblemWorkspace> workspace)
     : problem_(problem), x_(x) {
-  prepare_evaluation(problem_, eval_);
+  prepare_evaluation(problem_, eval_, std::move(workspace));
   if (problem_.storage() == JacobianStorage::Sparse) {
     eval_.J_f_x_sparse.makeCompressed();
     pattern_ = eval_.J_f_x_sparse;

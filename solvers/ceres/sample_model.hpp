@@ -18,8 +18,10 @@ namespace tvsolve::ceres_detail {
 
 class SampleEvaluation final : public ceres::EvaluationCallback {
  public:
-  // `x` is the memory Ceres' parameter blocks point into; it must outlive this.
-  SampleEvaluation(const Problem& problem, Eigen::VectorXd& x);
+  // `x` is the memory Ceres' parameter blocks point into; it and `problem`
+  // must outlive this. Evaluates with the run's `workspace` (Stepper::reset).
+  SampleEvaluation(const Problem& problem, Eigen::VectorXd& x,
+                   std::shared_ptr<ProblemWorkspace> workspace);
 
   // The equation of the next evaluations and solve: f(·, t) + d.
   void aim(double t);

@@ -14,6 +14,7 @@
 #include "tvsolve/backends/petsc.hpp"
 #endif
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -75,6 +76,12 @@ ProcessGroup run_processes() {
 #else
   return {};
 #endif
+}
+
+bool error_printed_by_rank_zero() {
+  const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+  const char* programs = std::getenv("OMPI_NUM_APP_CTX");
+  return rank && programs && std::string(rank) != "0" && std::string(programs) == "1";
 }
 
 void abort_run_processes([[maybe_unused]] int code) {

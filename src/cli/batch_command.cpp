@@ -5,22 +5,17 @@
 #include "run_flags.hpp"
 
 #include "tvsolve/builtin.hpp"
+#include "tvsolve/report/interrupts.hpp"
 #include "tvsolve/experiments/batch.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/output_plan.hpp"
 #include "tvsolve/report/progress_bar.hpp"
 
-#include <atomic>
-#include <csignal>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 
 namespace tvsolve::cli {
 namespace {
-
-std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted.store(true); }
 
 struct BatchArgs {
   RunFlags run;
@@ -45,31 +40,20 @@ void run(BatchArgs& a, int& exit_code) {
   report::OutputPlan().output("--out file", a.out).check();  // before the runs, not after
   spec.runs = a.runs;
   spec.threads = a.threads;
-  spec.interrupt = &interrupted;
+  spec.interrupt = &report::interrupt_flag();
   report::ProgressBar bar("batch", 0, "runs");
-  if (bar.enabled())
-    spec.progress = [&bar](long done, long total) {
-      bar.set_total(total);
-      bar.advance(done - bar.done());
-    };
+  if (bar.enabled()) spec.progress = bar.tracker();
 
-  interrupted.store(false);
-  const auto previous = std::signal(SIGINT, on_interrupt);
-  BatchResult result;
-  try {
-    result = run_batch(plugins, spec);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
-  }
-  std::signal(SIGINT, previous);
+  report::handle_signals(true);  // the first SIGINT stops the batch after the runs under way
+  const BatchResult result = run_batch(plugins, spec);
+  report::handle_signals(false);  // while the rows are written, a signal removes their temporary
   bar.finish();
 
   if (!a.out.empty()) report::write_file_atomically(a.out, batch_csv(result));
   std::cout << batch_summary(result) << "\n";
   if (!a.out.empty()) std::cout << "  one row per run written to " << a.out << "\n";
   // Runs that diverge are results of the batch, not errors; an interrupt is.
-  exit_code = interrupted.load() ? process_exit_code(RunStatus::Interrupted) : 0;
+  exit_code = report::interrupt_flag().load() ? process_exit_code(RunStatus::Interrupted) : 0;
 }
 
 }  // namespace
@@ -81,11 +65,14 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   args->cmd = cmd;
   args->run.add_to(*cmd);
   cmd->add_option("--runs", args->runs, "runs per grid point, seeds --seed, --seed + 1, ...")
+      ->transform(count_of<long>())
       ->capture_default_str();
   cmd->add_option("--grid", args->grid,
                   "KEY=V1,V2,... repeatable (product of all): problem, stepper, backend, dt, t0, "
                   "tf, noise.P or noiseN.P (parameter P of a --noise term), or a plugin setting");
-  cmd->add_option("--threads", args->threads, "threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "threads (0: all cores)")
+      ->transform(count_of<int>())
+      ->capture_default_str();
   cmd->add_option("--out", args->out,
                   "write one CSV row per run: index,seed,<grid keys>,status,mssre,actpu");
   args->run.settings.add_to(*cmd, builtin_plugins());

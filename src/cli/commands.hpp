@@ -23,8 +23,8 @@ void add_list_command(CLI::App& app, int& exit_code);
 void add_tune_command(CLI::App& app, int& exit_code);
 // `tvsolve plot A.csv B.csv … --out FILE.png`: traces of earlier runs, overlaid.
 void add_plot_command(CLI::App& app, int& exit_code);
-// `reproduce table1|puma560|panda-clover|serial-butterfly|stewart`; the tracking
-// reproductions' runs that fail are results, not errors.
+// `reproduce NAME`, one subcommand per entry of experiments::reproductions(); runs of a
+// reproduction that fail are results, not errors.
 void add_reproduce_commands(CLI::App& app, int& exit_code);
 // `study order|noise`.
 void add_study_commands(CLI::App& app, int& exit_code);

@@ -1,19 +1,25 @@
 // tvsolve: solve time-varying equations f(x, t) = 0 under noise, from the command line.
 #include "commands.hpp"
-#include "signals.hpp"
 
+#include "tvsolve/builtin.hpp"
+#include "tvsolve/printable.hpp"
+#include "tvsolve/report/interrupts.hpp"
 #include "tvsolve/report/output_file.hpp"
+#include "tvsolve/run_checks.hpp"
 
 #include <cstdio>
 #include <iostream>
+#include <new>
+#include <sstream>
 
 int main(int argc, char** argv) {
   using namespace tvsolve::cli;
   CLI::App app{"tvsolve: Newton-type solvers for time-varying equations under noise"};
   app.require_subcommand(1);
-  // One line, as every other bad input (set before the subcommands, which copy it).
+  // One line, as every other bad input (set before the subcommands, which copy it); every
+  // error line goes through error_line, which escapes control bytes and caps the length.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "tvsolve: error: " + std::string(e.what()) + " (see --help)\n";
+    return tvsolve::error_line(std::string(e.what()) + " (see --help)");
   });
   app.set_version_flag("--version", version_text(), "the version and the options built in");
   int exit_code = 0;
@@ -24,25 +30,36 @@ int main(int argc, char** argv) {
   add_plot_command(app, exit_code);
   add_reproduce_commands(app, exit_code);
   add_study_commands(app, exit_code);
-  handle_signals(false);  // `run` makes its own graceful; any command removes its temporaries
+  // `run` and `batch` make their own graceful; any command removes its temporaries.
+  tvsolve::report::handle_signals(false);
+  // Under mpirun with one command line every rank refuses it alike: rank 0 alone prints (an
+  // error naming its rank, RanksError, is printed by the rank it names).
+  std::ostringstream discarded;
+  std::ostream& err = tvsolve::error_printed_by_rank_zero() ? discarded : std::cerr;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    exit_code = app.exit(e) == 0 ? 0 : kExitBadInput;
+    exit_code = app.exit(e, &err == &std::cerr ? std::cout : discarded, err) == 0 ? 0
+                                                                                 : kExitBadInput;
   } catch (const tvsolve::report::UnusableOutputPath& e) {  // found before the work: bad input
-    std::cerr << "tvsolve: error: " << e.what() << "\n";
+    err << tvsolve::error_line(e.what());
     exit_code = kExitBadInput;
   } catch (const tvsolve::report::OutputError& e) {
-    std::cerr << "tvsolve: error: " << e.what() << "\n";
+    err << tvsolve::error_line(e.what());
     exit_code = kExitOutputError;
+  } catch (const std::bad_alloc& e) {  // an OutOfMemory names what ran out
+    err << tvsolve::error_line(dynamic_cast<const tvsolve::OutOfMemory*>(&e)
+                                   ? std::string(e.what())
+                                   : "out of memory (" + std::string(e.what()) + ")");
+    exit_code = tvsolve::process_exit_code(tvsolve::RunStatus::OutOfMemory);
   } catch (const std::exception& e) {
-    std::cerr << "tvsolve: error: " << e.what() << "\n";
+    (dynamic_cast<const tvsolve::RanksError*>(&e) ? std::cerr : err) << tvsolve::error_line(e.what());
     exit_code = kExitBadInput;
   }
   // What was printed must have arrived: a full disk or a closed pipe under stdout is an error.
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    std::cerr << "tvsolve: error: cannot write to standard output\n";
+    std::cerr << tvsolve::error_line("cannot write to standard output");
     return exit_code == 0 ? kExitOutputError : exit_code;
   }
   return exit_code;

@@ -95,21 +95,16 @@ CLI::Validator finite_number() {
       "NUMBER", "finite number");
 }
 
-CLI::Validator unsigned_integer() {
+CLI::Validator count_number(std::uint64_t most) {
   return CLI::Validator(
-      [](std::string& text) {
-        const std::size_t digits = text.find_first_not_of("0123456789");
-        if (text.empty() || digits != std::string::npos)
-          return "'" + text + "' is not a non-negative integer";
-        try {
-          std::size_t end = 0;
-          (void)std::stoull(text, &end);
-        } catch (const std::out_of_range&) {
-          return "'" + text + "' is out of the range of a 64-bit unsigned integer";
-        }
-        return std::string();
+      [most](std::string& text) {
+        std::uint64_t value = 0;
+        const std::string fault = count_fault(text, most, value);
+        // Canonical digits for CLI11, whose own conversion reads "010" as octal.
+        if (fault.empty()) text = std::to_string(value);
+        return fault;
       },
-      "UINT64", "unsigned integer");
+      "COUNT", "count");
 }
 
 }  // namespace tvsolve::cli

@@ -1,9 +1,9 @@
 // The settings of plugins on the command line: `--set KEY=VALUE` (repeatable) and a flag for
-// every key some registered plugin declares — `--problem.n`, `--stepper.theta`,
-// `--backend.tolerance` always, and the short `--KEY` where no option of the command has that
-// name — made from the schemas, so that no stepper name or gain is written in the CLI. A key
-// given twice, in any form, is an error; so is a command option whose name the run's plugins
-// also declare as a setting (`tune --history` with backend 'cg'): both are named.
+// every key some registered plugin declares — `--problem.KEY`, `--stepper.KEY`, `--backend.KEY`
+// always, and the short `--KEY` where no option of the command has that name — made from the
+// schemas, so that no stepper name or gain is written in the CLI. A key given twice, in any
+// form, is an error; so is a command option whose name the run's plugins also declare as a
+// setting (`tune --history` with a backend that has a `history`): both are named.
 #pragma once
 
 #include "tvsolve/plugins.hpp"
@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -37,8 +39,14 @@ class PluginFlags {
 
 // Validators for options bound to numbers, so that the flag's text is judged
 // by the library's strict parsers (config.hpp) before CLI11 converts it:
-// "1e400" is "too large for a double", not inf; "-1" is no seed.
+// "1e400" is "too large for a double", not inf; "-1" is no seed; a count beyond
+// what holds it (99999999999999999999 samples) is refused, not clamped.
 CLI::Validator finite_number();
-CLI::Validator unsigned_integer();
+CLI::Validator count_number(std::uint64_t most = std::numeric_limits<std::uint64_t>::max());
+// The validator for an option bound to the integer `T` (long, int): at most its largest.
+template <typename T>
+CLI::Validator count_of() {
+  return count_number(static_cast<std::uint64_t>(std::numeric_limits<T>::max()));
+}
 
 }  // namespace tvsolve::cli

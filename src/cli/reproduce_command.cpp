@@ -2,11 +2,12 @@
 // (experiments/reproductions.hpp), its flags from the entry's settings; the experiment computes,
 // assesses and renders, the report layer writes. Nothing here knows what an experiment measures.
 #include "commands.hpp"
-#include "experiment_progress.hpp"
 
 #include "tvsolve/builtin.hpp"
+#include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/experiments/reproductions.hpp"
 #include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/report/output_plan.hpp"
 
 #include <iostream>
 #include <map>
@@ -27,12 +28,13 @@ void reproduce(const experiments::Reproduction& r, const ReproduceArgs& a, int& 
   Config settings;
   for (const auto& [key, value] : a.settings)
     if (a.cmd->count("--" + key) > 0) settings.set(key, value);
+  report::OutputPlan().folder("--out folder", a.out).check();  // before any work
   if (a.plots && !report::gnuplot_available())
     throw std::runtime_error(
         "gnuplot is not installed (apt-get install gnuplot-nox), or pass --no-plots");
-  ExperimentProgress progress(r.name);
+  report::ProgressBar progress(r.name, 0, "runs");
   const experiments::ReproductionOutcome outcome =
-      experiments::reproduce(builtin_plugins(), r.name, settings, progress.callback());
+      experiments::reproduce(builtin_plugins(), r.name, settings, progress.tracker());
   progress.finish();
   std::cout << outcome.report.console;
   report::write_report(outcome.report, a.out, a.plots);

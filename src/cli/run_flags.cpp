@@ -24,7 +24,7 @@ void RunFlags::add_to(CLI::App& cmd, bool outputs, const std::set<std::string>& 
         option->default_str(field_text(f, f.get(defaults)).front());
       // The numbers are judged by the library's strict parsers before CLI11 sees them.
       if (f.kind == FieldKind::Real) option->check(finite_number());
-      if (f.kind == FieldKind::Count) option->check(unsigned_integer());
+      if (f.kind == FieldKind::Count) option->check(count_number());
     }
   }
 }

@@ -3,15 +3,18 @@ target_link_libraries(tvsolve_core PUBLIC Eigen3::Eigen)
 # The sparse products run over rows or columns in parallel.
 tvsolve_use_openmp(tvsolve_core)
 target_sources(tvsolve_core PRIVATE
+  c_locale.cpp
   checkpoint.cpp
   config.cpp
   disturbance.cpp
+  input_file.cpp
   linear_problem.cpp
   plugins.cpp
   problem.cpp
   run_checks.cpp
   run_description.cpp
   run_spec.cpp
+  printable.cpp
   pseudo_inverse.cpp
   schema.cpp
   simulate.cpp
@@ -19,6 +22,7 @@ target_sources(tvsolve_core PRIVATE
   sparse_linear_problem.cpp
   sparse_pattern.cpp
   sparse_products.cpp
+  stepper.cpp
   steppers/common_form.cpp
   steppers/nri.cpp
   steppers/znn.cpp

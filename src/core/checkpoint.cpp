@@ -1,8 +1,8 @@
 #include "tvsolve/checkpoint.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/run_description.hpp"
 
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -27,14 +27,14 @@ std::uint64_t fnv1a(const char* data, std::size_t size) {
 
 std::string hash_text(std::uint64_t h) {
   char text[20];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  c_snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
   return text;
 }
 
 // %a: the exact bits of v (and "inf", "nan" for the non-finite).
 std::string hex(double v) {
   char text[40];
-  std::snprintf(text, sizeof text, "%a", v);
+  c_snprintf(text, sizeof text, "%a", v);
   return text;
 }
 
@@ -45,7 +45,7 @@ std::string encode(const std::string& text) {
   for (unsigned char c : text) {
     if (c <= 0x20 || c >= 0x7f || c == '%') {
       char code[4];
-      std::snprintf(code, sizeof code, "%%%02X", c);
+      c_snprintf(code, sizeof code, "%%%02X", c);
       out += code;
     } else {
       out += static_cast<char>(c);
@@ -152,39 +152,28 @@ class Line {
   double number(std::size_t i) const {
     const std::string& t = token(i);
     char* end = nullptr;
-    const double v = std::strtod(t.c_str(), &end);
+    const double v = c_strtod(t.c_str(), &end);
     if (end == t.c_str() || *end != '\0') fail("'" + t + "' is not a number");
     return v;
   }
-  long long integer(std::size_t i) const {
-    const std::string& t = token(i);
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(t.c_str(), &end, 10);
-    if (end == t.c_str() || *end != '\0' || errno == ERANGE) fail("'" + t + "' is not an integer");
+  // Every count through the one count parser (config.hpp), each bounded by what holds it.
+  std::uint64_t unsigned_integer(std::size_t i,
+                                 std::uint64_t most = std::numeric_limits<std::uint64_t>::max()) const {
+    std::uint64_t v = 0;
+    const std::string fault = count_fault(token(i), most, v);
+    if (!fault.empty()) fail(fault);
     return v;
   }
   long count(std::size_t i) const {
-    const long long v = integer(i);
-    if (v < 0) fail("the count " + std::to_string(v) + " is negative");
-    return static_cast<long>(v);
-  }
-  std::uint64_t unsigned_integer(std::size_t i) const {
-    const std::string& t = token(i);
-    char* end = nullptr;
-    errno = 0;
-    const unsigned long long v = std::strtoull(t.c_str(), &end, 10);
-    if (t.empty() || t[0] == '-' || end == t.c_str() || *end != '\0' || errno == ERANGE)
-      fail("'" + t + "' is not an unsigned 64-bit integer");
-    return v;
+    return static_cast<long>(unsigned_integer(i, std::numeric_limits<long>::max()));
   }
   // "N v1 … vN" from token `i` to the end of the line.
   Eigen::VectorXd vector(std::size_t i) const {
-    const long long n = integer(i);
-    if (n < 0 || static_cast<unsigned long long>(n) != tokens_.size() - i - 1)
+    const long n = count(i);
+    if (static_cast<unsigned long long>(n) != tokens_.size() - i - 1)
       fail("declares " + token(i) + " values, holds " + std::to_string(tokens_.size() - i - 1));
     Eigen::VectorXd v(n);
-    for (long long j = 0; j < n; ++j) v[j] = number(i + 1 + static_cast<std::size_t>(j));
+    for (long j = 0; j < n; ++j) v[j] = number(i + 1 + static_cast<std::size_t>(j));
     return v;
   }
 
@@ -223,7 +212,7 @@ void read_field(const RunField& f, const Line& line, Experiment& e) {
     case FieldKind::Text: line.expect(1), v.text = line.word(1); break;
     case FieldKind::Real: line.expect(1), v.real = line.number(1); break;
     case FieldKind::Count: line.expect(1), v.count = line.unsigned_integer(1); break;
-    case FieldKind::Flag: line.expect(1), v.flag = line.count(1) != 0; break;
+    case FieldKind::Flag: line.expect(1), v.flag = line.unsigned_integer(1, 1) != 0; break;
     case FieldKind::Reals: {
       const Eigen::VectorXd r = line.vector(1);
       v.reals.assign(r.data(), r.data() + r.size());
@@ -293,6 +282,7 @@ std::string format_checkpoint(const Checkpoint& c) {
   w.key("samples").integer(p.samples).end();
   w.key("window-samples").integer(p.window_samples).end();
   w.key("window-max").number(p.window_max).end();
+  w.key("residual-scale").number(p.residual_scale).end();
   w.key("solver-iterations").integer(p.solver_iterations).end();
   w.key("max-solver-iterations").integer(p.max_solver_iterations).end();
   w.key("update-seconds").number(p.update_seconds).end();
@@ -336,7 +326,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     if (!versioned) {
       if (key != "tvsolve-checkpoint") line.fail("not a tvsolve checkpoint");
       line.expect(1);
-      version = line.integer(1);
+      version = line.count(1);
       if (version != kCheckpointVersion)
         line.fail("version " + std::to_string(version) + " is not the version " +
                   std::to_string(kCheckpointVersion) + " this tvsolve reads");
@@ -375,6 +365,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
       p.window_samples = single(count);
     else if (key == "window-max")
       p.window_max = single(real);
+    else if (key == "residual-scale")
+      p.residual_scale = single(real);
     else if (key == "solver-iterations")
       p.solver_iterations = single(count);
     else if (key == "max-solver-iterations") {
@@ -411,6 +403,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
                                "samples",
                                "window-samples",
                                "window-max",
+                               "residual-scale",
                                "solver-iterations",
                                "update-seconds",
                                "wall-seconds",

@@ -1,4 +1,5 @@
 #include "tvsolve/config.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -25,10 +26,10 @@ std::string trimmed(const std::string& text, const std::string& what, const char
 
 std::string format_number(double v) {
   for (int digits = 6; digits <= 17; ++digits) {
-    std::ostringstream out;
+    TextStream out;
     out.precision(digits);
     out << v;
-    if (std::strtod(out.str().c_str(), nullptr) == v || digits == 17) return out.str();
+    if (c_strtod(out.str().c_str(), nullptr) == v || digits == 17) return out.str();
   }
   return "";
 }
@@ -37,7 +38,7 @@ double parse_double(const std::string& text, const std::string& what) {
   const std::string t = trimmed(text, what, "a number");
   char* end = nullptr;
   errno = 0;
-  const double value = std::strtod(t.c_str(), &end);
+  const double value = c_strtod(t.c_str(), &end);
   if (end == t.c_str() || *end != '\0')
     throw std::invalid_argument(what + ": '" + text + "' is not a number");
   if (errno == ERANGE && std::fabs(value) > 1.0)
@@ -64,6 +65,26 @@ long parse_integer(const std::string& text, const std::string& what) {
   if (std::fabs(real) >= 9.2e18)
     throw std::invalid_argument(what + ": '" + text + "' is out of the range of a 64-bit integer");
   return static_cast<long>(real);
+}
+
+std::string count_fault(const std::string& text, std::uint64_t most, std::uint64_t& value) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+    return "'" + text + "' is not a count (an integer >= 0)";
+  std::uint64_t v = 0;
+  for (char c : text) {
+    const auto digit = static_cast<std::uint64_t>(c - '0');
+    if (digit > most || v > (most - digit) / 10) return "'" + text + "' is more than " + std::to_string(most);
+    v = 10 * v + digit;
+  }
+  value = v;
+  return "";
+}
+
+std::uint64_t parse_count(const std::string& text, const std::string& what, std::uint64_t most) {
+  std::uint64_t value = 0;
+  const std::string fault = count_fault(text, most, value);
+  if (!fault.empty()) throw std::invalid_argument(what + ": " + fault);
+  return value;
 }
 
 std::vector<double> parse_doubles(const std::string& text, const std::string& what) {

@@ -1,4 +1,5 @@
 #include "tvsolve/constants.hpp"
+#include "tvsolve/c_locale.hpp"
 #include "tvsolve/disturbance.hpp"
 
 #include "tvsolve/plugins.hpp"
@@ -22,7 +23,7 @@ std::uint64_t counter_bits(std::uint64_t seed, std::uint64_t k, std::uint64_t i)
 }
 
 std::string number(double v) {
-  std::ostringstream s;
+  TextStream s;
   s.precision(17);
   s << v;
   return s.str();

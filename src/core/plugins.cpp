@@ -1,15 +1,17 @@
 #include "tvsolve/plugins.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace tvsolve {
 
 BackendMaker Plugins::backend(const std::string& name, const Config& settings) const {
   backends.create(name, settings);  // checks the name and the settings now
-  const BackendRegistry* registry = &backends;
-  const std::shared_ptr<AnalysisCache> cache = analyses;
-  return [registry, name, settings, cache] {
-    std::unique_ptr<PseudoInverse> made = registry->create(name, settings);
+  // Copies of the entry and a share of the cache, no pointer into this set: a
+  // problem that keeps the maker (Stewart's inner solve) may outlive the set.
+  BackendRegistry::Maker make = backends.maker(name, settings);
+  return [make = std::move(make), cache = analyses] {
+    std::unique_ptr<PseudoInverse> made = make();
     made->share_analyses(cache);
     return made;
   };

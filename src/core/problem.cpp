@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace tvsolve {
 
@@ -47,6 +48,11 @@ bool on_all_ranks(const Problem& problem, bool local) {
 }
 
 void prepare_evaluation(const Problem& problem, Evaluation& eval) {
+  prepare_evaluation(problem, eval, problem.make_workspace());
+}
+
+void prepare_evaluation(const Problem& problem, Evaluation& eval,
+                        std::shared_ptr<ProblemWorkspace> workspace) {
   const int m = problem.rows(), n = problem.cols();
   // A rank's Jacobian has its own columns, then the ghosts its rows read.
   const Distribution* d = problem.distribution();
@@ -68,7 +74,7 @@ void prepare_evaluation(const Problem& problem, Evaluation& eval) {
                              std::to_string(m) + " x " + std::to_string(pattern_cols) +
                              " Jacobian");
   }
-  eval.workspace = problem.make_workspace();
+  eval.workspace = std::move(workspace);
 }
 
 }  // namespace tvsolve

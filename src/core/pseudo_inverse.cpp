@@ -43,6 +43,7 @@ const char* to_string(FactorStatus status) {
     case FactorStatus::NonFinite: return "non-finite";
     case FactorStatus::Unsupported: return "unsupported";
     case FactorStatus::NotConverged: return "not converged";
+    case FactorStatus::OutOfMemory: return "out of memory";
   }
   return "unknown";
 }

@@ -1,6 +1,8 @@
 #include "tvsolve/run_description.hpp"
 
-#include <cerrno>
+#include "tvsolve/printable.hpp"
+
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -55,17 +57,50 @@ RunField output_path(std::string key, std::string help, std::string RunOutputs::
             e.outputs.*member = v.text;
           }, ""};
 }
-RunField real_field(std::string key, std::string help, double SimulateOptions::*member) {
+// What one number of the run's options must be whatever the others are (nan, dt = 0): refused
+// where it is given, so that a surface can say where (a TOML file's line and column). What
+// depends on several (tf > t0, a window inside the run) is SimulateOptions::IsValid's, once
+// every surface has given its values (a flag may complete a file).
+using RealCheck = bool (*)(double);
+bool finite(double v) { return std::isfinite(v); }
+bool positive(double v) { return v > 0; }
+bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
+bool growth_factor(double v) { return v == 0 || (std::isfinite(v) && v >= 1); }
+
+RunField real_field(std::string key, std::string help, double SimulateOptions::*member,
+                    RealCheck check, const char* rule) {
+  const std::string name = key;
   return {std::move(key), FieldKind::Real, FieldRole::Description, PluginKind::None,
           std::move(help), always,
           [member](const E& e) { return real_value(e.spec.options.*member); },
-          [member](E& e, const V& v) { e.spec.options.*member = v.real; }, ""};
+          [member, check, rule, name](E& e, const V& v) {
+            if (!check(v.real))
+              throw std::invalid_argument(name + " = " + format_number(v.real) + " " + rule);
+            e.spec.options.*member = v.real;
+          }, ""};
 }
 RunField settings_field(std::string key, PluginKind plugin, std::string help,
                         Config RunSpec::*member) {
   return {std::move(key), FieldKind::Settings, FieldRole::Description, plugin, std::move(help),
           always, [member](const E& e) { return settings_value(e.spec.*member); },
           [member](E& e, const V& v) { e.spec.*member = v.settings; }, ""};
+}
+
+// Every text of a description must be UTF-8: the TOML file --dump writes and the JSON summary
+// can hold nothing else (a path of other bytes would be written and then not read back).
+std::function<void(E&, const V&)> utf8_only(std::function<void(E&, const V&)> set) {
+  return [set = std::move(set)](E& e, const V& v) {
+    const auto check = [](const std::string& text) {
+      if (!valid_utf8(text))
+        throw std::invalid_argument("'" + printable(text) +
+                                    "' is not valid UTF-8, which an experiment file and the JSON "
+                                    "summary cannot hold");
+    };
+    check(v.text);
+    for (const std::string& text : v.texts) check(text);
+    for (const auto& [key, value] : v.settings.entries()) check(key), check(value);
+    set(e, v);
+  };
 }
 
 std::vector<RunField> make_fields() {
@@ -75,9 +110,11 @@ std::vector<RunField> make_fields() {
   f.push_back(name_field("stepper", PluginKind::Stepper, "stepper name (see `tvsolve list`)", &RunSpec::stepper));
   f.push_back(name_field("backend", PluginKind::Backend,
                          "pseudo-inverse backend (see `tvsolve list`)", &RunSpec::backend));
-  f.push_back(real_field("dt", "sampling period Delta (s)", &SimulateOptions::dt));
-  f.push_back(real_field("t0", "first sample time", &SimulateOptions::t0));
-  f.push_back(real_field("tf", "samples k = 0, 1, ... while t_k < tf", &SimulateOptions::tf));
+  f.push_back(real_field("dt", "sampling period Delta (s)", &SimulateOptions::dt, finite_positive,
+                         "must be > 0"));
+  f.push_back(real_field("t0", "first sample time", &SimulateOptions::t0, finite, "must be finite"));
+  f.push_back(real_field("tf", "samples k = 0, 1, ... while t_k < tf", &SimulateOptions::tf, finite,
+                         "must be finite"));
   f.push_back({"window", FieldKind::Reals, D, PluginKind::None,
                "MSSRE window T0,T1 (default: second half of the run)",
                [](const E& e) { return e.spec.options.window_set; },
@@ -89,6 +126,10 @@ std::vector<RunField> make_fields() {
                  if (v.reals.size() != 2)
                    throw std::invalid_argument("expected T0,T1, got " +
                                                std::to_string(v.reals.size()) + " numbers");
+                 if (!(std::isfinite(v.reals[0]) && std::isfinite(v.reals[1]) &&
+                       v.reals[1] > v.reals[0]))
+                   throw std::invalid_argument("window [" + format_number(v.reals[0]) + ", " +
+                                               format_number(v.reals[1]) + ") is empty");
                  e.spec.options.window = Window{v.reals[0], v.reals[1]};
                  e.spec.options.window_set = true;
                }, ""});
@@ -119,7 +160,12 @@ std::vector<RunField> make_fields() {
                [](E& e, const V& v) { e.spec.x0 = v.reals; }, ""});
   f.push_back(real_field("divergence-threshold",
                          "a residual above this (or non-finite) stops the run as diverged",
-                         &SimulateOptions::divergence_threshold));
+                         &SimulateOptions::divergence_threshold, positive, "must be > 0"));
+  f.push_back(real_field("divergence-growth",
+                         "so does a residual above this many times the problem's scale, the "
+                         "larger of |f(x0, t0)| and |f(0, t0)| (0: no such rule)",
+                         &SimulateOptions::divergence_growth, growth_factor,
+                         "must be 0 (no such rule) or a finite number >= 1"));
   f.push_back(output_path("trace", "write the trace as CSV (k,t,residual,iterations per sample)",
                           &RunOutputs::trace));
   f.push_back({"trace-state", FieldKind::Flag, FieldRole::Output, PluginKind::None,
@@ -136,18 +182,8 @@ std::vector<RunField> make_fields() {
   f.push_back(settings_field("gains", PluginKind::Stepper, "the stepper's gains", &RunSpec::gains));
   f.push_back(settings_field("backend-settings", PluginKind::Backend, "the backend's settings",
                              &RunSpec::backend_settings));
+  for (RunField& field : f) field.set = utf8_only(std::move(field.set));
   return f;
-}
-
-std::uint64_t parse_count(const std::string& text, const std::string& key) {
-  const std::size_t digits = text.find_first_not_of("0123456789");
-  if (text.empty() || digits != std::string::npos)
-    throw std::invalid_argument(key + ": '" + text + "' is not an integer >= 0");
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-  if (errno == ERANGE)
-    throw std::invalid_argument(key + ": '" + text + "' is beyond a 64-bit unsigned integer");
-  return v;
 }
 
 bool parse_flag(const std::string& text, const std::string& key) {

@@ -1,5 +1,7 @@
 #include "tvsolve/run_spec.hpp"
 
+#include "tvsolve/printable.hpp"
+
 #include <map>
 #include <stdexcept>
 
@@ -63,6 +65,10 @@ void assign_settings(const Plugins& plugins, RunSpec& spec, const Config& flat) 
     t.settings.set(key, value);
   };
   for (const auto& [form, value] : flat.entries()) {
+    if (!valid_utf8(form) || !valid_utf8(value))  // as every text of a description (--dump, JSON)
+      throw std::invalid_argument("setting '" + printable(form) + "=" + printable(value) +
+                                  "' is not valid UTF-8, which an experiment file and the JSON "
+                                  "summary cannot hold");
     const std::size_t dot = form.find('.');
     const Target* named = nullptr;
     for (const Target& t : targets)
@@ -111,7 +117,17 @@ RunParts make_run(const Plugins& plugins, const RunSpec& spec) {
   if (!spec.options.IsValid(&why)) throw std::invalid_argument(why);
   RunParts parts;
   const BackendMaker backend = plugins.backend(spec.backend, spec.backend_settings);
-  parts.problem = plugins.problem(spec.problem, spec.problem_settings, backend);
+  try {
+    parts.problem = plugins.problem(spec.problem, spec.problem_settings, backend);
+  } catch (const OutOfMemory&) {
+    throw;
+  } catch (const std::bad_alloc& e) {  // what ran out, for the one line that reports it
+    std::string settings;
+    for (const auto& [key, value] : spec.problem_settings.entries())
+      settings += (settings.empty() ? " with " : ", ") + key + "=" + value;
+    throw OutOfMemory("out of memory (" + std::string(e.what()) + ") making problem '" +
+                      spec.problem + "'" + settings);
+  }
   parts.stepper = plugins.steppers.create(spec.stepper, spec.gains, backend);
   // Refused here, before any output is opened; simulate() would refuse it too.
   check_serves_distribution(*parts.problem, *parts.stepper);

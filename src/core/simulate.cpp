@@ -1,6 +1,8 @@
 #include "tvsolve/simulate.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/config.hpp"
+#include "tvsolve/printable.hpp"
 #include "tvsolve/work_budget.hpp"
 
 #include <algorithm>
@@ -36,6 +38,7 @@ const char* to_string(RunStatus status) {
     case RunStatus::EvaluationFailed: return "evaluation-failed";
     case RunStatus::NotConverged: return "not-converged";
     case RunStatus::Interrupted: return "interrupted";
+    case RunStatus::OutOfMemory: return "out-of-memory";
   }
   return "?";
 }
@@ -49,12 +52,13 @@ int process_exit_code(RunStatus status) {
     case RunStatus::EvaluationFailed: return 6;
     case RunStatus::NotConverged: return 7;
     case RunStatus::Interrupted: return 130;
+    case RunStatus::OutOfMemory: return 8;
   }
   return 1;
 }
 
 bool SimulateOptions::IsValid(std::string* why) const {
-  std::ostringstream text;
+  TextStream text;
   const auto n = [](double v) { return format_number(v); };
   auto fail = [why, &text]() {
     if (why) *why = text.str();
@@ -88,6 +92,11 @@ bool SimulateOptions::IsValid(std::string* why) const {
                 << n(t0) << ", " << n(tf) << ") with dt = " << n(dt), fail();
   if (!(divergence_threshold > 0))
     return text << "divergence_threshold = " << n(divergence_threshold) << " must be > 0", fail();
+  if (!(divergence_growth == 0 || (divergence_growth >= 1 && std::isfinite(divergence_growth))))
+    return text << "divergence_growth = " << n(divergence_growth)
+                << " must be 0 (no growth rule) or a finite factor >= 1", fail();
+  if (!(poll_seconds >= 0 && poll_seconds <= 3600))
+    return text << "poll_seconds = " << n(poll_seconds) << " must be in [0, 3600]", fail();
   if (checkpoint_every < 0)
     return text << "checkpoint_every = " << checkpoint_every << " must be >= 0", fail();
   if (keep_trace) {  // the trace in memory: refused with its size rather than a bad_alloc
@@ -125,9 +134,9 @@ double mssre(const std::vector<Sample>& trace, const Window& window) {
 }
 
 std::string Summary::brief_report() const {
-  std::ostringstream out;
+  TextStream out;
   out << std::setprecision(4);
-  out << "tvsolve: " << to_string(status) << " — " << message << "\n";
+  out << "tvsolve: " << to_string(status) << " — " << message_line(message) << "\n";
   out << "  problem " << problem << ", stepper " << stepper << " (backend " << backend
       << "), noise " << disturbance << ", dt " << dt << "\n";
   out << "  samples " << samples << ", updates " << steps << "\n";
@@ -142,7 +151,8 @@ std::string Summary::brief_report() const {
 }
 
 void PositionLevel::start(Stepper& stepper, const Eigen::VectorXd& x0) {
-  stepper.reset(problem_, x0);
+  workspace_ = problem_.make_workspace();
+  stepper.reset(problem_, x0, workspace_);
   x_k_ = x0;
 }
 
@@ -151,10 +161,10 @@ StepReport PositionLevel::advance(Stepper& stepper, long, double t, double dt,
   x_k_ = stepper.x();
   if (last) {  // the last sample is measured, not followed by an update
     StepReport report;
-    report.residual_norm = stepper.residual_norm(problem_, t);
+    report.residual_norm = stepper.residual_norm(t);
     return report;
   }
-  return stepper.step(problem_, t, dt, d_k);  // e_k is measured inside the step, before the update
+  return stepper.step(t, dt, d_k);  // e_k is measured inside the step, before the update
 }
 
 void check_serves_distribution(const Problem& problem, const Stepper& stepper) {
@@ -175,8 +185,36 @@ RunStatus status_of_failed_step(const StepReport& report) {
   switch (report.status) {
     case FactorStatus::NonFinite: return RunStatus::NonFinite;
     case FactorStatus::NotConverged: return RunStatus::NotConverged;
+    case FactorStatus::OutOfMemory: return RunStatus::OutOfMemory;
     default: return RunStatus::Singular;
   }
+}
+
+// ‖f(0, t0)‖, the residual of doing nothing: half of the problem's own scale for the
+// divergence rule (SimulateOptions::divergence_growth). 0 where f cannot be evaluated at 0 on
+// every rank, or is not finite there.
+double residual_of_zero(const Problem& problem, double t0) {
+  Evaluation at_zero;
+  bool evaluated = false;
+  try {
+    prepare_evaluation(problem, at_zero);  // a sparse problem writes into its pattern
+    problem.evaluate(Eigen::VectorXd::Zero(problem.cols()), t0, EvalRequest{}, at_zero);
+    evaluated = !at_zero.failed && at_zero.f.size() == problem.rows();
+  } catch (const std::exception&) {  // a problem that cannot start at 0: no scale from there
+  }
+  if (!on_all_ranks(problem, evaluated)) return 0.0;
+  const double r = problem.norm(at_zero.f);
+  return std::isfinite(r) ? r : 0.0;
+}
+
+// What ran out: an OutOfMemory names it; a plain std::bad_alloc (Eigen's, the standard
+// library's) is named by where it was thrown.
+std::string out_of_memory_text(const std::bad_alloc& e, const char* where, const Stepper& stepper,
+                               const Formulation& formulation) {
+  if (dynamic_cast<const OutOfMemory*>(&e)) return e.what();
+  return std::string("out of memory (") + e.what() + ") " + where + " (stepper " + stepper.name() +
+         ", backend " + stepper.backend_name() + ", problem " + formulation.describe() + " with " +
+         std::to_string(global_cols(formulation.problem())) + " unknowns)";
 }
 
 // x − x is 0 for a finite x and NaN otherwise: one vectorized sum instead of
@@ -197,6 +235,9 @@ class Recorder {
         problem_(problem),
         observers_(observers),
         window_(options.effective_window()) {
+    // The scale of a resumed run is the first run's; a new run's is fixed at its first sample.
+    if (options.divergence_growth > 0 && (!from || from->residual_scale < 0))
+      zero_residual_ = residual_of_zero(problem, options.t0);
     const long first = from ? from->next_sample : 0;
     if (options.keep_trace)
       result_.trace.reserve(static_cast<std::size_t>(options.sample_count() - first));
@@ -207,10 +248,12 @@ class Recorder {
     s.solver_iterations = from->solver_iterations;
     s.max_solver_iterations = from->max_solver_iterations;
     worst_ = from->window_max;
+    scale_ = from->residual_scale;
     resumed_at_ = first;
   }
 
   double window_max() const { return worst_; }
+  double residual_scale() const { return scale_; }
 
   // False when the run must stop at this sample (its status and reason are then set).
   bool record(const Sample& sample, const Eigen::VectorXd& state) {
@@ -231,15 +274,23 @@ class Recorder {
     if (!std::isfinite(r) || !on_all_ranks(problem_, all_finite(state)))
       return stop(RunStatus::NonFinite, "residual or state is not finite", sample);
     if (r > options_.divergence_threshold) {
-      std::ostringstream why;
+      TextStream why;
       why << std::setprecision(17) << "residual " << r << " exceeds " << options_.divergence_threshold;
+      return stop(RunStatus::Diverged, why.str(), sample);
+    }
+    if (scale_ < 0) scale_ = std::max(r, zero_residual_);  // the run's first sample
+    if (options_.divergence_growth > 0 && scale_ > 0 && r > options_.divergence_growth * scale_) {
+      TextStream why;
+      why << std::setprecision(6) << "residual " << r << " grew past divergence-growth "
+          << options_.divergence_growth << " times the problem's scale " << scale_
+          << " (the larger of |f(x0, t0)| and |f(0, t0)|)";
       return stop(RunStatus::Diverged, why.str(), sample);
     }
     return true;
   }
 
   bool stop(RunStatus status, const std::string& why, const Sample& at) {
-    std::ostringstream text;
+    TextStream text;
     text << why << " at k = " << at.k << ", t = " << at.t;
     result_.summary.status = status;
     reason_ = text.str();
@@ -255,7 +306,7 @@ class Recorder {
     s.actpu = steps > 0 ? update_seconds / static_cast<double>(steps) : 0.0;
     s.wall_seconds = wall_seconds;
     if (s.status == RunStatus::Completed) {
-      std::ostringstream done;
+      TextStream done;
       done << "all " << s.samples << " samples of t in [" << options_.t0 << ", " << options_.tf
            << ") computed";
       s.message = done.str();
@@ -273,22 +324,27 @@ class Recorder {
   const std::vector<Observer*>& observers_;
   const Window window_;
   double worst_ = -1.0;
+  double zero_residual_ = 0.0;  // ‖f(0, t0)‖ of a new run
+  double scale_ = -1.0;         // RunState::residual_scale
   long resumed_at_ = 0;
   double observer_seconds_ = 0.0;
   std::string reason_;
 };
 
 // The run's state before sample k, for a checkpoint.
-RunState progress_before(long k, Stepper& stepper, const Problem& problem, const Summary& s,
-                         double window_max, double update_seconds, double wall_seconds) {
+RunState progress_before(long k, const Stepper& stepper, Formulation& formulation,
+                         const Summary& s, double window_max, double residual_scale,
+                         double update_seconds,
+                         double wall_seconds) {
   RunState p;
   p.next_sample = k;
   p.stepper = stepper.save();
-  if (const ProblemWorkspace* ws = stepper.problem_workspace())
-    problem.save_workspace(*ws, p.problem_state);
+  if (const ProblemWorkspace* ws = formulation.workspace())
+    formulation.problem().save_workspace(*ws, p.problem_state);
   p.samples = s.samples;
   p.window_samples = s.window_samples;
   p.window_max = window_max;
+  p.residual_scale = residual_scale;
   p.solver_iterations = s.solver_iterations;
   p.max_solver_iterations = s.max_solver_iterations;
   p.update_seconds = update_seconds;
@@ -320,10 +376,14 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   const long count = options.sample_count();
   const long first = from ? from->next_sample : 0;
   const auto wall_start = Clock::now();
-  formulation.start(stepper, x0);
+  try {
+    formulation.start(stepper, x0);
+  } catch (const std::bad_alloc& e) {  // the backend's analysis of J, the problem's workspace
+    throw OutOfMemory(out_of_memory_text(e, "starting the run", stepper, formulation));
+  }
   if (from) {
     stepper.restore(from->stepper);
-    if (ProblemWorkspace* ws = stepper.problem_workspace())
+    if (ProblemWorkspace* ws = formulation.workspace())
       formulation.problem().restore_workspace(*ws, from->problem_state);
     else if (!from->problem_state.empty())
       throw std::invalid_argument("resume: the saved problem state has no workspace to go to");
@@ -355,17 +415,33 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   };
   auto save = [&](long k) {
     const auto save_start = Clock::now();
-    options.checkpoint(progress_before(k, stepper, formulation.problem(), s, recorder.window_max(),
-                                       update_seconds(), wall_before + seconds_since(wall_start)));
+    options.checkpoint(progress_before(k, stepper, formulation, s, recorder.window_max(),
+                                       recorder.residual_scale(), update_seconds(),
+                                       wall_before + seconds_since(wall_start)));
     not_updating_seconds += seconds_since(save_start);
   };
 
+  const auto poll_every = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(std::max(0.0, options.poll_seconds)));
+  auto next_poll = loop_start + poll_every;
+  bool polled_stop = false;
   for (long k = first; k < count; ++k) {
     const double t = options.t0 + static_cast<double>(k) * options.dt;  // from k: no drift
     const bool last = k + 1 == count;
-    bool interrupted = options.interrupt && options.interrupt->load(std::memory_order_relaxed);
+    if (options.poll && !polled_stop) {
+      const auto now = Clock::now();
+      if (now >= next_poll) {
+        const auto poll_start = now;
+        polled_stop = options.poll();
+        next_poll = Clock::now() + poll_every;
+        not_updating_seconds += seconds_since(poll_start);
+      }
+    }
+    bool interrupted =
+        polled_stop || (options.interrupt && options.interrupt->load(std::memory_order_relaxed));
     // A signal reaches the ranks at different samples: they stop at the same one.
-    if (options.interrupt && distribution) interrupted = !distribution->all(!interrupted);
+    if ((options.interrupt || options.poll) && distribution)
+      interrupted = !distribution->all(!interrupted);
     if (interrupted) {
       if (options.checkpoint) save(k);
       recorder.stop(RunStatus::Interrupted, "interrupted before the sample", Sample{k, t, 0.0});
@@ -379,7 +455,17 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
       term *= scale;
     }
     const auto last_start = last ? Clock::now() : loop_start;
-    const StepReport report = formulation.advance(stepper, k, t, options.dt, term, last);
+    StepReport report;
+    try {
+      report = formulation.advance(stepper, k, t, options.dt, term, last);
+    } catch (const std::bad_alloc& e) {
+      // In one process a status, with the samples so far. Across ranks one may have run out
+      // alone while the others wait in a collective call: the error goes on, to stop them all.
+      if (distribution && distribution->ranks() > 1) throw;
+      recorder.stop(RunStatus::OutOfMemory,
+                    out_of_memory_text(e, "in the update", stepper, formulation), Sample{k, t, 0.0});
+      break;
+    }
     if (last) not_updating_seconds += seconds_since(last_start);
     s.solver_iterations += report.solve.iterations;
     s.max_solver_iterations = std::max(s.max_solver_iterations, report.solve.iterations);
@@ -405,9 +491,7 @@ Result simulate(Formulation& formulation, Stepper& stepper, const Disturbance& d
   return drive(formulation, stepper, disturbance, x0, options, observers, nullptr);
 }
 
-Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
-              const SimulateOptions& options, const RunState& progress,
-              const std::vector<Observer*>& observers) {
+void check_progress(const SimulateOptions& options, const RunState& progress) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("resume: " + why);
   const long count = options.sample_count();
@@ -426,8 +510,19 @@ Result resume(const Problem& problem, Stepper& stepper, const Disturbance& distu
       (progress.max_solver_iterations == 0) != (progress.solver_iterations == 0))
     throw bad("has inconsistent solver iteration counts");
   if (!(progress.window_max == -1.0 || progress.window_max >= 0) ||
-      !(progress.update_seconds >= 0) || !(progress.wall_seconds >= 0))
+      !(progress.update_seconds >= 0) || !(progress.wall_seconds >= 0) ||
+      !(progress.residual_scale == -1.0 ||
+        (progress.residual_scale >= 0 && std::isfinite(progress.residual_scale))))
     throw bad("has a negative or non-finite summary value");
+}
+
+Result resume(const Problem& problem, Stepper& stepper, const Disturbance& disturbance,
+              const SimulateOptions& options, const RunState& progress,
+              const std::vector<Observer*>& observers) {
+  check_progress(options, progress);
+  const auto bad = [](const std::string& what) {
+    return std::invalid_argument("resume: the saved progress " + what);
+  };
   if (progress.stepper.x.size() != problem.cols())
     throw bad("has " + std::to_string(progress.stepper.x.size()) + " unknowns, problem '" +
               problem.name() + "' has " + std::to_string(problem.cols()));

@@ -135,18 +135,4 @@ void multiply_transpose_add(const Eigen::SparseMatrix<double>& A,
   by_columns(A, v, y, [alpha](double sum, double old) { return old + alpha * sum; });
 }
 
-void column_squared_norms(const Eigen::SparseMatrix<double>& A, Eigen::Ref<Eigen::VectorXd> out) {
-  if (!A.isCompressed() || out.size() != A.cols())
-    throw std::invalid_argument("column_squared_norms: A must be compressed, out of size cols(A)");
-  const double* values = A.valuePtr();
-  const int* outer = A.outerIndexPtr();
-  const auto cols = static_cast<long>(A.cols());
-#pragma omp parallel for schedule(static) if(cols >= kParallelFrom)
-  for (long j = 0; j < cols; ++j) {
-    double sum = 0.0;
-    for (int k = outer[j]; k < outer[j + 1]; ++k) sum += values[k] * values[k];
-    out[j] = sum;
-  }
-}
-
 }  // namespace tvsolve

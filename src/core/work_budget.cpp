@@ -1,7 +1,10 @@
 #include "tvsolve/work_budget.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/config.hpp"
+#include "tvsolve/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -16,8 +19,21 @@ std::string format_bytes(double bytes) {
     ++unit;
   }
   char text[64];
-  std::snprintf(text, sizeof text, unit == 0 ? "%.0f %s" : "%.3g %s", bytes, units[unit]);
+  c_snprintf(text, sizeof text, unit == 0 ? "%.0f %s" : "%.3g %s", bytes, units[unit]);
   return text;
+}
+
+double estimated_run_bytes(const Problem& problem) {
+  const double m = problem.rows(), n = problem.cols();
+  const bool sparse = problem.storage() == JacobianStorage::Sparse;
+  // A stored entry: a double, and for a sparse one its int index (the column pointers are
+  // in the vectors' share).
+  const double entry = sparse ? 12.0 : 8.0;
+  const double entries =
+      sparse ? static_cast<double>(problem.jacobian_pattern().nonZeros()) : m * n;
+  constexpr double kCopiesOfJ = 4;  // the evaluation's and three of the backend's
+  constexpr double kVectors = 20;
+  return kCopiesOfJ * entry * entries + kVectors * 8.0 * std::max(m, n);
 }
 
 void check_work_budget(const std::string& what, const WorkEstimate& e, const WorkLimits& limits) {

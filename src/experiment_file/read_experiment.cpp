@@ -1,12 +1,13 @@
 // Reading a TOML experiment file into an Experiment: every key mirrors a flag
 // of `tvsolve run`, every error names the place in the file.
 #include "tvsolve/experiment_file.hpp"
+#include "tvsolve/c_locale.hpp"
+#include "tvsolve/input_file.hpp"
 #include "tvsolve/run_description.hpp"
 
 #include <toml++/toml.h>
 
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -26,10 +27,21 @@ class Reader {
     fail_at(at ? at->source() : toml::source_region{}, what);
   }
   [[noreturn]] void fail_at(const toml::source_region& at, const std::string& what) const {
-    std::ostringstream out;
+    TextStream out;
     out << source_;
     if (at.begin.line > 0) out << ':' << at.begin.line << ':' << at.begin.column;
     throw std::invalid_argument(out.str() + ": " + what);
+  }
+
+  // True when `check` throws no std::invalid_argument.
+  template <typename Check>
+  static bool passes(Check check) {
+    try {
+      check();
+      return true;
+    } catch (const std::invalid_argument&) {
+      return false;
+    }
   }
 
   static std::string type_name(const toml::node& node) {
@@ -123,8 +135,8 @@ class Reader {
     for (const auto& [key, value] : *t) {
       const std::string k(key.str());
       config.set(k, setting_text(value, "[" + table + "] " + k));
-      try {
-        schema.check(Config().set(k, config.get_string(k, "")), owner);
+      try {  // the value alone; the rules across the table's values once all are read
+        schema.check_values(Config().set(k, config.get_string(k, "")), owner);
       } catch (const std::invalid_argument& e) {
         fail_at(schema.find(k) ? value.source() : key.source(), "[" + table + "] " + e.what());
       }
@@ -133,6 +145,19 @@ class Reader {
       // the file experiment_to_toml writes reads back as the same text.
       if (const Setting* setting = schema.find(k))
         config.set(k, canonical_text(*setting, config.get_string(k, "")));
+    }
+    try {
+      schema.check(config, owner);
+    } catch (const std::invalid_argument& e) {
+      // Placed at the value whose leaving out satisfies the rule, else at the table.
+      const toml::node* at = &node;
+      for (const auto& [key, value] : *t) {
+        Config without;
+        for (const auto& [other, text] : config.entries())
+          if (other != key.str()) without.set(other, text);
+        if (passes([&] { schema.check(without, owner); })) at = &value;
+      }
+      fail(at, "[" + table + "] " + e.what());
     }
     return config;
   }
@@ -193,7 +218,22 @@ class Reader {
         }
       }
     }
+    check_noise(root, e);
     return e;
+  }
+
+  // Each disturbance spec against the plugin set, at its own place in the file.
+  void check_noise(const toml::table& root, const Experiment& e) const {
+    const toml::node* node = root.get("noise");
+    if (!node) return;
+    const toml::array* items = node->as_array();
+    for (std::size_t i = 0; i < e.spec.noise.size(); ++i) {
+      try {
+        (void)plugins_.disturbance(e.spec.noise[i], e.spec.seed, static_cast<int>(i));
+      } catch (const std::invalid_argument& error) {
+        fail(items && i < items->size() ? items->get(i) : node, "noise: " + std::string(error.what()));
+      }
+    }
   }
 
   void check_keys(const toml::table& root, const Experiment& e) const {
@@ -216,7 +256,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    std::ostringstream out;
+    TextStream out;
     out << source << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
         << e.description();
     throw std::invalid_argument(out.str());
@@ -225,11 +265,7 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
 }
 
 Experiment read_experiment_file(const std::string& path, const Plugins& plugins) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot read experiment file '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_experiment(text.str(), path, plugins);
+  return parse_experiment(read_file(path, kMaxExperimentBytes, "experiment file"), path, plugins);
 }
 
 }  // namespace tvsolve

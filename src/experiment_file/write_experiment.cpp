@@ -1,5 +1,6 @@
 // Writing an Experiment as TOML that reads back to the same run (`tvsolve run … --dump`).
 #include "tvsolve/experiment_file.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/run_description.hpp"
 #include "tvsolve/version.hpp"
@@ -26,7 +27,7 @@ std::string quoted(const std::string& text) {
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
           char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
+          c_snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
           out += buffer;
         } else {
           out += c;
@@ -64,7 +65,7 @@ std::string setting_value(const Setting* s, const std::string& text) {
 }
 
 // [TABLE] with the given settings, then the others as comments with their defaults.
-void write_table(std::ostringstream& out, const RunField& field, const Schema& schema,
+void write_table(TextStream& out, const RunField& field, const Schema& schema,
                  const std::string& name, const Config& given) {
   out << "\n[" << field.key << "]  # of " << to_string(field.plugin) << " '" << name << "'\n";
   for (const auto& [key, value] : given.entries())
@@ -103,7 +104,7 @@ std::string toml_value(const RunField& field, const FieldValue& v) {
 
 // Every field of the run's field list (run_description.hpp): the keys, then the tables.
 std::string experiment_to_toml(const Experiment& experiment, const Plugins& plugins) {
-  std::ostringstream out;
+  TextStream out;
   out << "# A tvsolve " << kVersion
       << " experiment (docs/toml.md); run it with `tvsolve run FILE`.\n";
   for (const RunField& f : run_fields()) {

@@ -1,4 +1,5 @@
 #include "tvsolve/report/csv_trace.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/output_file.hpp"
 #include "tvsolve/work_budget.hpp"
@@ -13,7 +14,7 @@ namespace {
 // "%.17g": what an ostream with precision 17 writes, without its locale and state.
 void append(std::string& line, double v) {
   char text[32];
-  const int n = std::snprintf(text, sizeof text, "%.17g", v);
+  const int n = c_snprintf(text, sizeof text, "%.17g", v);
   line.append(text, static_cast<std::size_t>(n));
 }
 
@@ -65,6 +66,10 @@ void CsvTraceWriter::on_finish(const Summary&) { file_->commit(); }
 
 void check_trace_size(const RunOutputs& out, const SimulateOptions& options,
                       const Problem& problem, long first) {
+  if (first < 0 || first > options.sample_count())  // a forged start: no row count to estimate
+    throw std::invalid_argument("trace: the run continues at sample " + std::to_string(first) +
+                                ", outside its " + std::to_string(options.sample_count()) +
+                                " samples");
   const long rows = options.sample_count() - first;
   const long columns = 4 + (out.trace_state ? problem.cols() : 0);
   WorkEstimate trace;

@@ -1,4 +1,5 @@
 #include "tvsolve/report/files.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/output_file.hpp"
 
@@ -33,7 +34,7 @@ std::string generated_banner(const std::string& reproduction) {
 
 std::string sci(double v, int digits) {
   if (std::isnan(v)) return "n/a";
-  std::ostringstream s;
+  TextStream s;
   s.precision(digits);
   s << std::scientific << v;
   return s.str();

@@ -1,9 +1,16 @@
 #include "tvsolve/report/gnuplot.hpp"
+#include "tvsolve/c_locale.hpp"
+
+#include "tvsolve/config.hpp"
+#include "tvsolve/printable.hpp"
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
@@ -25,6 +32,7 @@ namespace {
 // What a child process wrote and how it ended.
 struct ProcessOutput {
   bool started = false;  // false: the program could not be run (spawn_error says why)
+  bool timed_out = false;  // killed for running past its time
   int spawn_error = 0;
   int exit_status = -1;  // the exit code; -1 when it did not exit normally
   std::string out, err;
@@ -39,7 +47,9 @@ void close_fd(int& fd) {
 // writing `input` to its standard input and collecting its standard output and
 // error. Its stdin is one end of a socket pair, so that a child that stops
 // reading early gives EPIPE to send(MSG_NOSIGNAL) instead of SIGPIPE to us.
-ProcessOutput run_process(const std::vector<std::string>& argv, const std::string& input) {
+// Past `seconds` the child's process group (it leads its own) is killed.
+ProcessOutput run_process(const std::vector<std::string>& argv, const std::string& input,
+                          double seconds) {
   ProcessOutput result;
   int in[2] = {-1, -1}, out[2] = {-1, -1}, err[2] = {-1, -1};
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0 ||
@@ -56,9 +66,15 @@ ProcessOutput run_process(const std::vector<std::string>& argv, const std::strin
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // Its own process group, so that a timeout kills what it started too.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t pid = -1;
-  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int spawned = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   close_fd(in[1]);
   close_fd(out[1]);
   close_fd(err[1]);
@@ -76,9 +92,20 @@ ProcessOutput run_process(const std::vector<std::string>& argv, const std::strin
   std::size_t written = 0;
   if (input.empty()) close_fd(in[0]);
   char buffer[1 << 16];
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(seconds));
   while (in[0] >= 0 || out[0] >= 0 || err[0] >= 0) {
     pollfd fds[3] = {{in[0], POLLOUT, 0}, {out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
-    if (::poll(fds, 3, -1) < 0) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      ::kill(-pid, SIGKILL);
+      result.timed_out = true;
+      break;
+    }
+    const int ready = ::poll(fds, 3, static_cast<int>(std::min<long long>(left.count() + 1, 60000)));
+    if (ready < 0) {
       if (errno == EINTR) continue;
       break;
     }
@@ -108,23 +135,33 @@ ProcessOutput run_process(const std::vector<std::string>& argv, const std::strin
   return result;
 }
 
-// gnuplot strings are single-quoted; a quote inside is doubled.
-std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
+// The figure's program text — `using` expressions, styles (`lc rgb '#d62728'`), the key's
+// place, a range — is written by code, not given by a user; still, none may end its command,
+// start another or run a program: no control byte (a newline), `;`, `"`, backquote, `@`,
+// backslash, nor a call of system(); quotes only in pairs.
+const std::string& program_text(const std::string& text, const char* what) {
+  // Its quotes in pairs: an odd one would turn the next gnuplot_string inside out.
+  bool plain = text.find("system") == std::string::npos &&
+               std::count(text.begin(), text.end(), '\'') % 2 == 0;
+  for (unsigned char c : text)
+    plain = plain && c >= 0x20 && c < 0x7f && c != ';' && c != '"' && c != '`' && c != '@' &&
+            c != '\\';
+  if (!plain)
+    throw std::invalid_argument(std::string("figure: the ") + what + " '" + printable(text) +
+                                "' is not plain gnuplot program text");
+  return text;
 }
 
 // A `using` field: a column number becomes $N; on a log axis, values ≤ 0 become NaN.
 std::string field(const std::string& expression, bool log_axis) {
   const bool column =
       !expression.empty() && expression.find_first_not_of("0123456789") == std::string::npos;
-  const std::string value = column ? "$" + expression : expression;
+  const std::string value = column ? "$" + expression : program_text(expression, "expression");
   return log_axis ? "(" + value + " > 0 ? " + value + " : NaN)" : "(" + value + ")";
 }
 
 // Each table as a datablock $D0, $D1, … in the order of the figure's map.
-void write_datablocks(std::ostringstream& gp, const Figure& figure) {
+void write_datablocks(TextStream& gp, const Figure& figure) {
   int index = 0;
   char number[32];
   for (const auto& [name, table] : figure.data) {
@@ -133,9 +170,9 @@ void write_datablocks(std::ostringstream& gp, const Figure& figure) {
       for (std::size_t j = 0; j < row.size(); ++j) {
         // gnuplot reads NaN as a missing point; %.10g is what the data files had.
         if (std::isnan(row[j]))
-          std::snprintf(number, sizeof number, "NaN");
+          c_snprintf(number, sizeof number, "NaN");
         else
-          std::snprintf(number, sizeof number, "%.10g", row[j]);
+          c_snprintf(number, sizeof number, "%.10g", row[j]);
         gp << (j ? "," : "") << number;
       }
       gp << '\n';
@@ -152,21 +189,23 @@ std::string datablock(const Figure& figure, const std::string& name) {
   return "$D" + std::to_string(std::distance(figure.data.begin(), it));
 }
 
-void write_plot(std::ostringstream& gp, const Figure& figure, const Plot& plot) {
+void write_plot(TextStream& gp, const Figure& figure, const Plot& plot) {
   bool three_d = false;
   for (const Series& s : plot.series) three_d = three_d || !s.z.empty();
   gp << "unset logscale\nset format x '% h'\nset format y '% h'\nset size noratio\n"
-     << "set title " << quoted(plot.title) << "\nset xlabel " << quoted(plot.xlabel)
-     << "\nset ylabel " << quoted(plot.ylabel) << "\nset zlabel " << quoted(plot.zlabel) << "\n";
+     << "set title " << gnuplot_string(plot.title) << "\nset xlabel " << gnuplot_string(plot.xlabel)
+     << "\nset ylabel " << gnuplot_string(plot.ylabel) << "\nset zlabel "
+     << gnuplot_string(plot.zlabel) << "\n";
   if (plot.log_x) gp << "set logscale x\nset format x '10^{%L}'\n";
   if (plot.log_y) gp << "set logscale y\nset format y '10^{%L}'\n";
   gp << "set xtics norotate\n"
-     << (plot.yrange.empty() ? std::string("set autoscale y") : "set yrange " + plot.yrange)
+     << (plot.yrange.empty() ? std::string("set autoscale y")
+                             : "set yrange " + program_text(plot.yrange, "range"))
      << "\n";
   if (plot.equal_axes)
     gp << (three_d ? "set view equal xy\n" : "set size ratio -1\nset xtics rotate by 45 right\n");
   // A key below the plot needs room under the x label, which gnuplot does not leave by itself.
-  gp << (plot.key == "off" ? std::string("unset key") : "set key default\nset key " + plot.key)
+  gp << (plot.key == "off" ? std::string("unset key") : "set key default\nset key " + program_text(plot.key, "key"))
      << (plot.key.rfind("below", 0) == 0 ? "\nset bmargin 8" : "\nunset bmargin") << "\n";
   if (plot.series.empty()) {  // an empty frame keeps the grid's layout
     gp << "unset logscale\nset format x '% h'\nset format y '% h'\n"
@@ -180,13 +219,13 @@ void write_plot(std::ostringstream& gp, const Figure& figure, const Plot& plot) 
     const Series& s = plot.series[i];
     gp << (i ? ", " : "");
     if (s.data.empty()) {
-      gp << s.y;
+      gp << program_text(s.y, "function");
     } else {
       gp << datablock(figure, s.data) << " using " << field(s.x, plot.log_x) << ':'
          << field(s.y, plot.log_y);
       if (three_d) gp << ':' << field(s.z, false);
     }
-    gp << " with " << s.style << " title " << quoted(s.title);
+    gp << " with " << program_text(s.style, "style") << " title " << gnuplot_string(s.title);
   }
   gp << "\n";
 }
@@ -207,9 +246,29 @@ std::string first_complaint(const std::string& err) {
 
 }  // namespace
 
+std::string gnuplot_string(const std::string& text) {
+  // printable() leaves no byte below 0x20 (no newline, no NUL, no carriage return) nor DEL:
+  // nothing can end the line, and so the command, inside the literal. In a single-quoted
+  // string gnuplot expands neither backslashes, nor `backquotes`, nor @macros; a quote
+  // is written twice.
+  std::string out = "'";
+  for (char c : printable(text)) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+double gnuplot_timeout_seconds() {
+  const char* given = std::getenv("TVSOLVE_GNUPLOT_TIMEOUT");
+  if (!given) return 300.0;
+  const double seconds = parse_double(given, "TVSOLVE_GNUPLOT_TIMEOUT");
+  if (!(seconds > 0))
+    throw std::invalid_argument("TVSOLVE_GNUPLOT_TIMEOUT = " + printable(given) +
+                                " must be a number of seconds > 0");
+  return seconds;
+}
+
 bool gnuplot_available() {
-  const ProcessOutput p = run_process({"gnuplot", "--version"}, "");
-  return p.started && p.exit_status == 0;
+  const ProcessOutput p = run_process({"gnuplot", "--version"}, "", gnuplot_timeout_seconds());
+  return p.started && !p.timed_out && p.exit_status == 0;
 }
 
 bool is_svg(const Figure& figure) {
@@ -222,7 +281,7 @@ std::string gnuplot_script(const Figure& figure) {
     throw std::invalid_argument("figure '" + figure.file + "': nothing to draw");
   const int cols = std::min<int>(figure.columns, static_cast<int>(figure.plots.size()));
   const int rows = (static_cast<int>(figure.plots.size()) + cols - 1) / cols;
-  std::ostringstream gp;
+  TextStream gp;
   // The gd terminal writes palette PNGs, several times smaller than pngcairo's for dense traces.
   gp << "set terminal " << (is_svg(figure) ? "svg dynamic" : "png") << " size "
      << cols * figure.cell_width << ',' << rows * figure.cell_height + 30
@@ -230,7 +289,7 @@ std::string gnuplot_script(const Figure& figure) {
      << "set datafile separator ','\n";
   write_datablocks(gp, figure);
   gp << "set grid\nset multiplot layout " << rows << ',' << cols << " title "
-     << quoted(figure.title) << "\n";
+     << gnuplot_string(figure.title) << "\n";
   for (const Plot& plot : figure.plots) write_plot(gp, figure, plot);
   gp << "unset multiplot\n";
   return gp.str();
@@ -238,8 +297,12 @@ std::string gnuplot_script(const Figure& figure) {
 
 std::string draw_figure(const Figure& figure) {
   const std::string script = gnuplot_script(figure);
-  const ProcessOutput p = run_process({"gnuplot"}, script);
+  const double seconds = gnuplot_timeout_seconds();
+  const ProcessOutput p = run_process({"gnuplot"}, script, seconds);
   const std::string who = "gnuplot failed to draw '" + figure.file + "': ";
+  if (p.timed_out)
+    throw std::runtime_error(who + "it ran past " + format_number(seconds) +
+                             " s and was stopped (TVSOLVE_GNUPLOT_TIMEOUT sets the limit)");
   if (!p.started)
     throw std::runtime_error(who + "cannot run gnuplot (" + std::strerror(p.spawn_error) +
                              "; apt-get install gnuplot-nox)");

@@ -1,4 +1,5 @@
 #include "tvsolve/report/json.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/config.hpp"
 
@@ -18,7 +19,7 @@ std::string json_string(const std::string& text) {
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char code[8];
-          std::snprintf(code, sizeof code, "\\u%04x", static_cast<unsigned>(c));
+          c_snprintf(code, sizeof code, "\\u%04x", static_cast<unsigned>(c));
           out += code;
         } else {
           out += c;

@@ -201,38 +201,6 @@ const std::string& checked_file_stem(const std::string& stem, const std::string&
   return stem;
 }
 
-std::string read_file(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
-  const std::string name = what + " " + quoted(path);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw std::invalid_argument("cannot read " + name + ": " + std::strerror(errno));
-  struct stat st {};
-  std::string why;
-  if (::fstat(fd, &st) != 0) {
-    why = std::strerror(errno);
-  } else if (!S_ISREG(st.st_mode)) {
-    why = std::string("it is ") + kind_of(st.st_mode);
-  } else if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
-    why = std::to_string(st.st_size) + " bytes is more than the " + std::to_string(max_bytes) +
-          " allowed";
-  }
-  std::string content;
-  if (why.empty()) {
-    content.resize(static_cast<std::size_t>(st.st_size));
-    std::size_t done = 0;
-    while (done < content.size()) {
-      const ssize_t n = ::read(fd, content.data() + done, content.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) why = std::strerror(errno);
-      if (n <= 0) break;
-      done += static_cast<std::size_t>(n);
-    }
-    content.resize(done);  // a file that shrank while read is read as it now is
-  }
-  ::close(fd);
-  if (!why.empty()) throw std::invalid_argument("cannot read " + name + ": " + why);
-  return content;
-}
-
 double free_bytes_beside(const std::string& path) {
   struct statvfs fs {};
   if (::statvfs(folder_of(path).c_str(), &fs) != 0) return -1.0;

@@ -2,8 +2,13 @@
 
 #include "tvsolve/report/output_file.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace tvsolve::report {
 namespace {
@@ -16,7 +21,37 @@ std::string same_file_key(const std::string& path) {
   return error ? path : p.lexically_normal().string();
 }
 
+// A folder that exists or can be made: the path, where it exists, is a folder that can be
+// written; where it does not, its nearest existing ancestor is (write_report makes the rest).
+void check_output_folder(const std::string& role, const std::string& path) {
+  const std::string name = role + " '" + path + "'";
+  std::filesystem::path at = path;
+  for (bool asked = true;; asked = false) {
+    struct stat st {};
+    if (::stat(at.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode))
+        throw UnusableOutputPath(asked ? name + " is not a folder"
+                                       : name + ": '" + at.string() + "' is not a folder");
+      if (::access(at.c_str(), W_OK | X_OK) != 0)
+        throw UnusableOutputPath(
+            asked ? name + ": cannot write in it: " + std::strerror(errno)
+                  : name + ": cannot make it in '" + at.string() + "': " + std::strerror(errno));
+      return;
+    }
+    if ((errno != ENOENT && errno != ENOTDIR) || at == ".")
+      throw UnusableOutputPath(name + ": " + std::strerror(errno));
+    const std::filesystem::path up = at.parent_path();
+    at = up.empty() || up == at ? std::filesystem::path(".") : up;
+  }
+}
+
 }  // namespace
+
+OutputPlan& OutputPlan::folder(const std::string& role, const std::string& path) {
+  if (path.empty()) throw UnusableOutputPath(role + ": the path is empty");
+  outputs_.push_back({role, path, true, true});
+  return *this;
+}
 
 OutputPlan& OutputPlan::output(const std::string& role, const std::string& path,
                                bool opened_at_once) {
@@ -43,7 +78,10 @@ void OutputPlan::check() const {
                                     ", which the command reads: give the output another file");
   }
   for (const Entry& out : outputs_)
-    if (out.probe) check_output_path(out.path, out.role);
+    if (out.folder)
+      check_output_folder(out.role, out.path);
+    else if (out.probe)
+      check_output_path(out.path, out.role);
 }
 
 }  // namespace tvsolve::report

@@ -1,4 +1,5 @@
 #include "tvsolve/report/progress_bar.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include <sys/ioctl.h>
 #include <unistd.h>
@@ -16,12 +17,12 @@ constexpr auto kRedrawPeriod = std::chrono::milliseconds(100);
 std::string duration_text(double seconds) {
   char buffer[32];
   if (seconds < 60)
-    std::snprintf(buffer, sizeof buffer, "%.1f s", seconds);
+    c_snprintf(buffer, sizeof buffer, "%.1f s", seconds);
   else if (seconds < 3600)
-    std::snprintf(buffer, sizeof buffer, "%dm%02ds", static_cast<int>(seconds / 60),
+    c_snprintf(buffer, sizeof buffer, "%dm%02ds", static_cast<int>(seconds / 60),
                   static_cast<int>(seconds) % 60);
   else
-    std::snprintf(buffer, sizeof buffer, "%dh%02dm", static_cast<int>(seconds / 3600),
+    c_snprintf(buffer, sizeof buffer, "%dh%02dm", static_cast<int>(seconds / 3600),
                   static_cast<int>(seconds / 60) % 60);
   return buffer;
 }
@@ -41,7 +42,7 @@ bool stderr_is_terminal() {
 
 std::string progress_line(const std::string& label, long done, long total, const std::string& unit,
                           double seconds, int width) {
-  std::ostringstream out;
+  TextStream out;
   out << label << ' ';
   if (total > 0) {
     constexpr int kBar = 20;
@@ -56,7 +57,7 @@ std::string progress_line(const std::string& label, long done, long total, const
   if (seconds > 0 && done > 0) {
     const double rate = static_cast<double>(done) / seconds;
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, rate >= 100 && rate < 1e6 ? "%.0f" : "%.3g", rate);
+    c_snprintf(buffer, sizeof buffer, rate >= 100 && rate < 1e6 ? "%.0f" : "%.3g", rate);
     out << "  " << buffer << ' ' << unit << "/s";
     if (total > 0 && done < total)
       out << "  ETA " << duration_text(static_cast<double>(total - done) / rate);
@@ -80,6 +81,13 @@ ProgressBar::ProgressBar(std::string label, long total, std::string unit, bool e
 ProgressBar::~ProgressBar() { finish(); }
 
 void ProgressBar::set_total(long total) { total_ = total; }
+
+std::function<void(long, long)> ProgressBar::tracker() {
+  return [this](long done, long total) {
+    set_total(total);
+    advance(done - this->done());
+  };
+}
 
 void ProgressBar::set_detail(std::string detail) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -122,7 +130,7 @@ void ProgressBar::finish() {
 std::string run_progress_detail(const Sample& sample) {
   // Short, so that the bar and this fit 80 columns.
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "res %.2e", sample.residual);
+  c_snprintf(buffer, sizeof buffer, "res %.2e", sample.residual);
   std::string detail = buffer;
   if (sample.iterations > 0) detail += "  " + std::to_string(sample.iterations) + " iter";
   return detail;

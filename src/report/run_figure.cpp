@@ -1,11 +1,12 @@
 #include "tvsolve/report/run_figure.hpp"
 
 #include "tvsolve/config.hpp"
+#include "tvsolve/input_file.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/gnuplot.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include <sstream>
 #include <limits>
 #include <stdexcept>
 
@@ -53,8 +54,7 @@ DataTable residual_table(const std::vector<Sample>& trace) {
 }
 
 DataTable read_trace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read trace '" + path + "'");
+  std::istringstream in(read_file(path, kMaxTraceBytes, "trace"));
   std::string line;
   if (!std::getline(in, line) || line.rfind("k,t,residual", 0) != 0)
     throw std::invalid_argument("'" + path + "' is not a trace: its header does not start k,t,residual");

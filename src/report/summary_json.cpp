@@ -1,4 +1,5 @@
 #include "tvsolve/report/summary_json.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include "tvsolve/report/json.hpp"
 #include "tvsolve/run_description.hpp"
@@ -59,7 +60,7 @@ std::string experiment_json(const Experiment& e, const Plugins& plugins,
 }
 
 std::string summary_json(const Experiment& e, const Summary& s, const Plugins& plugins) {
-  std::ostringstream out;
+  TextStream out;
   out << "{\n"
       << "  \"tvsolve_version\": " << json_string(kVersion) << ",\n"
       << "  \"status\": " << json_string(to_string(s.status)) << ",\n"

@@ -264,16 +264,20 @@ TEST_CASE("core: every rank refuses a one-process stepper before any sample",
    public:
     std::string name() const override { return "own"; }
     std::string backend_name() const override { return "own"; }
-    void reset(const Problem&, const Eigen::VectorXd& x0) override { x_ = x0; }
-    StepReport step(const Problem&, double, double, const Eigen::Ref<const Eigen::VectorXd>&) override {
+    StepReport step(double, double, const Eigen::Ref<const Eigen::VectorXd>&) override {
       return {};
     }
-    double residual_norm(const Problem&, double) override { return 0.0; }
+    double residual_norm(double) override { return 0.0; }
     const Eigen::VectorXd& x() const override { return x_; }
     long steps() const override { return 0; }
     StepperState save() const override { return {}; }
     void restore(const StepperState&) override {}
-    ProblemWorkspace* problem_workspace() override { return nullptr; }
+
+   protected:
+    void bind(const Problem&, const Eigen::VectorXd& x0,
+              std::shared_ptr<ProblemWorkspace>) override {
+      x_ = x0;
+    }
 
    private:
     Eigen::VectorXd x_;

@@ -7,6 +7,12 @@ foreach(target fuzz_disturbance_spec fuzz_config fuzz_backends fuzz_stepper fuzz
   target_link_libraries(${target} PRIVATE tvsolve_builtin tvsolve_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The one text of a figure that reaches gnuplot, and the escaping of error lines (report layer).
+add_executable(fuzz_gnuplot_string fuzz_gnuplot_string.cpp)
+target_include_directories(fuzz_gnuplot_string PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# tvsolve_builtin: fuzz_support.hpp starts every backend (PETSc) once before the first input.
+target_link_libraries(fuzz_gnuplot_string PRIVATE tvsolve_report tvsolve_builtin tvsolve_warnings)
+target_link_options(fuzz_gnuplot_string PRIVATE -fsanitize=fuzzer)
 # The TOML experiment-file parser, when the optional layer is built (toml++ found).
 if(TARGET tvsolve_experiment_file)
   add_executable(fuzz_experiment_file fuzz_experiment_file.cpp)

@@ -82,7 +82,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;  // non-finite gains or limit, a backend that cannot serve the size
   }
   for (int k = 0; k < 3; ++k) {
-    const StepReport r = stepper->step(problem, 0.01 * k, std::isfinite(dt) ? dt : 0.01, d);
+    const StepReport r = stepper->step(0.01 * k, std::isfinite(dt) ? dt : 0.01, d);
     const bool fine = r.status == FactorStatus::Ok && !r.evaluation_failed;
     if (r.updated != fine)
       violated("updated = " + std::to_string(r.updated) + " with status " + to_string(r.status));

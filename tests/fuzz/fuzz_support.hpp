@@ -2,6 +2,7 @@
 // bytes, and the one way a target reports a broken property.
 #pragma once
 
+#include "tvsolve/builtin.hpp"
 #include "tvsolve/config.hpp"
 
 #include <cmath>
@@ -12,6 +13,16 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+
+// Before the first input, every backend is made once: what one starts for the process's life
+// (the petsc backend starts PETSc, and MPI with it, which cannot be started again once ended)
+// is then started outside every input, so libFuzzer's leak check of an input never sees it, and
+// scripts/lsan-suppressions.txt names what PETSc and MPI still hold at exit.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  const tvsolve::Plugins& plugins = tvsolve::builtin_plugins();
+  for (const std::string& name : plugins.backends.names()) plugins.backends.create(name, {});
+  return 0;
+}
 
 namespace tvsolve_fuzz {
 

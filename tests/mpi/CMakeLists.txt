@@ -19,5 +19,9 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME "mpi: tvsolve run under mpirun -n 2"
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_traces.py
                  $<TARGET_FILE:tvsolve_cli> ${MPIEXEC_EXECUTABLE} ${TVSOLVE_MPIEXEC_FLAGS})
-set_tests_properties("mpi: 2 ranks" "mpi: tvsolve run under mpirun -n 2" PROPERTIES
+add_test(NAME "mpi: SIGINT under mpirun -n 2 stops every rank with 130"
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py
+                 $<TARGET_FILE:tvsolve_cli> ${MPIEXEC_EXECUTABLE} ${TVSOLVE_MPIEXEC_FLAGS})
+set_tests_properties("mpi: 2 ranks" "mpi: tvsolve run under mpirun -n 2"
+                     "mpi: SIGINT under mpirun -n 2 stops every rank with 130" PROPERTIES
                      ENVIRONMENT "${TVSOLVE_MPI_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 300)

@@ -7,7 +7,8 @@ trace is the 1-rank trace of the petsc backend and the cholmod trace, to relativ
 1e-8; what a distributed run cannot do, or an output rank 0 cannot write, ends every rank
 with exit code 2 before the run; so do ranks that run different descriptions (an MPMD launch
 with other flags per rank) and a stepper or backend that solves in one process, each with one
-line and no trace, never a deadlock; rank 0 failing alone mid-run (its trace write refused)
+line and no trace, never a deadlock; a command line every rank refuses alike (a bad flag,
+PETSc's options or its start refused) is one line, from rank 0; rank 0 failing alone mid-run (its trace write refused)
 ends every rank through MPI_Abort with exit code 1, none left waiting.
 
 Usage: cli_traces.py TVSOLVE MPIEXEC [MPIEXEC FLAGS...]
@@ -126,11 +127,42 @@ with tempfile.TemporaryDirectory() as work:
     refused_on_every_rank(work, "ceres", [ceres, ceres],
                           "stepper 'ceres' cannot run problem" if "ceres" in built else
                           "stepper 'ceres' is not compiled in")
-    for backend in ["cod", "cholmod"]:
+    for backend in ["cod", "cholmod", "cg"]:
         alone = [*grid, "--stepper", "nri", "--backend", backend]
         refused_on_every_rank(work, backend, [alone, alone],
                               f"spread over 2 processes: its backend {backend} solves in one "
                               "process")
+
+    # One command line refused alike by every rank is printed once, by rank 0: a flag CLI11
+    # refuses (before MPI starts), PETSc's options refused (before the run), and PETSc's own
+    # start refused (an options file that does not exist), each one line, not PETSc's traceback.
+    def one_line_from_rank_0(name, args, expected, env=None):
+        where = os.path.join(work, name)
+        os.mkdir(where)
+        try:
+            done = subprocess.run([mpiexec, "-n", "2", *flags, tvsolve, "run", *args], cwd=where,
+                                  capture_output=True, text=True, timeout=120,
+                                  env={**os.environ, **(env or {})})
+        except subprocess.TimeoutExpired:
+            failures.append(f"{name}: the ranks did not stop within 120 s (a deadlock)")
+            return
+        errors = [line for line in done.stderr.splitlines() if "tvsolve: error:" in line]
+        print(f"{name}: exit {done.returncode}, {errors}")
+        if done.returncode != 2 or len(errors) != 1 or expected not in errors[0]:
+            failures.append(f"{name}: expected exit 2 and one line with '{expected}', got exit "
+                            f"{done.returncode}:\n{done.stderr}")
+        if errors and errors[0].count("tvsolve: error:") != 1:
+            failures.append(f"{name}: the ranks' lines are interleaved: {errors[0]}")
+        if "PETSC ERROR" in done.stderr:
+            failures.append(f"{name}: PETSc's traceback reached stderr:\n{done.stderr}")
+
+    one_line_from_rank_0("bogus", [*grid, "--bogus"], "--bogus")
+    one_line_from_rank_0("ksp-type", [*grid, "--backend", "petsc"],
+                         "Unable to find requested KSP type nonsense",
+                         {"PETSC_OPTIONS": "-ksp_type nonsense"})
+    one_line_from_rank_0("options-file", [*grid, "--backend", "petsc"],
+                         "Unable to open options file",
+                         {"PETSC_OPTIONS": "-options_file /nonexistent/petsc-options"})
 
     # x0 lists the whole problem's unknowns; each rank holds only its block.
     start = [*grid, "--stepper", "nri", "--backend", "petsc", "--x0", "1,2,3"]

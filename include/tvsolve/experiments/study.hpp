@@ -8,10 +8,12 @@
 #include "tvsolve/experiments/progress.hpp"
 #include "tvsolve/plugins.hpp"
 #include "tvsolve/report/report.hpp"
+#include "tvsolve/run_spec.hpp"
 #include "tvsolve/simulate.hpp"
 
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -72,23 +74,21 @@ LogLogFit fit_points(const std::vector<StudyPoint>& points);
 //   render_study                               results and slopes → the report
 namespace tvsolve::experiments {
 
-// What both studies share: the problem, the steppers and their gains, the runs.
+// The description a study's runs start from: problem rotation2x2, the gains each stepper
+// takes below, the defaults of a run otherwise.
+RunSpec default_study_run();
+
+// What both studies share: the run description and the steppers compared.
 struct StudyOptions {
-  std::string problem = "rotation2x2";
-  Config problem_settings;
+  // Every run's description: the problem and its settings, the backend and its settings, the
+  // gains (each stepper takes those its schema declares), span, MSSRE window (unset: the second
+  // half of [t0, tf)), injection, noise (fixed specs, summed), seed (the first, with several
+  // seeds). Its stepper and Δ are not read — the study's are `steppers` and its ladder — and
+  // every run starts from the problem's default initial state.
+  RunSpec run = default_study_run();
   std::vector<std::string> steppers{"nri", "znn", "zdt", "mni", "nsn"};
-  // Each stepper takes the gains its schema declares.
-  Config gains = Config().set("theta", 0.25).set("eta", 0.25).set("a1", 1.0).set("a2", 0.25);
-  std::string backend = "cod";
-  Config backend_settings;
-  double t0 = 0.0, tf = 10.0;
-  bool window_set = false;  // false: the MSSRE window is the second half of [t0, tf)
-  Window window;
-  NoiseInjection injection = NoiseInjection::ScaledBySamplingPeriod;
-  std::vector<std::string> noise;  // fixed disturbance specs, summed
-  std::uint64_t seed = 1;          // of the random noise (the first, with several seeds)
-  std::string name;                // the report's file stem; empty: study-KIND-PROBLEM
-  std::string command;             // the command line that regenerates the report, quoted in it
+  std::string name;     // the report's file stem; empty: study-KIND-PROBLEM
+  std::string command;  // the command line that regenerates the report, quoted in it
 };
 
 // Where each key of a flat settings map belongs in a study (the command line's --set and
@@ -114,6 +114,25 @@ struct NoiseStudyOptions : StudyOptions {
   int count = 5;        // at least 2
   int seeds = 1;        // random noise: seeds per magnitude, the worst MSSRE is fitted
 };
+
+// The settings of each study beside its run description — its ladder — declared once and
+// bound to the options' fields: a front end makes its options from the schema (help, default)
+// and reads them with read(); compute_order_study and compute_noise_study check their values.
+const OptionsSchema<OrderStudyOptions>& order_study_settings();
+const OptionsSchema<NoiseStudyOptions>& noise_study_settings();
+
+// The fields of the run description a study does not read from StudyOptions::run: the stepper
+// and Δ (its steppers and its ladder), x0 and the divergence threshold.
+const std::set<std::string>& study_unread_fields();
+
+// `tvsolve study order|noise …` with the flags that compute `options` again, the report going to
+// the folder `out`: what a report quotes (StudyOptions::command). The run's fields as
+// command_line_of writes them (less study_unread_fields), the gains some stepper of the study
+// takes, the steppers, the ladder, the name.
+std::string study_command_line(const Plugins& plugins, const OrderStudyOptions& options,
+                               const std::string& out);
+std::string study_command_line(const Plugins& plugins, const NoiseStudyOptions& options,
+                               const std::string& out);
 
 // One stepper's measurements along the swept parameter.
 struct StudySeries {

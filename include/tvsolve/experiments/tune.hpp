@@ -117,6 +117,23 @@ inline constexpr double kFailedRunScore = 1e10;
 std::vector<std::string> default_tuned_gains(const Schema& schema);
 std::vector<GainConstraint> stability_constraints(const Schema& schema);
 
+// "theta for mni, a1 and a2 for nsn, …": the gains each stepper of `plugins` tunes by default,
+// the steppers that tune the same gains together, in the registry's order (a help text).
+std::string default_tuned_gains_text(const Plugins& plugins);
+
+// The settings of a tuning beside its run and its gains — objective, settle-tolerance,
+// effort-weight, algorithm, max-evaluations, xtol — declared once and bound to TuneOptions'
+// fields: a front end makes its options from the schema (help, default) and reads them with
+// read(). tune() checks their values.
+const OptionsSchema<TuneOptions>& tune_settings();
+
+// "KEY=LO,HI" → ranges[KEY]; "S1,S2,..." → seeds. Throw std::invalid_argument naming `what` (the
+// option as the caller names it) on a malformed text, a key given twice or a negative seed.
+void parse_gain_range(const std::string& text, std::map<std::string, GainRange>& ranges,
+                      const std::string& what = "range");
+std::vector<std::uint64_t> parse_seed_list(const std::string& text,
+                                           const std::string& what = "robust-seeds");
+
 // False when tvsolve was built without NLopt; tune() then throws std::runtime_error.
 bool tune_available();
 

@@ -18,8 +18,9 @@ namespace tvsolve {
 //     f(θ̇, t) = J(θ_k) θ̇ − ṙ_d(t),  J_f_x = J(θ_k),  f_t = J̇ θ̇ − r̈_d(t),
 //
 // with J̇ = Σ_j ∂J/∂θ_j θ̇_j. The joint angles θ_k are a per-sample parameter:
-// they live in the run's workspace, set with set_joint_angles() before each
-// step (the problem itself is immutable and shared). J̇ (along the θ̇ it is
+// they live in the run's workspace, which VelocityLevel owns and shares with
+// the stepper, set with set_joint_angles() before each step (the problem
+// itself is immutable and shared). J̇ (along the θ̇ it is
 // evaluated at) and r̈_d come from central differences of step h, since the
 // library's chains and paths have analytic first derivatives only.
 class VelocityEquation final : public Problem {
@@ -47,9 +48,13 @@ class VelocityEquation final : public Problem {
 // the position-level form, so the two compare directly; observers receive θ_k
 // and the position problem. ACTPU times the whole update: measurement, step
 // and integration. Disturbance terms enter the velocity equation (3 rows).
+// start() binds the stepper to the velocity equation this object holds: keep
+// the formulation alive, and in place, while the stepper runs.
 class VelocityLevel final : public Formulation {
  public:
   explicit VelocityLevel(const PositionTrackingProblem& problem, double difference_step = 1e-6);
+  VelocityLevel(const VelocityLevel&) = delete;
+  VelocityLevel& operator=(const VelocityLevel&) = delete;
 
   const Problem& problem() const override { return problem_; }
   std::string describe() const override { return problem_.name() + " (velocity level)"; }
@@ -62,6 +67,7 @@ class VelocityLevel final : public Formulation {
  private:
   const PositionTrackingProblem& problem_;
   VelocityEquation equation_;
+  std::shared_ptr<ProblemWorkspace> workspace_;  // the run's, of equation_; holds θ_k
   Evaluation position_;  // for the measured position error
   Eigen::VectorXd theta_, state_;
 };

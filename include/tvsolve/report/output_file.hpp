@@ -10,6 +10,8 @@
 // and, from a signal handler, by remove_temporaries_now().
 #pragma once
 
+#include "tvsolve/input_file.hpp"
+
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -77,11 +79,8 @@ void remove_temporaries_now() noexcept;
 // folder. Returns it; throws std::invalid_argument naming `what` otherwise.
 const std::string& checked_file_stem(const std::string& stem, const std::string& what = "--name");
 
-// The whole content of a regular file, at most `max_bytes`: an input such as a
-// checkpoint. Throws std::invalid_argument naming `what` and the reason
-// (missing, a directory, too large, unreadable).
-std::string read_file(const std::string& path, std::uint64_t max_bytes,
-                      const std::string& what = "file");
+// Inputs are read by tvsolve::read_file (input_file.hpp), here too.
+using ::tvsolve::read_file;
 
 // Bytes free for an unprivileged writer in the folder of `path`; -1 when unknown.
 double free_bytes_beside(const std::string& path);

@@ -74,26 +74,29 @@ class CeresStepper final : public Stepper {
   // the linear solver chosen for the problem of the last reset().
   std::string backend_name() const override;
 
-  // Builds the Ceres model of the problem (one residual block for a dense
-  // problem; one per row, on scalar parameter blocks, for a sparse one, so
-  // that Ceres sees the pattern). Throws std::invalid_argument on a size
-  // mismatch, or a dense linear solver asked for a sparse problem beyond
-  // 2.5e7 entries of J.
-  void reset(const Problem& problem, const Eigen::VectorXd& x0) override;
+  // reset() builds the Ceres model of the problem (see bind below).
   // StepReport::solve.iterations are Ceres' iterations for the sample; a
   // solve that stops at max_num_iterations is NotConverged, one whose first
   // evaluation fails is EvaluationFailed or NonFinite; x then stays x_k.
-  StepReport step(const Problem& problem, double t_k, double dt,
+  StepReport step(double t_k, double dt,
                   const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) override;
-  double residual_norm(const Problem& problem, double t) override;
+  double residual_norm(double t) override;
 
   const Eigen::VectorXd& x() const override;
   long steps() const override;
   StepperState save() const override;
   void restore(const StepperState& state) override;
-  ProblemWorkspace* problem_workspace() override;
 
   const CeresStepperOptions& options() const;
+
+ protected:
+  // Builds the Ceres model of the problem (one residual block for a dense
+  // problem; one per row, on scalar parameter blocks, for a sparse one, so
+  // that Ceres sees the pattern). Throws std::invalid_argument on a size
+  // mismatch, or a dense linear solver asked for a sparse problem beyond
+  // 2.5e7 entries of J.
+  void bind(const Problem& problem, const Eigen::VectorXd& x0,
+            std::shared_ptr<ProblemWorkspace> workspace) override;
 
  private:
   struct Impl;

@@ -21,20 +21,20 @@ class CommonFormStepper : public Stepper {
   std::string backend_name() const override { return backend_->name(); }
   // The rules are elementwise: a distributed backend is all they need.
   bool serves_distributed(std::string* why) const override;
-  void reset(const Problem& problem, const Eigen::VectorXd& x0) override;
-  StepReport step(const Problem& problem, double t_k, double dt,
+  StepReport step(double t_k, double dt,
                   const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) override;
-  double residual_norm(const Problem& problem, double t) override;
+  double residual_norm(double t) override;
 
   const Eigen::VectorXd& x() const override { return x_; }
   long steps() const override { return steps_; }
   StepperState save() const override;
   void restore(const StepperState& state) override;
-  ProblemWorkspace* problem_workspace() override { return eval_.workspace.get(); }
 
   const PseudoInverse& backend() const { return *backend_; }
 
  protected:
+  void bind(const Problem& problem, const Eigen::VectorXd& x0,
+            std::shared_ptr<ProblemWorkspace> workspace) override;
   // base_k; the default is x_k.
   virtual void form_base(Eigen::VectorXd& base) const { base = x_; }
   // u_k without the disturbance term, from the evaluation at (x_k, t_k).

@@ -1,3 +1,4 @@
+#include "tvsolve/config.hpp"
 #include "tvsolve/problems/path.hpp"
 
 #include <cmath>
@@ -13,7 +14,7 @@ CurvePath::CurvePath(std::shared_ptr<const Curve> curve, Timing timing, Placemen
     throw std::invalid_argument(curve_->name() + ": the placement must be finite");
   if (!std::isfinite(placement_.scale) || placement_.scale <= 0.0)
     throw std::invalid_argument(curve_->name() + ": the scale must be positive, got " +
-                                std::to_string(placement_.scale));
+                                format_number(placement_.scale));
   start_ = curve_->point(0.0);
 }
 

@@ -1,4 +1,5 @@
 #include "tvsolve/constants.hpp"
+#include "tvsolve/config.hpp"
 #include "tvsolve/problems/path.hpp"
 
 #include <cmath>
@@ -24,7 +25,7 @@ double Timing::phi_rate(double t) const {
 void Timing::validate(const std::string& who) const {
   if (!std::isfinite(duration) || duration <= 0.0)
     throw std::invalid_argument(who + ": the duration T must be a positive number, got " +
-                                std::to_string(duration));
+                                format_number(duration));
   if (!std::isfinite(phi_max))
     throw std::invalid_argument(who + ": phi_max must be finite");
 }

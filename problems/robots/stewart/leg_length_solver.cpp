@@ -88,12 +88,13 @@ void LegLengthEquation::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, dou
 LegLengthSolver::LegLengthSolver(const StewartPlatform& platform, LegLengthUnknowns unknowns,
                                  std::unique_ptr<PseudoInverse> backend)
     : equation_(platform, unknowns),
+      target_(equation_.make_workspace()),
       newton_(std::make_unique<Nri>(backend ? std::move(backend) : make_cod_pseudo_inverse())),
       x_(Eigen::VectorXd::Zero(equation_.cols())),
       no_disturbance_(Eigen::VectorXd::Zero(6)) {
   // Reset once; each solve then restores its warm start into the same
   // evaluation and workspace (a reset would make them anew, at every sample).
-  newton_->reset(equation_, x_);
+  newton_->reset(equation_, x_, target_);
   start_ = newton_->save();
 }
 
@@ -104,11 +105,11 @@ ForwardKinematicsReport LegLengthSolver::solve(const Eigen::Ref<const Eigen::Vec
   x_.head<3>() = pose.position;  // φ = 0: the warm start's own rotation
   start_.x = x_;
   newton_->restore(start_);
-  equation_.aim(*newton_->problem_workspace(), b, pose.rotation);
+  equation_.aim(*target_, b, pose.rotation);
   const bool held = equation_.cols() == 3;
   ForwardKinematicsReport report;
   for (;;) {
-    const StepReport info = newton_->step(equation_, 0.0, 1.0, no_disturbance_);
+    const StepReport info = newton_->step(0.0, 1.0, no_disturbance_);
     const double step = (newton_->x() - x_).cwiseAbs().maxCoeff();
     x_ = newton_->x();
     if (!std::isfinite(info.residual_norm) || !x_.allFinite() || !info.updated) {
@@ -116,7 +117,7 @@ ForwardKinematicsReport LegLengthSolver::solve(const Eigen::Ref<const Eigen::Vec
       break;
     }
     ++report.iterations;
-    report.residual = newton_->residual_norm(equation_, 0.0);
+    report.residual = newton_->residual_norm(0.0);
     report.converged = held ? step <= options.tolerance : report.residual <= options.tolerance;
     if (report.converged || report.iterations >= options.max_iterations) break;
   }

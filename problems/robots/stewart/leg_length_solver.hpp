@@ -42,12 +42,16 @@ class LegLengthEquation final : public Problem {
   LegLengthUnknowns unknowns_;
 };
 
-// Owns the equation and its NRI stepper, solving with the given backend
-// (the run's, so that --backend reaches the inner solve; null: COD).
+// Owns the equation, its workspace (the target) and its NRI stepper, solving
+// with the given backend (the run's, so that --backend reaches the inner
+// solve; null: COD). The stepper is bound to the equation member: not copied
+// or moved.
 class LegLengthSolver {
  public:
   LegLengthSolver(const StewartPlatform& platform, LegLengthUnknowns unknowns,
                   std::unique_ptr<PseudoInverse> backend = nullptr);
+  LegLengthSolver(const LegLengthSolver&) = delete;
+  LegLengthSolver& operator=(const LegLengthSolver&) = delete;
   // Solves from `pose` (updated in place to the last iterate). Converged when
   // the largest leg residual (full pose) or the largest step entry (held
   // orientation, whose residual need not vanish) is below options.tolerance.
@@ -56,6 +60,7 @@ class LegLengthSolver {
 
  private:
   LegLengthEquation equation_;
+  std::shared_ptr<ProblemWorkspace> target_;  // of equation_, shared with newton_: aim() sets it
   std::unique_ptr<Stepper> newton_;
   StepperState start_;  // x = the warm start, no updates made
   Eigen::VectorXd x_, no_disturbance_;

@@ -1,5 +1,6 @@
 // Position tracking by the Gough–Stewart platform over its leg lengths.
 #include "leg_length_solver.hpp"
+#include "tvsolve/c_locale.hpp"
 #include "tvsolve/problems/stewart.hpp"
 
 #include <sstream>
@@ -79,7 +80,7 @@ void StewartTrackingProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x
   PlatformPose pose = ws->last_pose;
   const ForwardKinematicsReport report = ws->solver.solve(x, pose, options_.solver);
   if (!report.converged) {
-    std::ostringstream why;
+    TextStream why;
     why.precision(17);
     why << "forward kinematics did not converge at t = " << t << " (" << report.iterations
         << " Newton steps, leg residual " << report.residual << " m)";

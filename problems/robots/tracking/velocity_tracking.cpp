@@ -75,10 +75,8 @@ void VelocityLevel::start(Stepper& stepper, const Eigen::VectorXd& theta0) {
     throw std::invalid_argument("theta0 has " + std::to_string(theta0.size()) + " entries, " +
                                 problem_.name() + " has " + std::to_string(problem_.cols()) +
                                 " joints");
-  stepper.reset(equation_, Eigen::VectorXd::Zero(problem_.cols()));
-  if (stepper.problem_workspace() == nullptr)
-    throw std::invalid_argument("stepper " + stepper.name() +
-                                " keeps no problem workspace: it cannot run at velocity level");
+  workspace_ = equation_.make_workspace();
+  stepper.reset(equation_, Eigen::VectorXd::Zero(problem_.cols()), workspace_);
   theta_ = theta0;
   state_ = theta0;
 }
@@ -90,8 +88,8 @@ StepReport VelocityLevel::advance(Stepper& stepper, long, double t, double dt,
   const double error = position_.f.norm();
   StepReport report;
   if (!last) {
-    equation_.set_joint_angles(*stepper.problem_workspace(), theta_);
-    report = stepper.step(equation_, t, dt, d_k);
+    equation_.set_joint_angles(*workspace_, theta_);  // what the stepper's evaluation reads
+    report = stepper.step(t, dt, d_k);
     if (report.updated) theta_ += dt * stepper.x();
   }
   report.residual_norm = error;

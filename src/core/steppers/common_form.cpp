@@ -3,6 +3,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace {
 // The backend's parts of a saved state (cg's warm start "backend.y").
@@ -22,7 +23,8 @@ bool CommonFormStepper::serves_distributed(std::string* why) const {
   return false;
 }
 
-void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0) {
+void CommonFormStepper::bind(const Problem& problem, const Eigen::VectorXd& x0,
+                             std::shared_ptr<ProblemWorkspace> workspace) {
   const int m = problem.rows(), n = problem.cols();
   if (x0.size() != n)
     throw std::invalid_argument("x0 has " + std::to_string(x0.size()) + " entries, problem '" +
@@ -34,7 +36,7 @@ void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0)
                                 problem.name() + "': " + why);
   check_serves_distribution(problem, *this);  // before the backend is told the distribution
   backend_->set_distribution(problem.distribution());
-  prepare_evaluation(problem, eval_);
+  prepare_evaluation(problem, eval_, std::move(workspace));
   if (storage_ == JacobianStorage::Sparse) backend_->analyze(eval_.J_f_x_sparse);
   x_ = x0;
   base_.setZero(n);
@@ -44,10 +46,9 @@ void CommonFormStepper::reset(const Problem& problem, const Eigen::VectorXd& x0)
   reset_state(m, n);
 }
 
-StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt,
+StepReport CommonFormStepper::step(double t_k, double dt,
                                    const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) {
-  if (x_.size() != problem.cols() || eval_.f.size() != problem.rows())
-    throw std::logic_error(name() + ": step() before reset() with this problem");
+  const Problem& problem = this->problem();  // throws before reset()
   EvalRequest request;
   request.jacobian = true;
   request.time_derivative = needs_time_derivative();
@@ -107,7 +108,8 @@ StepReport CommonFormStepper::step(const Problem& problem, double t_k, double dt
   return report;
 }
 
-double CommonFormStepper::residual_norm(const Problem& problem, double t) {
+double CommonFormStepper::residual_norm(double t) {
+  const Problem& problem = this->problem();
   eval_.failed = false;
   problem.evaluate(x_, t, EvalRequest{}, eval_);
   return problem.norm(eval_.f);

@@ -29,6 +29,16 @@ struct WorkEstimate {
 void check_work_budget(const std::string& what, const WorkEstimate& estimate,
                        const WorkLimits& limits = {});
 
+class Problem;
+
+// Bytes one run of `problem` holds beyond the problem itself, for refusing slips up front
+// (a batch holds one per thread): its Evaluation (f, J, f_t), the backend's copy or factor of
+// J counted as three more J's (a dense factor, CHOLMOD's or SPQR's fill, cg's J Jᵀ), and a
+// score of vectors of the stepper, the backend and the driver. An estimate, not a measurement:
+// docs/reliability.md compares it with the resident size of a few runs. A sparse problem's
+// pattern is built once to count its entries.
+double estimated_run_bytes(const Problem& problem);
+
 // "1.5 GiB", "800 B": a byte count for messages.
 std::string format_bytes(double bytes);
 

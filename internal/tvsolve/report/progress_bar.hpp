@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -40,6 +41,9 @@ class ProgressBar {
   void finish();
   bool enabled() const { return enabled_; }
   long done() const { return done_.load(); }
+  // A callback told (done, total) — an experiment's Progress, a batch's — that draws it on this
+  // bar; valid while the bar lives.
+  std::function<void(long done, long total)> tracker();
 
  private:
   void draw(std::chrono::steady_clock::time_point now);

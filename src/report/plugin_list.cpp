@@ -1,8 +1,9 @@
-#include "list_text.hpp"
+#include "tvsolve/report/plugin_list.hpp"
+#include "tvsolve/c_locale.hpp"
 
 #include <sstream>
 
-namespace tvsolve::cli {
+namespace tvsolve::report {
 namespace {
 
 void print_schema(std::ostream& out, const Schema& schema) {
@@ -34,14 +35,13 @@ void print(std::ostream& out, const R& registry, const std::string& heading) {
 
 }  // namespace
 
-std::string list_text(const Plugins& plugins) {
-  std::ostringstream out;
-  print(out, plugins.problems, "problems (--problem NAME, settings --set KEY=VALUE)");
-  print(out, plugins.steppers, "steppers (--stepper NAME, gains --set KEY=VALUE)");
-  print(out, plugins.backends, "backends (--backend NAME, settings --set KEY=VALUE)");
-  print(out, plugins.disturbances,
-        "noise models (--noise NAME:V1,V2,... with the values in this order)");
+std::string plugin_list_text(const Plugins& plugins, const PluginListHeadings& headings) {
+  TextStream out;
+  print(out, plugins.problems, headings.problems);
+  print(out, plugins.steppers, headings.steppers);
+  print(out, plugins.backends, headings.backends);
+  print(out, plugins.disturbances, headings.disturbances);
   return out.str();
 }
 
-}  // namespace tvsolve::cli
+}  // namespace tvsolve::report

@@ -1,0 +1,58 @@
+"""Issue 23, item 7: Ctrl-C during a long run. The run used to ask Python for pending signals
+every 1024 samples, minutes at 10^5 unknowns or more; it now asks every 50 ms of the run
+(SimulateOptions::poll), so KeyboardInterrupt arrives after the sample in progress, carrying
+the run so far (`.result`), and the trace file holds the samples computed."""
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import tvsolve
+
+CHILD = textwrap.dedent(
+    """
+    import sys
+    import tvsolve
+    print("go", flush=True)
+    try:
+        tvsolve.run(problem="grid-linear", settings={"n": 100000}, backend="cg", dt=0.01,
+                    tf=100.0, trace=sys.argv[1])
+        print("completed", flush=True)
+    except KeyboardInterrupt as stop:
+        r = stop.result
+        print("interrupted", r.summary.status, len(r.trace), r.trace.k[-1] if len(r.trace) else -1,
+              flush=True)
+    """
+)
+
+
+def test_ctrl_c_stops_a_long_run_with_the_trace_so_far(tmp_path):
+    trace = tmp_path / "trace.csv"
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(tvsolve.__file__)))
+    child = subprocess.Popen(
+        [sys.executable, "-c", CHILD, str(trace)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
+    assert child.stdout.readline().strip() == "go"
+    time.sleep(1.0)  # into run(): a SIGINT before it is Python's own KeyboardInterrupt
+    # Whenever it arrives (during the setup or a sample), the first poll of the run sees it.
+    child.send_signal(signal.SIGINT)
+    # 10^4 samples of about 0.1 s each: polled every 1024 samples, the run would go on for
+    # minutes past this bound (a guard against a hang, not a measurement).
+    out, err = child.communicate(timeout=120)
+    assert child.returncode == 0, err
+    words = out.split()
+    assert words[:2] == ["interrupted", "interrupted"], out + err
+    samples = int(words[2])
+    assert samples < 10000
+    rows = trace.read_text().splitlines()
+    assert rows[0].startswith("k,t,residual")
+    assert len(rows) == samples + 1
+    if samples:
+        assert rows[-1].startswith(words[3] + ",")
