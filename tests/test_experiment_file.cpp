@@ -179,6 +179,11 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
            {"noise = \"bogus:1\"", "e.toml:1:9: noise: unknown noise 'bogus'"},
            {"stepper = \"nsn\"\n[gains]\na1 = 1.9\na2 = 1",
             "e.toml:3:6: [gains] stepper 'nsn': a1 = 1.9, a2 = 1 is outside the stable region"},
+           // A rule across values, at the value whose leaving out satisfies it.
+           {"t0 = 5\ntf = 1", "e.toml:2:6: tf = 1 must be greater than t0 = 5"},
+           {"tf = 1\nt0 = 5", "e.toml:2:6: tf = 1 must be greater than t0 = 5"},
+           {"tf = 1\nwindow = [2, 3]", "e.toml:2:10: window [2, 3) holds no sample"},
+           {"x0 = [1, 2]", "e.toml:1:6: x0 has 2 values, problem 'paper-linear"},
            {"dt = 0.01\ndt = 0.02", "e.toml:2:"},
            {"x = ", "e.toml:1:"}}) {
     INFO(text);
@@ -186,6 +191,27 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
     CHECK_THAT(error, Catch::Contains(message));
     CHECK(error.find('\n') == std::string::npos);
   }
+}
+
+TEST_CASE("the rules across values judge the run the flags complete", "[toml]") {
+  const auto& plugins = tvsolve::builtin_plugins();
+  const auto tf = [](double value) {
+    return [value](Experiment e) {
+      e.spec.options.tf = value;
+      return e;
+    };
+  };
+  // A file the flags complete runs: t0 = 20 past the default tf, with tf = 30 from a flag.
+  CHECK(parse_experiment("t0 = 20", "e.toml", plugins, tf(30)).spec.options.tf == 30.0);
+  CHECK_THROWS_WITH(parse_experiment("t0 = 20", "e.toml", plugins),
+                    "e.toml:1:6: tf = 10 must be greater than t0 = 20");
+  // Broken by the completion alone: not the file's doing, so no place in it.
+  CHECK_THROWS_WITH(parse_experiment("dt = 0.01", "e.toml", plugins, tf(-1)),
+                    "tf = -1 must be greater than t0 = 0");
+  // An x0 of the problem's size, from the file, is read; one that is not is placed.
+  CHECK(parse("problem = \"rotation2x2\"\nx0 = [1, 2]").spec.x0.size() == 2);
+  CHECK_THROWS_WITH(parse("problem = \"rotation2x2\"\nx0 = [1, 2, 3]"),
+                    Catch::StartsWith("e.toml:2:6: x0 has 3 values, problem 'rotation2x2"));
 }
 
 TEST_CASE("a missing experiment file is an error naming it", "[toml]") {

@@ -14,19 +14,27 @@
 #include "tvsolve/experiment.hpp"
 #include "tvsolve/plugins.hpp"
 
+#include <functional>
 #include <string>
 
 namespace tvsolve {
 
+// What completes a file's run before the rules across its values are checked: a command
+// line's flags over it (`tvsolve run e.toml --tf 30`). Identity by default.
+using ExperimentCompletion = std::function<Experiment(Experiment)>;
+
 // Reads an experiment from TOML text; `source` names it in errors. Unset keys
 // keep RunSpec's defaults. The names are looked up and each table is checked
-// against its plugin's schema in `plugins`. Throws std::invalid_argument with
-// one line "SOURCE:LINE:COLUMN: what is wrong" — an unknown key names the
-// nearest valid one.
+// against its plugin's schema in `plugins`; then the run `complete` makes of it
+// is checked as a whole (tf > t0, a window inside the run, x0's length). Throws
+// std::invalid_argument with one line "SOURCE:LINE:COLUMN: what is wrong" — an
+// unknown key names the nearest valid one, a rule across values is placed at the
+// file's value whose leaving out satisfies it (none: the completion broke it).
 Experiment parse_experiment(const std::string& text, const std::string& source,
-                            const Plugins& plugins);
+                            const Plugins& plugins, const ExperimentCompletion& complete = {});
 // The same from a file; also throws std::invalid_argument when it cannot be read.
-Experiment read_experiment_file(const std::string& path, const Plugins& plugins);
+Experiment read_experiment_file(const std::string& path, const Plugins& plugins,
+                                const ExperimentCompletion& complete = {});
 
 // The TOML text of an experiment, which parse_experiment reads back to the
 // same run: numbers in their shortest exact form, the settings not given

@@ -76,8 +76,8 @@ RunJob describe(const RunArgs& a, const Plugins& plugins) {
     resume_job(job, cmd.count("--checkpoint-every") > 0);
     job.experiment = a.run.resolve(plugins, cmd, std::move(job.experiment));  // its outputs
   } else {
-    job.experiment = a.run.resolve(
-        plugins, cmd, a.file.empty() ? Experiment{} : read_experiment_file(a.file, plugins));
+    const auto flags = [&](Experiment e) { return a.run.resolve(plugins, cmd, std::move(e)); };
+    job.experiment = a.file.empty() ? flags({}) : read_experiment_file(a.file, plugins, flags);
   }
   if (cmd.count("--checkpoint-every") > 0 && job.checkpoint.empty())
     throw std::invalid_argument("--checkpoint-every needs --checkpoint FILE");

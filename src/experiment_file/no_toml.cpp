@@ -13,8 +13,13 @@ namespace {
 
 }  // namespace
 
-Experiment parse_experiment(const std::string&, const std::string&, const Plugins&) { no_toml(); }
-Experiment read_experiment_file(const std::string&, const Plugins&) { no_toml(); }
+Experiment parse_experiment(const std::string&, const std::string&, const Plugins&,
+                            const ExperimentCompletion&) {
+  no_toml();
+}
+Experiment read_experiment_file(const std::string&, const Plugins&, const ExperimentCompletion&) {
+  no_toml();
+}
 std::string experiment_to_toml(const Experiment&, const Plugins&) { no_toml(); }
 
 }  // namespace tvsolve

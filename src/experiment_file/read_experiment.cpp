@@ -19,8 +19,8 @@ namespace {
 
 class Reader {
  public:
-  Reader(std::string source, const Plugins& plugins)
-      : source_(std::move(source)), plugins_(plugins) {}
+  Reader(std::string source, const Plugins& plugins, const ExperimentCompletion& complete)
+      : source_(std::move(source)), plugins_(plugins), complete_(complete) {}
 
   // "SOURCE:LINE:COLUMN: what" for a node (or the file alone when it has no place).
   [[noreturn]] void fail(const toml::node* at, const std::string& what) const {
@@ -198,9 +198,64 @@ class Reader {
     return v;
   }
 
+  // The file's run: each value, then the rules across values (tf > t0, a window inside the
+  // run, x0's length) of the run `complete_` makes of it, each placed at the file's value whose
+  // leaving out satisfies it.
+  Experiment read(const toml::table& root) const {
+    const Experiment e = completed(read_values(root));
+    std::string why;
+    if (!e.spec.options.IsValid(&why)) {
+      const toml::node* at = culprit(root, [](const Experiment& without) {
+        return without.spec.options.IsValid(nullptr);
+      });
+      if (!at) throw std::invalid_argument(why);  // the completion's doing, not the file's
+      fail(at, why);
+    }
+    const toml::node* x0 = root.get("x0");
+    if (x0 && e.spec.x0 == numbers(*x0, "x0")) check_x0_length(*x0, e);
+    return e;
+  }
+
+  Experiment completed(Experiment e) const { return complete_ ? complete_(std::move(e)) : e; }
+
+  // The value of `root` without which `holds` is true of the completed run (the last such in
+  // the file, as `tf` in `t0 = 5` then `tf = 1`), else nullptr (the file as a whole).
+  template <typename Holds>
+  const toml::node* culprit(const toml::table& root, Holds holds) const {
+    const toml::node* at = nullptr;
+    const auto later = [](const toml::source_position& a, const toml::source_position& b) {
+      return a.line != b.line ? a.line > b.line : a.column > b.column;
+    };
+    for (const auto& [key, value] : root) {
+      toml::table without = root;
+      without.erase(key);
+      try {
+        if (holds(completed(read_values(without))) &&
+            (!at || later(value.source().begin, at->source().begin)))
+          at = &value;
+      } catch (const std::invalid_argument&) {
+      }
+    }
+    return at;
+  }
+
+  // The file's x0 against the problem's unknowns: the problem is made to count them (the run
+  // makes it again); any other refusal is left to the run, which names it. Not for a
+  // distributed backend, whose problem is made by every rank together (the run refuses an x0).
+  void check_x0_length(const toml::node& x0, const Experiment& e) const {
+    try {
+      if (plugins_.backend(e.spec.backend, e.spec.backend_settings)()->distributed()) return;
+      (void)make_run(plugins_, e.spec);
+    } catch (const std::invalid_argument& error) {
+      const std::string what = error.what();
+      if (what.rfind("x0", 0) == 0) fail(&x0, what);
+    } catch (const std::exception&) {
+    }
+  }
+
   // Every key through the run's field list (run_description.hpp); the plugins' names first,
   // so that their tables are checked against the plugins they name.
-  Experiment read(const toml::table& root) const {
+  Experiment read_values(const toml::table& root) const {
     Experiment e;
     for (const bool tables : {false, true}) {
       if (tables) check_keys(root, e);  // once the plugins are named
@@ -246,12 +301,13 @@ class Reader {
  private:
   std::string source_;
   const Plugins& plugins_;
+  const ExperimentCompletion& complete_;
 };
 
 }  // namespace
 
 Experiment parse_experiment(const std::string& text, const std::string& source,
-                            const Plugins& plugins) {
+                            const Plugins& plugins, const ExperimentCompletion& complete) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -261,11 +317,13 @@ Experiment parse_experiment(const std::string& text, const std::string& source,
         << e.description();
     throw std::invalid_argument(out.str());
   }
-  return Reader(source, plugins).read(root);
+  return Reader(source, plugins, complete).read(root);
 }
 
-Experiment read_experiment_file(const std::string& path, const Plugins& plugins) {
-  return parse_experiment(read_file(path, kMaxExperimentBytes, "experiment file"), path, plugins);
+Experiment read_experiment_file(const std::string& path, const Plugins& plugins,
+                                const ExperimentCompletion& complete) {
+  return parse_experiment(read_file(path, kMaxExperimentBytes, "experiment file"), path, plugins,
+                          complete);
 }
 
 }  // namespace tvsolve
