@@ -30,6 +30,8 @@ StudyCase study_case(const Plugins& plugins, const StudyOptions& o, const std::s
   c.options.injection = o.run.options.injection;
   c.options.window_set = o.run.options.window_set;
   c.options.window = o.run.options.window;
+  c.options.interrupt = o.run.options.interrupt;  // how the caller stops the runs
+  c.options.poll = o.run.options.poll;
   // A study drives the noise (or dt) far past the problem's own scale on purpose, to measure the
   // response there: its runs keep the absolute divergence-threshold only, not the growth rule.
   c.options.divergence_growth = 0;

@@ -17,6 +17,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 
 namespace tvsolve::python {
 namespace {
@@ -57,30 +58,47 @@ py::dict report_of(const report::Report& r) {
                   py::arg("csv") = r.csv, py::arg("console") = r.console);
 }
 
-// Computes without the GIL. `progress` (a Python callable(done, total), or None) is called
-// after each run, with the GIL held; an exception it raises is raised once the computation is
-// over (a compute step does not stop midway), and it is not called again.
+// Thrown through a compute step to stop it after the run in progress (not a std::exception,
+// so that no handler of the computation's takes it for a failed run).
+struct StopComputing {};
+
+// Computes without the GIL. After each run (and, where `runs` is given, every 50 ms inside a
+// run: SimulateOptions::poll) the computation asks Python, with the GIL held, whether a signal
+// is pending (Ctrl-C); after each run it calls `progress` (a Python callable(done, total), or
+// None). A KeyboardInterrupt, or an exception `progress` raises, stops the computation there and
+// is raised.
 template <class Results, class Compute>
-Results computed(const py::object& progress, Compute compute) {
+Results computed(const py::object& progress, Compute compute, SimulateOptions* runs = nullptr) {
   std::unique_ptr<py::error_already_set> error;
-  Progress report;
   callable_or_none(progress, "progress", "progress(done, total)");
-  if (!progress.is_none())
-    report = [&](long done, long total) {
+  const auto pending = [&] {  // with the GIL held
+    if (!error && PyErr_CheckSignals() != 0) error = std::make_unique<py::error_already_set>();
+    return error != nullptr;
+  };
+  if (runs)
+    runs->poll = [&] {
       py::gil_scoped_acquire gil;
-      if (error) return;
-      try {
-        progress(done, total);
-      } catch (py::error_already_set& e) {
-        error = std::make_unique<py::error_already_set>(std::move(e));
-      }
+      return pending();
     };
-  Results results = [&] {
+  const Progress report = [&](long done, long total) {
+    py::gil_scoped_acquire gil;
+    if (pending()) throw StopComputing{};
+    if (progress.is_none()) return;
+    try {
+      progress(done, total);
+    } catch (py::error_already_set& e) {
+      error = std::make_unique<py::error_already_set>(std::move(e));
+      throw StopComputing{};
+    }
+  };
+  std::optional<Results> results;
+  try {
     py::gil_scoped_release release;
-    return compute(report);
-  }();
+    results = compute(report);
+  } catch (const StopComputing&) {
+  }
   if (error) throw std::move(*error);
-  return results;
+  return std::move(*results);
 }
 
 // out[a][b][c] = value for the dotted key "a.b.c".
@@ -263,7 +281,7 @@ void bind_reproductions(py::module_& m) {
         o.count = count;
         return study_dict(computed<StudyResults>(progress, [&](const Progress& p) {
           return compute_order_study(builtin_plugins(), o, p);
-        }));
+        }, &o.run.options));
       },
       py::arg("problem") = "rotation2x2", py::arg("settings") = py::none(),
       py::arg("steppers") = std::vector<std::string>{}, py::arg("gains") = py::none(),
@@ -292,7 +310,7 @@ void bind_reproductions(py::module_& m) {
         o.seeds = seeds;
         return study_dict(computed<StudyResults>(progress, [&](const Progress& p) {
           return compute_noise_study(builtin_plugins(), o, p);
-        }));
+        }, &o.run.options));
       },
       py::arg("problem") = "rotation2x2", py::arg("settings") = py::none(),
       py::arg("steppers") = std::vector<std::string>{}, py::arg("gains") = py::none(),

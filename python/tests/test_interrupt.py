@@ -10,6 +10,8 @@ import sys
 import textwrap
 import time
 
+import pytest
+
 import tvsolve
 
 CHILD = textwrap.dedent(
@@ -56,3 +58,56 @@ def test_ctrl_c_stops_a_long_run_with_the_trace_so_far(tmp_path):
     assert len(rows) == samples + 1
     if samples:
         assert rows[-1].startswith(words[3] + ",")
+
+
+# The studies ask inside each run (every 50 ms), and after each run. Each child would compute
+# for minutes uninterrupted: the timeout below fails a Ctrl-C seen only at the end.
+COMPUTATIONS = {
+    "order_study": "tvsolve.order_study(steppers=['nri', 'mni'], tf=50000.0, count=6)",
+    "noise_study": "tvsolve.noise_study(steppers=['nri', 'mni'], dt=0.0001, tf=20000.0)",
+}
+
+COMPUTATION_CHILD = textwrap.dedent(
+    """
+    import sys
+    import tvsolve
+    print("go", flush=True)
+    try:
+        eval(sys.argv[1])
+        print("completed", flush=True)
+    except KeyboardInterrupt as stop:
+        print("interrupted", hasattr(stop, "result"), flush=True)
+    """
+)
+
+
+@pytest.mark.parametrize("name", sorted(COMPUTATIONS))
+def test_ctrl_c_stops_a_study_or_a_reproduction(name):
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(tvsolve.__file__)))
+    child = subprocess.Popen(
+        [sys.executable, "-c", COMPUTATION_CHILD, COMPUTATIONS[name]],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
+    assert child.stdout.readline().strip() == "go"
+    time.sleep(1.0)
+    child.send_signal(signal.SIGINT)
+    out, err = child.communicate(timeout=60)
+    assert child.returncode == 0, err
+    assert out.split() == ["interrupted", "False"], out + err
+
+
+def test_ctrl_c_stops_a_reproduction_after_the_run_in_progress():
+    calls = []
+
+    def interrupt_once(done, total):
+        calls.append(done)
+        if len(calls) == 1:
+            os.kill(os.getpid(), signal.SIGINT)  # as Ctrl-C between two runs
+
+    with pytest.raises(KeyboardInterrupt):
+        tvsolve.reproduce_serial_butterfly(progress=interrupt_once)
+    # Asked before the next progress call, after the next run: no run after that.
+    assert calls == [1]

@@ -7,8 +7,11 @@ Each rank now leaves with 130 before it. mpirun itself then exits 1: Open MPI's 
 aborted (it refuses to forward SIGINT, ess_base_forward_signals). A SIGINT to a rank instead
 (a scheduler's, a user's kill) stops every rank at one sample, and mpirun exits 130.
 
-A rank's exit status is read from /proc while it is a zombie: mpirun reaps its ranks after the
-second before SIGKILL, which it sleeps.
+A rank's exit status is read from /proc while it is a zombie, polled every millisecond. mpirun
+reaps its ranks after the second before SIGKILL, which it sleeps, but a rank slower than that
+second to leave (a loaded machine) may be reaped before a poll sees it: such a rank is 'not seen'.
+At least one rank must be seen, and every rank seen must have exited 130 (a rank killed by the
+SIGKILL reads as 'signal 9').
 """
 
 import os
@@ -66,7 +69,7 @@ def exit_statuses(launcher, ranks):
             if fields[0] == "Z" and r not in seen:
                 code = int(fields[49])
                 seen[r] = code >> 8 if code & 0x7F == 0 else f"signal {code & 0x7F}"
-        time.sleep(0.01)
+        time.sleep(0.001)
     return [seen.get(r, "not seen") for r in ranks], launcher.wait(timeout=60)
 
 
@@ -81,12 +84,14 @@ with tempfile.TemporaryDirectory() as folder:
     launcher.send_signal(signal.SIGINT)
     statuses, code = exit_statuses(launcher, ranks)
     out = launcher.stdout.read()
-    check(statuses == [130, 130], f"SIGINT to mpirun: the ranks exited {statuses}, not 130", out)
+    seen = [s for s in statuses if s != "not seen"]
+    check(seen and all(s == 130 for s in seen),
+          f"SIGINT to mpirun: the ranks exited {statuses}, not 130", out)
     check(code == 1, f"SIGINT to mpirun: mpirun exited {code} (Open MPI's own is 1)", out)
     check(out.count("tvsolve: interrupted — interrupted before the sample at k = ") == 1,
           "one summary, from rank 0", out)
     check(os.path.exists(os.path.join(folder, "t.csv")), "the trace so far is written", out)
-    print("SIGINT to mpirun: both ranks exit 130, mpirun 1")
+    print(f"SIGINT to mpirun: the ranks exit {statuses}, mpirun 1")
 
 with tempfile.TemporaryDirectory() as folder:
     launcher, ranks = start(folder)
