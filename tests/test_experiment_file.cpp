@@ -179,11 +179,6 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
            {"noise = \"bogus:1\"", "e.toml:1:9: noise: unknown noise 'bogus'"},
            {"stepper = \"nsn\"\n[gains]\na1 = 1.9\na2 = 1",
             "e.toml:3:6: [gains] stepper 'nsn': a1 = 1.9, a2 = 1 is outside the stable region"},
-           // A rule across values, at the value whose leaving out satisfies it.
-           {"t0 = 5\ntf = 1", "e.toml:2:6: tf = 1 must be greater than t0 = 5"},
-           {"tf = 1\nt0 = 5", "e.toml:2:6: tf = 1 must be greater than t0 = 5"},
-           {"tf = 1\nwindow = [2, 3]", "e.toml:2:10: window [2, 3) holds no sample"},
-           {"x0 = [1, 2]", "e.toml:1:6: x0 has 2 values, problem 'paper-linear"},
            {"dt = 0.01\ndt = 0.02", "e.toml:2:"},
            {"x = ", "e.toml:1:"}}) {
     INFO(text);
@@ -195,6 +190,25 @@ TEST_CASE("a bad experiment file is one line naming the place and what is wrong"
 
 TEST_CASE("the rules across values judge the run the flags complete", "[toml]") {
   const auto& plugins = tvsolve::builtin_plugins();
+  using tvsolve::parse_experiment_run;
+  const auto error_of_run = [&](const std::string& text) -> std::string {
+    try {
+      parse_experiment_run(text, "e.toml", plugins);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  // A rule across values, at the value whose leaving out satisfies it (the later one when
+  // either would).
+  CHECK(error_of_run("t0 = 5\ntf = 1") == "e.toml:2:6: tf = 1 must be greater than t0 = 5");
+  CHECK(error_of_run("tf = 1\nt0 = 5") == "e.toml:2:6: tf = 1 must be greater than t0 = 5");
+  CHECK_THAT(error_of_run("tf = 1\nwindow = [2, 3]"),
+             Catch::StartsWith("e.toml:2:10: window [2, 3) holds no sample"));
+  CHECK_THAT(error_of_run("x0 = [1, 2]"),
+             Catch::StartsWith("e.toml:1:6: x0 has 2 values, problem 'paper-linear"));
+  // The codec alone reads what is not a run (a description to complete elsewhere).
+  CHECK(parse("t0 = 5\ntf = 1").spec.options.t0 == 5.0);
   const auto tf = [](double value) {
     return [value](Experiment e) {
       e.spec.options.tf = value;
@@ -202,15 +216,17 @@ TEST_CASE("the rules across values judge the run the flags complete", "[toml]") 
     };
   };
   // A file the flags complete runs: t0 = 20 past the default tf, with tf = 30 from a flag.
-  CHECK(parse_experiment("t0 = 20", "e.toml", plugins, tf(30)).spec.options.tf == 30.0);
-  CHECK_THROWS_WITH(parse_experiment("t0 = 20", "e.toml", plugins),
+  CHECK(parse_experiment_run("t0 = 20", "e.toml", plugins, tf(30)).spec.options.tf == 30.0);
+  CHECK_THROWS_WITH(parse_experiment_run("t0 = 20", "e.toml", plugins),
                     "e.toml:1:6: tf = 10 must be greater than t0 = 20");
   // Broken by the completion alone: not the file's doing, so no place in it.
-  CHECK_THROWS_WITH(parse_experiment("dt = 0.01", "e.toml", plugins, tf(-1)),
+  CHECK_THROWS_WITH(parse_experiment_run("dt = 0.01", "e.toml", plugins, tf(-1)),
                     "tf = -1 must be greater than t0 = 0");
   // An x0 of the problem's size, from the file, is read; one that is not is placed.
-  CHECK(parse("problem = \"rotation2x2\"\nx0 = [1, 2]").spec.x0.size() == 2);
-  CHECK_THROWS_WITH(parse("problem = \"rotation2x2\"\nx0 = [1, 2, 3]"),
+  CHECK(parse_experiment_run("problem = \"rotation2x2\"\nx0 = [1, 2]", "e.toml", plugins)
+            .spec.x0.size() == 2);
+  CHECK_THROWS_WITH(parse_experiment_run("problem = \"rotation2x2\"\nx0 = [1, 2, 3]", "e.toml",
+                                         plugins),
                     Catch::StartsWith("e.toml:2:6: x0 has 3 values, problem 'rotation2x2"));
 }
 

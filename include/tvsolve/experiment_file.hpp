@@ -19,20 +19,24 @@
 
 namespace tvsolve {
 
-// What completes a file's run before the rules across its values are checked: a command
-// line's flags over it (`tvsolve run e.toml --tf 30`). Identity by default.
-using ExperimentCompletion = std::function<Experiment(Experiment)>;
-
 // Reads an experiment from TOML text; `source` names it in errors. Unset keys
 // keep RunSpec's defaults. The names are looked up and each table is checked
-// against its plugin's schema in `plugins`; then the run `complete` makes of it
-// is checked as a whole (tf > t0, a window inside the run, x0's length). Throws
-// std::invalid_argument with one line "SOURCE:LINE:COLUMN: what is wrong" — an
-// unknown key names the nearest valid one, a rule across values is placed at the
-// file's value whose leaving out satisfies it (none: the completion broke it).
+// against its plugin's schema in `plugins`. Throws std::invalid_argument with
+// one line "SOURCE:LINE:COLUMN: what is wrong" — an unknown key names the
+// nearest valid one. A codec: the rules across values are parse_experiment_run's.
 Experiment parse_experiment(const std::string& text, const std::string& source,
-                            const Plugins& plugins, const ExperimentCompletion& complete = {});
-// The same from a file; also throws std::invalid_argument when it cannot be read.
+                            const Plugins& plugins);
+
+// What completes a file's run before the rules across its values are checked: a command
+// line's flags over it (`tvsolve run e.toml --tf 30`). Identity when empty.
+using ExperimentCompletion = std::function<Experiment(Experiment)>;
+
+// parse_experiment, then the run `complete` makes of it checked as a whole (tf > t0, a window
+// inside the run, x0's length), each rule placed at the file's value whose leaving out
+// satisfies it, or at no place when the completion alone breaks it.
+Experiment parse_experiment_run(const std::string& text, const std::string& source,
+                                const Plugins& plugins, const ExperimentCompletion& complete = {});
+// parse_experiment_run of a file; also throws std::invalid_argument when it cannot be read.
 Experiment read_experiment_file(const std::string& path, const Plugins& plugins,
                                 const ExperimentCompletion& complete = {});
 

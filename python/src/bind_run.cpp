@@ -7,6 +7,7 @@
 #include "signal_poll.hpp"
 
 #include "tvsolve/builtin.hpp"
+#include "tvsolve/input_file.hpp"
 #include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/report/files.hpp"
 #include "tvsolve/report/output_plan.hpp"
@@ -376,7 +377,10 @@ void bind_run(py::module_& m) {
       "load_experiment",
       [](const py::object& path, const Plugins* plugins) {
         const std::string file = py::module_::import("os").attr("fspath")(path).cast<std::string>();
-        return keywords_of(read_experiment_file(file, plugins ? *plugins : builtin_plugins()));
+        // The codec, as experiment_toml's inverse: the rules across values (tf > t0, x0's
+        // length) are run()'s, so that any description reads back.
+        return keywords_of(parse_experiment(read_file(file, kMaxExperimentBytes, "experiment file"),
+                                            file, plugins ? *plugins : builtin_plugins()));
       },
       py::arg("path"), py::arg("plugins") = nullptr,
       "the keywords of tvsolve.run(...) that a TOML experiment file gives (docs/toml.md)");

@@ -67,13 +67,14 @@ COMPUTATIONS = {
     "noise_study": "tvsolve.noise_study(steppers=['nri', 'mni'], dt=0.0001, tf=20000.0)",
 }
 
+# The call is written into the child's text: a KeyboardInterrupt out of eval() would make
+# Python 3.11 end the process by SIGINT at exit, even when caught (PyRun_StringFlags).
 COMPUTATION_CHILD = textwrap.dedent(
     """
-    import sys
     import tvsolve
     print("go", flush=True)
     try:
-        eval(sys.argv[1])
+        CALL
         print("completed", flush=True)
     except KeyboardInterrupt as stop:
         print("interrupted", hasattr(stop, "result"), flush=True)
@@ -85,7 +86,7 @@ COMPUTATION_CHILD = textwrap.dedent(
 def test_ctrl_c_stops_a_study_or_a_reproduction(name):
     env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(tvsolve.__file__)))
     child = subprocess.Popen(
-        [sys.executable, "-c", COMPUTATION_CHILD, COMPUTATIONS[name]],
+        [sys.executable, "-c", COMPUTATION_CHILD.replace("CALL", COMPUTATIONS[name])],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -95,7 +96,7 @@ def test_ctrl_c_stops_a_study_or_a_reproduction(name):
     time.sleep(1.0)
     child.send_signal(signal.SIGINT)
     out, err = child.communicate(timeout=60)
-    assert child.returncode == 0, err
+    assert child.returncode == 0, out + err
     assert out.split() == ["interrupted", "False"], out + err
 
 

@@ -13,8 +13,9 @@ namespace {
 
 }  // namespace
 
-Experiment parse_experiment(const std::string&, const std::string&, const Plugins&,
-                            const ExperimentCompletion&) {
+Experiment parse_experiment(const std::string&, const std::string&, const Plugins&) { no_toml(); }
+Experiment parse_experiment_run(const std::string&, const std::string&, const Plugins&,
+                                const ExperimentCompletion&) {
   no_toml();
 }
 Experiment read_experiment_file(const std::string&, const Plugins&, const ExperimentCompletion&) {

@@ -201,7 +201,7 @@ class Reader {
   // The file's run: each value, then the rules across values (tf > t0, a window inside the
   // run, x0's length) of the run `complete_` makes of it, each placed at the file's value whose
   // leaving out satisfies it.
-  Experiment read(const toml::table& root) const {
+  Experiment read_run(const toml::table& root) const {
     const Experiment e = completed(read_values(root));
     std::string why;
     if (!e.spec.options.IsValid(&why)) {
@@ -301,29 +301,36 @@ class Reader {
  private:
   std::string source_;
   const Plugins& plugins_;
-  const ExperimentCompletion& complete_;
+  ExperimentCompletion complete_;
 };
 
-}  // namespace
-
-Experiment parse_experiment(const std::string& text, const std::string& source,
-                            const Plugins& plugins, const ExperimentCompletion& complete) {
-  toml::table root;
+toml::table parsed(const std::string& text, const std::string& source) {
   try {
-    root = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     TextStream out;
     out << source << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
         << e.description();
     throw std::invalid_argument(out.str());
   }
-  return Reader(source, plugins, complete).read(root);
+}
+
+}  // namespace
+
+Experiment parse_experiment(const std::string& text, const std::string& source,
+                            const Plugins& plugins) {
+  return Reader(source, plugins, {}).read_values(parsed(text, source));
+}
+
+Experiment parse_experiment_run(const std::string& text, const std::string& source,
+                                const Plugins& plugins, const ExperimentCompletion& complete) {
+  return Reader(source, plugins, complete).read_run(parsed(text, source));
 }
 
 Experiment read_experiment_file(const std::string& path, const Plugins& plugins,
                                 const ExperimentCompletion& complete) {
-  return parse_experiment(read_file(path, kMaxExperimentBytes, "experiment file"), path, plugins,
-                          complete);
+  return parse_experiment_run(read_file(path, kMaxExperimentBytes, "experiment file"), path,
+                              plugins, complete);
 }
 
 }  // namespace tvsolve
