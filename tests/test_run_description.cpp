@@ -127,7 +127,7 @@ class Draw {
     for (std::size_t i = 0, n = index(4); i < n; ++i)
       s.noise.push_back(coin() ? "constant:" + format_number(real())
                                : "uniform:" + format_number(real()) + "," + format_number(positive()));
-    s.options.injection = coin() ? NoiseInjection::Raw : NoiseInjection::ScaledBySamplingPeriod;
+    s.options.injection = noise_injections()[index(noise_injections().size())];
     s.seed = std::uniform_int_distribution<std::uint64_t>(0, (1ull << 63) - 1)(rng_);
     for (std::size_t i = 0, n = coin() ? index(5) : 0; i < n; ++i) s.x0.push_back(real());
     s.options.divergence_threshold = positive();
@@ -212,7 +212,7 @@ TEST_CASE("run description: no field is unreachable from any surface", "[run-des
       case FieldKind::Text: v.text = f.plugin == PluginKind::Problem   ? "rotation2x2"
                                      : f.plugin == PluginKind::Stepper ? "nri"
                                      : f.plugin == PluginKind::Backend ? "svd"
-                                     : f.key == "injection"            ? "raw"
+                                     : f.key == "injection"            ? "squared"
                                                                        : "out/x";
         break;
       case FieldKind::Real: v.real = f.key == "divergence-growth" ? 2.0 : 0.125; break;  // >= 1

@@ -1,5 +1,6 @@
 // simulate(): sampling, statuses, reproducibility, the CSV trace.
 #include "tvsolve/builtin.hpp"
+#include "tvsolve/config.hpp"
 #include "tvsolve/report/csv_trace.hpp"
 #include "tvsolve/linear_problem.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
@@ -111,6 +112,56 @@ TEST_CASE("the injection convention scales the noise by dt or not", "[simulate]"
   CHECK(raw == Approx(0.5 * std::sqrt(10.0)).epsilon(0.08));
   CHECK(parse_noise_injection("raw") == NoiseInjection::Raw);
   CHECK_THROWS_WITH(parse_noise_injection("half"), Catch::Contains("unknown"));
+}
+
+TEST_CASE("each injection convention multiplies the noise by its factor, bit for bit",
+          "[simulate][injection]") {
+  // With Delta a power of two, omega under raw, omega/Delta under scaled and omega/Delta^2
+  // under squared put the same bits into every update: the runs must agree sample by sample.
+  CHECK(injection_factor(NoiseInjection::ScaledBySamplingPeriod, 0.25) == 0.25);
+  CHECK(injection_factor(NoiseInjection::Raw, 0.25) == 1.0);
+  CHECK(injection_factor(NoiseInjection::Squared, 0.25) == 0.0625);
+  SimulateOptions o;
+  o.dt = 1.0 / 128;
+  o.tf = 2.0;
+  const auto spec = [](double scale) {
+    return "uniform:" + format_number(3.0 * scale) + "," + format_number(0.75 * scale);
+  };
+  for (const char* stepper : {"nri", "znn", "zdt", "mni", "nsn"}) {
+    INFO(stepper);
+    o.injection = NoiseInjection::Raw;
+    const Result raw = run(stepper, spec(1.0), 5, o);
+    o.injection = NoiseInjection::ScaledBySamplingPeriod;
+    const Result scaled = run(stepper, spec(128.0), 5, o);
+    o.injection = NoiseInjection::Squared;
+    const Result squared = run(stepper, spec(128.0 * 128.0), 5, o);
+    REQUIRE(raw.trace.size() == 256);
+    REQUIRE(scaled.trace.size() == raw.trace.size());
+    REQUIRE(squared.trace.size() == raw.trace.size());
+    bool same = true;
+    for (std::size_t k = 0; k < raw.trace.size(); ++k)
+      same = same && raw.trace[k].residual == scaled.trace[k].residual &&
+             raw.trace[k].residual == squared.trace[k].residual;
+    CHECK(same);
+    CHECK((raw.x_final.array() == scaled.x_final.array()).all());
+    CHECK((raw.x_final.array() == squared.x_final.array()).all());
+    // and the noise does reach the update: a tenth of it moves the result
+    o.injection = NoiseInjection::Raw;
+    CHECK(run(stepper, spec(0.1), 5, o).summary.mssre != raw.summary.mssre);
+  }
+}
+
+TEST_CASE("the squared convention puts dt^2 * omega into NRI's offset", "[simulate][injection]") {
+  SimulateOptions o;
+  o.window_set = true;
+  o.window = Window{1.0, 3.0};
+  o.injection = NoiseInjection::Squared;
+  const double squared = run("nri", "constant:20000", 1, o).summary.mssre;
+  CHECK(squared == Approx(0.01 * 0.01 * 20000 * std::sqrt(10.0)).epsilon(0.02));
+  CHECK(parse_noise_injection("squared") == NoiseInjection::Squared);
+  CHECK(std::string(to_string(NoiseInjection::Squared)) == "squared");
+  CHECK_THROWS_WITH(parse_noise_injection("cubed"),
+                    Catch::Contains("unknown (known: scaled, raw, squared)"));
 }
 
 TEST_CASE("a NaN in P stops the run as non-finite and keeps what was computed", "[simulate][bad-input]") {

@@ -14,13 +14,20 @@
 
 namespace tvsolve {
 
-// How ω_k enters the bracket u_k of the update (docs/noise.md).
+// How ω_k enters the bracket u_k of the update (docs/noise.md derives each from its model).
 enum class NoiseInjection {
   ScaledBySamplingPeriod,  // u_k += Δ·ω_k (default; matches the magnitudes of seed 000 Table I)
   Raw,                     // u_k += ω_k
+  Squared,                 // u_k += Δ²·ω_k
 };
 const char* to_string(NoiseInjection injection);
+// Throws std::invalid_argument naming the known conventions.
 NoiseInjection parse_noise_injection(const std::string& text);
+// Every convention, in the order `scaled`, `raw`, `squared`.
+const std::vector<NoiseInjection>& noise_injections();
+// The factor ω_k is multiplied by before it enters the bracket: Δ, 1 or Δ². The one place
+// where the convention acts on a run.
+double injection_factor(NoiseInjection injection, double dt);
 
 // The samples over which MSSRE is taken: t_begin ≤ t_k < t_end.
 struct Window {

@@ -25,7 +25,7 @@ def random_keywords(rng):
         # Noise specs of real models: the experiment file's reader checks each (issue 23).
         "noise": [rng.choice(["constant:200", "uniform:-1,2", "zero", "linear:0.5,1"])
                   for _ in range(rng.randrange(3))],
-        "injection": rng.choice(["scaled", "raw"]),
+        "injection": rng.choice(["scaled", "raw", "squared"]),
         "seed": rng.randrange(2**63),
         "divergence_threshold": rng.choice([1e10, 123.5]),
         "divergence_growth": rng.choice([1e4, 0.0, 77.25]),

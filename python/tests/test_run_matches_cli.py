@@ -148,6 +148,17 @@ def test_trace_keyword_writes_the_cli_file(cli):
     assert (cli.folder / "py.csv").read_bytes() == (cli.folder / "cli.csv").read_bytes()
 
 
+def test_squared_injection_matches_the_cli_and_the_raw_rule(cli):
+    # Delta = 1/128: omega * Delta^2 under squared is, bit for bit, raw injection of that product.
+    kwargs = dict(stepper="zdt", dt=1 / 128, tf=2.0, noise=["uniform:16384,4096"], injection="squared")
+    r = tvsolve.run(**kwargs)
+    check_same_trace(r, cli.trace(*flags_of(**kwargs)))
+    raw = tvsolve.run(stepper="zdt", dt=1 / 128, tf=2.0, noise=["uniform:1,0.25"], injection="raw")
+    np.testing.assert_array_equal(r.trace.residual, raw.trace.residual)
+    scaled = tvsolve.run(stepper="zdt", dt=1 / 128, tf=2.0, noise=["uniform:1,0.25"])
+    assert scaled.summary.mssre != r.summary.mssre
+
+
 def test_a_run_that_stops_early_keeps_its_samples(cli):
     r = tvsolve.run(stepper="nri", injection="raw", noise=["linear:1e12,0"])
     assert r.summary.status == "diverged"
@@ -180,6 +191,7 @@ BAD_INPUTS = [
     (dict(problem="papr-linear"), ["--problem", "papr-linear"]),
     (dict(gains={"thetaa": 0.2}), ["--set", "thetaa=0.2"]),
     (dict(injection="rw"), ["--injection", "rw"]),
+    (dict(injection="cubed"), ["--injection", "cubed"]),
 ]
 
 

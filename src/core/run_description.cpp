@@ -143,7 +143,8 @@ std::vector<RunField> make_fields() {
                },
                [](E& e, const V& v) { e.spec.noise = v.texts; }, ""});
   f.push_back({"injection", FieldKind::Text, D, PluginKind::None,
-               "how noise enters the update: scaled (Delta*omega, default) | raw (omega)", always,
+               "how noise enters the update: scaled (Delta*omega, default) | raw (omega) | squared "
+               "(Delta^2*omega)", always,
                [](const E& e) { return text_value(to_string(e.spec.options.injection)); },
                [](E& e, const V& v) { e.spec.options.injection = parse_noise_injection(v.text); }, ""});
   f.push_back({"seed", FieldKind::Count, D, PluginKind::None, "seed of the random noise", always,

@@ -19,14 +19,33 @@ const char* to_string(NoiseInjection injection) {
   switch (injection) {
     case NoiseInjection::ScaledBySamplingPeriod: return "scaled";
     case NoiseInjection::Raw: return "raw";
+    case NoiseInjection::Squared: return "squared";
   }
   return "?";
 }
 
+const std::vector<NoiseInjection>& noise_injections() {
+  static const std::vector<NoiseInjection> all = {
+      NoiseInjection::ScaledBySamplingPeriod, NoiseInjection::Raw, NoiseInjection::Squared};
+  return all;
+}
+
 NoiseInjection parse_noise_injection(const std::string& text) {
-  if (text == "scaled") return NoiseInjection::ScaledBySamplingPeriod;
-  if (text == "raw") return NoiseInjection::Raw;
-  throw std::invalid_argument("noise injection '" + text + "' is unknown (known: scaled, raw)");
+  std::string known;
+  for (NoiseInjection injection : noise_injections()) {
+    if (text == to_string(injection)) return injection;
+    known += (known.empty() ? "" : ", ") + std::string(to_string(injection));
+  }
+  throw std::invalid_argument("noise injection '" + text + "' is unknown (known: " + known + ")");
+}
+
+double injection_factor(NoiseInjection injection, double dt) {
+  switch (injection) {
+    case NoiseInjection::ScaledBySamplingPeriod: return dt;
+    case NoiseInjection::Raw: return 1.0;
+    case NoiseInjection::Squared: return dt * dt;
+  }
+  throw std::logic_error("injection_factor: unknown convention");
 }
 
 const char* to_string(RunStatus status) {
@@ -400,7 +419,7 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
   for (Observer* o : observers) o->on_start(formulation.problem(), options);
   Recorder recorder(result, options, observers, from, formulation.problem());
 
-  const double scale = options.injection == NoiseInjection::Raw ? 1.0 : options.dt;
+  const double scale = injection_factor(options.injection, options.dt);
   const bool noisy = !disturbance.is_zero();
   Eigen::VectorXd term = Eigen::VectorXd::Zero(formulation.equation_rows());
   const double update_before = from ? from->update_seconds : 0.0;
