@@ -8,7 +8,7 @@ foreach(experiment table1 puma560 panda_clover serial_butterfly stewart study)
     ${experiment}/compute.cpp ${experiment}/assess.cpp ${experiment}/render.cpp)
 endforeach()
 target_sources(tvsolve_experiments PRIVATE
-  common/baseline.cpp common/claims.cpp common/method.cpp common/reporting.cpp common/tracking.cpp
+  common/baseline.cpp common/claims.cpp common/conventions.cpp common/method.cpp common/reporting.cpp common/tracking.cpp
   table1/baseline.cpp puma560/baseline.cpp study/settings.cpp study/sweeps.cpp tune.cpp tune_objective.cpp tune_region.cpp tune_settings.cpp
   batch.cpp reproductions.cpp reproduction_data.cpp tune_report.cpp)
 # Gain tuning runs NLopt; without it tune() says it is not compiled in.

@@ -2,6 +2,9 @@
 
 #include "reproduction_data.hpp"
 
+#include "tvsolve/experiments/baseline.hpp"
+#include "tvsolve/experiments/conventions.hpp"
+
 #include <stdexcept>
 
 namespace tvsolve::experiments {
@@ -37,6 +40,9 @@ Schema common_settings() {
       .text("methods", "",
             "the rows to run instead of the reproduction's own, LABEL=STEPPER,... (the labels "
             "its assessment reads must be there; empty: its own)")
+      .boolean("conventions", true,
+               "also run the paper's claims under each open convention (docs/papers.md) and "
+               "add the conventions table to the report")
       .rule("methods is LABEL=STEPPER,...", [](const Settings& s) -> std::string {
         if (s.text("methods").empty()) return "";
         try {
@@ -70,21 +76,94 @@ struct NoOwnSettings {
   void operator()(const Settings&, Options&) const {}
 };
 
+// The conventions both papers leave open that every reproduction can vary (docs/papers.md):
+// the injection, and ZNN's η where a row runs the znn rule.
+template <class Options>
+std::vector<ConventionVariant<Options>> common_variants() {
+  return {
+      {"raw", "injection raw (ω)",
+       [](Options& o) { return o.injection = NoiseInjection::Raw, true; }},
+      {"squared", "injection squared (Δ²·ω)",
+       [](Options& o) { return o.injection = NoiseInjection::Squared, true; }},
+      {"znn-eta-1", "ZNN (znn rows) with η = 1",
+       [](Options& o) {
+         bool any = false;
+         for (Method& m : o.methods)
+           if (m.stepper == "znn") m.settings.set("eta", 1.0), any = true;
+         return any;
+       }},
+  };
+}
+
+// Table I's own: the MSSRE window, which the paper does not give (both windows of the
+// assessment set to it).
+std::vector<ConventionVariant<Table1Options>> table1_variants() {
+  auto all = common_variants<Table1Options>();
+  const auto window = [](double t0, double t1) {
+    return [t0, t1](Table1Options& o) {
+      o.steady_state = o.well_conditioned = Window{t0, t1};
+      return true;
+    };
+  };
+  all.push_back({"window-1-10", "MSSRE over t ∈ [1, 10)", window(1.0, 10.0)});
+  all.push_back({"window-5-10", "MSSRE over t ∈ [5, 10), the second half", window(5.0, 10.0)});
+  return all;
+}
+
+// The paper's claims under each variant that applies (the solve-to-convergence baseline left
+// out: its claims are not the paper's), as the conventions table; `progress` counts every run.
+template <class Options, class Compute, class Assess>
+ConventionsTable run_conventions(const Plugins& plugins, const Options& defaults,
+                                 const std::vector<Claim>& default_claims,
+                                 const std::vector<ConventionVariant<Options>>& variants,
+                                 Compute compute, Assess assess, const Progress& progress) {
+  std::vector<std::string> keys, labels;
+  std::vector<std::vector<Claim>> claims;
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    Options o = defaults;
+    if (!variants[i].apply(o)) continue;
+    std::vector<Method> paper;
+    for (const Method& m : o.methods)
+      if (m.label != kBaselineLabel) paper.push_back(m);
+    o.methods = paper;
+    const long phase = static_cast<long>(i + 1), phases = static_cast<long>(variants.size() + 1);
+    const Progress told = [&progress, phase, phases](long done, long total) {
+      if (progress) progress(phase * total + done, phases * total);
+    };
+    claims.push_back(assess(compute(plugins, o, told)));
+    keys.push_back(variants[i].key);
+    labels.push_back(variants[i].label);
+  }
+  return conventions_table("as above, injection scaled (Δ·ω)", default_claims, keys, labels,
+                           claims);
+}
+
 // An entry whose compute, assess and render are the experiment's own functions, and whose data
 // is data_of its results (reproduction_data.hpp).
 template <class Options, class Compute, class Assess, class Render, class Own = NoOwnSettings,
           class Status = FailuresAreResults>
 Reproduction entry(std::string name, std::string description, std::string out, Schema settings,
                    Compute compute, Assess assess, Render render, Own own = {},
-                   Status status = {}) {
+                   Status status = {},
+                   std::vector<ConventionVariant<Options>> variants = common_variants<Options>()) {
   Reproduction r{std::move(name), std::move(description), std::move(out), std::move(settings), {}};
   r.run = [=](const Plugins& plugins, const Settings& s, const Progress& progress) {
     Options o = options_of<Options>(s);
     own(s, o);
-    auto results = compute(plugins, o, progress);
+    const bool conventions = s.boolean("conventions");
+    const long phases = conventions ? static_cast<long>(variants.size() + 1) : 1;
+    const Progress first = [&progress, phases](long done, long total) {
+      if (progress) progress(done, phases * total);
+    };
+    auto results = compute(plugins, o, first);
     ReproductionOutcome outcome;
     outcome.claims = assess(results);
     outcome.report = render(results, outcome.claims);
+    if (conventions) {
+      outcome.conventions =
+          run_conventions(plugins, o, outcome.claims, variants, compute, assess, progress);
+      outcome.report.markdown += "\n" + conventions_markdown(outcome.conventions);
+    }
     outcome.status = status(results);
     outcome.data = data_of(std::move(results));  // last: it takes the traces
     return outcome;
@@ -99,7 +178,7 @@ std::vector<Reproduction> make_reproductions() {
       common_settings().real("gain", Table1Options{}.gain, "theta = eta"), compute_table1,
       assess_table1, render_table1,
       [](const Settings& s, Table1Options& o) { o.gain = s.real("gain"); },
-      [](const Table1Results& r) { return r.first_failure(); }));
+      [](const Table1Results& r) { return r.first_failure(); }, table1_variants()));
   all.push_back(entry<Puma560Options>(
       "puma560", "seed 000 Figs. 7-10 and Table II: PUMA 560 on the tricuspid path",
       "out/results", common_settings(), compute_puma560, assess_puma560, render_puma560));

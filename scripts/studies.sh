@@ -15,4 +15,12 @@ $T study noise --problem rotation2x2 --noise-template 'constant:{}' --magnitude-
 $T study noise --problem random-smooth --set m=2 --set n=3 --set seed=5 --noise-template 'constant:{}' --magnitude-min 2 --ratio 10 --count 8 "${G[@]}" --name study-noise-constant-random-smooth-2x3
 $T study noise --problem rotation2x2 --noise-template 'linear:{},0' --magnitude-min 2 --ratio 10 --count 5 "${G[@]}" --name study-noise-linear-rotation2x2
 $T study noise --problem random-smooth --set m=3 --set n=5 --set seed=1 --noise-template 'uniform:0,{}' --magnitude-min 0.2 --ratio 10 --count 5 --seeds 100 "${G[@]}" --name study-noise-uniform-random-smooth-3x5
+# The injection conventions (docs/noise.md): the constant-noise sweep and the linear-noise order
+# under each.
+for inj in raw squared; do
+  $T study noise --problem rotation2x2 --noise-template 'constant:{}' --magnitude-min 2 --ratio 10 --count 8 --injection "$inj" "${G[@]}" --name "study-noise-constant-rotation2x2-$inj"
+done
+for inj in scaled raw squared; do
+  $T study order --problem rotation2x2 --noise linear:200,0 --injection "$inj" "${G[@]}" --name "study-order-rotation2x2-linear200-$inj"
+done
 echo "studies written to $out/"

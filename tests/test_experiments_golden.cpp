@@ -217,6 +217,56 @@ const std::map<std::string, std::function<void(const ReproductionOutcome&)>>& go
   return checks;
 }
 
+// The verdicts of the conventions tables (docs/results/NAME.md, "Conventions"), by reproduction:
+// the claim, the variant, the verdict under it. Those a convention flips are the point.
+struct PinnedConvention {
+  const char* claim;
+  const char* variant;
+  Verdict verdict;
+};
+const std::map<std::string, std::vector<PinnedConvention>>& golden_conventions() {
+  static const std::map<std::string, std::vector<PinnedConvention>> pinned = {
+      // ZNN's noisy cells need η = 1, MNI's linear-noise O(Δ) the raw injection; the squared
+      // injection is too small for ZNN and NRI to "drop to 10⁰"; the window [1, 10) takes in
+      // the near-singular episodes, where NRI is not the least accurate.
+      {"table1",
+       {{"constant-noise", "raw", Verdict::Confirmed},
+        {"constant-noise", "squared", Verdict::NotConfirmed},
+        {"constant-noise", "znn-eta-1", Verdict::Confirmed},
+        {"mni-order-linear-noise", "raw", Verdict::Confirmed},
+        {"mni-order-linear-noise", "squared", Verdict::NotConfirmed},
+        {"random-noise", "znn-eta-1", Verdict::Confirmed},
+        {"random-noise", "raw", Verdict::NotConfirmed},
+        {"nri-least-accurate", "window-1-10", Verdict::NotConfirmed},
+        {"mni-order-zero-noise", "window-5-10", Verdict::Confirmed}}},
+      // Only the squared injection brings MNI under the 3 mm bound, in two of its six runs.
+      {"puma560",
+       {{"mni-bound", "raw", Verdict::NotConfirmed},
+        {"mni-bound", "squared", Verdict::Partly},
+        {"nri-znn-fail", "squared", Verdict::Confirmed},
+        {"mni-joint-rates", "squared", Verdict::NotConfirmed}}},
+      // Raw injection ruins MNI's clover; squared leaves NRI as good as MNI.
+      {"panda-clover",
+       {{"mni-tiny-error", "raw", Verdict::NotConfirmed},
+        {"mni-tiny-error", "squared", Verdict::Confirmed},
+        {"nri-presses", "squared", Verdict::NotConfirmed}}},
+      // Raw injection makes the others diverge as the seed says, and DTNSNS with them.
+      {"serial-butterfly",
+       {{"others-diverge", "raw", Verdict::Confirmed},
+        {"dtnsns-coincides", "raw", Verdict::NotConfirmed},
+        {"joints-in-range", "raw", Verdict::NotConfirmed},
+        {"others-diverge", "squared", Verdict::NotConfirmed}}},
+      // Raw injection makes NRIP fail as the seed says, and DTNSNP with it; squared lets DTNSNP
+      // survive every gap of Fig. 4 and be a hundred times better than the others.
+      {"stewart",
+       {{"nrip-bias", "raw", Verdict::Confirmed},
+        {"dtnsnp-bias", "raw", Verdict::NotConfirmed},
+        {"dtnsnp-bias", "squared", Verdict::Confirmed},
+        {"dtnsnp-linear-hundredfold", "squared", Verdict::Confirmed},
+        {"dtnsnp-linear-order", "squared", Verdict::NotConfirmed}}}};
+  return pinned;
+}
+
 }  // namespace
 
 TEST_CASE("every reproduction of the registry: its claims, their verdicts and numbers",
@@ -228,6 +278,27 @@ TEST_CASE("every reproduction of the registry: its claims, their verdicts and nu
     REQUIRE(check != golden_checks().end());  // a new reproduction comes with its golden check
     const ReproductionOutcome outcome = reproduce(builtin_plugins(), r.name);
     check->second(outcome);
+    // Its conventions table: every paper claim, under the defaults as in the claims table and
+    // under each convention that applies; the report carries it.
+    const ConventionsTable& t = outcome.conventions;
+    const std::vector<Claim> paper = claims_of(outcome.claims, "");
+    REQUIRE(t.rows.size() == paper.size());
+    REQUIRE(t.keys.size() >= 3);
+    CHECK(t.keys[0] == "default");
+    CHECK(t.keys[1] == "raw");
+    CHECK(t.keys[2] == "squared");
+    for (std::size_t i = 0; i < paper.size(); ++i) {
+      CHECK(t.rows[i].key == paper[i].key);
+      CHECK(t.rows[i].cells.at(0).verdict == paper[i].verdict);
+      CHECK(t.rows[i].cells.size() == t.keys.size());
+    }
+    CHECK_THAT(outcome.report.markdown, Catch::Contains("## Conventions: which reading"));
+    const auto pinned = golden_conventions().find(r.name);
+    REQUIRE(pinned != golden_conventions().end());
+    for (const auto& [claim, variant, verdict] : pinned->second) {
+      INFO("claim " << claim << " under " << variant);
+      CHECK(to_string(t.cell(claim, variant).verdict) == std::string(to_string(verdict)));
+    }
     // Its runs as data, each with its whole trace (what Python's reproduce_NAME gives).
     CHECK_FALSE(outcome.data.runs.empty());
     for (const RunRecord& run : outcome.data.runs)

@@ -45,6 +45,7 @@ PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaClove
         c.dt = o.dt;
         c.tf = o.duration;
         c.level = levels[f];
+        c.injection = o.injection;
         r.runs[f][m][n] = run_tracking_case(plugins, *problem, arm.path(), c, o);
         ran();
       }

@@ -75,6 +75,7 @@ TrackingRun run_puma560_case(const Plugins& plugins, const Problem& problem,
   c.dt = options.dt;
   c.tf = options.duration;
   c.level = level;
+  c.injection = options.injection;
   return run_tracking_case(plugins, problem, arm.path(), c, options);
 }
 

@@ -41,7 +41,8 @@ SerialButterflyResults compute_serial_butterfly(const Plugins& plugins,
       c.method = method;
       c.gains.set("a1", o.a1).set("a2", o.a2).set("eta", o.a2);
       c.noise = condition.biased ? bias.str() : "zero";
-      c.injection = condition.injection;
+      // the raw condition is a diagnostic of its own; the others follow the run's convention
+      c.injection = condition.injection == NoiseInjection::Raw ? NoiseInjection::Raw : o.injection;
       c.dt = o.dt;
       c.tf = o.duration;
       row.push_back(run_tracking_case(plugins, *problem, arm.path(), c, o));

@@ -68,7 +68,8 @@ StewartResults compute_stewart(const Plugins& plugins, const StewartOptions& o,
           c.method = method;
           c.gains.set("a1", o.a1).set("a2", o.a2).set("eta", o.a2);
           c.noise = e.noise;
-          c.injection = injection;
+          // the first is the run's convention, the second the raw diagnostic
+          c.injection = injection == NoiseInjection::Raw ? NoiseInjection::Raw : o.injection;
           c.dt = gap;
           c.tf = o.duration;
           by_method.push_back(run_tracking_case(plugins, *problem, path, c, o));

@@ -102,6 +102,7 @@ Table1Cell run_table1_cell(const Plugins& plugins, const Problem& problem,
   simulate_options.t0 = 0.0;
   simulate_options.tf = options.tf;
   simulate_options.dt = dt;
+  simulate_options.injection = options.injection;
   simulate_options.window_set = true;
   simulate_options.window = options.steady_state;
   SolvedResidualMeter solved(problem);

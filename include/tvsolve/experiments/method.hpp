@@ -5,6 +5,7 @@
 
 #include "tvsolve/config.hpp"
 #include "tvsolve/plugins.hpp"
+#include "tvsolve/simulate.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -26,6 +27,9 @@ struct ReproductionOptions {
   std::string backend = "cod";
   Config backend_settings;
   std::uint64_t seed = 1;  // of the random noise
+  // How the noise of the reproduction's runs enters the update (docs/noise.md); a diagnostic
+  // run that names its own convention (the raw rows of seed 001's reproductions) keeps it.
+  NoiseInjection injection = NoiseInjection::ScaledBySamplingPeriod;
 };
 
 // The index of the method labelled `label`; throws std::invalid_argument

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "tvsolve/experiments/claims.hpp"
+#include "tvsolve/experiments/conventions.hpp"
 #include "tvsolve/experiments/progress.hpp"
 #include "tvsolve/plugins.hpp"
 #include "tvsolve/report/report.hpp"
@@ -56,6 +57,8 @@ struct ReproductionOutcome {
   // The status a program exits with: the first run that failed where a failed run is an error
   // (Table I); Completed where failed runs are results of the experiment (the tracking tasks).
   RunStatus status = RunStatus::Completed;
+  // The paper's claims under each open convention (empty when the `conventions` setting is off).
+  ConventionsTable conventions;
 };
 
 struct Reproduction {
