@@ -110,13 +110,26 @@ std::vector<ConventionVariant<Table1Options>> table1_variants() {
   return all;
 }
 
+// How many of `variants` apply to `options`.
+template <class Options>
+long applicable(const std::vector<ConventionVariant<Options>>& variants, const Options& options) {
+  long n = 0;
+  for (const ConventionVariant<Options>& v : variants) {
+    Options o = options;
+    n += v.apply(o) ? 1 : 0;
+  }
+  return n;
+}
+
 // The paper's claims under each variant that applies (the solve-to-convergence baseline left
-// out: its claims are not the paper's), as the conventions table; `progress` counts every run.
+// out: its claims are not the paper's), as the conventions table; `progress` counts the runs
+// of the defaults and of every variant, `phases` computes in all.
 template <class Options, class Compute, class Assess>
 ConventionsTable run_conventions(const Plugins& plugins, const Options& defaults,
                                  const std::vector<Claim>& default_claims,
                                  const std::vector<ConventionVariant<Options>>& variants,
-                                 Compute compute, Assess assess, const Progress& progress) {
+                                 Compute compute, Assess assess, const Progress& progress,
+                                 long phases) {
   std::vector<std::string> keys, labels;
   std::vector<std::vector<Claim>> claims;
   for (std::size_t i = 0; i < variants.size(); ++i) {
@@ -126,7 +139,7 @@ ConventionsTable run_conventions(const Plugins& plugins, const Options& defaults
     for (const Method& m : o.methods)
       if (m.label != kBaselineLabel) paper.push_back(m);
     o.methods = paper;
-    const long phase = static_cast<long>(i + 1), phases = static_cast<long>(variants.size() + 1);
+    const long phase = static_cast<long>(claims.size() + 1);
     const Progress told = [&progress, phase, phases](long done, long total) {
       if (progress) progress(phase * total + done, phases * total);
     };
@@ -151,7 +164,7 @@ Reproduction entry(std::string name, std::string description, std::string out, S
     Options o = options_of<Options>(s);
     own(s, o);
     const bool conventions = s.boolean("conventions");
-    const long phases = conventions ? static_cast<long>(variants.size() + 1) : 1;
+    const long phases = 1 + (conventions ? applicable(variants, o) : 0);
     const Progress first = [&progress, phases](long done, long total) {
       if (progress) progress(done, phases * total);
     };
@@ -161,7 +174,7 @@ Reproduction entry(std::string name, std::string description, std::string out, S
     outcome.report = render(results, outcome.claims);
     if (conventions) {
       outcome.conventions =
-          run_conventions(plugins, o, outcome.claims, variants, compute, assess, progress);
+          run_conventions(plugins, o, outcome.claims, variants, compute, assess, progress, phases);
       outcome.report.markdown += "\n" + conventions_markdown(outcome.conventions);
     }
     outcome.status = status(results);
