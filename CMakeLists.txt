@@ -18,6 +18,8 @@ option(TVSOLVE_WITH_NLOPT "Gain tuning (tvsolve tune) with NLopt, when NLopt is 
 option(TVSOLVE_WITH_SUITESPARSE "Build the SuiteSparse backends spqr and cholmod (GPL)" ON)
 # Distributed runs (mpirun) and the petsc backend: PETSc 3.18 (pkg-config) with MPI.
 option(TVSOLVE_WITH_PETSC "Build the PETSc layer (tvsolve::petsc: the petsc backend, MPI runs)" ON)
+# URDF models and the urdf-tracking problem: urdfdom (liburdfdom-dev).
+option(TVSOLVE_WITH_URDF "Build the URDF layer (tvsolve::urdf: urdf-tracking), when urdfdom is found" ON)
 option(BUILD_SHARED_LIBS "Build the layers as shared libraries (default: static)" OFF)
 # Sanitized builds (scripts/sanitize.sh): every target, the tests included, is
 # instrumented, and the first report aborts the program (docs/reliability.md).
@@ -137,6 +139,21 @@ if(TVSOLVE_HAVE_PETSC)
   tvsolve_package_dependency(PRIVATE "PETSc 3.18")
   tvsolve_package_dependency(PRIVATE "MPI COMPONENTS CXX")
   install(FILES cmake/FindPETSc.cmake DESTINATION ${TVSOLVE_INSTALL_CMAKEDIR})
+endif()
+
+set(TVSOLVE_HAVE_URDF OFF)
+if(TVSOLVE_WITH_URDF)
+  find_package(urdfdom CONFIG QUIET)
+  if(urdfdom_FOUND)
+    set(TVSOLVE_HAVE_URDF ON)
+  else()
+    message(STATUS "tvsolve: urdfdom not found: no URDF models (install liburdfdom-dev)")
+  endif()
+endif()
+tvsolve_feature(urdf "${TVSOLVE_HAVE_URDF}")
+set_property(GLOBAL APPEND PROPERTY TVSOLVE_HEADERS_OF_urdf urdf.hpp)
+if(TVSOLVE_HAVE_URDF)
+  tvsolve_package_dependency(PRIVATE "urdfdom CONFIG")  # a static tvsolve::urdf links it
 endif()
 
 # Warnings for our own targets only.

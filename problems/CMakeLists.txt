@@ -18,3 +18,6 @@ tvsolve_layer(tvsolve_robots robots)
 # The dense COD is the default backend of the platform's inner solve.
 target_link_libraries(tvsolve_robots PUBLIC tvsolve_core PRIVATE tvsolve_dense)
 add_subdirectory(robots)
+if(TVSOLVE_HAVE_URDF)
+  add_subdirectory(urdf)           # tvsolve_urdf (optional): URDF models, urdf-tracking
+endif()

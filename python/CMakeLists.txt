@@ -46,7 +46,8 @@ pybind11_add_module(tvsolve_python MODULE NO_EXTRAS
   src/bind_plugins.cpp
   src/bind_run.cpp
   src/bind_experiments.cpp
-  src/bind_reproductions.cpp)
+  src/bind_reproductions.cpp
+  src/bind_urdf.cpp)
 target_link_libraries(tvsolve_python PRIVATE tvsolve tvsolve_warnings)
 set_target_properties(tvsolve_python PROPERTIES OUTPUT_NAME _tvsolve
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})

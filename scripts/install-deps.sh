@@ -14,6 +14,7 @@ packages=(
   # The PETSc layer (petsc backend, distributed runs under mpirun; docs/distributed.md):
   # Debian's PETSc 3.18 is built with OpenMPI, hypre, MUMPS and SuiteSparse.
   libpetsc-real-dev libopenmpi-dev openmpi-bin
+  liburdfdom-dev  # the URDF layer (urdf-tracking, models/; docs/robots.md)
   locales  # localedef: the comma locale de_DE.UTF-8 of the locale tests (below)
 )
 sudo=""

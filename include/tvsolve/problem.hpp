@@ -10,10 +10,19 @@
 #include <memory>
 #include <string>
 #include <typeinfo>
+#include <vector>
 
 namespace tvsolve {
 
 class Path;  // problems/path.hpp
+
+// Rows first … first+count−1 of f, a part a trace reports by its norm (a pose
+// task's position and orientation errors).
+struct ResidualPart {
+  std::string name;
+  int first = 0;
+  int count = 0;
+};
 
 // How a problem stores its Jacobian J_f_x = ∂f/∂x.
 enum class JacobianStorage { Dense, Sparse };
@@ -96,6 +105,10 @@ class Problem {
   // The path r_d(t) a tracking problem's f measures from (f = p(x) − r_d(t) in its first three
   // rows), so that a figure can draw it; nullptr (the default): no path.
   virtual const Path* tracked_path() const { return nullptr; }
+
+  // Named parts of f whose norms the trace writes beside the residual (one column each);
+  // default: none.
+  virtual std::vector<ResidualPart> residual_parts() const { return {}; }
 
   // The part of a run's workspace that carries over from one sample to the
   // next (a warm start), as named vectors, so that a checkpoint continues the

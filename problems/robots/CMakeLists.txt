@@ -1,5 +1,7 @@
 add_subdirectory(serial_chain)
+add_subdirectory(joint_chain)
 add_subdirectory(paths)
 add_subdirectory(tracking)
+add_subdirectory(pose_tracking)
 add_subdirectory(stewart)
 target_sources(tvsolve_robots PRIVATE register.cpp)

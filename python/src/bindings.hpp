@@ -11,5 +11,6 @@ void bind_plugins(py::module_& m);      // registries, problems, steppers, distu
 void bind_run(py::module_& m);          // run, simulate, results, experiment files
 void bind_experiments(py::module_& m);  // sweeps and fits (the experiments layer)
 void bind_reproductions(py::module_& m);  // the reproductions and studies, with their claims
+void bind_urdf(py::module_& m);         // UrdfChain (with the URDF layer)
 
 }  // namespace tvsolve::python

@@ -29,4 +29,5 @@ PYBIND11_MODULE(_tvsolve, m) {
   tvsolve::python::bind_run(m);
   tvsolve::python::bind_experiments(m);
   tvsolve::python::bind_reproductions(m);
+  tvsolve::python::bind_urdf(m);
 }

@@ -12,4 +12,7 @@ if(TVSOLVE_HAVE_PETSC)
   target_link_libraries(tvsolve_builtin PUBLIC tvsolve_petsc)
   target_compile_definitions(tvsolve_builtin PRIVATE TVSOLVE_HAVE_PETSC)
 endif()
+if(TARGET tvsolve_urdf)
+  target_link_libraries(tvsolve_builtin PUBLIC tvsolve_urdf)  # defines TVSOLVE_HAVE_URDF
+endif()
 target_sources(tvsolve_builtin PRIVATE builtin.cpp)

@@ -13,6 +13,9 @@
 #ifdef TVSOLVE_HAVE_PETSC
 #include "tvsolve/backends/petsc.hpp"
 #endif
+#ifdef TVSOLVE_HAVE_URDF
+#include "tvsolve/problems/urdf.hpp"
+#endif
 
 #include <cstdlib>
 #include <stdexcept>
@@ -54,6 +57,12 @@ const Plugins& builtin_plugins() {
     register_sparse_problems(p.problems);
 #endif
     register_robot_problems(p.problems);
+#ifdef TVSOLVE_HAVE_URDF
+    register_urdf_problems(p.problems);
+#else
+    p.problems.add_absent("urdf-tracking", "tvsolve was built without urdfdom (install "
+                                           "liburdfdom-dev, configure with TVSOLVE_WITH_URDF=ON)");
+#endif
 #ifdef TVSOLVE_HAVE_CERES
     register_ceres_steppers(p.steppers);
 #else

@@ -5,6 +5,7 @@
 #include "tvsolve/work_budget.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +39,10 @@ void CsvTraceWriter::check_state_columns(long unknowns) {
 void CsvTraceWriter::on_start(const Problem& problem, const SimulateOptions&) {
   if (with_state_) check_state_columns(problem.cols());
   line_ = "k,t,residual,iterations";
+  parts_ = problem.residual_parts();
+  problem_ = parts_.empty() ? nullptr : &problem;
+  if (problem_ != nullptr) prepare_evaluation(problem, eval_);
+  for (const ResidualPart& part : parts_) line_ += "," + part.name;
   if (with_state_)
     for (int i = 0; i < problem.cols(); ++i) line_ += ",x" + std::to_string(i);
   line_ += '\n';
@@ -52,6 +57,15 @@ void CsvTraceWriter::on_sample(const Sample& sample, const Eigen::VectorXd& x_k)
   append(line_, sample.residual);
   line_ += ',';
   line_ += std::to_string(sample.iterations);
+  if (problem_ != nullptr) {
+    eval_.failed = false;
+    problem_->evaluate(x_k, sample.t, EvalRequest{}, eval_);
+    for (const ResidualPart& part : parts_) {
+      line_ += ',';
+      append(line_, eval_.failed ? std::numeric_limits<double>::quiet_NaN()
+                                 : eval_.f.segment(part.first, part.count).norm());
+    }
+  }
   if (with_state_)
     for (Eigen::Index i = 0; i < x_k.size(); ++i) {
       line_ += ',';
@@ -71,7 +85,8 @@ void check_trace_size(const RunOutputs& out, const SimulateOptions& options,
                                 ", outside its " + std::to_string(options.sample_count()) +
                                 " samples");
   const long rows = options.sample_count() - first;
-  const long columns = 4 + (out.trace_state ? problem.cols() : 0);
+  const long columns = 4 + static_cast<long>(problem.residual_parts().size()) +
+                      (out.trace_state ? problem.cols() : 0);
   WorkEstimate trace;
   trace.samples_per_run = static_cast<double>(rows);
   trace.output_bytes = static_cast<double>(rows) * CsvTraceWriter::row_bytes(columns);

@@ -81,6 +81,8 @@ class CurvePath final : public Path {
 
 // The curves, in the plane z = 0 of their frame except the cylinder
 // (docs/robots.md gives the formulas and the chosen parameters).
+// Circle: x = cos φ, y = sin φ; one lap is φ ∈ [0, 2π].
+std::shared_ptr<const Curve> circle_curve();
 // Tricuspid (deltoid): x = 2 cos φ + cos 2φ, y = 2 sin φ − sin 2φ; one lap is φ ∈ [0, 2π].
 std::shared_ptr<const Curve> tricuspid_curve();
 // Four-leaf clover (rose): x = cos 2φ cos φ, y = cos 2φ sin φ; one lap is φ ∈ [0, 2π].

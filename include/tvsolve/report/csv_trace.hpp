@@ -1,7 +1,9 @@
 // An Observer that writes the trace as CSV: header `k,t,residual,iterations`
 // (then, when asked, x_0 … x_{n−1}), one row per sample, 17 significant
 // digits; `iterations` are those of the sample's linear solve (0 for direct
-// backends).
+// backends). A problem with residual parts (Problem::residual_parts: a pose
+// task's position_error, orientation_error) adds one column per part after
+// `iterations`, the part's norm, from one more evaluation at (x_k, t_k).
 //
 // Rows go to a unique temporary beside FILE (report::OutputFile); on_finish
 // syncs it and renames it to FILE, so FILE is either absent or complete — also
@@ -16,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tvsolve {
 
@@ -46,6 +49,9 @@ class CsvTraceWriter final : public Observer {
  private:
   std::unique_ptr<report::OutputFile> file_;
   bool with_state_;
+  const Problem* problem_ = nullptr;  // set by on_start when the problem has residual parts
+  std::vector<ResidualPart> parts_;
+  Evaluation eval_;
   long rows_ = 0;
   std::string line_;
 };
