@@ -206,7 +206,7 @@ TEST_CASE("urdf-tracking: hostile URDFs exit 2 with one line", "[urdf]") {
        robot(link + joint("j1", "revolute", "a", "b",
                           "<limit lower=\"1\" upper=\"-1\" effort=\"1\" velocity=\"1\"/>")),
        "lower limit above upper"},
-      {"a huge file", huge, "larger than"},
+      {"a huge file", huge, "bytes is more than the"},
   };
   ScratchFolder dir;
   for (const Case& c : cases) {
