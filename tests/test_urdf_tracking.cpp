@@ -133,7 +133,7 @@ TEST_CASE("urdf-tracking: the UR5 tracks a circle in pose with MNI under constan
     last = line;
     ++rows;
   }
-  CHECK(rows == 5001);
+  CHECK(rows == 5000);  // t in [0, 5)
   // The residual is the norm of the two parts; MNI's constant-noise error is O(dt).
   double v[6];
   REQUIRE(std::sscanf(last.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4],
@@ -187,9 +187,13 @@ TEST_CASE("urdf-tracking: hostile URDFs exit 2 with one line", "[urdf]") {
       {"a single link", robot("<link name=\"a\"/>"), "no movable joint"},
       {"a NaN origin",
        robot(link + joint("j1", "revolute", "a", "b", "<origin xyz=\"nan 0 0\"/>" + limit)),
-       "j1"},
+       "[nan]"},
       {"an infinite rpy",
-       robot(link + joint("j1", "revolute", "a", "b", "<origin rpy=\"0 inf 0\"/>" + limit)), "j1"},
+       robot(link + joint("j1", "revolute", "a", "b", "<origin rpy=\"0 inf 0\"/>" + limit)),
+       "[inf]"},
+      {"an overflowing number",
+       robot(link + joint("j1", "revolute", "a", "b", "<origin xyz=\"1e999 0 0\"/>" + limit)),
+       "not a valid URDF"},
       {"a zero axis", robot(link + joint("j1", "revolute", "a", "b", "<axis xyz=\"0 0 0\"/>" + limit)),
        "j1"},
       {"a floating joint", robot(link + joint("j1", "floating", "a", "b")), "floating"},
@@ -213,7 +217,7 @@ TEST_CASE("urdf-tracking: hostile URDFs exit 2 with one line", "[urdf]") {
     INFO(c.what);
     write(dir / "r.urdf", c.text);
     const auto done = run_cli_process({"run", "--problem", "urdf-tracking", "--set",
-                                       "urdf=" + (dir / "r.urdf"), "--tf", "0.01"},
+                                       "urdf=" + (dir / "r.urdf")},
                                       dir / "out.txt");
     INFO(done.text);
     CHECK(done.code == 2);
