@@ -158,6 +158,7 @@ function(tvsolve_layer target alias)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:tvsolve_warnings>)
+  set_property(GLOBAL APPEND PROPERTY TVSOLVE_LAYERS ${target})  # for tvsolve_plugin_host
   tvsolve_install_layer(${target} ${alias})  # cmake/install.cmake
 endfunction()
 
@@ -176,11 +177,43 @@ target_link_libraries(tvsolve INTERFACE tvsolve_builtin tvsolve_report tvsolve_e
 tvsolve_install_layer(tvsolve tvsolve)
 add_subdirectory(src/experiment_file)  # tvsolve::experiment_file — runs as TOML files (optional)
 
+# Plugins as files (docs/architecture.md, "Plugins as files"). A plugin links tvsolve::plugin:
+# tvsolve's headers, and with shared layers the layers themselves; with static layers nothing,
+# its references to tvsolve resolving to the program that loads it, which holds every layer
+# whole and exports its symbols (tvsolve_plugin_host): one copy of tvsolve in the process.
+add_library(tvsolve_plugin INTERFACE)
+add_library(tvsolve::plugin ALIAS tvsolve_plugin)
+if(BUILD_SHARED_LIBS)
+  target_link_libraries(tvsolve_plugin INTERFACE tvsolve)
+else()
+  target_link_libraries(tvsolve_plugin INTERFACE Eigen3::Eigen)
+  target_include_directories(tvsolve_plugin INTERFACE
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endif()
+tvsolve_install_layer(tvsolve_plugin plugin)
+# A program (or Python module) that loads plugins: with static layers it links each whole and
+# exports the symbols, so that a plugin finds any function of tvsolve's it calls.
+function(tvsolve_plugin_host target)
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  if(NOT BUILD_SHARED_LIBS)
+    get_property(layers GLOBAL PROPERTY TVSOLVE_LAYERS)
+    set(archives)
+    foreach(layer ${layers})
+      list(APPEND archives $<TARGET_FILE:${layer}>)
+    endforeach()
+    target_link_options(${target} PRIVATE "LINKER:--whole-archive" ${archives}
+                        "LINKER:--no-whole-archive")
+    add_dependencies(${target} ${layers})
+  endif()
+endfunction()
+
 find_package(CLI11 REQUIRED)
 add_executable(tvsolve_cli)
 set_target_properties(tvsolve_cli PROPERTIES OUTPUT_NAME tvsolve)
 add_subdirectory(src/cli)
 target_link_libraries(tvsolve_cli PRIVATE tvsolve CLI11::CLI11 tvsolve_warnings)
+tvsolve_plugin_host(tvsolve_cli)
 install(TARGETS tvsolve_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TVSOLVE_BUILD_TESTS)
@@ -191,6 +224,18 @@ if(TVSOLVE_BUILD_TESTS)
   add_subdirectory(examples/consumer)
   add_test(NAME "example: first_run" COMMAND first_run)
   add_test(NAME "example: own_problem" COMMAND own_problem)
+  # The plugin example (docs/extending.md), built in-tree here and against an installed tree
+  # by scripts/consumer.sh, loaded by each route.
+  add_subdirectory(examples/plugin)
+  set(example_plugin $<TARGET_FILE:tvsolve_example_plugin>)
+  add_test(NAME "example plugin: finite differences" COMMAND breathing_sphere_fd_check)
+  add_test(NAME "example plugin: TVSOLVE_PLUGIN_PATH, list" COMMAND tvsolve_cli list)
+  set_tests_properties("example plugin: TVSOLVE_PLUGIN_PATH, list" PROPERTIES
+    ENVIRONMENT "TVSOLVE_PLUGIN_PATH=${example_plugin}" PASS_REGULAR_EXPRESSION "breathing-sphere")
+  add_test(NAME "example plugin: --plugin, run"
+           COMMAND tvsolve_cli --plugin ${example_plugin} run --problem breathing-sphere --tf 1)
+  add_test(NAME "example plugin: experiment file"
+           COMMAND tvsolve_cli run ${PROJECT_BINARY_DIR}/examples/plugin/breathing-sphere.toml)
 endif()
 if(TVSOLVE_BUILD_EXAMPLES)
   add_subdirectory(examples)

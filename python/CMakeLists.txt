@@ -48,6 +48,7 @@ pybind11_add_module(tvsolve_python MODULE NO_EXTRAS
   src/bind_experiments.cpp
   src/bind_reproductions.cpp)
 target_link_libraries(tvsolve_python PRIVATE tvsolve tvsolve_warnings)
+tvsolve_plugin_host(tvsolve_python)  # tvsolve.load_plugin: the plugins use the module's tvsolve
 set_target_properties(tvsolve_python PROPERTIES OUTPUT_NAME _tvsolve
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 foreach(file __init__.py numpy_problems.py one_line_errors.py)
@@ -74,7 +75,12 @@ if(TVSOLVE_BUILD_TESTS)
     return()
   endif()
   set(environment "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "TVSOLVE_CLI=$<TARGET_FILE:tvsolve_cli>"
-                  "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+                  "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1"
+                  # The plugins python/tests/test_plugins.py loads.
+                  "TVSOLVE_EXAMPLE_PLUGIN=$<TARGET_FILE:tvsolve_example_plugin>"
+                  "TVSOLVE_TEST_KINDS_PLUGIN=$<TARGET_FILE:tvsolve_test_kinds_plugin>"
+                  "TVSOLVE_TEST_OTHER_VERSION_PLUGIN=$<TARGET_FILE:tvsolve_test_other_version_plugin>"
+                  "TVSOLVE_TEST_NOT_A_PLUGIN=$<TARGET_FILE:tvsolve_test_not_a_plugin>")
   add_test(NAME "python: pytest"
            COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_test(NAME "example: first_run.py"
@@ -82,6 +88,10 @@ if(TVSOLVE_BUILD_TESTS)
   add_test(NAME "example: table1_row.py"
            COMMAND "${Python3_EXECUTABLE}" ${PROJECT_SOURCE_DIR}/examples/table1_row.py
                    --out ${PROJECT_BINARY_DIR}/python/table1_row.png)
+  add_test(NAME "example plugin: python"
+           COMMAND "${Python3_EXECUTABLE}" ${PROJECT_SOURCE_DIR}/examples/plugin/run_plugin.py
+                   $<TARGET_FILE:tvsolve_example_plugin>)
   set_tests_properties("python: pytest" "example: first_run.py" "example: table1_row.py"
+                       "example plugin: python"
                        PROPERTIES ENVIRONMENT "${environment}")
 endif()

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Installs tvsolve twice into one prefix — the static build in build/ (made by scripts/build.sh)
 # and a shared build in build-shared/ — then configures, builds and runs examples/consumer
-# against each, as a project outside the tree would, and runs the installed CLI and Python module.
+# against each, as a project outside the tree would, builds the plugin of examples/plugin
+# against each and loads it into the installed CLI and Python module, and runs them.
 # Usage: bash scripts/consumer.sh [PREFIX]   (default out/install)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
 prefix="$(realpath -m "${1:-out/install}")"
 jobs="$(nproc)"
-rm -rf "$prefix" out/consumer-static out/consumer-shared
+rm -rf "$prefix" out/consumer-static out/consumer-shared out/plugin-static out/plugin-shared
 
 [ -f build/CMakeCache.txt ] || bash scripts/build.sh
 cmake --build build -j "$jobs"
@@ -31,6 +32,11 @@ for kind in static shared; do
   cmake --build "out/consumer-$kind" -j "$jobs" > /dev/null
   "out/consumer-$kind/first_run"
   "out/consumer-$kind/own_problem"
+  echo "consumer: building examples/plugin against the $kind install"
+  cmake -S examples/plugin -B "out/plugin-$kind" -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_PREFIX_PATH="$prefix" -Dtvsolve_SHARED_LIBS="$shared" > /dev/null
+  cmake --build "out/plugin-$kind" -j "$jobs" > /dev/null
+  "out/plugin-$kind/breathing_sphere_fd_check"
 done
 # The shared consumer loads the installed libraries; the static one none of them.
 # ldd's output is kept first: with pipefail, `ldd | grep -q` fails when grep quits early (SIGPIPE).
@@ -46,10 +52,22 @@ fi
 cd "$(mktemp -d)"
 "$prefix/bin/tvsolve" --version
 "$prefix/bin/tvsolve" run "$root/examples/table1-mni-constant.toml" --trace trace.csv --json s.json
-# The installed Python module, when the static build made one.
+# The installed CLI loads the example plugin built against either install, by each route.
+for kind in static shared; do
+  plugin="$root/out/plugin-$kind/libtvsolve_example_plugin.so"
+  listed="$(TVSOLVE_PLUGIN_PATH="$plugin" "$prefix/bin/tvsolve" list)"
+  grep -q breathing-sphere <<< "$listed" \
+    || { echo "consumer: TVSOLVE_PLUGIN_PATH=$plugin tvsolve list lacks breathing-sphere" >&2; exit 1; }
+  "$prefix/bin/tvsolve" --plugin "$plugin" run --problem breathing-sphere --tf 1
+  "$prefix/bin/tvsolve" run "$root/out/plugin-$kind/breathing-sphere.toml"
+done
+# The installed Python module, when the static build made one, and the plugin in it.
 site="$(find "$prefix" -type d -name tvsolve -path '*-packages/*' -print -quit)"
 if [ -n "$site" ]; then
-  PYTHONPATH="$(dirname "$site")" "$(grep -m1 '^Python3_EXECUTABLE:' "$root/build/CMakeCache.txt" | cut -d= -f2)" \
+  python="$(grep -m1 '^Python3_EXECUTABLE:' "$root/build/CMakeCache.txt" | cut -d= -f2)"
+  PYTHONPATH="$(dirname "$site")" "$python" \
     -c 'import tvsolve, sys; print("python: tvsolve", tvsolve.__version__, "from", tvsolve.__file__)'
+  PYTHONPATH="$(dirname "$site")" "$python" "$root/examples/plugin/run_plugin.py" \
+    "$root/out/plugin-static/libtvsolve_example_plugin.so"
 fi
 echo "consumer: passed (static and shared installs in $prefix)"

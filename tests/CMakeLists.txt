@@ -27,6 +27,22 @@ if(NOT TARGET tvsolve_petsc)
   list(FILTER TVSOLVE_TEST_SOURCES EXCLUDE REGEX "/test_petsc[^/]*\\.cpp$")
 endif()
 add_executable(tvsolve_tests ${TVSOLVE_TEST_SOURCES})
+# test_plugins.cpp loads plugins into the test program itself, as the tool does.
+tvsolve_plugin_host(tvsolve_tests)
+add_subdirectory(plugins)
+set(TVSOLVE_TEST_PLUGINS kinds other_version other_layout clash)
+foreach(plugin ${TVSOLVE_TEST_PLUGINS})
+  string(TOUPPER ${plugin} upper)
+  target_compile_definitions(tvsolve_tests PRIVATE
+    TVSOLVE_TEST_${upper}_PLUGIN="$<TARGET_FILE:tvsolve_test_${plugin}_plugin>")
+  add_dependencies(tvsolve_tests tvsolve_test_${plugin}_plugin)
+endforeach()
+target_compile_definitions(tvsolve_tests PRIVATE
+  TVSOLVE_TEST_NOT_A_PLUGIN="$<TARGET_FILE:tvsolve_test_not_a_plugin>")
+add_dependencies(tvsolve_tests tvsolve_test_not_a_plugin)
+if(TVSOLVE_WITH_NLOPT)
+  target_compile_definitions(tvsolve_tests PRIVATE TVSOLVE_HAVE_NLOPT)  # `tvsolve tune` is built
+endif()
 target_include_directories(tvsolve_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tvsolve_tests PRIVATE tvsolve tvsolve_cli_flags tvsolve_test_main tvsolve_warnings)
 # Orocos KDL is the oracle of test_kdl_oracle.cpp, and a test-only dependency.

@@ -46,3 +46,18 @@ TEST_CASE("the docs show the example programs CI runs, verbatim", "[docs]") {
     CHECK(std::count(code.begin(), code.end(), '\n') <= 22);
   }
 }
+
+// docs/extending.md walks through examples/plugin/ file by file: every file it shows after a
+// marker is the file itself, and every file of the example is shown.
+TEST_CASE("docs/extending.md shows each file of the plugin example verbatim", "[docs]") {
+  const fs::path root(TVSOLVE_SOURCE_DIR);
+  const std::string doc = read(root / "docs/extending.md");
+  int shown = 0;
+  for (const auto& entry : fs::directory_iterator(root / "examples/plugin")) {
+    const std::string example = "examples/plugin/" + entry.path().filename().string();
+    INFO("docs/extending.md shows " << example);
+    CHECK(block_after(doc, "<!-- " + example + " -->") == read(entry.path()));
+    ++shown;
+  }
+  CHECK(shown == 7);
+}

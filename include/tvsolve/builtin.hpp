@@ -6,9 +6,16 @@
 #include "tvsolve/distribution.hpp"
 #include "tvsolve/plugins.hpp"
 
+#include <string>
+#include <vector>
+
 namespace tvsolve {
 
 const Plugins& builtin_plugins();
+// The set a program runs with: a copy of the built-in set, with the plugin files of
+// TVSOLVE_PLUGIN_PATH loaded into it and then `files` (plugin_loader.hpp; std::invalid_argument
+// naming the file that is refused).
+Plugins program_plugins(const std::vector<std::string>& files);
 
 // This process's place in an MPI run (mpirun, srun) when the PETSc layer is
 // built in and an MPI launcher started it; {0, 1} otherwise (docs/distributed.md).

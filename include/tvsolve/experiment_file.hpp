@@ -4,6 +4,7 @@
 //     problem = "paper-linear"      stepper = "mni"      backend = "cod"
 //     dt = 0.01   tf = 10.0   window = [1.0, 4.0]   noise = ["constant:200"]
 //     trace = "mni.csv"
+//     plugins = ["build/libmine.so"]       (plugin files, relative to the file's folder)
 //     [gains]     theta = 0.25
 //     [settings]  m = 10   n = 11          ([backend-settings] for the backend)
 //
@@ -25,12 +26,18 @@ namespace tvsolve {
 // nearest valid one.
 Experiment parse_experiment(const std::string& text, const std::string& source,
                             const Plugins& plugins);
-// The same from a file; also throws std::invalid_argument when it cannot be read.
+// The same from a file; also throws std::invalid_argument when it cannot be read. The files
+// of its `plugins = [...]` (paths relative to the file's folder) must be loaded into
+// `plugins` already (plugin_loader.hpp); an unloaded one is an error naming it.
 Experiment read_experiment_file(const std::string& path, const Plugins& plugins);
+// read_experiment_file, after loading the files of its `plugins = [...]` into `plugins` (what
+// `tvsolve run FILE` does); a refused plugin is an error at its place in the file.
+Experiment load_experiment_file(const std::string& path, Plugins& plugins);
 
 // The TOML text of an experiment, which parse_experiment reads back to the
 // same run: numbers in their shortest exact form, the settings not given
-// written as comments with their defaults.
+// written as comments with their defaults, and `plugins` = the plugin files
+// loaded into `plugins`, by absolute path (none: no key).
 std::string experiment_to_toml(const Experiment& experiment, const Plugins& plugins);
 
 }  // namespace tvsolve

@@ -12,7 +12,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,8 @@ struct Plugins {
   // pattern once. An analysis depends on the pattern alone, so no result
   // depends on what is cached; the least recently used of the few kept goes first.
   std::shared_ptr<AnalysisCache> analyses = std::make_shared<AnalysisCache>();
+  // The plugin files loaded into this set, by canonical path (plugin_loader.hpp).
+  std::vector<std::string> files;
 
   // A maker of backends `name` with `settings`, whose settings are checked
   // now (std::invalid_argument), not at the first call. The backends share
@@ -62,6 +66,11 @@ struct Plugins {
   std::unique_ptr<Disturbance> disturbance_sum(const std::vector<std::string>& specs,
                                                std::uint64_t seed) const;
 };
+
+// Every setting key that the problems, steppers and backends of `plugins` declare, plain (`n`)
+// and with its kind (`problem.n`), each with the plugins that declare it ("problem grid-linear"):
+// what a front end makes a flag of.
+std::map<std::string, std::set<std::string>> setting_keys(const Plugins& plugins);
 
 // The core's own plugins: the five update rules and the disturbance models.
 void register_core_steppers(StepperRegistry& registry);

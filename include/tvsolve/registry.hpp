@@ -32,7 +32,7 @@ class Registry {
 
   Registry& add(const std::string& name, const std::string& description, Schema schema,
                 Factory factory) {
-    if (entries_.count(name)) throw std::logic_error(kind_ + " '" + name + "' registered twice");
+    if (entries_.count(name)) throw std::logic_error(kind_ + " '" + name + "' is registered already");
     absent_.erase(name);  // a plugin of one's own may fill a name this build left out
     entries_[name] = Entry{description, std::move(schema), std::move(factory)};
     return *this;
@@ -43,7 +43,7 @@ class Registry {
   // A plugin this build left out (an optional dependency not compiled in):
   // asking for it by name is an error that says why, not "unknown".
   Registry& add_absent(const std::string& name, const std::string& why) {
-    if (entries_.count(name)) throw std::logic_error(kind_ + " '" + name + "' registered twice");
+    if (entries_.count(name)) throw std::logic_error(kind_ + " '" + name + "' is registered already");
     absent_[name] = why;
     return *this;
   }

@@ -24,6 +24,7 @@
 #include "tvsolve/checkpoint.hpp"
 #include "tvsolve/experiment.hpp"
 #include "tvsolve/linear_problem.hpp"
+#include "tvsolve/plugin_loader.hpp"
 #include "tvsolve/plugins.hpp"
 #include "tvsolve/problem.hpp"
 #include "tvsolve/pseudo_inverse.hpp"

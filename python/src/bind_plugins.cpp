@@ -5,6 +5,7 @@
 #include "function_problem.hpp"
 
 #include "tvsolve/builtin.hpp"
+#include "tvsolve/plugin_loader.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -163,6 +164,23 @@ void bind_plugins(py::module_& m) {
           py::arg("description") = "",
           "registers stepper `name`: the rule `rule` with `gains` in place of its defaults (the "
           "gains a run gives still win)");
+  plugins_class
+      .def(
+          "load", [](Plugins& p, const std::string& path) { load_plugin(p, path); },
+          py::arg("path"),
+          "loads the plugin file at `path` (a shared library made with tvsolve/plugin.hpp) into "
+          "this set; ValueError, one line naming the file, when it is refused")
+      .def_readonly("files", &Plugins::files, "the plugin files loaded into this set");
+  m.def(
+      "load_plugin",
+      [](const std::string& path, const Plugins* plugins) {
+        Plugins set = plugins_or_builtin(plugins);
+        load_plugin(set, path);
+        return set;
+      },
+      py::arg("path"), py::arg("plugins") = nullptr,
+      "a copy of `plugins` (None: the built-in set) with the plugin file at `path` loaded into "
+      "it (docs/extending.md); pass it as plugins= to run, batch, the studies");
   m.def("builtin_plugins", [] { return builtin_plugins(); },
         "a copy of the built-in plugin set (the CLI's): add your own problems and steppers to "
         "it and pass it as plugins=");

@@ -2,6 +2,7 @@
 
 #include "tvsolve/backends/dense.hpp"
 #include "tvsolve/backends/sparse.hpp"
+#include "tvsolve/plugin_loader.hpp"
 #include "tvsolve/problems/registration.hpp"
 #include "tvsolve/problems/sparse.hpp"
 #ifdef TVSOLVE_HAVE_SUITESPARSE
@@ -67,6 +68,19 @@ const Plugins& builtin_plugins() {
 #endif
     return p;
   }();
+  return plugins;
+}
+
+Plugins program_plugins(const std::vector<std::string>& files) {
+  Plugins plugins = builtin_plugins();
+  for (const std::string& file : environment_plugin_files()) {
+    try {
+      load_plugin(plugins, file);
+    } catch (const std::invalid_argument& e) {  // say where the name came from
+      throw std::invalid_argument(std::string("TVSOLVE_PLUGIN_PATH: ") + e.what());
+    }
+  }
+  for (const std::string& file : files) load_plugin(plugins, file);
   return plugins;
 }
 

@@ -4,7 +4,6 @@
 #include "commands.hpp"
 #include "run_flags.hpp"
 
-#include "tvsolve/builtin.hpp"
 #include "tvsolve/report/interrupts.hpp"
 #include "tvsolve/experiments/batch.hpp"
 #include "tvsolve/report/files.hpp"
@@ -27,7 +26,7 @@ struct BatchArgs {
 };
 
 void run(BatchArgs& a, int& exit_code) {
-  const Plugins& plugins = builtin_plugins();
+  const Plugins& plugins = plugin_set();
   BatchSpec spec;
   // The run's flags without its plugin settings: those are placed at each grid
   // point, once its problem, stepper and backend are known.
@@ -75,7 +74,7 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", args->out,
                   "write one CSV row per run: index,seed,<grid keys>,status,mssre,actpu");
-  args->run.settings.add_to(*cmd, builtin_plugins());
+  args->run.settings.add_to(*cmd, plugin_set());
   cmd->callback([args, &exit_code] { run(*args, exit_code); });
 }
 

@@ -2,6 +2,7 @@
 // sets `exit_code` when it runs.
 #pragma once
 
+#include "tvsolve/plugins.hpp"
 #include "tvsolve/simulate.hpp"
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,8 @@ constexpr int kExitInterrupted = 130;
 
 // `tvsolve --version`: the version, the library kind and the optional parts compiled in.
 std::string version_text();
+// This process's plugin set: built in, TVSOLVE_PLUGIN_PATH's, --plugin's, experiment files'.
+Plugins& plugin_set();
 void add_run_command(CLI::App& app, int& exit_code);
 void add_batch_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);

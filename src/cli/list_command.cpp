@@ -2,7 +2,6 @@
 // under headings that say how the command line names them.
 #include "commands.hpp"
 
-#include "tvsolve/builtin.hpp"
 #include "tvsolve/report/plugin_list.hpp"
 
 #include <iostream>
@@ -18,7 +17,7 @@ void add_list_command(CLI::App& app, int& exit_code) {
     headings.steppers = "steppers (--stepper NAME, gains --set KEY=VALUE)";
     headings.backends = "backends (--backend NAME, settings --set KEY=VALUE)";
     headings.disturbances = "noise models (--noise NAME:V1,V2,... with the values in this order)";
-    std::cout << report::plugin_list_text(builtin_plugins(), headings);
+    std::cout << report::plugin_list_text(plugin_set(), headings);
     exit_code = 0;
   });
 }

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "tvsolve/builtin.hpp"
+#include "tvsolve/plugin_loader.hpp"
 #include "tvsolve/printable.hpp"
 #include "tvsolve/report/interrupts.hpp"
 #include "tvsolve/report/output_file.hpp"
@@ -12,9 +13,17 @@
 #include <new>
 #include <sstream>
 
+tvsolve::Plugins& tvsolve::cli::plugin_set() {
+  static Plugins set;  // filled first thing in main
+  return set;
+}
+
 int main(int argc, char** argv) {
   using namespace tvsolve::cli;
   CLI::App app{"tvsolve: Newton-type solvers for time-varying equations under noise"};
+  std::vector<std::string> plugin_files;  // loaded before the parse (below): here for --help
+  app.add_option("--plugin", plugin_files, "load the plugin file PATH (repeatable; before the "
+                 "command)")->type_name("PATH")->expected(1)->allow_extra_args(false);
   app.require_subcommand(1);
   // One line, as every other bad input (set before the subcommands, which copy it); every
   // error line goes through error_line, which escapes control bytes and caps the length.
@@ -23,13 +32,6 @@ int main(int argc, char** argv) {
   });
   app.set_version_flag("--version", version_text(), "the version and the options built in");
   int exit_code = 0;
-  add_run_command(app, exit_code);
-  add_batch_command(app, exit_code);
-  add_list_command(app, exit_code);
-  add_tune_command(app, exit_code);
-  add_plot_command(app, exit_code);
-  add_reproduce_commands(app, exit_code);
-  add_study_commands(app, exit_code);
   // `run` and `batch` make their own graceful; any command removes its temporaries.
   tvsolve::report::handle_signals(false);
   // Under mpirun with one command line every rank refuses it alike: rank 0 alone prints (an
@@ -37,6 +39,15 @@ int main(int argc, char** argv) {
   std::ostringstream discarded;
   std::ostream& err = tvsolve::error_printed_by_rank_zero() ? discarded : std::cerr;
   try {
+    // The plugins first: the commands' flags are made from their settings.
+    plugin_set() = tvsolve::program_plugins(tvsolve::plugin_arguments(argc, argv));
+    add_run_command(app, exit_code);
+    add_batch_command(app, exit_code);
+    add_list_command(app, exit_code);
+    add_tune_command(app, exit_code);
+    add_plot_command(app, exit_code);
+    add_reproduce_commands(app, exit_code);
+    add_study_commands(app, exit_code);
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     exit_code = app.exit(e, &err == &std::cerr ? std::cout : discarded, err) == 0 ? 0

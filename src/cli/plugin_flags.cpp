@@ -6,30 +6,13 @@
 #include <stdexcept>
 
 namespace tvsolve::cli {
-namespace {
-
-// Every key the plugins declare, with the plugins that declare it, for --help.
-template <class R>
-void collect_keys(const R& registry, std::map<std::string, std::set<std::string>>& keys) {
-  for (const std::string& name : registry.names())
-    for (const Setting& s : registry.schema(name).settings()) {
-      keys[s.key].insert(registry.kind() + " " + name);
-      keys[registry.kind() + "." + s.key].insert(registry.kind() + " " + name);
-    }
-}
-
-}  // namespace
 
 void PluginFlags::add_to(CLI::App& cmd, const Plugins& plugins) {
   cmd.add_option("--set", set_,
                  "KEY=VALUE for a problem, stepper or backend setting (KEY or problem.KEY, "
                  "stepper.KEY, backend.KEY), repeatable")
       ->group("Plugin settings");
-  std::map<std::string, std::set<std::string>> keys;
-  collect_keys(plugins.problems, keys);
-  collect_keys(plugins.steppers, keys);
-  collect_keys(plugins.backends, keys);
-  for (const auto& [key, owners] : keys) {
+  for (const auto& [key, owners] : setting_keys(plugins)) {
     const std::string flag = "--" + key;
     if (cmd.get_option_no_throw(flag) != nullptr) {  // the command's own: --seed is the noise's
       clashes_.insert(key);

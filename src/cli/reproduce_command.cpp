@@ -3,7 +3,6 @@
 // assesses and renders, the report layer writes. Nothing here knows what an experiment measures.
 #include "commands.hpp"
 
-#include "tvsolve/builtin.hpp"
 #include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/experiments/reproductions.hpp"
 #include "tvsolve/report/gnuplot.hpp"
@@ -34,7 +33,7 @@ void reproduce(const experiments::Reproduction& r, const ReproduceArgs& a, int& 
         "gnuplot is not installed (apt-get install gnuplot-nox), or pass --no-plots");
   report::ProgressBar progress(r.name, 0, "runs");
   const experiments::ReproductionOutcome outcome =
-      experiments::reproduce(builtin_plugins(), r.name, settings, progress.tracker());
+      experiments::reproduce(plugin_set(), r.name, settings, progress.tracker());
   progress.finish();
   std::cout << outcome.report.console;
   report::write_report(outcome.report, a.out, a.plots);

@@ -77,7 +77,7 @@ RunJob describe(const RunArgs& a, const Plugins& plugins) {
     job.experiment = a.run.resolve(plugins, cmd, std::move(job.experiment));  // its outputs
   } else {
     job.experiment = a.run.resolve(
-        plugins, cmd, a.file.empty() ? Experiment{} : read_experiment_file(a.file, plugins));
+        plugins, cmd, a.file.empty() ? Experiment{} : load_experiment_file(a.file, plugin_set()));
   }
   if (cmd.count("--checkpoint-every") > 0 && job.checkpoint.empty())
     throw std::invalid_argument("--checkpoint-every needs --checkpoint FILE");
@@ -92,7 +92,7 @@ RunJob describe(const RunArgs& a, const Plugins& plugins) {
 
 void run(const RunArgs& a, int& exit_code) {
   handle_signals(true);
-  const Plugins& plugins = builtin_plugins();
+  const Plugins& plugins = plugin_set();
   // Under mpirun: every rank runs one description, a problem spread over the ranks, and
   // rank 0 alone prints and writes. Each step's refusal is agreed on by every rank.
   const ProcessGroup processes = run_processes();
@@ -144,7 +144,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--resume", args->resume,
                   "continue the run a checkpoint FILE describes (no other description flag)");
-  args->run.settings.add_to(*cmd, builtin_plugins());
+  args->run.settings.add_to(*cmd, plugin_set());
   cmd->callback([args, &exit_code] {
     try {
       run(*args, exit_code);

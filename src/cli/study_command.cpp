@@ -5,7 +5,6 @@
 #include "commands.hpp"
 #include "run_flags.hpp"
 
-#include "tvsolve/builtin.hpp"
 #include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/experiments/study.hpp"
 #include "tvsolve/report/gnuplot.hpp"
@@ -57,7 +56,7 @@ Options resolve(const Plugins& plugins, const Study<Options>& s) {
 
 template <class Options, class Compute>
 void run_study(const Study<Options>& study, Compute compute, int& exit_code) {
-  const Plugins& plugins = builtin_plugins();
+  const Plugins& plugins = plugin_set();
   const Options o = resolve(plugins, study);
   // Before any work: the report's file stem stays inside --out, and the folder can be made
   // (the study checks its budget).
@@ -92,7 +91,7 @@ void add_study(CLI::App& parent, const std::string& kind, const std::string& hel
   for (const Setting& setting : settings.schema().settings())
     cmd.add_option("--" + setting.key, s->own[setting.key], setting.help)
         ->default_str(setting.default_text);
-  s->run.settings.add_to(cmd, builtin_plugins());  // the plugins' settings last
+  s->run.settings.add_to(cmd, plugin_set());  // the plugins' settings last
   cmd.callback([s, compute, &exit_code] { run_study(*s, compute, exit_code); });
 }
 

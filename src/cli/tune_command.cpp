@@ -3,7 +3,6 @@
 #include "commands.hpp"
 #include "run_flags.hpp"
 
-#include "tvsolve/builtin.hpp"
 #include "tvsolve/report/progress_bar.hpp"
 #include "tvsolve/config.hpp"
 #include "tvsolve/experiments/tune.hpp"
@@ -32,7 +31,7 @@ struct TuneArgs {
 };
 
 void tune(TuneArgs& a, int& exit_code) {
-  const Plugins& plugins = builtin_plugins();
+  const Plugins& plugins = plugin_set();
   Config tuning;
   for (const auto& [key, value] : a.tuning)
     if (a.cmd->count("--" + key) > 0) tuning.set(key, value);
@@ -92,7 +91,7 @@ void add_tune_command(CLI::App& app, int& exit_code) {
         ->default_str(s.default_text)->group("Tuning");
   cmd->add_option("--gain", args->gains,
                   "a gain to tune, repeatable (default: " +
-                      default_tuned_gains_text(builtin_plugins()) + ")")->group("Tuning");
+                      default_tuned_gains_text(plugin_set()) + ")")->group("Tuning");
   cmd->add_option("--range", args->ranges,
                   "KEY=LO,HI: search LO <= KEY <= HI, inside the stability region (default: all "
                   "of it)")->group("Tuning");
@@ -108,7 +107,7 @@ void add_tune_command(CLI::App& app, int& exit_code) {
       ->group("Output");
   cmd->add_option("--history", args->history, "write every evaluated point as CSV")
       ->group("Output");
-  args->run.settings.add_to(*cmd, builtin_plugins());
+  args->run.settings.add_to(*cmd, plugin_set());
   cmd->callback([args, &exit_code] { tune(*args, exit_code); });
 }
 

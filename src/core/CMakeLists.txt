@@ -1,5 +1,7 @@
 tvsolve_layer(tvsolve_core core)
 target_link_libraries(tvsolve_core PUBLIC Eigen3::Eigen)
+# dlopen, for the plugin files (plugin_loader.cpp).
+target_link_libraries(tvsolve_core PRIVATE ${CMAKE_DL_LIBS})
 # The sparse products run over rows or columns in parallel.
 tvsolve_use_openmp(tvsolve_core)
 target_sources(tvsolve_core PRIVATE
@@ -9,6 +11,7 @@ target_sources(tvsolve_core PRIVATE
   disturbance.cpp
   input_file.cpp
   linear_problem.cpp
+  plugin_loader.cpp
   plugins.cpp
   problem.cpp
   run_checks.cpp

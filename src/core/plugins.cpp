@@ -4,6 +4,26 @@
 #include <utility>
 
 namespace tvsolve {
+namespace {
+
+template <class R>
+void collect_keys(const R& registry, std::map<std::string, std::set<std::string>>& keys) {
+  for (const std::string& name : registry.names())
+    for (const Setting& s : registry.schema(name).settings()) {
+      keys[s.key].insert(registry.kind() + " " + name);
+      keys[registry.kind() + "." + s.key].insert(registry.kind() + " " + name);
+    }
+}
+
+}  // namespace
+
+std::map<std::string, std::set<std::string>> setting_keys(const Plugins& plugins) {
+  std::map<std::string, std::set<std::string>> keys;
+  collect_keys(plugins.problems, keys);
+  collect_keys(plugins.steppers, keys);
+  collect_keys(plugins.backends, keys);
+  return keys;
+}
 
 BackendMaker Plugins::backend(const std::string& name, const Config& settings) const {
   backends.create(name, settings);  // checks the name and the settings now

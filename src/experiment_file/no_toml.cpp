@@ -15,6 +15,7 @@ namespace {
 
 Experiment parse_experiment(const std::string&, const std::string&, const Plugins&) { no_toml(); }
 Experiment read_experiment_file(const std::string&, const Plugins&) { no_toml(); }
+Experiment load_experiment_file(const std::string&, Plugins&) { no_toml(); }
 std::string experiment_to_toml(const Experiment&, const Plugins&) { no_toml(); }
 
 }  // namespace tvsolve

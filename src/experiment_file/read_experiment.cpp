@@ -3,11 +3,14 @@
 #include "tvsolve/experiment_file.hpp"
 #include "tvsolve/c_locale.hpp"
 #include "tvsolve/input_file.hpp"
+#include "tvsolve/plugin_loader.hpp"
 #include "tvsolve/run_description.hpp"
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <map>
@@ -19,8 +22,50 @@ namespace {
 
 class Reader {
  public:
-  Reader(std::string source, const Plugins& plugins)
-      : source_(std::move(source)), plugins_(plugins) {}
+  // `folder`: where the file lies, which its plugin paths are relative to ("": the working one).
+  Reader(std::string source, const Plugins& plugins, std::string folder = "")
+      : source_(std::move(source)), plugins_(plugins), folder_(std::move(folder)) {}
+
+  // The files of `plugins = [...]` as paths to open, each with its node.
+  std::vector<std::pair<std::string, const toml::node*>> plugin_files(const toml::table& root) const {
+    std::vector<std::pair<std::string, const toml::node*>> out;
+    const toml::node* node = root.get("plugins");
+    if (!node) return out;
+    const toml::array* array = node->as_array();
+    if (!array) fail(node, "plugins: expected an array of paths, got " + type_name(*node));
+    for (const toml::node& item : *array) {
+      const std::filesystem::path given = text(item, "plugins");
+      out.emplace_back(given.is_absolute() || folder_.empty()
+                           ? given.string()
+                           : (std::filesystem::path(folder_) / given).string(),
+                       &item);
+    }
+    return out;
+  }
+
+  // Loads the files of `plugins = [...]` into `into`, a refusal placed at its path.
+  void load_plugins(const toml::table& root, Plugins& into) const {
+    for (const auto& [file, node] : plugin_files(root)) {
+      try {
+        load_plugin(into, file);
+      } catch (const std::invalid_argument& e) {
+        fail(node, std::string("plugins: ") + e.what());
+      }
+    }
+  }
+
+  // The files of `plugins = [...]` must be in the set already (read_experiment_file's callers
+  // with a set they cannot grow: load them first, or call load_experiment_file).
+  void check_plugins_loaded(const toml::table& root) const {
+    for (const auto& [file, node] : plugin_files(root)) {
+      std::error_code error;
+      const std::string canonical = std::filesystem::canonical(file, error).string();
+      if (error || std::find(plugins_.files.begin(), plugins_.files.end(), canonical) ==
+                       plugins_.files.end())
+        fail(node, "plugins: '" + file + "' is not loaded into this plugin set (load it first, "
+                   "or read the file with load_experiment_file)");
+    }
+  }
 
   // "SOURCE:LINE:COLUMN: what" for a node (or the file alone when it has no place).
   [[noreturn]] void fail(const toml::node* at, const std::string& what) const {
@@ -201,6 +246,7 @@ class Reader {
   // Every key through the run's field list (run_description.hpp); the plugins' names first,
   // so that their tables are checked against the plugins they name.
   Experiment read(const toml::table& root) const {
+    check_plugins_loaded(root);
     Experiment e;
     for (const bool tables : {false, true}) {
       if (tables) check_keys(root, e);  // once the plugins are named
@@ -239,33 +285,47 @@ class Reader {
   void check_keys(const toml::table& root, const Experiment& e) const {
     for (const auto& [key, node] : root) {
       const std::string k(key.str());
-      if (!find_run_field(k)) fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, e));
+      if (!find_run_field(k) && k != "plugins") fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, e));
     }
   }
 
  private:
   std::string source_;
   const Plugins& plugins_;
+  std::string folder_;
 };
 
-}  // namespace
-
-Experiment parse_experiment(const std::string& text, const std::string& source,
-                            const Plugins& plugins) {
-  toml::table root;
+toml::table parse_root(const std::string& text, const std::string& source) {
   try {
-    root = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     TextStream out;
     out << source << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
         << e.description();
     throw std::invalid_argument(out.str());
   }
-  return Reader(source, plugins).read(root);
+}
+
+std::string folder_of(const std::string& path) {
+  return std::filesystem::path(path).parent_path().string();
+}
+
+}  // namespace
+
+Experiment parse_experiment(const std::string& text, const std::string& source,
+                            const Plugins& plugins) {
+  return Reader(source, plugins).read(parse_root(text, source));
 }
 
 Experiment read_experiment_file(const std::string& path, const Plugins& plugins) {
-  return parse_experiment(read_file(path, kMaxExperimentBytes, "experiment file"), path, plugins);
+  const toml::table root = parse_root(read_file(path, kMaxExperimentBytes, "experiment file"), path);
+  return Reader(path, plugins, folder_of(path)).read(root);
+}
+
+Experiment load_experiment_file(const std::string& path, Plugins& plugins) {
+  const toml::table root = parse_root(read_file(path, kMaxExperimentBytes, "experiment file"), path);
+  Reader(path, plugins, folder_of(path)).load_plugins(root, plugins);
+  return Reader(path, plugins, folder_of(path)).read(root);
 }
 
 }  // namespace tvsolve

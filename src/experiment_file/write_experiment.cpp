@@ -107,6 +107,12 @@ std::string experiment_to_toml(const Experiment& experiment, const Plugins& plug
   TextStream out;
   out << "# A tvsolve " << kVersion
       << " experiment (docs/toml.md); run it with `tvsolve run FILE`.\n";
+  if (!plugins.files.empty()) {  // the plugin files of the set it was made with
+    out << "plugins = [";
+    for (std::size_t i = 0; i < plugins.files.size(); ++i)
+      out << (i ? ", " : "") << quoted(plugins.files[i]);
+    out << "]\n";
+  }
   for (const RunField& f : run_fields()) {
     if (f.kind == FieldKind::Settings) continue;
     if (f.given(experiment))
