@@ -104,7 +104,7 @@ TEST_CASE("plugins: batch, tune and study see a plugin's entries", "[plugins][cl
   CHECK(lines_of(file_text(dir / "batch.csv")) == 3);  // the header and two runs
   const auto study = run_cli("--plugin " + kKinds +
                              " study order --problem plugin-sqrt --stepper plugin-mni --tf 2 "
-                             "--count 3 --no-plots --out " + dir / "study");
+                             "--count 5 --no-plots --out " + dir / "study");
   INFO(study.text);
   CHECK(study.code == 0);
   CHECK_THAT(file_text(dir / "study/study-order-plugin-sqrt.md"), Catch::Contains("plugin-mni"));
