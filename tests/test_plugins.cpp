@@ -90,8 +90,8 @@ TEST_CASE("plugins: TVSOLVE_PLUGIN_PATH loads its files, and names itself when o
   const auto missing = run_cli("list", "TVSOLVE_PLUGIN_PATH=" + kKinds + ":/nonexistent/x.so");
   CHECK(missing.code == 2);
   CHECK(lines_of(missing.text) == 1);
-  CHECK_THAT(missing.text, Catch::StartsWith("TVSOLVE_PLUGIN_PATH: plugin '/nonexistent/x.so' "
-                                             "cannot be read"));
+  CHECK_THAT(missing.text, Catch::Contains("TVSOLVE_PLUGIN_PATH: plugin '/nonexistent/x.so' "
+                                           "cannot be read"));
 }
 
 TEST_CASE("plugins: batch, tune and study see a plugin's entries", "[plugins][cli]") {

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tvsolve: Newton-type solvers for time-varying equations under noise"};
   std::vector<std::string> plugin_files;  // loaded before the parse (below): here for --help
   app.add_option("--plugin", plugin_files, "load the plugin file PATH (repeatable; before the "
-                 "command)")->type_name("PATH")->expected(1)->allow_extra_args(false);
+                 "command)")->type_name("PATH")->allow_extra_args(false);
   app.require_subcommand(1);
   // One line, as every other bad input (set before the subcommands, which copy it); every
   // error line goes through error_line, which escapes control bytes and caps the length.
