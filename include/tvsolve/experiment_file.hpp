@@ -4,6 +4,7 @@
 //     problem = "paper-linear"      stepper = "mni"      backend = "cod"
 //     dt = 0.01   tf = 10.0   window = [1.0, 4.0]   noise = ["constant:200"]
 //     trace = "mni.csv"
+//     plugins = ["build/libmine.so"]       (plugin files, relative to the file's folder)
 //     [gains]     theta = 0.25
 //     [settings]  m = 10   n = 11          ([backend-settings] for the backend)
 //
@@ -26,7 +27,6 @@ namespace tvsolve {
 // nearest valid one. A codec: the rules across values are parse_experiment_run's.
 Experiment parse_experiment(const std::string& text, const std::string& source,
                             const Plugins& plugins);
-
 // What completes a file's run before the rules across its values are checked: a command
 // line's flags over it (`tvsolve run e.toml --tf 30`). Identity when empty.
 using ExperimentCompletion = std::function<Experiment(Experiment)>;
@@ -36,13 +36,20 @@ using ExperimentCompletion = std::function<Experiment(Experiment)>;
 // satisfies it, or at no place when the completion alone breaks it.
 Experiment parse_experiment_run(const std::string& text, const std::string& source,
                                 const Plugins& plugins, const ExperimentCompletion& complete = {});
-// parse_experiment_run of a file; also throws std::invalid_argument when it cannot be read.
-Experiment read_experiment_file(const std::string& path, const Plugins& plugins,
+// parse_experiment of a file; also throws std::invalid_argument when it cannot be read. The
+// files of its `plugins = [...]` (paths relative to the file's folder) must be loaded into
+// `plugins` already (plugin_loader.hpp); an unloaded one is an error naming it.
+Experiment read_experiment_file(const std::string& path, const Plugins& plugins);
+// What `tvsolve run FILE` reads: the files of its `plugins = [...]` loaded into `plugins` (a
+// refused plugin is an error at its place in the file), then the file read and its run checked
+// as parse_experiment_run's.
+Experiment load_experiment_file(const std::string& path, Plugins& plugins,
                                 const ExperimentCompletion& complete = {});
 
 // The TOML text of an experiment, which parse_experiment reads back to the
 // same run: numbers in their shortest exact form, the settings not given
-// written as comments with their defaults.
+// written as comments with their defaults, and `plugins` = the plugin files
+// loaded into `plugins`, by absolute path (none: no key).
 std::string experiment_to_toml(const Experiment& experiment, const Plugins& plugins);
 
 }  // namespace tvsolve

@@ -18,7 +18,8 @@ Experiment parse_experiment_run(const std::string&, const std::string&, const Pl
                                 const ExperimentCompletion&) {
   no_toml();
 }
-Experiment read_experiment_file(const std::string&, const Plugins&, const ExperimentCompletion&) {
+Experiment read_experiment_file(const std::string&, const Plugins&) { no_toml(); }
+Experiment load_experiment_file(const std::string&, Plugins&, const ExperimentCompletion&) {
   no_toml();
 }
 std::string experiment_to_toml(const Experiment&, const Plugins&) { no_toml(); }
