@@ -19,6 +19,10 @@ option(TVSOLVE_WITH_SUITESPARSE "Build the SuiteSparse backends spqr and cholmod
 # Distributed runs (mpirun) and the petsc backend: PETSc 3.18 (pkg-config) with MPI.
 option(TVSOLVE_WITH_PETSC "Build the PETSc layer (tvsolve::petsc: the petsc backend, MPI runs)" ON)
 option(BUILD_SHARED_LIBS "Build the layers as shared libraries (default: static)" OFF)
+# Code for this machine's instruction set (AVX2/AVX-512, FMA): faster large dense updates, but
+# the binaries may not run elsewhere, and rounding may differ from the portable build's (FMA
+# contraction, wider vectors: docs/benchmarks.md). Off by default, since binaries travel.
+option(TVSOLVE_NATIVE "Compile every target with -march=native (not portable)" OFF)
 # Sanitized builds (scripts/sanitize.sh): every target, the tests included, is
 # instrumented, and the first report aborts the program (docs/reliability.md).
 set(TVSOLVE_SANITIZE "" CACHE STRING
@@ -44,6 +48,24 @@ if(TVSOLVE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# For every target alike (the tests and benchmarks included): Eigen's templates are compiled
+# once per translation unit, and units built for different instruction sets would give one
+# program two definitions of them.
+if(TVSOLVE_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native TVSOLVE_COMPILER_HAS_MARCH_NATIVE)
+  if(NOT TVSOLVE_COMPILER_HAS_MARCH_NATIVE)
+    message(FATAL_ERROR "TVSOLVE_NATIVE=ON: ${CMAKE_CXX_COMPILER} does not accept -march=native")
+  endif()
+  add_compile_options(-march=native)
+  # GCC 12 reports "'__Y' may be used uninitialized" inside its own AVX-512 intrinsics
+  # (_mm256_undefined_pd, inlined into Eigen's predux): a false positive in a system header that
+  # -Werror would make fatal. The portable build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")

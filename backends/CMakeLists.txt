@@ -1,5 +1,6 @@
 tvsolve_layer(tvsolve_dense dense)
 target_link_libraries(tvsolve_dense PUBLIC tvsolve_core)
+tvsolve_use_openmp(tvsolve_dense)  # the large normal equations (backends/dense/tile_threads.hpp)
 add_subdirectory(dense)
 
 # Sparse backends on Eigen alone (cg), and the base every sparse backend shares.

@@ -3,6 +3,12 @@ file(GLOB TVSOLVE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/be
 if(NOT TARGET tvsolve_ceres)  # autodiff needs the Ceres layer
   list(FILTER TVSOLVE_BENCH_SOURCES EXCLUDE REGEX "/bench_autodiff\\.cpp$")
 endif()
+# bench_dense_large links the layers it times and no more, so that a second (native) build tree
+# builds it quickly (scripts/bench-dense-large.sh).
+list(FILTER TVSOLVE_BENCH_SOURCES EXCLUDE REGEX "/bench_dense_large\\.cpp$")
+add_executable(bench_dense_large bench_dense_large.cpp)
+target_link_libraries(bench_dense_large PRIVATE tvsolve_dense tvsolve_problems tvsolve_report
+                      benchmark::benchmark tvsolve_warnings)
 foreach(src ${TVSOLVE_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -17,11 +23,16 @@ if(orocos_kdl_FOUND)
   target_compile_definitions(bench_dense PRIVATE TVSOLVE_BENCH_HAVE_KDL)
 endif()
 
+# bench_dense_large sets the thread count of tvsolve's OpenMP loops (1 and 2 threads).
+tvsolve_use_openmp(bench_dense_large)
+
 # CI runs bench_dense at a reduced size, report included, so that the benchmarks and the report
 # writer keep working; its figures mean nothing on a busy test machine.
 if(TVSOLVE_BUILD_TESTS)
   add_test(NAME "bench: bench_dense --quick" COMMAND bench_dense --quick --benchmark_min_time=0.01
            --report ${CMAKE_CURRENT_BINARY_DIR}/quick-report)
+  add_test(NAME "bench: bench_dense_large --quick" COMMAND bench_dense_large --quick
+           --benchmark_min_time=0.01 --report ${CMAKE_CURRENT_BINARY_DIR} --label quick)
 endif()
 
 # The sparse scaling benchmark at small sizes, report and figure included, in

@@ -595,7 +595,10 @@ void write_performance_report(const Options& o, const std::map<std::string, doub
      << fixed(fc.slope, 2) << " over all m, " << fixed(bc.slope, 2) << " over m ≥ 100; `cod` "
      << fixed(fq.slope, 2) << " over all m, " << fixed(bq.slope, 2)
      << " over m ≥ 100 (an update is O(m³) flops: the small sizes are dominated by fixed costs).\n\n"
-     << "![cost of one update against m](performance.png)\n";
+     << "![cost of one update against m](performance.png)\n\n"
+     << "Large updates (m up to 2000) on 1 and 2 threads against the plain-Eigen floor, for the "
+        "portable and the native build: [dense-scaling.md](dense-scaling.md) "
+        "(`bash scripts/bench-dense-large.sh`).\n";
 
   report::Report out;
   out.name = "performance";

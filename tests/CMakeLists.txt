@@ -34,7 +34,8 @@ find_package(orocos_kdl REQUIRED)
 target_include_directories(tvsolve_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(tvsolve_tests PRIVATE ${orocos_kdl_LIBRARIES})
 target_compile_definitions(tvsolve_tests PRIVATE
-  TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>" TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  TVSOLVE_CLI_PATH="$<TARGET_FILE:tvsolve_cli>" TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TVSOLVE_NATIVE_BUILD=$<BOOL:${TVSOLVE_NATIVE}>)  # what `tvsolve --version` must say
 add_dependencies(tvsolve_tests tvsolve_cli)
 if(TVSOLVE_HAVE_SUITESPARSE)
   target_compile_definitions(tvsolve_tests PRIVATE TVSOLVE_HAVE_SUITESPARSE)

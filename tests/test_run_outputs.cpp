@@ -54,6 +54,11 @@ TEST_CASE("tvsolve --version prints the version and the options built in", "[cli
 #ifdef TVSOLVE_HAVE_TOML
   CHECK_THAT(out.text, Catch::Contains("options on: ") && Catch::Contains("toml"));
 #endif
+  // The code generation, as configured (-DTVSOLVE_NATIVE), with the flags it was compiled with.
+  const std::string code = TVSOLVE_NATIVE_BUILD ? "\ncode: native (" : "\ncode: portable (";
+  CHECK_THAT(out.text, Catch::Contains(code));
+  if (TVSOLVE_NATIVE_BUILD) CHECK_THAT(out.text, Catch::Contains("-march=native)"));
+  else CHECK_THAT(out.text, !Catch::Contains("-march=native"));
 }
 
 #ifdef TVSOLVE_HAVE_TOML

@@ -37,7 +37,7 @@ class NormalCholeskyPseudoInverse final : public detail::DenseBackend {
     fallback_.reserve(J.rows(), J.cols());  // a first fallback mid-run then allocates nothing
     normal_equations_.form(J);
     char text[kMessageCapacity];
-    if (normal_equations_.factor(0.0)) {
+    if (normal_equations_.factor_in_place()) {
       // Above 1 / rank threshold J would not have full numerical rank.
       const double limit = std::min(options_.max_condition, 1.0 / relative_rank_threshold());
       if (normal_equations_.condition_bound() <= limit) return fast_path();
@@ -62,7 +62,7 @@ class NormalCholeskyPseudoInverse final : public detail::DenseBackend {
 
   FactorStatus fast_path() {
     use_fallback_ = false;
-    rank_ = static_cast<int>(normal_equations_.normal().rows());
+    rank_ = static_cast<int>(normal_equations_.size());
     return FactorStatus::Ok;
   }
 

@@ -1,5 +1,7 @@
 #include "normal_equations.hpp"
 
+#include "tile_threads.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -16,6 +18,22 @@ constexpr Index kTile = 64;
 constexpr Index kDepth = 128;
 static_assert(kTile * kDepth * sizeof(double) <= EIGEN_STACK_ALLOCATION_LIMIT,
               "the tiles must fit Eigen's stack buffers");
+// Columns of J per piece of the product Jᵀ y, and of a matrix per piece of a copy.
+constexpr Index kColumnBlock = 256;
+
+// dst = src, by blocks of columns on `threads` threads (a copy is exact: any split will do).
+void copy_by_columns(const Eigen::MatrixXd& src, Eigen::MatrixXd& dst, int threads) {
+  if (threads <= 1) {
+    dst = src;
+    return;
+  }
+  dst.resize(src.rows(), src.cols());
+  const Index blocks = (src.cols() + kColumnBlock - 1) / kColumnBlock;
+  for_each_tile(blocks, threads, [&](Index b) {
+    const Index c0 = b * kColumnBlock, cb = std::min(kColumnBlock, src.cols() - c0);
+    dst.middleCols(c0, cb) = src.middleCols(c0, cb);
+  });
+}
 
 // The lower triangle of G = J Jᵀ for a wide J of at most kSmallSize rows,
 // G(i, j) = Σ_c J(i, c) J(j, c), two rows by two columns at a time: four sums
@@ -58,9 +76,16 @@ void small_gram_of_rows(const Eigen::MatrixXd& J, Eigen::MatrixXd& gram) {
   if (j < size) gram(j, j) = entry(j, j);
 }
 
-// The lower triangle of G = X Xᵀ (X = J when wide, Jᵀ when tall), any size.
+// The lower triangle of G = X Xᵀ (X = J when wide, Jᵀ when tall), any size: what a symmetric
+// rank update (selfadjointView<Lower>().rankUpdate) forms, by kTile × kTile tiles of the lower
+// triangle, each the sum of its kDepth-deep products in one order, on `threads` threads.
+// (Measured against Eigen's rankUpdate at 1000 × 1001, one thread: 0.6× its time portable, 0.5×
+// with -march=native: Eigen's triangular product kernel is slower than its general one.)
+// Returns true when tiled, with column_sums(p, c) the sum of |G(r, c)| over the rows r of tile
+// row p, taken from each tile as it is formed (the 1-norm of G then costs no pass over G).
 template <class X>
-void form_lower_gram(const X& x, Eigen::MatrixXd& gram) {
+bool form_lower_gram(const X& x, Eigen::MatrixXd& gram, Eigen::MatrixXd& column_sums,
+                     int threads) {
   const Index size = x.rows(), depth = x.cols();
   gram.resize(size, size);
   if (static_cast<std::size_t>(size * depth) * sizeof(double) <= EIGEN_STACK_ALLOCATION_LIMIT) {
@@ -68,20 +93,35 @@ void form_lower_gram(const X& x, Eigen::MatrixXd& gram) {
     // A full product, not a symmetric rank update: Eigen's rankUpdate
     // measured 2–4× slower at 10 × 11 and 200 × 220.
     gram.noalias() = x * x.transpose();
-    return;
+    return false;
   }
-  gram.setZero();  // the strict upper triangle stays zero
-  for (Index j0 = 0; j0 < size; j0 += kTile) {
-    const Index jb = std::min(kTile, size - j0);
-    for (Index i0 = j0; i0 < size; i0 += kTile) {
-      const Index ib = std::min(kTile, size - i0);
-      auto tile = gram.block(i0, j0, ib, jb);
-      for (Index k0 = 0; k0 < depth; k0 += kDepth) {
-        const Index kb = std::min(kDepth, depth - k0);
-        tile.noalias() += x.block(i0, k0, ib, kb) * x.block(j0, k0, jb, kb).transpose();
-      }
+  const Index count = (size + kTile - 1) / kTile;
+  column_sums.resize(count, size);
+  for_each_tile(count * (count + 1) / 2, threads, [&](Index t) {
+    Index i = 0, j = 0;
+    lower_tile(count, t, i, j);
+    const Index i0 = i * kTile, j0 = j * kTile;
+    const Index ib = std::min(kTile, size - i0), jb = std::min(kTile, size - j0);
+    if (i == j) gram.block(0, j0, j0, jb).setZero();  // the strict upper triangle: zero
+    auto tile = gram.block(i0, j0, ib, jb);
+    tile.setZero();
+    for (Index k0 = 0; k0 < depth; k0 += kDepth) {
+      const Index kb = std::min(kDepth, depth - k0);
+      tile.noalias() += x.block(i0, k0, ib, kb) * x.block(j0, k0, jb, kb).transpose();
     }
-  }
+    if (i == j) {
+      // Column c of the diagonal tile: its entries from the diagonal down, and row c left of it.
+      for (Index c = 0; c < jb; ++c)
+        column_sums(j, j0 + c) =
+            tile.col(c).tail(jb - c).cwiseAbs().sum() + tile.row(c).head(c).cwiseAbs().sum();
+    } else {
+      // Below the diagonal: the tile's columns are in G's columns j0…, its rows (by
+      // symmetry, G's upper part) in G's columns i0….
+      column_sums.row(i).segment(j0, jb) = tile.cwiseAbs().colwise().sum();
+      column_sums.row(j).segment(i0, ib) = tile.cwiseAbs().rowwise().sum().transpose();
+    }
+  });
+  return true;
 }
 
 // Cholesky (Crout's order) on the lower triangle of a small matrix, in
@@ -135,8 +175,10 @@ bool small_cholesky_in_place(Eigen::MatrixXd& matrix, double* z) {
 
 // L of a (lower triangle, in place); false when a is not positive definite.
 // Small: Crout, above. Up to 2·kTile: Eigen's blocked LLT, whose panels are
-// then at most 16 wide. Above: the same right-looking algorithm on tiles.
-bool cholesky_in_place(Eigen::MatrixXd& a) {
+// then at most 16 wide. Above: the same right-looking algorithm on tiles, the
+// panel's tiles and the trailing update's on `threads` threads: each tile sees
+// the same updates in the same order (k = 0, 1, …) on any number of threads.
+bool cholesky_in_place(Eigen::MatrixXd& a, int threads) {
   const Index size = a.rows();
   if (size <= 2 * kTile) {
     const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(a);
@@ -147,30 +189,41 @@ bool cholesky_in_place(Eigen::MatrixXd& a) {
     auto diagonal = a.block(k0, k0, kb, kb);
     const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
     if (llt.info() != Eigen::Success) return false;
+    const Index next = k0 + kb;
+    const Index count = (size - next + kTile - 1) / kTile;  // tiles below the diagonal block
     // The panel below: A21 ← A21 L11⁻ᵀ.
-    for (Index i0 = k0 + kb; i0 < size; i0 += kTile) {
-      const Index ib = std::min(kTile, size - i0);
+    for_each_tile(count, threads, [&](Index t) {
+      const Index i0 = next + t * kTile, ib = std::min(kTile, size - i0);
       diagonal.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(
           a.block(i0, k0, ib, kb));
-    }
+    });
     // The trailing lower triangle: A22 ← A22 − L21 L21ᵀ.
-    for (Index j0 = k0 + kb; j0 < size; j0 += kTile) {
-      const Index jb = std::min(kTile, size - j0);
-      for (Index i0 = j0; i0 < size; i0 += kTile) {
-        const Index ib = std::min(kTile, size - i0);
-        a.block(i0, j0, ib, jb).noalias() -=
-            a.block(i0, k0, ib, kb) * a.block(j0, k0, jb, kb).transpose();
-      }
-    }
+    for_each_tile(count * (count + 1) / 2, threads, [&](Index t) {
+      Index i = 0, j = 0;
+      lower_tile(count, t, i, j);
+      const Index i0 = next + i * kTile, j0 = next + j * kTile;
+      const Index ib = std::min(kTile, size - i0), jb = std::min(kTile, size - j0);
+      a.block(i0, j0, ib, jb).noalias() -=
+          a.block(i0, k0, ib, kb) * a.block(j0, k0, jb, kb).transpose();
+    });
   }
   return true;
 }
 
 // out = Jᵀ v: for few rows, one dot product per column of J (contiguous),
-// which beats the fixed costs of Eigen's transposed gemv.
+// which beats the fixed costs of Eigen's transposed gemv. From kParallelSize
+// rows on, by blocks of kColumnBlock columns on `threads` threads.
 void multiply_transposed(const Eigen::MatrixXd& J, const Eigen::Ref<const Eigen::VectorXd>& v,
-                         Eigen::Ref<Eigen::VectorXd> out) {
+                         Eigen::Ref<Eigen::VectorXd> out, int threads) {
   const Index rows = J.rows();
+  if (rows >= NormalEquations::kParallelSize) {
+    const Index blocks = (J.cols() + kColumnBlock - 1) / kColumnBlock;
+    for_each_tile(blocks, threads, [&](Index b) {
+      const Index c0 = b * kColumnBlock, cb = std::min(kColumnBlock, J.cols() - c0);
+      out.segment(c0, cb).noalias() = J.middleCols(c0, cb).transpose() * v;
+    });
+    return;
+  }
   if (rows > NormalEquations::kSmallSize) {
     out.noalias() = J.transpose() * v;
     return;
@@ -193,18 +246,33 @@ void multiply_transposed(const Eigen::MatrixXd& J, const Eigen::Ref<const Eigen:
 
 void NormalEquations::form(const Eigen::MatrixXd& J) {
   wide_ = J.rows() <= J.cols();
-  jacobian_ = J;
+  threads_ = std::min(J.rows(), J.cols()) >= kParallelSize ? dense_threads() : 1;
+  copy_by_columns(J, jacobian_, threads_);
+  tiled_ = false;
   if (wide_ && J.rows() <= kSmallSize)
     small_gram_of_rows(J, gram_);
   else if (wide_)
-    form_lower_gram(J, gram_);
+    tiled_ = form_lower_gram(J, gram_, column_sums_, threads_);
   else
-    form_lower_gram(J.transpose(), gram_);
+    tiled_ = form_lower_gram(J.transpose(), gram_, column_sums_, threads_);
+  factor_size_ = gram_.rows();
 }
 
 bool NormalEquations::factor(double shift) {
-  factor_ = gram_;
+  copy_by_columns(gram_, factor_, threads_);
   factor_.diagonal().array() += shift;
+  return factor_prepared();
+}
+
+bool NormalEquations::factor_in_place() {
+  if (!tiled_) return factor(0.0);
+  // Sized first, so that gram_ gets a buffer of its size back: the next form() allocates nothing.
+  factor_.resize(gram_.rows(), gram_.cols());
+  factor_.swap(gram_);
+  return factor_prepared();
+}
+
+bool NormalEquations::factor_prepared() {
   const Index size = factor_.rows();
   // Every vector the checks use is sized here, with the factor: a check first
   // needed mid-run (the sharper bound, the estimate) then allocates nothing.
@@ -216,7 +284,7 @@ bool NormalEquations::factor(double shift) {
     inverse_diagonal_ = factor_.diagonal().cwiseInverse();
     return true;
   }
-  if (!cholesky_in_place(factor_)) return false;
+  if (!cholesky_in_place(factor_, threads_)) return false;
   inverse_diagonal_ = factor_.diagonal().cwiseInverse();
   // z = M(L)⁻¹ e by columns: every term is positive, no cancellation to fear.
   double* z = comparison_.data();
@@ -231,6 +299,7 @@ bool NormalEquations::factor(double shift) {
 }
 
 double NormalEquations::gram_norm1() const {
+  if (tiled_) return column_sums_.colwise().sum().maxCoeff();  // rows in order: any thread count
   // Column j of G: its lower part, and row j left of the diagonal (= column j above it).
   const Index size = gram_.rows();
   double largest = 0.0;
@@ -300,9 +369,9 @@ void NormalEquations::solve(const Eigen::Ref<const Eigen::VectorXd>& r,
   if (wide_) {
     y_ = r;
     solve_with_factor(y_);
-    multiply_transposed(jacobian_, y_, dx);
+    multiply_transposed(jacobian_, y_, dx, threads_);
   } else {
-    multiply_transposed(jacobian_, r, dx);
+    multiply_transposed(jacobian_, r, dx, threads_);
     solve_with_factor(dx);
   }
 }

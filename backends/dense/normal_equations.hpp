@@ -18,17 +18,28 @@ namespace tvsolve::detail {
 class NormalEquations {
  public:
   static constexpr Eigen::Index kSmallSize = 64;
+  // From this size of G on (the smaller of J's sizes), the tiled kernels — G, its factor, Jᵀ y —
+  // run on OMP_NUM_THREADS threads (all cores by default; one inside a batch worker), with the
+  // same result on any number of them (tile_threads.hpp). Below it, fork and join cost more
+  // than they save (bench/bench_dense_threads.cpp measures where).
+  static constexpr Eigen::Index kParallelSize = 160;
 
   // Forms the lower triangle of G and keeps a copy of J, which solve needs
   // after the caller's J has changed.
   void form(const Eigen::MatrixXd& J);
 
-  // G (its lower triangle; the strict upper one is not kept).
+  // G (its lower triangle; the strict upper one is not kept), until factor_in_place().
   const Eigen::MatrixXd& normal() const { return gram_; }
+  // k, the size of G.
+  Eigen::Index size() const { return factor_size_; }
   bool wide() const { return wide_; }
 
   // Factors G + shift·I; false when that is not positive definite.
   bool factor(double shift);
+  // factor(0), but for a tiled G in G's own buffer, saving a copy of G: normal() is no longer
+  // G afterwards (‖G‖₁, which the estimate needs, was taken from the tiles as they were formed).
+  // For a backend that factors G once (cholesky). Small G are copied, as by factor(0).
+  bool factor_in_place();
 
   // After factor(0): an upper bound on cond₂(J), from the factor L alone.
   // With M(L) the comparison matrix (|Lᵢᵢ| on the diagonal, −|Lᵢⱼ| off it),
@@ -62,9 +73,18 @@ class NormalEquations {
   // ‖G‖₁ from its lower triangle.
   double gram_norm1() const;
 
+  // After factor(): the 1-norm of the inverse, from the factor.
+  bool factor_prepared();
+
   bool wide_ = true;
+  bool tiled_ = false;  // G was formed by tiles, with its column sums in column_sums_
+  Eigen::Index factor_size_ = 0;
+  int threads_ = 1;  // for this G: dense_threads() from kParallelSize on, else 1
   Eigen::MatrixXd jacobian_;
   Eigen::MatrixXd gram_;    // lower triangle of G
+  // For a tiled G: column_sums_(p, c) = Σ |G(r, c)| over the rows r of tile row p (the upper
+  // part read from the lower triangle by symmetry); each entry written by one tile.
+  Eigen::MatrixXd column_sums_;
   Eigen::MatrixXd factor_;  // lower triangle: L of G + shift·I
   Eigen::VectorXd inverse_diagonal_;  // 1 / Lᵢᵢ
   Eigen::VectorXd comparison_;        // M(L)⁻¹ e, for the bound

@@ -12,5 +12,4 @@ target_sources(tvsolve_cli PRIVATE
   plot_command.cpp
   run_command.cpp
   study_command.cpp
-  tune_command.cpp
-  version.cpp)
+  tune_command.cpp)

@@ -15,8 +15,6 @@ constexpr int kExitOutputError = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;
 
-// `tvsolve --version`: the version, the library kind and the optional parts compiled in.
-std::string version_text();
 void add_run_command(CLI::App& app, int& exit_code);
 void add_batch_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);

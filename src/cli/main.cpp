@@ -6,6 +6,7 @@
 #include "tvsolve/report/interrupts.hpp"
 #include "tvsolve/report/output_file.hpp"
 #include "tvsolve/run_checks.hpp"
+#include "tvsolve/version.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -21,7 +22,8 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return tvsolve::error_line(std::string(e.what()) + " (see --help)");
   });
-  app.set_version_flag("--version", version_text(), "the version and the options built in");
+  app.set_version_flag("--version", tvsolve::version_text(),
+                       "the version, the code generation and the options built in");
   int exit_code = 0;
   add_run_command(app, exit_code);
   add_batch_command(app, exit_code);

@@ -1,5 +1,7 @@
 #include "tvsolve/report/machine.hpp"
 
+#include "tvsolve/version.hpp"
+
 #include <fstream>
 #include <thread>
 
@@ -14,7 +16,7 @@ std::string machine_text() {
       break;
     }
   return cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " threads, " +
-         "g++ " __VERSION__ ", flags `" TVSOLVE_BUILD_FLAGS "`";
+         "g++ " __VERSION__ ", flags `" + build_info().compile_flags + "`";
 }
 
 }  // namespace tvsolve::report
