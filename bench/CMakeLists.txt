@@ -6,9 +6,10 @@ endif()
 # bench_dense_large links the layers it times and no more, so that a second (native) build tree
 # builds it quickly (scripts/bench-dense-large.sh).
 list(FILTER TVSOLVE_BENCH_SOURCES EXCLUDE REGEX "/bench_dense_large\\.cpp$")
-add_executable(bench_dense_large bench_dense_large.cpp)
-target_link_libraries(bench_dense_large PRIVATE tvsolve_dense tvsolve_problems tvsolve_report
-                      benchmark::benchmark tvsolve_warnings)
+# Of the report layer it needs the machine line alone: that one file, not the layer.
+add_executable(bench_dense_large bench_dense_large.cpp ${PROJECT_SOURCE_DIR}/src/report/machine.cpp)
+target_link_libraries(bench_dense_large PRIVATE tvsolve_dense tvsolve_problems benchmark::benchmark
+                      tvsolve_warnings)
 foreach(src ${TVSOLVE_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

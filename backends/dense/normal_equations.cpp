@@ -79,8 +79,8 @@ void small_gram_of_rows(const Eigen::MatrixXd& J, Eigen::MatrixXd& gram) {
 // The lower triangle of G = X Xᵀ (X = J when wide, Jᵀ when tall), any size: what a symmetric
 // rank update (selfadjointView<Lower>().rankUpdate) forms, by kTile × kTile tiles of the lower
 // triangle, each the sum of its kDepth-deep products in one order, on `threads` threads.
-// (Measured against Eigen's rankUpdate at 1000 × 1001, one thread: 0.6× its time portable, 0.5×
-// with -march=native: Eigen's triangular product kernel is slower than its general one.)
+// (Against Eigen's rankUpdate at 1000 × 1001, one thread, CPU time on a loaded machine: 0.6×
+// its time portable, 0.5× with -march=native: its triangular product kernel is the slower.)
 // Returns true when tiled, with column_sums(p, c) the sum of |G(r, c)| over the rows r of tile
 // row p, taken from each tile as it is formed (the 1-norm of G then costs no pass over G).
 template <class X>
