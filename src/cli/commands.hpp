@@ -16,8 +16,6 @@ constexpr int kExitOutputError = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitInterrupted = 130;
 
-// `tvsolve --version`: the version, the library kind and the optional parts compiled in.
-std::string version_text();
 // This process's plugin set: built in, TVSOLVE_PLUGIN_PATH's, --plugin's, experiment files'.
 Plugins& plugin_set();
 void add_run_command(CLI::App& app, int& exit_code);
