@@ -15,6 +15,16 @@ namespace tvsolve {
 
 class Path;  // problems/path.hpp
 
+// A problem whose solution may end at a fold (a turning point: as t advances J becomes
+// singular, and past it no solution is near) asks the run to watch for it. The stepper
+// estimates σ_min(J_k) at every sample with the factorization its update made
+// (fold_watch.hpp), and the run stops with RunStatus::Fold at the first sample where the
+// estimate is at most `tolerance` (docs/zoo-nonlinear.md).
+struct FoldWatch {
+  double tolerance = 0.0;  // 0: no watch
+  int iterations = 3;      // inverse-iteration solves per sample
+};
+
 // How a problem stores its Jacobian J_f_x = ∂f/∂x.
 enum class JacobianStorage { Dense, Sparse };
 
@@ -105,6 +115,12 @@ class Problem {
                               std::map<std::string, Eigen::VectorXd>& parts) const;
   virtual void restore_workspace(ProblemWorkspace& workspace,
                                  const std::map<std::string, Eigen::VectorXd>& parts) const;
+
+  // The fold watch the problem asks for (default: none, tolerance 0).
+  virtual FoldWatch fold_watch() const { return {}; }
+  // The problem's parameters at t, for the message of a run that stopped at a fold
+  // ("lambda = 6.782"); empty by default.
+  virtual std::string parameters_at(double /*t*/) const { return {}; }
 
   // A starting point when the user gives none (default: the zero vector).
   virtual Eigen::VectorXd default_initial_state() const;

@@ -29,6 +29,9 @@ struct StepReport {
   bool evaluation_failed = false;  // the problem could not be evaluated at (x_k, t_k)
   int rank = -1;                   // numerical rank of J_k; -1 where the solver does not know it
   SolveReport solve;               // the linear solve (iterations for iterative backends)
+  // σ_min(J_k) as estimated for the problem's fold watch (Problem::fold_watch); −1 where
+  // the problem asks for none or no update was made.
+  double smallest_singular_value = -1.0;
   std::string message;             // one line when not updated; empty otherwise
 };
 
@@ -54,6 +57,10 @@ class Stepper {
   virtual std::string backend_name() const = 0;
   // True when the rule reads f_t = ∂f/∂t.
   virtual bool needs_time_derivative() const { return false; }
+  // True when step() estimates σ_min(J_k) for a problem that asks for a fold watch
+  // (StepReport::smallest_singular_value). The driver refuses such a problem with a
+  // stepper that does not.
+  virtual bool estimates_smallest_singular_value() const { return false; }
   // True when the stepper can run a problem spread over several processes
   // (distribution.hpp): every rank then makes the same collective calls in the
   // same order. The default is no: a solver that iterates on its own (Ceres)

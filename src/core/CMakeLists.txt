@@ -7,6 +7,7 @@ target_sources(tvsolve_core PRIVATE
   checkpoint.cpp
   config.cpp
   disturbance.cpp
+  fold_watch.cpp
   input_file.cpp
   linear_problem.cpp
   plugins.cpp

@@ -39,6 +39,7 @@ const char* to_string(RunStatus status) {
     case RunStatus::NotConverged: return "not-converged";
     case RunStatus::Interrupted: return "interrupted";
     case RunStatus::OutOfMemory: return "out-of-memory";
+    case RunStatus::Fold: return "fold";
   }
   return "?";
 }
@@ -53,6 +54,7 @@ int process_exit_code(RunStatus status) {
     case RunStatus::NotConverged: return 7;
     case RunStatus::Interrupted: return 130;
     case RunStatus::OutOfMemory: return 8;
+    case RunStatus::Fold: return 9;
   }
   return 1;
 }
@@ -215,6 +217,17 @@ std::string out_of_memory_text(const std::bad_alloc& e, const char* where, const
   return std::string("out of memory (") + e.what() + ") " + where + " (stepper " + stepper.name() +
          ", backend " + stepper.backend_name() + ", problem " + formulation.describe() + " with " +
          std::to_string(global_cols(formulation.problem())) + " unknowns)";
+}
+
+// Why a run stopped at a fold: the estimate, the tolerance, and the problem's parameters there.
+std::string fold_text(const Problem& problem, const StepReport& report, double tolerance,
+                      double t) {
+  TextStream why;
+  why << std::setprecision(6) << "a fold ahead: the smallest singular value of J, estimated at "
+      << report.smallest_singular_value << ", reached the fold tolerance " << tolerance;
+  const std::string parameters = problem.parameters_at(t);
+  if (!parameters.empty()) why << " (" << parameters << ")";
+  return why.str();  // the recorder adds the sample and t
 }
 
 // x − x is 0 for a finite x and NaN otherwise: one vectorized sum instead of
@@ -388,6 +401,13 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
     else if (!from->problem_state.empty())
       throw std::invalid_argument("resume: the saved problem state has no workspace to go to");
   }
+  // The fold watch of the equation the stepper solves, which it estimates σ_min(J_k) for.
+  const FoldWatch watch = stepper.problem().fold_watch();
+  if (watch.tolerance > 0 && !stepper.estimates_smallest_singular_value())
+    throw std::invalid_argument("stepper '" + stepper.name() + "' cannot watch problem '" +
+                                stepper.problem().name() +
+                                "' for its fold: it estimates no smallest singular value of J; "
+                                "set the problem's fold tolerance to 0 to run without the watch");
   Result result;
   Summary& s = result.summary;
   s.problem = formulation.describe();
@@ -473,6 +493,11 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
     if (!recorder.record(sample, formulation.state()) || last) break;
     if (!report.updated) {
       recorder.stop(status_of_failed_step(report), report.message, sample);
+      break;
+    }
+    if (watch.tolerance > 0 && report.smallest_singular_value <= watch.tolerance) {
+      recorder.stop(RunStatus::Fold, fold_text(stepper.problem(), report, watch.tolerance, t),
+                    sample);
       break;
     }
   }

@@ -21,6 +21,8 @@ class CommonFormStepper : public Stepper {
   std::string backend_name() const override { return backend_->name(); }
   // The rules are elementwise: a distributed backend is all they need.
   bool serves_distributed(std::string* why) const override;
+  // By inverse iteration with the backend's factorization (fold_watch.hpp).
+  bool estimates_smallest_singular_value() const override { return true; }
   StepReport step(double t_k, double dt,
                   const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) override;
   double residual_norm(double t) override;
@@ -60,6 +62,8 @@ class CommonFormStepper : public Stepper {
   Evaluation eval_;
   JacobianStorage storage_ = JacobianStorage::Dense;
   Eigen::VectorXd base_, u_, dx_;
+  FoldWatch watch_;               // the bound problem's
+  Eigen::VectorXd fold_v_, fold_w_;  // the inverse iteration's vectors (fold watch only)
   long steps_ = 0;
 };
 

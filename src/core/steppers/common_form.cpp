@@ -1,5 +1,7 @@
 #include "tvsolve/steppers/common_form.hpp"
 
+#include "tvsolve/fold_watch.hpp"
+
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -35,6 +37,17 @@ void CommonFormStepper::bind(const Problem& problem, const Eigen::VectorXd& x0,
     throw std::invalid_argument("backend " + backend_->name() + " cannot serve problem '" +
                                 problem.name() + "': " + why);
   check_serves_distribution(problem, *this);  // before the backend is told the distribution
+  watch_ = problem.fold_watch();
+  if (watch_.tolerance > 0) {
+    const bool spread = problem.distribution() && problem.distribution()->ranks() > 1;
+    if (spread) why = "the fold watch runs in one process";
+    if (spread || !serves_fold_watch(*backend_, m, n, &why))
+      throw std::invalid_argument("problem '" + problem.name() +
+                                  "' asks for a fold watch (the smallest singular value of J): " +
+                                  why + "; set the problem's fold tolerance to 0 to run without it");
+    fold_v_.setZero(n);
+    fold_w_.setZero(n);
+  }
   backend_->set_distribution(problem.distribution());
   prepare_evaluation(problem, eval_, std::move(workspace));
   if (storage_ == JacobianStorage::Sparse) backend_->analyze(eval_.J_f_x_sparse);
@@ -101,6 +114,9 @@ StepReport CommonFormStepper::step(double t_k, double dt,
     if (!backend_->message().empty()) report.message += ": " + backend_->message();
     return report;
   }
+  if (watch_.tolerance > 0)  // J_k's factorization serves a few more solves
+    report.smallest_singular_value =
+        estimate_smallest_singular_value(*backend_, watch_.iterations, fold_v_, fold_w_);
   remember(x_);
   x_ = base_ - dx_;
   ++steps_;
