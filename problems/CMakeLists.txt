@@ -3,7 +3,9 @@
 # tvsolve_robots: serial arms, paths and the Stewart platform.
 tvsolve_layer(tvsolve_problems problems)
 target_link_libraries(tvsolve_problems PUBLIC tvsolve_core)
+add_subdirectory(matrix_sqrt)
 add_subdirectory(paper_linear)
+add_subdirectory(qp)
 add_subdirectory(random_smooth)
 add_subdirectory(rotation2x2)
 target_sources(tvsolve_problems PRIVATE register.cpp)

@@ -1,6 +1,8 @@
 // The linear problems by name: the seed 000 system, and the well-conditioned
 // problems the property tests and `tvsolve study` run on.
+#include "tvsolve/problems/matrix_sqrt.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
+#include "tvsolve/problems/qp.hpp"
 #include "tvsolve/problems/random_smooth.hpp"
 #include "tvsolve/problems/registration.hpp"
 #include "tvsolve/problems/rotation2x2.hpp"
@@ -50,6 +52,8 @@ void register_linear_problems(ProblemRegistry& registry) {
                });
   registry.add("rotation2x2", "A(t) = [sin t, cos t; -cos t, sin t], b(t) = [sin 2t; cos 2t]",
                Schema(), [](S, M) { return std::make_unique<Rotation2x2>(); });
+  register_qp(registry);
+  register_matrix_sqrt(registry);
 }
 
 }  // namespace tvsolve

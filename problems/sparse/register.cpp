@@ -1,4 +1,5 @@
 // The sparse families by name, sized with --set.
+#include "tvsolve/problems/bratu_classic.hpp"
 #include "tvsolve/problems/sparse.hpp"
 
 namespace tvsolve {
@@ -37,7 +38,7 @@ void register_sparse_problems(ProblemRegistry& registry, DistributedMakers distr
   registry.add(
       "bratu",
       "sparse -Laplace(u) + lambda(t) e^u = g(t) on the unit square (5-point), exact u*(t); "
-      "square, nonlinear",
+      "square, nonlinear; manufactured, not the classical problem (that is bratu-classic)",
       Schema()
           .integer("n", bratu.n, "unknowns: interior points of an s x s grid, s = round(sqrt(n))",
                    Range::at_least(4))
@@ -50,6 +51,7 @@ void register_sparse_problems(ProblemRegistry& registry, DistributedMakers distr
           if (auto spread = distributed.bratu(o)) return spread;
         return std::make_unique<BratuProblem>(o);
       });
+  register_bratu_classic(registry);
 }
 
 }  // namespace tvsolve

@@ -12,7 +12,9 @@
 //              Laplacian whose condition number grows like the number of nodes.
 // bratu        −Δu + λ(t) e^u = g(t) on the unit square, 5-point differences,
 //              g manufactured so that a known u*(t) is the exact discrete
-//              solution; square, nonlinear, J = L + λ(t) diag(e^u).
+//              solution; square, nonlinear, J = L + λ(t) diag(e^u). Not the classical
+//              Bratu problem −Δu = λe^u (no fold here): that is bratu-classic
+//              (problems/bratu_classic.hpp).
 #pragma once
 
 #include "tvsolve/plugins.hpp"

@@ -1,0 +1,1 @@
+target_sources(tvsolve_problems PRIVATE qp.cpp)
