@@ -289,3 +289,20 @@ def test_the_table1_example_prints_the_reproduction_numbers(tmp_path):
     row = re.search(r"^\| 0\.01 \| NRI \|(.*)$", before, re.M).group(1)
     assert ours == re.findall(r"\*\*(\S+)\*\*", row)
     assert (tmp_path / "row.png").read_bytes()[1:4] == b"PNG"
+
+
+def test_a_fold_is_its_own_status_as_in_the_cli(cli):
+    settings = {"n": 100}
+    r = tvsolve.run(problem="bratu-classic", settings=settings, stepper="nri")
+    assert r.summary.status == "fold"
+    assert "lambda = " in r.summary.message
+    done = cli(
+        "run", "--problem", "bratu-classic", "--set", "n=100", "--stepper", "nri",
+        "--json", "fold.json", check=False,
+    )
+    assert done.returncode == 9
+    summary = json.loads((cli.folder / "fold.json").read_text())
+    assert summary["status"] == "fold"
+    assert summary["exit_code"] == 9
+    assert "lambda = " in summary["message"]
+    assert len(r.trace) == r.summary.samples
