@@ -111,7 +111,7 @@ double continuation_fold(long grid_n) {
   }
   REQUIRE(nl < 0);
   double lo = 0.0, hi = ds, fold = c.l;
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 30; ++i) {  // to ds / 2^30 of arclength
     const double mid = 0.5 * (lo + hi);
     REQUIRE(c.advance(mid, v, m, nu, nl));
     (nl > 0 ? lo : hi) = mid;
@@ -133,14 +133,17 @@ RunSpec tracking(long n, double fold_tol) {
   return spec;
 }
 
+// e^u asks for states of moderate size.
+Eigen::VectorXd half_normal_state(std::mt19937_64& rng, const Problem& problem) {
+  return 0.5 * tvsolve_test::normal_state(rng, problem);
+}
+
 double lambda_at(const Result& r, const Problem& p) { return as_classic(p).lambda(r.trace.back().t); }
 
 }  // namespace
 
 TVSOLVE_FD_CHECK("bratu-classic", [] { return make(Config().set("n", 49).set("lambda0", 2.0)); },
-                 [](std::mt19937_64& rng, const Problem& p) {
-                   return Eigen::VectorXd(0.5 * tvsolve_test::normal_state(rng, p));
-                 })
+                 half_normal_state)
 
 TEST_CASE("bratu-classic: the lower branch solves f = 0 at several sizes and moves with f_t",
           "[problem][bratu-classic]") {
@@ -267,6 +270,10 @@ TEST_CASE("bratu-classic: the tool ends with status fold, exit 9, and prints t a
   CHECK(out.code == 9);
   CHECK_THAT(out.text, Catch::Contains("tvsolve: fold") && Catch::Contains("(lambda = 6.7") &&
                            Catch::Contains(", t = 8."));
+  const auto list = run_cli("list");
+  CHECK(list.code == 0);
+  CHECK_THAT(list.text, Catch::Contains("bratu-classic") && Catch::Contains("fold_tol") &&
+                            Catch::Contains("matrix-sqrt") && Catch::Contains("qp"));
   const auto bad = run_cli("run --problem bratu-classic --set fold_tol=1");
   CHECK(bad.code == 2);
   CHECK_THAT(bad.text, Catch::Contains("fold_tol"));

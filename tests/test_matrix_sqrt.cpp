@@ -60,6 +60,7 @@ TEST_CASE("matrix-sqrt: the principal root solves X^2 = A, and its derivative th
       Eigen::MatrixXd A(n, n), A_dot(n, n);
       root.A(t, A);
       root.A_dot(t, A_dot);
+      CHECK(A == A.transpose());
       const Eigen::VectorXd d = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues();
       CHECK(d.minCoeff() >= 0.5);
       CHECK(d.maxCoeff() <= 2.5);

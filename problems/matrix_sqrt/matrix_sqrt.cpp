@@ -43,8 +43,8 @@ MatrixSquareRoot::MatrixSquareRoot(int n, std::uint64_t seed) : n_(checked(n)) {
   const Eigen::MatrixXd U = qr.householderQ();
   Eigen::VectorXd s(n);
   for (int i = 0; i < n; ++i) s[i] = 1.0 + counter_uniform(seed, kS, i);
-  A0_ = U * s.asDiagonal() * U.transpose();
-  A0_ = 0.5 * (A0_ + A0_.transpose());
+  const Eigen::MatrixXd A0 = U * s.asDiagonal() * U.transpose();
+  A0_ = 0.5 * (A0 + A0.transpose());  // symmetric to the last bit (no aliasing: A0 is apart)
   A1_ = symmetric_quarter(seed, kA1, n);
   A2_ = symmetric_quarter(seed, kA2, n);
   for (int i = 0; i < 2; ++i) w_[i] = 0.5 + counter_uniform(seed, kW, i);

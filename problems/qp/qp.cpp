@@ -47,8 +47,8 @@ QuadraticProgram::QuadraticProgram(int n, int m, std::uint64_t seed)
   const Eigen::MatrixXd U = qr.householderQ();
   Eigen::VectorXd s(n);
   for (int i = 0; i < n; ++i) s[i] = 1.0 + counter_uniform(seed, kS, i);
-  Q0_ = U * s.asDiagonal() * U.transpose();
-  Q0_ = 0.5 * (Q0_ + Q0_.transpose());  // symmetric to the last bit
+  const Eigen::MatrixXd Q0 = U * s.asDiagonal() * U.transpose();
+  Q0_ = 0.5 * (Q0 + Q0.transpose());  // symmetric to the last bit (no aliasing: Q0 is apart)
   Q1_ = symmetric_quarter(seed, kQ1, n);
   Q2_ = symmetric_quarter(seed, kQ2, n);
   c0_ = gaussian(seed, kC0, n, 1);

@@ -145,9 +145,10 @@ Eigen::VectorXd BratuClassicProblem::branch_solution(double t) const {
       converged = du.lpNorm<Eigen::Infinity>() <= 1e-13 * std::max(1.0, u.lpNorm<Eigen::Infinity>());
     }
     if (!converged || !u.allFinite())
-      throw std::invalid_argument("bratu-classic: Newton's method found no solution on the lower "
-                                  "branch at lambda = " + format_number(l) +
-                                  " (beyond the fold, near 6.8, there is none)");
+      throw std::invalid_argument(
+          "bratu-classic: Newton's method found no solution on the lower branch at lambda = " +
+          format_number(target) + " (continued from lambda = 0, it failed at " + format_number(l) +
+          "; beyond the fold, near 6.8, there is none)");
   }
   return u;
 }
