@@ -9,6 +9,7 @@ target_sources(tvsolve_core PRIVATE
   checkpoint.cpp
   config.cpp
   disturbance.cpp
+  fold_watch.cpp
   input_file.cpp
   linear_problem.cpp
   plugin_loader.cpp
