@@ -6,6 +6,7 @@ target_link_libraries(tvsolve_problems PUBLIC tvsolve_core)
 add_subdirectory(paper_linear)
 add_subdirectory(random_smooth)
 add_subdirectory(rotation2x2)
+add_subdirectory(matrix_equations)  # issue 20: matrix-inverse, pseudo-inverse, sylvester, lyapunov
 target_sources(tvsolve_problems PRIVATE register.cpp)
 
 # The large sparse families, assembled in parallel.

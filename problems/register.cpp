@@ -1,5 +1,6 @@
 // The linear problems by name: the seed 000 system, and the well-conditioned
 // problems the property tests and `tvsolve study` run on.
+#include "tvsolve/problems/matrix_equations.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 #include "tvsolve/problems/random_smooth.hpp"
 #include "tvsolve/problems/registration.hpp"
@@ -50,6 +51,7 @@ void register_linear_problems(ProblemRegistry& registry) {
                });
   registry.add("rotation2x2", "A(t) = [sin t, cos t; -cos t, sin t], b(t) = [sin 2t; cos 2t]",
                Schema(), [](S, M) { return std::make_unique<Rotation2x2>(); });
+  register_matrix_equation_problems(registry);
 }
 
 }  // namespace tvsolve
