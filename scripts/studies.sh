@@ -15,4 +15,7 @@ $T study noise --problem rotation2x2 --noise-template 'constant:{}' --magnitude-
 $T study noise --problem random-smooth --set m=2 --set n=3 --set seed=5 --noise-template 'constant:{}' --magnitude-min 2 --ratio 10 --count 8 "${G[@]}" --name study-noise-constant-random-smooth-2x3
 $T study noise --problem rotation2x2 --noise-template 'linear:{},0' --magnitude-min 2 --ratio 10 --count 5 "${G[@]}" --name study-noise-linear-rotation2x2
 $T study noise --problem random-smooth --set m=3 --set n=5 --set seed=1 --noise-template 'uniform:0,{}' --magnitude-min 0.2 --ratio 10 --count 5 --seeds 100 "${G[@]}" --name study-noise-uniform-random-smooth-3x5
+# The problem zoo's matrix equations (docs/zoo.md).
+$T study order --problem matrix-inverse --set family=random --set n=5 "${G[@]}" --name study-order-matrix-inverse-random-5
+$T study order --problem sylvester "${G[@]}" --name study-order-sylvester-3x2
 echo "studies written to $out/"
