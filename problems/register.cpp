@@ -1,6 +1,7 @@
 // The linear problems by name: the seed 000 system, and the well-conditioned
 // problems the property tests and `tvsolve study` run on.
 #include "tvsolve/problems/matrix_sqrt.hpp"
+#include "tvsolve/problems/matrix_equations.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 #include "tvsolve/problems/qp.hpp"
 #include "tvsolve/problems/random_smooth.hpp"
@@ -54,6 +55,7 @@ void register_linear_problems(ProblemRegistry& registry) {
                Schema(), [](S, M) { return std::make_unique<Rotation2x2>(); });
   register_qp(registry);
   register_matrix_sqrt(registry);
+  register_matrix_equation_problems(registry);
 }
 
 }  // namespace tvsolve

@@ -23,4 +23,7 @@ done
 for inj in scaled raw squared; do
   $T study order --problem rotation2x2 --noise linear:200,0 --injection "$inj" "${G[@]}" --name "study-order-rotation2x2-linear200-$inj"
 done
+# The problem zoo's matrix equations (docs/zoo.md).
+$T study order --problem matrix-inverse --set family=random --set n=5 "${G[@]}" --name study-order-matrix-inverse-random-5
+$T study order --problem sylvester "${G[@]}" --name study-order-sylvester-3x2
 echo "studies written to $out/"
