@@ -1,7 +1,7 @@
 // The linear problems by name: the seed 000 system, and the well-conditioned
 // problems the property tests and `tvsolve study` run on.
-#include "tvsolve/problems/matrix_sqrt.hpp"
 #include "tvsolve/problems/matrix_equations.hpp"
+#include "tvsolve/problems/matrix_sqrt.hpp"
 #include "tvsolve/problems/paper_linear.hpp"
 #include "tvsolve/problems/qp.hpp"
 #include "tvsolve/problems/random_smooth.hpp"
