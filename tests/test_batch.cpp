@@ -212,6 +212,18 @@ TEST_CASE("tvsolve batch refuses bad input with exit code 2", "[batch][cli][bad-
   CHECK_THAT(runs.text, Catch::Contains("runs must be >= 1"));
 }
 
+// Issue 23, item 6: the counts a batch is given are bounded before anything is made — here a
+// grid of 1001 × 1001 points, refused by its count before its first point is built.
+TEST_CASE("tvsolve batch refuses a grid of more than 10^6 points up front",
+          "[batch][cli][bad-input][work-budget]") {
+  std::string values;
+  for (int i = 1; i <= 1001; ++i) values += (i > 1 ? "," : "") + std::to_string(i);
+  const auto r = tvsolve_test::run_cli("batch --tf .1 --grid tf=" + values + " --grid t0=" + values);
+  INFO(r.text.substr(0, 200));
+  CHECK(r.code == 2);
+  CHECK(r.text == "tvsolve: error: grid: more than 1e6 grid points\n");
+}
+
 // Issue 23, item 6: 64 threads of grid-linear at n = 2·10⁶ with cg allocated until
 // std::bad_alloc (about 27 GB measured, on a 23 GB machine). A batch's memory is the runs held
 // at once (threads × one run's) beside its problems, refused up front with the figure.
