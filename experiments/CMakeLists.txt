@@ -10,7 +10,7 @@ endforeach()
 target_sources(tvsolve_experiments PRIVATE
   common/baseline.cpp common/claims.cpp common/method.cpp common/reporting.cpp common/tracking.cpp
   table1/baseline.cpp puma560/baseline.cpp study/settings.cpp study/sweeps.cpp tune.cpp tune_objective.cpp tune_region.cpp tune_settings.cpp
-  batch.cpp reproductions.cpp reproduction_data.cpp tune_report.cpp)
+  batch.cpp batch_job.cpp batch_ranks.cpp batch_shards.cpp reproductions.cpp reproduction_data.cpp tune_report.cpp)
 # Gain tuning runs NLopt; without it tune() says it is not compiled in.
 if(TVSOLVE_WITH_NLOPT)
   target_link_libraries(tvsolve_experiments PRIVATE NLopt::nlopt)

@@ -154,20 +154,18 @@ std::vector<Point> make_points(const Plugins& plugins, const BatchSpec& spec,
   for (std::size_t p = 0; p < count; ++p) {
     Point& point = points[p];
     point.spec = spec.base;
-    // Row-major: the last axis varies fastest.
-    std::size_t rest = p;
-    point.values.resize(spec.grid.size());
-    for (std::size_t a = spec.grid.size(); a-- > 0;) {
-      const GridAxis& axis = spec.grid[a];
-      point.values[a] = axis.values[rest % axis.values.size()];
-      rest /= axis.values.size();
-    }
+    point.values = grid_point(spec.grid, p);
     apply(plugins, spec, point.values, point.spec);
     // Every check make_run makes, before any run; the problem is kept once per key.
     RunParts parts = make_run(plugins, point.spec);
     auto& shared = problems[problem_key(point.spec)];
     if (!shared) {
       shared = std::move(parts.problem);
+      // Under mpirun grid-linear and bratu are spread over the ranks; a batch spreads its runs.
+      if (shared->distribution())
+        throw std::invalid_argument("batch: problem '" + shared->name() + "' is spread over the " +
+                                    "MPI ranks, and a batch under mpirun spreads its runs instead "
+                                    "(run it without mpirun, sharded with --shard K/N)");
       // The distinct problems are all held at once: refused as they add up, not after.
       WorkEstimate held;
       for (const auto& [key, problem] : problems)
@@ -223,22 +221,38 @@ GridAxis parse_grid_axis(const std::string& text) {
   return axis;
 }
 
+std::vector<std::string> grid_point(const std::vector<GridAxis>& grid, std::size_t point) {
+  // Row-major: the last axis varies fastest.
+  std::vector<std::string> values(grid.size());
+  for (std::size_t a = grid.size(); a-- > 0;) {
+    values[a] = grid[a].values[point % grid[a].values.size()];
+    point /= grid[a].values.size();
+  }
+  return values;
+}
+
 BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
   if (spec.runs < 1)
     throw std::invalid_argument("runs must be >= 1, got " + std::to_string(spec.runs));
   const int threads = thread_count(spec.threads);
+  if (spec.slice.stride < 1 || spec.slice.first < 0 || spec.slice.first >= spec.slice.stride)
+    throw std::invalid_argument("batch: slice " + std::to_string(spec.slice.first) + " of every " +
+                                std::to_string(spec.slice.stride) + " runs does not exist");
   std::map<std::string, std::unique_ptr<Problem>> problems;
   const std::vector<Point> points = make_points(plugins, spec, problems);
   if (static_cast<double>(points.size()) * static_cast<double>(spec.runs) > 1e9)
     throw std::invalid_argument("runs times the grid points exceeds 1e9 runs");
   // The samples of all the runs together, refused up front past the work budget
   // (work_budget.hpp): `--runs 1e7` with `--tf 1e4` is a slip, not a batch.
+  // A slice (a shard, a rank's share) is held to the budget for its own runs.
+  const long total = static_cast<long>(points.size()) * spec.runs;
+  const long mine = spec.slice.count(total);
   WorkEstimate work;
-  work.runs = static_cast<double>(points.size()) * static_cast<double>(spec.runs);
+  work.runs = static_cast<double>(std::max(mine, 1L));
   double samples = 0;
   for (const Point& point : points)
     samples += static_cast<double>(point.spec.options.sample_count()) * spec.runs;
-  work.samples_per_run = samples / work.runs;
+  work.samples_per_run = samples / static_cast<double>(total);
   // Memory: each busy thread holds one run (the largest point's, to be safe) beside the
   // shared problems, each about as large as a run's own buffers.
   const double busy = std::min(static_cast<double>(threads), work.runs);
@@ -257,8 +271,9 @@ BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
   BatchResult result;
   for (const GridAxis& axis : spec.grid) result.keys.push_back(axis.key);
   result.threads = threads;
-  const long total = static_cast<long>(points.size()) * spec.runs;
-  result.runs.resize(static_cast<std::size_t>(total));
+  result.total = total;
+  result.slice = spec.slice;
+  result.runs.resize(static_cast<std::size_t>(mine));
 
   const auto start = std::chrono::steady_clock::now();
   std::exception_ptr failure;
@@ -268,10 +283,11 @@ BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
   const int eigen_threads = Eigen::nbThreads();
   Eigen::setNbThreads(1);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long index = 0; index < total; ++index) {
+  for (long position = 0; position < mine; ++position) {
     try {
+      const long index = spec.slice.index(position);
       const Point& point = points[static_cast<std::size_t>(index / spec.runs)];
-      BatchRun& run = result.runs[static_cast<std::size_t>(index)];
+      BatchRun& run = result.runs[static_cast<std::size_t>(position)];
       run.index = index;
       run.seed = spec.base.seed + static_cast<std::uint64_t>(index % spec.runs);
       run.point = point.values;
@@ -288,7 +304,7 @@ BatchResult run_batch(const Plugins& plugins, const BatchSpec& spec) {
     }
     if (spec.progress) {
       const std::lock_guard<std::mutex> lock(mutex);
-      spec.progress(++done, total);
+      spec.progress(++done, mine);
     }
   }
   Eigen::setNbThreads(eigen_threads);
@@ -324,26 +340,39 @@ BatchStatistics statistics(const BatchResult& result) {
   return s;
 }
 
-std::string batch_csv(const BatchResult& result) {
+std::string batch_csv(const BatchResult& result, bool timings) {
   std::string out = "index,seed";
   for (const std::string& key : result.keys) out += "," + key;
-  out += ",status,mssre,actpu\n";
+  out += timings ? ",status,mssre,actpu\n" : ",status,mssre\n";
   for (const BatchRun& run : result.runs) {
     out += std::to_string(run.index) + "," + std::to_string(run.seed);
     for (const std::string& value : run.point) out += "," + value;
     out += std::string(",") + to_string(run.summary.status) + "," +
-           number_text(run.summary.mssre, "%.17g") + "," +
-           number_text(run.summary.actpu, "%.3e") + "\n";
+           number_text(run.summary.mssre, "%.17g") +
+           (timings ? "," + number_text(run.summary.actpu, "%.3e") : std::string()) + "\n";
   }
   return out;
 }
 
 std::string batch_summary(const BatchResult& result) {
-  const BatchStatistics s = statistics(result);
-  std::string out = "tvsolve batch: " + std::to_string(s.runs) + " runs on " +
-                    std::to_string(result.threads) + " thread" +
-                    (result.threads == 1 ? "" : "s") + ", " +
-                    number_text(result.wall_seconds, "%.3g") + " s wall\n";
+  const long runs = static_cast<long>(result.runs.size());
+  std::string out = "tvsolve batch: ";
+  if (result.slice.stride > 1)
+    out += "shard " + std::to_string(result.slice.first + 1) + "/" +
+           std::to_string(result.slice.stride) + ", " + std::to_string(runs) + " of " +
+           std::to_string(result.total) + " runs";
+  else
+    out += std::to_string(runs) + " runs";
+  const std::string threads =
+      std::to_string(result.threads) + " thread" + (result.threads == 1 ? "" : "s");
+  out += result.ranks > 1 ? " on " + std::to_string(result.ranks) + " ranks, " + threads + " in all"
+                          : " on " + threads;
+  out += ", " + number_text(result.wall_seconds, "%.3g") + " s wall\n";
+  return out + batch_statistics_text(statistics(result));
+}
+
+std::string batch_statistics_text(const BatchStatistics& s) {
+  std::string out;
   if (s.completed > 0)
     out += "  MSSRE over the " + std::to_string(s.completed) + " completed runs: mean " +
            number_text(s.mean, "%.4e") + ", median " + number_text(s.median, "%.4e") +

@@ -36,7 +36,7 @@ BatchSpec noisy_grid(int threads) {
   return spec;
 }
 
-// The CSV without its last column (ACTPU, a measurement).
+// The CSV without its last column (with --timings: ACTPU, a measurement).
 std::string without_timing(const std::string& csv) {
   std::istringstream lines(csv);
   std::string out;
@@ -69,7 +69,10 @@ TEST_CASE("batch: the results do not depend on the number of threads, bit for bi
     CHECK(one.runs[i].summary.mssre == two.runs[i].summary.mssre);  // exactly
     CHECK(one.runs[i].summary.steps == two.runs[i].summary.steps);
   }
-  CHECK(without_timing(batch_csv(one)) == without_timing(batch_csv(two)));
+  // The CSV holds no measurement unless asked: the same bytes; with timings, all but ACTPU.
+  CHECK(batch_csv(one) == batch_csv(two));
+  CHECK(without_timing(batch_csv(one, true)) == batch_csv(two));
+  CHECK(batch_csv(one, true).rfind("index,seed,theta,noise.half_width,status,mssre,actpu\n", 0) == 0);
 }
 
 TEST_CASE("batch: seeds and grid values come from the run's index", "[batch]") {
@@ -193,9 +196,9 @@ TEST_CASE("tvsolve batch writes the same rows on 1 and 2 threads", "[batch][cli]
   REQUIRE(two.code == 0);
   CHECK_THAT(one.text, Catch::Contains("16 runs on 1 thread") && Catch::Contains("median"));
   const std::string rows = read(one_csv);
-  CHECK(rows.rfind("index,seed,theta,status,mssre,actpu\n", 0) == 0);
+  CHECK(rows.rfind("index,seed,theta,status,mssre\n", 0) == 0);
   CHECK(std::count(rows.begin(), rows.end(), '\n') == 17);
-  CHECK(without_timing(rows) == without_timing(read(two_csv)));
+  CHECK(rows == read(two_csv));
   // The progress bar is for terminals only: none in a pipe.
   CHECK(one.text.find("runs\r") == std::string::npos);
   CHECK(one.text.find('[') == std::string::npos);

@@ -1,6 +1,7 @@
 #include "petsc_runtime.hpp"
 
 #include "tvsolve/backends/petsc.hpp"
+#include "tvsolve/process_gather.hpp"
 #include "tvsolve/pseudo_inverse.hpp"
 
 #include <algorithm>
@@ -8,13 +9,14 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace tvsolve::petsc {
 
 namespace {
 
-// PETSC_COMM_WORLD's collective calls before any problem exists (ProcessGroup).
-class WorldCollectives final : public ProcessCollectives {
+// PETSC_COMM_WORLD's collective calls before any problem exists (ProcessGroup), and gather.
+class WorldCollectives final : public GatheringCollectives {
  public:
   std::string broadcast(const std::string& text) const override {
     unsigned long long size = text.size();
@@ -27,6 +29,33 @@ class WorldCollectives final : public ProcessCollectives {
       MPI_Bcast(&out[at], static_cast<int>(std::min(kPiece, size - at)), MPI_CHAR, 0,
                 PETSC_COMM_WORLD);
     return out;
+  }
+  std::vector<std::string> gather(const std::string& text) const override {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+    MPI_Comm_size(PETSC_COMM_WORLD, &size);
+    unsigned long long mine = text.size();
+    std::vector<unsigned long long> sizes(static_cast<std::size_t>(rank == 0 ? size : 1));
+    MPI_Gather(&mine, 1, MPI_UNSIGNED_LONG_LONG, sizes.data(), 1, MPI_UNSIGNED_LONG_LONG, 0,
+               PETSC_COMM_WORLD);
+    // Point to point, in pieces (MPI counts are ints), rank by rank.
+    constexpr unsigned long long kPiece = 1ull << 30;
+    if (rank != 0) {
+      for (unsigned long long at = 0; at < mine; at += kPiece)
+        MPI_Send(text.data() + at, static_cast<int>(std::min(kPiece, mine - at)), MPI_CHAR, 0, 0,
+                 PETSC_COMM_WORLD);
+      return {};
+    }
+    std::vector<std::string> texts(static_cast<std::size_t>(size));
+    texts[0] = text;
+    for (int from = 1; from < size; ++from) {
+      std::string& out = texts[static_cast<std::size_t>(from)];
+      out.resize(sizes[static_cast<std::size_t>(from)]);
+      for (unsigned long long at = 0; at < out.size(); at += kPiece)
+        MPI_Recv(&out[at], static_cast<int>(std::min(kPiece, out.size() - at)), MPI_CHAR, from,
+                 0, PETSC_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+    return texts;
   }
   long minimum(long local) const override {
     long least = local;

@@ -1,15 +1,10 @@
-// `tvsolve batch`: many runs of one run description in parallel — Monte-Carlo
-// seeds (--runs) and/or a grid over settings (--grid) — a summary on stdout,
-// one CSV row per run (--out), a progress bar when stderr is a terminal.
+// `tvsolve batch`: many runs of one description — Monte-Carlo seeds (--runs), a grid (--grid) —
+// over the threads of each MPI rank, or one shard (--shard K/N); `batch-merge` joins shards.
 #include "commands.hpp"
 #include "run_flags.hpp"
 
 #include "tvsolve/builtin.hpp"
-#include "tvsolve/report/interrupts.hpp"
-#include "tvsolve/experiments/batch.hpp"
-#include "tvsolve/report/files.hpp"
-#include "tvsolve/report/output_plan.hpp"
-#include "tvsolve/report/progress_bar.hpp"
+#include "tvsolve/experiments/batch_job.hpp"
 
 #include <iostream>
 #include <memory>
@@ -20,40 +15,32 @@ namespace {
 struct BatchArgs {
   RunFlags run;
   long runs = 1;
-  std::vector<std::string> grid;
+  std::vector<std::string> grid, merged;
   int threads = 0;
-  std::string out;
+  bool timings = false;
+  std::string out, shard;
   CLI::App* cmd = nullptr;
 };
 
 void run(BatchArgs& a, int& exit_code) {
   const Plugins& plugins = builtin_plugins();
-  BatchSpec spec;
-  // The run's flags without its plugin settings: those are placed at each grid
-  // point, once its problem, stepper and backend are known.
-  RunFlags flags = a.run;
-  flags.settings = PluginFlags{};
-  spec.base = flags.resolve_spec(plugins, *a.cmd);
-  a.run.settings.check_clashes(*a.cmd, plugins, spec.base);
-  spec.settings = a.run.settings.collect();
-  for (const std::string& text : a.grid) spec.grid.push_back(parse_grid_axis(text));
-  report::OutputPlan().output("--out file", a.out).check();  // before the runs, not after
-  spec.runs = a.runs;
-  spec.threads = a.threads;
-  spec.interrupt = &report::interrupt_flag();
-  report::ProgressBar bar("batch", 0, "runs");
-  if (bar.enabled()) spec.progress = bar.tracker();
-
-  report::handle_signals(true);  // the first SIGINT stops the batch after the runs under way
-  const BatchResult result = run_batch(plugins, spec);
-  report::handle_signals(false);  // while the rows are written, a signal removes their temporary
-  bar.finish();
-
-  if (!a.out.empty()) report::write_file_atomically(a.out, batch_csv(result));
-  std::cout << batch_summary(result) << "\n";
-  if (!a.out.empty()) std::cout << "  one row per run written to " << a.out << "\n";
-  // Runs that diverge are results of the batch, not errors; an interrupt is.
-  exit_code = report::interrupt_flag().load() ? process_exit_code(RunStatus::Interrupted) : 0;
+  BatchJob job{{}, a.out, a.timings, a.shard, run_processes()};  // the MPI ranks share the runs
+  std::exception_ptr refused;
+  try {
+    // The run's flags without its plugin settings: those are placed at each grid
+    // point, once its problem, stepper and backend are known.
+    RunFlags flags = a.run;
+    flags.settings = PluginFlags{};
+    job.spec.base = flags.resolve_spec(plugins, *a.cmd);
+    a.run.settings.check_clashes(*a.cmd, plugins, job.spec.base);
+    job.spec.settings = a.run.settings.collect();
+    for (const std::string& text : a.grid) job.spec.grid.push_back(parse_grid_axis(text));
+    job.spec.runs = a.runs;
+    job.spec.threads = a.threads;
+  } catch (...) {
+    refused = std::current_exception();
+  }
+  exit_code = run_batch_job(plugins, std::move(job), refused, std::cout);
 }
 
 }  // namespace
@@ -73,10 +60,19 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", args->threads, "threads (0: all cores)")
       ->transform(count_of<int>())
       ->capture_default_str();
-  cmd->add_option("--out", args->out,
-                  "write one CSV row per run: index,seed,<grid keys>,status,mssre,actpu");
+  cmd->add_option("--out", args->out, "one CSV row per run: index,seed,<grid keys>,status,mssre");
+  cmd->add_flag("--timings", args->timings, "add an actpu column to --out (a measurement)");
+  cmd->add_option("--shard", args->shard, "K/N: run the K-th (1 to N) of N slices of the runs");
   args->run.settings.add_to(*cmd, builtin_plugins());
   cmd->callback([args, &exit_code] { run(*args, exit_code); });
+
+  CLI::App* merge = app.add_subcommand("batch-merge", "join the CSV files of a batch's shards");
+  merge->add_option("shards", args->merged, "the files of --shard 1/N ... N/N")->required();
+  merge->add_option("--out", args->out, "the merged CSV")->required();
+  merge->callback([args, &exit_code] {
+    merge_batch_job(args->merged, args->out, std::cout);
+    exit_code = 0;
+  });
 }
 
 }  // namespace tvsolve::cli

@@ -1,5 +1,5 @@
 # The runs across MPI ranks: one Catch2 program that ctest starts under mpirun -n 2
-# (tests/mpi/test_mpi_runs.cpp), and the CLI under mpirun (cli_traces.py).
+# (tests/mpi/test_mpi_runs.cpp), and the CLI under mpirun (cli_traces.py, batch_ranks.py).
 add_executable(tvsolve_mpi_tests test_mpi_runs.cpp)
 target_link_libraries(tvsolve_mpi_tests PRIVATE tvsolve tvsolve_test_main tvsolve_warnings)
 
@@ -22,6 +22,10 @@ add_test(NAME "mpi: tvsolve run under mpirun -n 2"
 add_test(NAME "mpi: SIGINT under mpirun -n 2 stops every rank with 130"
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py
                  $<TARGET_FILE:tvsolve_cli> ${MPIEXEC_EXECUTABLE} ${TVSOLVE_MPIEXEC_FLAGS})
+add_test(NAME "mpi: tvsolve batch under mpirun -n 3 writes the one-process CSV"
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_ranks.py
+                 $<TARGET_FILE:tvsolve_cli> ${MPIEXEC_EXECUTABLE} ${TVSOLVE_MPIEXEC_FLAGS})
 set_tests_properties("mpi: 2 ranks" "mpi: tvsolve run under mpirun -n 2"
+                     "mpi: tvsolve batch under mpirun -n 3 writes the one-process CSV"
                      "mpi: SIGINT under mpirun -n 2 stops every rank with 130" PROPERTIES
                      ENVIRONMENT "${TVSOLVE_MPI_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 300)

@@ -10,6 +10,7 @@
 #include "../petsc_runs.hpp"
 
 #include "tvsolve/backends/petsc.hpp"
+#include "tvsolve/process_gather.hpp"
 #include "tvsolve/backends/suitesparse.hpp"
 
 #include <algorithm>
@@ -164,4 +165,17 @@ TEST_CASE("mpi: the ranks' collectives before any problem: rank 0's text, the le
   CHECK(group.broadcast(group.rank == 0 ? "" : "not empty").empty());
   CHECK(group.minimum(group.rank == 0 ? 7 : 3) == 3);
   CHECK(group.minimum(10 + group.rank) == 10);
+  // Rank 0 gets every rank's text, by rank (of any length, an empty one too); the others none.
+  const auto text = [](int r) {
+    return r == 1 ? std::string() : std::string(70000 + static_cast<std::size_t>(r),
+                                                 static_cast<char>('a' + r));
+  };
+  const auto texts = gather(group, text(group.rank));
+  if (group.rank != 0) {
+    CHECK(texts.empty());
+  } else {
+    REQUIRE(texts.size() == static_cast<std::size_t>(group.size));
+    for (int r = 0; r < group.size; ++r)
+      CHECK(texts[static_cast<std::size_t>(r)] == text(r));
+  }
 }
