@@ -78,7 +78,7 @@ void merge_batch_job(const std::vector<std::string>& shards, const std::string& 
   plan.output("--out file", out).check();
   std::vector<ShardFile> files;
   for (const std::string& path : shards)
-    files.push_back({path, read_file(path, kMaxTraceBytes, "shard file '" + path + "'")});
+    files.push_back({path, read_file(path, kMaxTraceBytes, "shard file")});
   const MergedBatch merged = merge_batch_shards(files);
   report::write_file_atomically(out, merged.csv);
   print << "tvsolve batch-merge: " << merged.shards << " shard" << (merged.shards == 1 ? "" : "s")

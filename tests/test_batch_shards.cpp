@@ -183,7 +183,9 @@ TEST_CASE("tvsolve batch --shard and batch-merge: the one-process CSV, and refus
   refused("batch-merge " + s1 + " " + s2 + " " + s2 + " " + s3 + " --out " + path("m.csv"),
           "are both shard 2/3");
   refused("batch-merge " + s1 + " " + s3 + " --out " + path("m.csv"), "shard 2/3 is missing");
-  REQUIRE(tvsolve_test::run_cli(batch + path("foreign.csv") + " --seed 9 --shard 2/3").code == 0);
+  std::string foreign = batch;  // another noise seed: another batch
+  foreign.replace(foreign.find("--noise.seed 3"), 14, "--noise.seed 9");
+  REQUIRE(tvsolve_test::run_cli(foreign + path("foreign.csv") + " --shard 2/3").code == 0);
   refused("batch-merge " + s1 + " " + path("foreign.csv") + " " + s3 + " --out " + path("m.csv"),
           "are shards of different batches");
   refused("batch-merge " + s1 + " " + s2 + " " + s3 + " --out " + s1, "shard file");

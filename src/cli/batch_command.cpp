@@ -24,7 +24,8 @@ struct BatchArgs {
 
 void run(BatchArgs& a, int& exit_code) {
   const Plugins& plugins = builtin_plugins();
-  BatchJob job{{}, a.out, a.timings, a.shard, run_processes()};  // the MPI ranks share the runs
+  BatchJob job;
+  job.processes = run_processes();  // under mpirun the ranks share the runs
   std::exception_ptr refused;
   try {
     // The run's flags without its plugin settings: those are placed at each grid
@@ -37,6 +38,9 @@ void run(BatchArgs& a, int& exit_code) {
     for (const std::string& text : a.grid) job.spec.grid.push_back(parse_grid_axis(text));
     job.spec.runs = a.runs;
     job.spec.threads = a.threads;
+    job.out = a.out;
+    job.timings = a.timings;
+    job.shard = a.shard;
   } catch (...) {
     refused = std::current_exception();
   }

@@ -18,7 +18,6 @@ constexpr int kExitInterrupted = 130;
 // `tvsolve --version`: the version, the library kind and the optional parts compiled in.
 std::string version_text();
 void add_run_command(CLI::App& app, int& exit_code);
-// `batch` and `batch-merge`.
 void add_batch_command(CLI::App& app, int& exit_code);
 void add_list_command(CLI::App& app, int& exit_code);
 void add_tune_command(CLI::App& app, int& exit_code);

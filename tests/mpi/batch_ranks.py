@@ -55,8 +55,8 @@ with tempfile.TemporaryDirectory() as work:
     mixed = os.path.join(work, "mixed")
     os.mkdir(mixed)
     command = [mpiexec, *flags]
-    for i, seed in enumerate(["1", "1", "2"]):
-        command += ([":"] if i else []) + ["-n", "1", tvsolve, *batch, "--seed", seed, "--out",
+    for i, seed in enumerate(["3", "3", "4"]):  # rank 2's noise seed differs
+        command += ([":"] if i else []) + ["-n", "1", tvsolve, *batch[:-1], seed, "--out",
                                            "m.csv"]
     done = call(command, mixed, code=2)
     errors = [line for line in done.stderr.splitlines() if "tvsolve: error:" in line]
