@@ -71,7 +71,7 @@ TEST_CASE("hard input: names of plugins, settings and flags", "[cli][bad-input][
        {{"run", "--backend", "codd"}, "unknown backend 'codd' (did you mean 'cod'?)"},
        {{"run", "--noise", "gausian:0,1"}, "unknown noise 'gausian' (did you mean 'gaussian'?)"},
        {{"run", "--injection", "sideways"},
-        "noise injection 'sideways' is unknown (known: scaled, raw)"},
+        "noise injection 'sideways' is unknown (known: scaled, raw, squared)"},
        {{"run", "--set", "thta=0.3"},
         "setting 'thta' belongs to none of problem 'paper-linear', "
         "stepper 'mni' and backend 'cod' (did you mean 'theta'?)"},

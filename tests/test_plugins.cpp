@@ -187,10 +187,11 @@ TEST_CASE("plugins: load_plugin grows a set, leaves it whole when refused, and l
   spec.problem = "plugin-sqrt";
   spec.problem_settings.set("offset", "3");
   spec.stepper = "plugin-mni";
-  spec.tf = 1.0;
+  spec.options.tf = 1.0;
   const tvsolve::Result r = tvsolve::run(plugins, spec);
   REQUIRE(r.summary.status == tvsolve::RunStatus::Completed);
-  CHECK(r.x_final[0] * r.x_final[0] == Approx(3 + std::sin(1.0)).epsilon(1e-3));
+  // x_final is the state of the last sample, t = tf - dt = 0.99.
+  CHECK(r.x_final[0] * r.x_final[0] == Approx(3 + std::sin(0.99)).epsilon(1e-3));
 }
 
 TEST_CASE("plugins: the variable's and the command line's plugin files", "[plugins]") {

@@ -164,7 +164,8 @@ def test_the_version_and_options_are_the_cli_ones():
     assert "python" in tvsolve.features
     # The module links the same static layers as the CLI beside it (the CLI lists python too).
     assert lines[1] == "libraries: " + ("shared" if tvsolve.shared_libraries else "static")
-    assert set(lines[2].removeprefix("options on: ").split()) == set(tvsolve.features)
+    assert lines[2].startswith("code: portable (") or lines[2].startswith("code: native (")
+    assert set(lines[3].removeprefix("options on: ").split()) == set(tvsolve.features)
 
 
 def test_a_plugin_set_of_ones_own_reaches_run_and_keeps_the_builtin_set_whole():

@@ -10,8 +10,10 @@ set(TVSOLVE_MPIEXEC_FLAGS "" CACHE STRING "Extra flags for mpiexec in the MPI te
 if(NOT TVSOLVE_MPIEXEC_FLAGS AND MPI_CXX_LIBRARY_VERSION_STRING MATCHES "Open MPI")
   set(TVSOLVE_MPIEXEC_FLAGS --oversubscribe)
 endif()
+# OMPI_MCA_rmaps_base_oversubscribe: --oversubscribe for Open MPI wherever MPI_CXX_LIBRARY_-
+# VERSION_STRING is not known in this folder (the flag above is then empty; -n 3 on 2 cores).
 set(TVSOLVE_MPI_ENVIRONMENT
-    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader;OMP_NUM_THREADS=1")
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader;OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 add_test(NAME "mpi: 2 ranks"
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${TVSOLVE_MPIEXEC_FLAGS}
                  ${MPIEXEC_PREFLAGS} $<TARGET_FILE:tvsolve_mpi_tests> ${MPIEXEC_POSTFLAGS})

@@ -48,7 +48,9 @@ with tempfile.TemporaryDirectory() as work:
     # A shard over the ranks: the slice of a slice.
     call([mpiexec, "-n", "3", *flags, tvsolve, *batch, "--shard", "2/3", "--out", "shard.csv"],
          work)
-    if read(os.path.join(work, "shard.csv")) != read(os.path.join(work, "shard-one.csv")):
+    if not os.path.exists(os.path.join(work, "shard.csv")):
+        failures.append("shard 2/3 on 3 ranks wrote no shard.csv")
+    elif read(os.path.join(work, "shard.csv")) != read(os.path.join(work, "shard-one.csv")):
         failures.append("shard 2/3 on 3 ranks differs from shard 2/3 in one process")
 
     # Ranks that run different batches stop before any run, every one of them.
