@@ -31,10 +31,13 @@ case "$mode" in
     # (measured over its 160 files); clang 14 because its libomp headers are installed.
     CXX=clang++-14 cmake -S . -B build-asan "${common[@]}" -DTVSOLVE_WERROR=ON \
           -DTVSOLVE_SANITIZE=address,undefined "$@"
-    # The suite: both test programs, the tool they drive, the library guide's two examples.
+    # The suite: both test programs, the tool they drive, the library guide's two examples and
+    # the plugin example (docs/extending.md) with its finite-difference check.
     cmake --build build-asan -j "$jobs" --target tvsolve_cli tvsolve_tests tvsolve_core_tests \
-          first_run own_problem
+          first_run own_problem tvsolve_example_plugin breathing_sphere_fd_check
     export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1"
+    # urdfdom's own leak on a cyclic URDF (scripts/lsan-suppressions.txt says which).
+    export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0"
     export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
     ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800
     ;;
