@@ -45,6 +45,7 @@ std::vector<Case> dense_cases() {
       {"paper-linear", Config().set("m", 200.0).set("n", 201.0), false, 0.05},
       {"random-smooth", {}, false},
       {"rotation2x2", {}, false},
+      {"qp", {}, false},
       {"stewart-cylinder", Config().set("orientation", "held"), false},
       {"stewart-cylinder", Config().set("orientation", "free"), false},
   };

@@ -64,23 +64,21 @@ void QuadraticProgram::Q(double t, Eigen::Ref<Eigen::MatrixXd> out) const {
   out = Q0_ + std::sin(w_[0] * t) * Q1_ + std::cos(w_[1] * t) * Q2_;
 }
 
+// A (and Ȧ) are written straight into K's lower-left block and mirrored: no matrix is made per
+// sample (a batch shares the problem between threads, so it holds no scratch either).
 void QuadraticProgram::P(double t, Eigen::Ref<Eigen::MatrixXd> out) const {
-  Eigen::MatrixXd A(m_, n_);
-  constraints_.P(t, A);
   out.setZero();
   Q(t, out.topLeftCorner(n_, n_));
-  out.topRightCorner(n_, m_) = A.transpose();
-  out.bottomLeftCorner(m_, n_) = A;
+  constraints_.P(t, out.bottomLeftCorner(m_, n_));
+  out.topRightCorner(n_, m_) = out.bottomLeftCorner(m_, n_).transpose();
 }
 
 void QuadraticProgram::P_dot(double t, Eigen::Ref<Eigen::MatrixXd> out) const {
-  Eigen::MatrixXd A_dot(m_, n_);
-  constraints_.P_dot(t, A_dot);
   out.setZero();
   out.topLeftCorner(n_, n_) =
       (w_[0] * std::cos(w_[0] * t)) * Q1_ - (w_[1] * std::sin(w_[1] * t)) * Q2_;
-  out.topRightCorner(n_, m_) = A_dot.transpose();
-  out.bottomLeftCorner(m_, n_) = A_dot;
+  constraints_.P_dot(t, out.bottomLeftCorner(m_, n_));
+  out.topRightCorner(n_, m_) = out.bottomLeftCorner(m_, n_).transpose();
 }
 
 void QuadraticProgram::q(double t, Eigen::Ref<Eigen::VectorXd> out) const {
