@@ -93,6 +93,8 @@ if(NOT TVSOLVE_SANITIZE)
   add_executable(tvsolve_allocation_tests test_allocations.cpp test_allocations_counter.cpp)
   target_link_libraries(tvsolve_allocation_tests PRIVATE tvsolve tvsolve_test_main
                                                          tvsolve_warnings)
+  target_compile_definitions(tvsolve_allocation_tests PRIVATE
+    TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(tvsolve_allocation_tests TEST_PREFIX "alloc: ")
 endif()
 

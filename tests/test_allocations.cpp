@@ -1,7 +1,8 @@
 // After the first sample, a dense step and a simulate() sample make no heap
 // allocation: for every built-in dense problem (at position and, for the
 // arms, velocity level), every dense backend and every rule, over whole runs
-// (so that a backend's first fallback in the middle of a run is covered too).
+// (so that a backend's first fallback in the middle of a run is covered too); and
+// every registered problem's own evaluation, dense or sparse, after the first.
 // Counted by replacing malloc and operator new in this executable only
 // (test_allocations_counter.cpp).
 #include "test_allocations_counter.hpp"
@@ -46,6 +47,13 @@ std::vector<Case> dense_cases() {
       {"random-smooth", {}, false},
       {"rotation2x2", {}, false},
       {"qp", {}, false},
+      {"matrix-inverse", {}, false},
+      {"matrix-inverse", Config().set("family", "random").set("n", 4.0), false, 1.0},
+      {"pseudo-inverse", {}, false, 1.0},
+      {"pseudo-inverse", Config().set("m", 4.0).set("n", 2.0), false, 1.0},
+      {"sylvester", {}, false, 1.0},
+      {"lyapunov", {}, false, 1.0},
+      {"matrix-sqrt", Config().set("n", 3.0), false, 1.0},
       {"stewart-cylinder", Config().set("orientation", "held"), false},
       {"stewart-cylinder", Config().set("orientation", "free"), false},
   };
@@ -146,6 +154,71 @@ TEST_CASE("allocations: no simulate() sample after the first allocates, for ever
                                         << probe.counts.deallocations << " frees");
         CHECK(probe.first_allocating_sample == -1);
       }
+    }
+  }
+}
+
+// Small instances of every registered problem, by name. A problem registered without one here
+// fails the test below, so that a new problem cannot escape the allocation check.
+std::vector<std::pair<std::string, Config>> small_instances() {
+  return {
+      {"bratu", Config().set("n", 100.0)},
+      {"bratu-classic", Config().set("n", 49.0)},
+      {"grid-linear", Config().set("n", 100.0)},
+      {"grid-linear", Config().set("n", 125.0).set("dim", 3.0).set("kind", "laplacian")},
+      {"lyapunov", {}},
+      {"matrix-inverse", {}},
+      {"matrix-inverse", Config().set("family", "random").set("n", 5.0)},
+      {"matrix-sqrt", {}},
+      {"panda-clover", {}},
+      {"paper-linear", {}},
+      {"pseudo-inverse", {}},
+      {"pseudo-inverse", Config().set("m", 5.0).set("n", 3.0)},
+      {"puma560-tricuspid", {}},
+      {"qp", {}},
+      {"random-smooth", {}},
+      {"rotation2x2", {}},
+      {"serial-butterfly", {}},
+      {"stewart-cylinder", Config().set("orientation", "held")},
+      {"stewart-cylinder", Config().set("orientation", "free")},
+      {"sylvester", {}},
+      {"urdf-tracking", Config()
+                            .set("urdf", std::string(TVSOLVE_SOURCE_DIR) + "/models/ur5.urdf")
+                            .set("home", "0,-1.2,1.5,-1.9,-1.57,0")
+                            .set("task", "pose")},
+      {"urdf-tracking", Config()
+                            .set("urdf", std::string(TVSOLVE_SOURCE_DIR) + "/models/iiwa7.urdf")
+                            .set("home", "0,0.5,0,-1.2,0,0.8,0")},
+  };
+}
+
+// The problem's own evaluation (f, J and f_t into a reused Evaluation), dense or sparse,
+// apart from any backend: the part of a sample every backend pays for.
+TEST_CASE("allocations: every registered problem evaluates without allocating after the first") {
+  const Plugins& plugins = builtin_plugins();
+  const auto instances = small_instances();
+  for (const std::string& name : plugins.problems.names()) {
+    INFO("problem " << name);
+    CHECK(std::any_of(instances.begin(), instances.end(),
+                      [&](const auto& instance) { return instance.first == name; }));
+  }
+  for (const auto& [name, settings] : instances) {
+    if (!plugins.problems.contains(name)) continue;  // an optional layer not built
+    Case c{name, settings};
+    DYNAMIC_SECTION(describe(c)) {
+      const auto problem = plugins.problem(name, settings, plugins.backend("cod"));
+      Evaluation out;
+      prepare_evaluation(*problem, out);
+      const Eigen::VectorXd x = problem->default_initial_state();
+      const EvalRequest all{true, true};
+      problem->evaluate(x, 0.1, all, out);
+      REQUIRE_FALSE(out.failed);
+      allocation_counter::start();
+      for (int k = 1; k <= 5; ++k) problem->evaluate(x, 0.1 + 0.01 * k, all, out);
+      const allocation_counter::Counts counts = allocation_counter::stop();
+      CHECK_FALSE(out.failed);
+      CHECK(counts.allocations == 0);
+      CHECK(counts.deallocations == 0);
     }
   }
 }

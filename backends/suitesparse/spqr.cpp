@@ -7,6 +7,7 @@
 // shared; A = Jᵀ Π (J Π) is assembled already permuted, so each backend's
 // own symbolic analysis (SuiteSparseQR_symbolic, fixed ordering) is cheap,
 // and every sample costs one SuiteSparseQR_numeric and the solve.
+#include "tvsolve/parallel_for.hpp"
 #include "tvsolve/backends/suitesparse.hpp"
 
 #include "suitesparse_common.hpp"
@@ -118,8 +119,7 @@ class Spqr final : public SparseBackend {
     const int* source = ordering_->source.data();
     double* to = values_.data();
     const auto nnz = static_cast<long>(values_.size());
-#pragma omp parallel for schedule(static) if(nnz >= kParallelFrom)
-    for (long k = 0; k < nnz; ++k) to[k] = from[source[k]];
+    parallel_for(nnz, [&](long k) { to[k] = from[source[k]]; });
     cholmod_sparse A = ordering_->A.view(values_.data());
     if (!SuiteSparseQR_numeric<double>(SPQR_DEFAULT_TOL, &A, qr_, c_.get())) {
       message_ = name() + ": SuiteSparseQR's numeric QR of the " + std::to_string(J.rows()) +

@@ -5,7 +5,7 @@
 // and q̇(t); the adapter forms f = P x − q, J_f_x = P and f_t = Ṗ x − q̇ with
 // row-parallel products (sparse_products.hpp). Nothing it holds is dense
 // beyond vectors: per run, the row structure of the pattern, Ṗ on the same
-// pattern, and one n-vector of scratch.
+// pattern, one n-vector of scratch, and what the derived problem's make_scratch() makes.
 #pragma once
 
 #include "tvsolve/problem.hpp"
@@ -20,6 +20,7 @@ struct SparseLinearTerms {
   const Eigen::SparseMatrix<double>* P_dot;  // Ṗ(t); set only when q̇ is asked for
   const SparseRowView& rows;                 // parallel products with P or Ṗ
   Eigen::VectorXd& scratch;                  // n entries, free to use
+  ProblemWorkspace* own;                     // the derived problem's make_scratch(); may be null
 };
 
 class SparseLinearProblem : public Problem {
@@ -33,10 +34,16 @@ class SparseLinearProblem : public Problem {
 
   // The pattern of P, compressed; the values are not read.
   Eigen::SparseMatrix<double> jacobian_pattern() const override = 0;
+  // Per-run scratch of the derived problem: the dense matrices it forms P(t) and q(t) in, so
+  // that no sample allocates. Made once per run beside the adapter's own and handed to the
+  // four calls below (`scratch`, terms.own); nullptr (the default): none needed.
+  virtual std::unique_ptr<ProblemWorkspace> make_scratch() const { return nullptr; }
+
   // Writes P(t) (resp. Ṗ(t)) into the values of `out`, which has the pattern;
   // only out.valuePtr() may change.
-  virtual void P_values(double t, Eigen::SparseMatrix<double>& out) const = 0;
-  virtual void P_dot_values(double t, Eigen::SparseMatrix<double>& out) const = 0;
+  virtual void P_values(double t, ProblemWorkspace* scratch, Eigen::SparseMatrix<double>& out) const = 0;
+  virtual void P_dot_values(double t, ProblemWorkspace* scratch,
+                            Eigen::SparseMatrix<double>& out) const = 0;
   virtual void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const = 0;
   virtual void q_dot(double t, const SparseLinearTerms& terms,
                      Eigen::Ref<Eigen::VectorXd> out) const = 0;

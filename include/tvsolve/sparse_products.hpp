@@ -16,9 +16,9 @@
 
 namespace tvsolve {
 
-// Loops shorter than this run on one thread (`#pragma omp parallel for
-// if(...)`): a parallel region costs more than it saves there, and far more
-// on a machine busy with other work. The result is the same either way.
+// Loops shorter than this run on one thread (parallel_for, internal/tvsolve/parallel_for.hpp):
+// a parallel region costs more than it saves there, and far more on a machine busy with other
+// work. The result is the same either way.
 constexpr long kParallelFrom = 20000;
 
 class SparseRowView {

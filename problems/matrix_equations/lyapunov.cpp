@@ -88,6 +88,19 @@ LyapunovProblem::LyapunovProblem(const LyapunovOptions& options)
   X0_ = O * d.asDiagonal() * O.transpose();
   rot_a_ = std::make_unique<SmoothRotation>(seed, kWA, n_);
   rot_x_ = std::make_unique<SmoothRotation>(seed, kWX, n_);
+  const Coordinates at(n_);
+  row_i_.assign(at.i.begin(), at.i.end());
+  row_j_.assign(at.j.begin(), at.j.end());
+}
+
+struct LyapunovProblem::Scratch final : ProblemWorkspace {
+  explicit Scratch(int n) : A(n, n), X(n, n), move_a(n, n), move_x(n, n) {}
+  Eigen::MatrixXd A, X;
+  matrix_equations::MoveScratch move_a, move_x;
+};
+
+std::unique_ptr<ProblemWorkspace> LyapunovProblem::make_scratch() const {
+  return std::make_unique<Scratch>(n_);
 }
 
 LyapunovProblem::~LyapunovProblem() = default;
@@ -110,9 +123,13 @@ Eigen::MatrixXd LyapunovProblem::unpack(const Eigen::Ref<const Eigen::VectorXd>&
 
 Eigen::VectorXd LyapunovProblem::pack(const Eigen::MatrixXd& X) const {
   Eigen::VectorXd x(triangle(n_));
+  pack_into(X, x);
+  return x;
+}
+
+void LyapunovProblem::pack_into(const Eigen::MatrixXd& X, Eigen::Ref<Eigen::VectorXd> x) const {
   for (long j = 0; j < n_; ++j)
     for (long i = j; i < n_; ++i) x[index_of(n_, i, j)] = X(i, j);
-  return x;
 }
 
 // Column (a, b) meets the rows (i, j) that share an index with it: j or i in {a, b}.
@@ -138,28 +155,40 @@ Eigen::SparseMatrix<double> LyapunovProblem::jacobian_pattern() const {
 }
 
 void LyapunovProblem::fill(const Eigen::MatrixXd& A, Eigen::SparseMatrix<double>& out) const {
-  const Coordinates at(n_);
   for (int col = 0; col < out.outerSize(); ++col)
     for (Eigen::SparseMatrix<double>::InnerIterator it(out, col); it; ++it)
-      it.valueRef() = entry(A, at.i[it.row()], at.j[it.row()], at.i[col], at.j[col]);
+      it.valueRef() = entry(A, row_i_[it.row()], row_j_[it.row()], row_i_[col], row_j_[col]);
 }
 
-void LyapunovProblem::P_values(double t, Eigen::SparseMatrix<double>& out) const { fill(A(t), out); }
+void LyapunovProblem::P_values(double t, ProblemWorkspace* scratch,
+                               Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  matrix_equations::moved_into(*rot_a_, A0_, *rot_a_, t, false, s.move_a, s.A);
+  fill(s.A, out);
+}
 
-void LyapunovProblem::P_dot_values(double t, Eigen::SparseMatrix<double>& out) const {
-  fill(moved(*rot_a_, A0_, *rot_a_, t, true), out);
+void LyapunovProblem::P_dot_values(double t, ProblemWorkspace* scratch,
+                                   Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  matrix_equations::moved_into(*rot_a_, A0_, *rot_a_, t, true, s.move_a, s.A);
+  fill(s.A, out);
 }
 
 // −vech(Q) = vech(Aᵀ X* + X* A) = P x*, and its derivative Ṗ x* + P ẋ*.
 void LyapunovProblem::q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const {
-  terms.scratch = exact_solution(t);
+  auto& s = static_cast<Scratch&>(*terms.own);
+  matrix_equations::moved_into(*rot_x_, X0_, *rot_x_, t, false, s.move_x, s.X);
+  pack_into(s.X, terms.scratch);
   terms.rows.multiply(terms.P, terms.scratch, out);
 }
 
 void LyapunovProblem::q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const {
-  terms.scratch = exact_solution(t);
+  auto& s = static_cast<Scratch&>(*terms.own);
+  matrix_equations::moved_into(*rot_x_, X0_, *rot_x_, t, false, s.move_x, s.X);
+  pack_into(s.X, terms.scratch);
   terms.rows.multiply(*terms.P_dot, terms.scratch, out);
-  terms.scratch = exact_solution_rate(t);
+  matrix_equations::moved_into(*rot_x_, X0_, *rot_x_, t, true, s.move_x, s.X);
+  pack_into(s.X, terms.scratch);
   terms.rows.multiply_add(terms.P, terms.scratch, out);
 }
 

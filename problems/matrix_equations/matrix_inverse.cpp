@@ -10,7 +10,14 @@
 
 namespace tvsolve {
 
+using matrix_equations::MoveScratch;
 using matrix_equations::SmoothRotation;
+
+struct MatrixInverseProblem::Scratch final : ProblemWorkspace {
+  explicit Scratch(int n) : A(n, n), move(n, n) {}
+  Eigen::MatrixXd A;
+  MoveScratch move;
+};
 
 namespace {
 
@@ -68,22 +75,28 @@ std::string MatrixInverseProblem::name() const {
   return text.str();
 }
 
+void MatrixInverseProblem::A_into(double t, bool derivative, Scratch& s) const {
+  if (left_) return matrix_equations::moved_into(*left_, B_, *right_, t, derivative, s.move, s.A);
+  if (derivative)
+    s.A << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
+  else
+    s.A << std::sin(t), std::cos(t), -std::cos(t), std::sin(t);
+}
+
 Eigen::MatrixXd MatrixInverseProblem::A(double t) const {
-  if (!left_) {
-    Eigen::MatrixXd a(2, 2);
-    a << std::sin(t), std::cos(t), -std::cos(t), std::sin(t);
-    return a;
-  }
-  return matrix_equations::moved(*left_, B_, *right_, t, false);
+  Scratch s(n_);
+  A_into(t, false, s);
+  return s.A;
 }
 
 Eigen::MatrixXd MatrixInverseProblem::A_dot(double t) const {
-  if (!left_) {
-    Eigen::MatrixXd a(2, 2);
-    a << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
-    return a;
-  }
-  return matrix_equations::moved(*left_, B_, *right_, t, true);
+  Scratch s(n_);
+  A_into(t, true, s);
+  return s.A;
+}
+
+std::unique_ptr<ProblemWorkspace> MatrixInverseProblem::make_scratch() const {
+  return std::make_unique<Scratch>(n_);
 }
 
 // Column b·n + c of I ⊗ A holds A(:, c) in rows b·n …: the values are n copies of vec(A).
@@ -112,10 +125,18 @@ void copies(const Eigen::MatrixXd& A, Eigen::SparseMatrix<double>& out) {
 
 }  // namespace
 
-void MatrixInverseProblem::P_values(double t, Eigen::SparseMatrix<double>& out) const { copies(A(t), out); }
+void MatrixInverseProblem::P_values(double t, ProblemWorkspace* scratch,
+                                    Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  A_into(t, false, s);
+  copies(s.A, out);
+}
 
-void MatrixInverseProblem::P_dot_values(double t, Eigen::SparseMatrix<double>& out) const {
-  copies(A_dot(t), out);
+void MatrixInverseProblem::P_dot_values(double t, ProblemWorkspace* scratch,
+                                        Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  A_into(t, true, s);
+  copies(s.A, out);
 }
 
 void MatrixInverseProblem::q(double, const SparseLinearTerms&, Eigen::Ref<Eigen::VectorXd> out) const {

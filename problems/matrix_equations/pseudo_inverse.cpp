@@ -73,15 +73,36 @@ std::string PseudoInverseProblem::name() const {
   return text.str();
 }
 
+struct PseudoInverseProblem::Scratch final : ProblemWorkspace {
+  Scratch(int m, int n)
+      : a(m, n), d(m, n), G(std::min(m, n), std::min(m, n)), half(G.rows(), G.cols()), move(m, n) {}
+  Eigen::MatrixXd a, d, G, half;  // A, Ȧ, the Gram matrix or its rate, half of the rate
+  matrix_equations::MoveScratch move;
+};
+
 Eigen::MatrixXd PseudoInverseProblem::A(double t) const { return moved(*left_, B_, *right_, t, false); }
 Eigen::MatrixXd PseudoInverseProblem::A_dot(double t) const { return moved(*left_, B_, *right_, t, true); }
 
-Eigen::MatrixXd PseudoInverseProblem::gram(double t, bool derivative) const {
-  const Eigen::MatrixXd a = A(t);
-  if (!derivative) return row_form() ? Eigen::MatrixXd(a * a.transpose()) : Eigen::MatrixXd(a.transpose() * a);
-  const Eigen::MatrixXd d = A_dot(t);
-  const Eigen::MatrixXd half = row_form() ? Eigen::MatrixXd(d * a.transpose()) : Eigen::MatrixXd(d.transpose() * a);
-  return half + half.transpose();
+std::unique_ptr<ProblemWorkspace> PseudoInverseProblem::make_scratch() const {
+  return std::make_unique<Scratch>(m_, n_);
+}
+
+void PseudoInverseProblem::gram_into(double t, bool derivative, Scratch& s) const {
+  const auto& a = s.a;
+  matrix_equations::moved_into(*left_, B_, *right_, t, false, s.move, s.a);
+  if (!derivative) {
+    if (row_form())
+      s.G.noalias() = a * a.transpose();
+    else
+      s.G.noalias() = a.transpose() * a;
+    return;
+  }
+  matrix_equations::moved_into(*left_, B_, *right_, t, true, s.move, s.d);
+  if (row_form())
+    s.half.noalias() = s.d * a.transpose();
+  else
+    s.half.noalias() = s.d.transpose() * a;
+  s.G = s.half + s.half.transpose();
 }
 
 // Row form: (X G)_{ij} = Σ_k X_ik G_kj, so column a + n b holds G(b, j) in rows a + n j.
@@ -114,18 +135,33 @@ void PseudoInverseProblem::fill(const Eigen::MatrixXd& G, Eigen::SparseMatrix<do
   }
 }
 
-void PseudoInverseProblem::P_values(double t, Eigen::SparseMatrix<double>& out) const { fill(gram(t, false), out); }
-
-void PseudoInverseProblem::P_dot_values(double t, Eigen::SparseMatrix<double>& out) const {
-  fill(gram(t, true), out);
+void PseudoInverseProblem::P_values(double t, ProblemWorkspace* scratch,
+                                    Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  gram_into(t, false, s);
+  fill(s.G, out);
 }
 
-void PseudoInverseProblem::q(double t, const SparseLinearTerms&, Eigen::Ref<Eigen::VectorXd> out) const {
-  out = A(t).transpose().reshaped();  // vec(Aᵀ)
+void PseudoInverseProblem::P_dot_values(double t, ProblemWorkspace* scratch,
+                                        Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  gram_into(t, true, s);
+  fill(s.G, out);
 }
 
-void PseudoInverseProblem::q_dot(double t, const SparseLinearTerms&, Eigen::Ref<Eigen::VectorXd> out) const {
-  out = A_dot(t).transpose().reshaped();
+// vec(Aᵀ), and its rate: A's entries in row order.
+void PseudoInverseProblem::q(double t, const SparseLinearTerms& terms,
+                             Eigen::Ref<Eigen::VectorXd> out) const {
+  auto& s = static_cast<Scratch&>(*terms.own);
+  matrix_equations::moved_into(*left_, B_, *right_, t, false, s.move, s.a);
+  Eigen::Map<Eigen::MatrixXd>(out.data(), n_, m_) = s.a.transpose();
+}
+
+void PseudoInverseProblem::q_dot(double t, const SparseLinearTerms& terms,
+                                 Eigen::Ref<Eigen::VectorXd> out) const {
+  auto& s = static_cast<Scratch&>(*terms.own);
+  matrix_equations::moved_into(*left_, B_, *right_, t, true, s.move, s.d);
+  Eigen::Map<Eigen::MatrixXd>(out.data(), n_, m_) = s.d.transpose();
 }
 
 Eigen::VectorXd PseudoInverseProblem::exact_solution(double t) const {

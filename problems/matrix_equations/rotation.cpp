@@ -36,26 +36,51 @@ void SmoothRotation::turn_rows(double t, Eigen::Ref<Eigen::MatrixXd> M, bool der
     // R's block [c, −s; s, c]; its derivative w [−s, −c; c, −s].
     const double r00 = derivative ? -w * s : c, r01 = derivative ? -w * c : -s;
     const double r10 = derivative ? w * c : s, r11 = derivative ? -w * s : c;
-    const Eigen::RowVectorXd a = M.row(2 * k), b = M.row(2 * k + 1);
-    M.row(2 * k) = r00 * a + r01 * b;
-    M.row(2 * k + 1) = r10 * a + r11 * b;
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      const double a = M(2 * k, j), b = M(2 * k + 1, j);
+      M(2 * k, j) = r00 * a + r01 * b;
+      M(2 * k + 1, j) = r10 * a + r11 * b;
+    }
   }
   if (derivative && size() % 2 == 1) M.row(size() - 1).setZero();
 }
 
+MoveScratch::MoveScratch(int rows, int cols)
+    : turned(rows, cols), turned_t(cols, rows), inner(rows, cols), half(rows, cols) {}
+
+namespace {
+
+// (R_L C R_Rᵀ)ᵀ = R_R (R_L C)ᵀ, each factor or its derivative, into s.half.
+void turned_both(const SmoothRotation& left, const Eigen::MatrixXd& C, const SmoothRotation& right,
+                 double t, bool d_left, bool d_right, MoveScratch& s) {
+  s.turned = C;
+  left.turn_rows(t, s.turned, d_left);
+  s.turned_t = s.turned.transpose();
+  right.turn_rows(t, s.turned_t, d_right);
+  s.half = s.turned_t.transpose();
+}
+
+}  // namespace
+
+void moved_into(const SmoothRotation& left, const Eigen::MatrixXd& C, const SmoothRotation& right,
+                double t, bool derivative, MoveScratch& s, Eigen::Ref<Eigen::MatrixXd> out) {
+  // The derivative by the product rule.
+  turned_both(left, C, right, t, derivative, false, s);
+  s.inner = s.half;
+  if (derivative) {
+    turned_both(left, C, right, t, false, true, s);
+    s.inner += s.half;
+  }
+  s.half.noalias() = left.W() * s.inner;
+  out.noalias() = s.half * right.W().transpose();
+}
+
 Eigen::MatrixXd moved(const SmoothRotation& left, const Eigen::MatrixXd& C,
                       const SmoothRotation& right, double t, bool derivative) {
-  // (R_L C R_Rᵀ)ᵀ = R_R (R_L C)ᵀ; the derivative by the product rule.
-  const auto both = [&](bool d_left, bool d_right) {
-    Eigen::MatrixXd T = C;
-    left.turn_rows(t, T, d_left);
-    Eigen::MatrixXd U = T.transpose();
-    right.turn_rows(t, U, d_right);
-    return Eigen::MatrixXd(U.transpose());
-  };
-  const Eigen::MatrixXd inner = derivative ? Eigen::MatrixXd(both(true, false) + both(false, true))
-                                           : both(false, false);
-  return left.W() * inner * right.W().transpose();
+  MoveScratch scratch(static_cast<int>(C.rows()), static_cast<int>(C.cols()));
+  Eigen::MatrixXd out(C.rows(), C.cols());
+  moved_into(left, C, right, t, derivative, scratch, out);
+  return out;
 }
 
 void check_dimension(const std::string& problem, const std::string& key, long v, long lo, long hi) {

@@ -42,6 +42,18 @@ class SmoothRotation {
 Eigen::MatrixXd moved(const SmoothRotation& left, const Eigen::MatrixXd& C,
                       const SmoothRotation& right, double t, bool derivative);
 
+// The matrices moved_into works in, sized once for a C of rows x cols: a problem keeps one per
+// moved coefficient in its per-run scratch, so that a sample allocates nothing.
+struct MoveScratch {
+  MoveScratch() = default;
+  MoveScratch(int rows, int cols);
+  Eigen::MatrixXd turned, turned_t, inner, half;  // rows x cols, cols x rows, rows x cols, rows x cols
+};
+
+// out = moved(left, C, right, t, derivative), bit for bit, in `scratch` (out: C's size).
+void moved_into(const SmoothRotation& left, const Eigen::MatrixXd& C, const SmoothRotation& right,
+                double t, bool derivative, MoveScratch& scratch, Eigen::Ref<Eigen::MatrixXd> out);
+
 // Throws std::invalid_argument "PROBLEM: KEY = V must be in [lo, hi]" unless lo <= v <= hi.
 void check_dimension(const std::string& problem, const std::string& key, long v, long lo, long hi);
 

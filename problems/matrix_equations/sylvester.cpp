@@ -113,33 +113,63 @@ void SylvesterProblem::fill(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   });
 }
 
-void SylvesterProblem::P_values(double t, Eigen::SparseMatrix<double>& out) const {
-  fill(moved(*rot_a_, A0_, *rot_a_, t, false), moved(*rot_b_, B0_, *rot_b_, t, false), out);
+struct SylvesterProblem::Scratch final : ProblemWorkspace {
+  Scratch(int m, int n) : A(m, m), B(n, n), move_a(m, m), move_b(n, n) {}
+  Eigen::MatrixXd A, B;
+  matrix_equations::MoveScratch move_a, move_b;
+};
+
+std::unique_ptr<ProblemWorkspace> SylvesterProblem::make_scratch() const {
+  return std::make_unique<Scratch>(m_, n_);
 }
 
-void SylvesterProblem::P_dot_values(double t, Eigen::SparseMatrix<double>& out) const {
-  fill(moved(*rot_a_, A0_, *rot_a_, t, true), moved(*rot_b_, B0_, *rot_b_, t, true), out);
+void SylvesterProblem::P_values(double t, ProblemWorkspace* scratch,
+                                Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  matrix_equations::moved_into(*rot_a_, A0_, *rot_a_, t, false, s.move_a, s.A);
+  matrix_equations::moved_into(*rot_b_, B0_, *rot_b_, t, false, s.move_b, s.B);
+  fill(s.A, s.B, out);
+}
+
+void SylvesterProblem::P_dot_values(double t, ProblemWorkspace* scratch,
+                                    Eigen::SparseMatrix<double>& out) const {
+  auto& s = static_cast<Scratch&>(*scratch);
+  matrix_equations::moved_into(*rot_a_, A0_, *rot_a_, t, true, s.move_a, s.A);
+  matrix_equations::moved_into(*rot_b_, B0_, *rot_b_, t, true, s.move_b, s.B);
+  fill(s.A, s.B, out);
 }
 
 // C = A X* + X* B is P x*, and Ċ = Ṗ x* + P ẋ*.
 void SylvesterProblem::q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const {
-  terms.scratch = exact_solution(t);
+  exact_into(t, false, terms.scratch);
   terms.rows.multiply(terms.P, terms.scratch, out);
 }
 
 void SylvesterProblem::q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const {
-  terms.scratch = exact_solution(t);
+  exact_into(t, false, terms.scratch);
   terms.rows.multiply(*terms.P_dot, terms.scratch, out);
-  terms.scratch = exact_solution_rate(t);
+  exact_into(t, true, terms.scratch);
   terms.rows.multiply_add(terms.P, terms.scratch, out);
 }
 
+void SylvesterProblem::exact_into(double t, bool derivative, Eigen::Ref<Eigen::VectorXd> out) const {
+  Eigen::Map<Eigen::MatrixXd> X(out.data(), m_, n_);
+  if (derivative)
+    X = w1_ * std::cos(w1_ * t) * X1_ - w2_ * std::sin(w2_ * t) * X2_;
+  else
+    X = X0_ + std::sin(w1_ * t) * X1_ + std::cos(w2_ * t) * X2_;
+}
+
 Eigen::VectorXd SylvesterProblem::exact_solution(double t) const {
-  return (X0_ + std::sin(w1_ * t) * X1_ + std::cos(w2_ * t) * X2_).reshaped();
+  Eigen::VectorXd x(cols());
+  exact_into(t, false, x);
+  return x;
 }
 
 Eigen::VectorXd SylvesterProblem::exact_solution_rate(double t) const {
-  return (w1_ * std::cos(w1_ * t) * X1_ - w2_ * std::sin(w2_ * t) * X2_).reshaped();
+  Eigen::VectorXd x(cols());
+  exact_into(t, true, x);
+  return x;
 }
 
 }  // namespace tvsolve

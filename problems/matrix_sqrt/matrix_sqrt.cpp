@@ -85,7 +85,8 @@ void MatrixSquareRoot::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, doub
   const Eigen::Map<const Eigen::MatrixXd> X(x.data(), n, n);
   Eigen::Map<Eigen::MatrixXd> F(out.f.data(), n, n);
   A(t, F);
-  F = X * X - F;
+  F = -F;
+  F.noalias() += X * X;  // X² − A without a temporary for the product
   if (request.time_derivative) {
     Eigen::Map<Eigen::MatrixXd> F_t(out.f_t.data(), n, n);
     A_dot(t, F_t);

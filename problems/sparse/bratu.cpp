@@ -4,6 +4,7 @@
 //   u*(x, y, t) = (1 + sin(t)/2) sin(πx) sin(πy) + cos(t)/4 · sin(2πx) sin(πy),
 // so u*(t) solves the discrete problem exactly. f is formed as
 // L (u − u*) + λ (e^u − e^{u*}), which is exactly zero at u = u*.
+#include "tvsolve/parallel_for.hpp"
 #include "tvsolve/problems/sparse.hpp"
 
 #include "sizing.hpp"
@@ -76,17 +77,16 @@ void BratuProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t
   const auto at = [u](long j) { return u[j]; };
   double* f = out.f.data();
   double* f_t = request.time_derivative ? out.f_t.data() : nullptr;
-#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long i = 0; i < n; ++i) row(i, m, at, f[i], f_t ? f_t + i : nullptr);
+  parallel_for(n, [&](long i) { row(i, m, at, f[i], f_t ? f_t + i : nullptr); });
   if (!request.jacobian) return;
   Eigen::SparseMatrix<double>& J = out.J_f_x_sparse;
   const int* outer = J.outerIndexPtr();
   const int* inner = J.innerIndexPtr();
   double* values = J.valuePtr();
-#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long j = 0; j < n; ++j)
+  parallel_for(n, [&](long j) {
     for (int k = outer[j]; k < outer[j + 1]; ++k)
       values[k] = inner[k] == j ? diagonal(m, u[j]) : coupling();
+  });
 }
 
 Eigen::VectorXd BratuProblem::exact_solution(double t) const {

@@ -4,6 +4,7 @@
 #include "sizing.hpp"
 #include "tvsolve/c_locale.hpp"
 #include "tvsolve/config.hpp"
+#include "tvsolve/parallel_for.hpp"
 #include "tvsolve/sparse_products.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -98,8 +99,7 @@ void BratuClassicProblem::fill(const Eigen::Ref<const Eigen::VectorXd>& x, doubl
   const double* u = x.data();
   double* f = out.f.data();
   double* f_t = request.time_derivative ? out.f_t.data() : nullptr;
-#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long i = 0; i < n; ++i) {
+  parallel_for(n, [&](long i) {
     const long a = i % s, b = i / s;
     double lap = 4 * u[i];
     if (a > 0) lap -= u[i - 1];
@@ -109,16 +109,16 @@ void BratuClassicProblem::fill(const Eigen::Ref<const Eigen::VectorXd>& x, doubl
     const double eu = std::exp(u[i]);
     f[i] = inv_h2 * lap - l * eu;
     if (f_t) f_t[i] = -l_dot * eu;
-  }
+  });
   if (!request.jacobian) return;
   Eigen::SparseMatrix<double>& J = out.J_f_x_sparse;
   const int* outer = J.outerIndexPtr();
   const int* inner = J.innerIndexPtr();
   double* values = J.valuePtr();
-#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long j = 0; j < n; ++j)
+  parallel_for(n, [&](long j) {
     for (int k = outer[j]; k < outer[j + 1]; ++k)
       values[k] = inner[k] == j ? 4 * inv_h2 - l * std::exp(u[j]) : -inv_h2;
+  });
 }
 
 Eigen::VectorXd BratuClassicProblem::branch_solution(double t) const {

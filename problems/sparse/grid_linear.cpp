@@ -3,6 +3,7 @@
 // Every coefficient is a + b sin t + c cos t with (a, b, c) hashed from the
 // entry, so P(t), Ṗ(t), x*(t) and ẋ*(t) are computed entry by entry, in
 // parallel, with nothing stored but the grid's size.
+#include "tvsolve/parallel_for.hpp"
 #include "tvsolve/problems/sparse.hpp"
 
 #include "sizing.hpp"
@@ -196,18 +197,19 @@ void GridLinearSystem::fill(Eigen::SparseMatrix<double>& out, Value value) const
   const int* inner = out.innerIndexPtr();
   double* values = out.valuePtr();
   const long n = cols();
-#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long j = 0; j < n; ++j)
+  parallel_for(n, [&](long j) {
     for (int k = outer[j]; k < outer[j + 1]; ++k) values[k] = value(inner[k], j);
+  });
 }
 
-void GridLinearSystem::P_values(double t, Eigen::SparseMatrix<double>& out) const {
+void GridLinearSystem::P_values(double t, ProblemWorkspace*, Eigen::SparseMatrix<double>& out) const {
   const Entry entry{options_, Geometry(side_, options_.dim), rows()};
   const double s = std::sin(t), c = std::cos(t);
   fill(out, [&](long i, long j) { return entry.value(i, j, s, c, false); });
 }
 
-void GridLinearSystem::P_dot_values(double t, Eigen::SparseMatrix<double>& out) const {
+void GridLinearSystem::P_dot_values(double t, ProblemWorkspace*,
+                                    Eigen::SparseMatrix<double>& out) const {
   const Entry entry{options_, Geometry(side_, options_.dim), rows()};
   const double s = std::sin(t), c = std::cos(t);
   fill(out, [&](long i, long j) { return entry.value(i, j, s, c, true); });
@@ -223,8 +225,7 @@ void GridLinearSystem::fill_exact(double t, bool derivative, Eigen::Ref<Eigen::V
   const double s = std::sin(t), c = std::cos(t);
   double* x = out.data();
   const long n = out.size();
-#pragma omp parallel for schedule(static) if(n >= kParallelFrom)
-  for (long j = 0; j < n; ++j) x[j] = exact(j, s, c, derivative);
+  parallel_for(n, [&](long j) { x[j] = exact(j, s, c, derivative); });
 }
 
 double GridLinearSystem::coefficient(long i, long j, double s, double c, bool derivative) const {

@@ -9,6 +9,7 @@ struct SparseLinearWorkspace final : ProblemWorkspace {
   SparseRowView rows;
   Eigen::SparseMatrix<double> P_dot;
   Eigen::VectorXd scratch;
+  std::unique_ptr<ProblemWorkspace> own;  // the derived problem's
 };
 
 }  // namespace
@@ -25,6 +26,7 @@ std::unique_ptr<ProblemWorkspace> SparseLinearProblem::make_workspace() const {
   ws->P_dot.makeCompressed();
   ws->rows = SparseRowView(ws->P_dot);
   ws->scratch.setZero(n_);
+  ws->own = make_scratch();
   return ws;
 }
 
@@ -34,13 +36,13 @@ void SparseLinearProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, d
   if (ws == nullptr) throw std::logic_error(name() + ": evaluation was not prepared for it");
   // J_f_x = P is needed for f anyway, so it is always filled.
   Eigen::SparseMatrix<double>& P = out.J_f_x_sparse;
-  P_values(t, P);
-  const SparseLinearTerms terms{P, nullptr, ws->rows, ws->scratch};
+  P_values(t, ws->own.get(), P);
+  const SparseLinearTerms terms{P, nullptr, ws->rows, ws->scratch, ws->own.get()};
   q(t, terms, out.f);
   ws->rows.multiply_minus(P, x, out.f);  // f = P x − q
   if (request.time_derivative) {
-    P_dot_values(t, ws->P_dot);
-    const SparseLinearTerms with_dot{P, &ws->P_dot, ws->rows, ws->scratch};
+    P_dot_values(t, ws->own.get(), ws->P_dot);
+    const SparseLinearTerms with_dot{P, &ws->P_dot, ws->rows, ws->scratch, ws->own.get()};
     q_dot(t, with_dot, out.f_t);
     ws->rows.multiply_minus(ws->P_dot, x, out.f_t);  // f_t = Ṗ x − q̇
   }

@@ -1,4 +1,5 @@
 #include "tvsolve/sparse_products.hpp"
+#include "tvsolve/parallel_for.hpp"
 
 #include <stdexcept>
 
@@ -50,12 +51,11 @@ void SparseRowView::by_rows(const Eigen::SparseMatrix<double>& A,
   const double* in = x.data();
   double* out = y.data();
   const auto rows = static_cast<long>(rows_);
-#pragma omp parallel for schedule(static) if(rows >= kParallelFrom)
-  for (long i = 0; i < rows; ++i) {
+  parallel_for(rows, [&](long i) {
     double sum = 0.0;
     for (int k = start[i]; k < start[i + 1]; ++k) sum += values[source[k]] * in[column[k]];
     out[i] = combine(sum, out[i]);
-  }
+  });
 }
 
 void SparseRowView::multiply(const Eigen::SparseMatrix<double>& A,
@@ -82,12 +82,11 @@ void SparseRowView::row_squared_norms(const Eigen::SparseMatrix<double>& A,
     throw std::invalid_argument("SparseRowView: sizes do not match the view's pattern");
   const double* values = A.valuePtr();
   const auto rows = static_cast<long>(rows_);
-#pragma omp parallel for schedule(static) if(rows >= kParallelFrom)
-  for (long i = 0; i < rows; ++i) {
+  parallel_for(rows, [&](long i) {
     double sum = 0.0;
     for (int k = start_[i]; k < start_[i + 1]; ++k) sum += values[source_[k]] * values[source_[k]];
     out[i] = sum;
-  }
+  });
 }
 
 void SparseRowView::transpose_values(const Eigen::SparseMatrix<double>& A, double* out) const {
@@ -96,8 +95,7 @@ void SparseRowView::transpose_values(const Eigen::SparseMatrix<double>& A, doubl
   const double* values = A.valuePtr();
   const int* source = source_.data();
   const auto nnz = static_cast<long>(source_.size());
-#pragma omp parallel for schedule(static) if(nnz >= kParallelFrom)
-  for (long k = 0; k < nnz; ++k) out[k] = values[source[k]];
+  parallel_for(nnz, [&](long k) { out[k] = values[source[k]]; });
 }
 
 namespace {
@@ -114,12 +112,11 @@ void by_columns(const Eigen::SparseMatrix<double>& A, const Eigen::Ref<const Eig
   const double* in = v.data();
   double* out = y.data();
   const auto cols = static_cast<long>(A.cols());
-#pragma omp parallel for schedule(static) if(cols >= kParallelFrom)
-  for (long j = 0; j < cols; ++j) {
+  parallel_for(cols, [&](long j) {
     double sum = 0.0;
     for (int k = outer[j]; k < outer[j + 1]; ++k) sum += values[k] * in[inner[k]];
     out[j] = combine(sum, out[j]);
-  }
+  });
 }
 
 }  // namespace

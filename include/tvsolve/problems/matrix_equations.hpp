@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tvsolve {
 
@@ -52,8 +53,10 @@ class MatrixInverseProblem final : public SparseLinearProblem {
 
   std::string name() const override;
   Eigen::SparseMatrix<double> jacobian_pattern() const override;
-  void P_values(double t, Eigen::SparseMatrix<double>& out) const override;
-  void P_dot_values(double t, Eigen::SparseMatrix<double>& out) const override;
+  std::unique_ptr<ProblemWorkspace> make_scratch() const override;
+  void P_values(double t, ProblemWorkspace* scratch, Eigen::SparseMatrix<double>& out) const override;
+  void P_dot_values(double t, ProblemWorkspace* scratch,
+                    Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   bool has_exact_solution() const override { return true; }
@@ -65,6 +68,8 @@ class MatrixInverseProblem final : public SparseLinearProblem {
   Eigen::MatrixXd A_dot(double t) const;
 
  private:
+  struct Scratch;
+  void A_into(double t, bool derivative, Scratch& s) const;  // A(t) or Ȧ(t) into s.A
   MatrixInverseOptions options_;
   int n_;
   std::unique_ptr<matrix_equations::SmoothRotation> left_, right_;  // random only
@@ -89,8 +94,10 @@ class PseudoInverseProblem final : public SparseLinearProblem {
 
   std::string name() const override;
   Eigen::SparseMatrix<double> jacobian_pattern() const override;
-  void P_values(double t, Eigen::SparseMatrix<double>& out) const override;
-  void P_dot_values(double t, Eigen::SparseMatrix<double>& out) const override;
+  std::unique_ptr<ProblemWorkspace> make_scratch() const override;
+  void P_values(double t, ProblemWorkspace* scratch, Eigen::SparseMatrix<double>& out) const override;
+  void P_dot_values(double t, ProblemWorkspace* scratch,
+                    Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   bool has_exact_solution() const override { return true; }
@@ -102,7 +109,8 @@ class PseudoInverseProblem final : public SparseLinearProblem {
   Eigen::MatrixXd A_dot(double t) const;
 
  private:
-  Eigen::MatrixXd gram(double t, bool derivative) const;  // A Aᵀ or Aᵀ A, or its derivative
+  struct Scratch;
+  void gram_into(double t, bool derivative, Scratch& s) const;  // A Aᵀ or Aᵀ A, or its rate, into s.G
   void fill(const Eigen::MatrixXd& G, Eigen::SparseMatrix<double>& out) const;
   PseudoInverseProblemOptions options_;
   int m_, n_;
@@ -129,8 +137,10 @@ class SylvesterProblem final : public SparseLinearProblem {
 
   std::string name() const override;
   Eigen::SparseMatrix<double> jacobian_pattern() const override;
-  void P_values(double t, Eigen::SparseMatrix<double>& out) const override;
-  void P_dot_values(double t, Eigen::SparseMatrix<double>& out) const override;
+  std::unique_ptr<ProblemWorkspace> make_scratch() const override;
+  void P_values(double t, ProblemWorkspace* scratch, Eigen::SparseMatrix<double>& out) const override;
+  void P_dot_values(double t, ProblemWorkspace* scratch,
+                    Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   bool has_exact_solution() const override { return true; }
@@ -138,7 +148,9 @@ class SylvesterProblem final : public SparseLinearProblem {
   Eigen::VectorXd exact_solution_rate(double t) const;
 
  private:
+  struct Scratch;
   void fill(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, Eigen::SparseMatrix<double>& out) const;
+  void exact_into(double t, bool derivative, Eigen::Ref<Eigen::VectorXd> out) const;
   SylvesterOptions options_;
   int m_, n_;
   std::unique_ptr<matrix_equations::SmoothRotation> rot_a_, rot_b_;
@@ -166,8 +178,10 @@ class LyapunovProblem final : public SparseLinearProblem {
 
   std::string name() const override;
   Eigen::SparseMatrix<double> jacobian_pattern() const override;
-  void P_values(double t, Eigen::SparseMatrix<double>& out) const override;
-  void P_dot_values(double t, Eigen::SparseMatrix<double>& out) const override;
+  std::unique_ptr<ProblemWorkspace> make_scratch() const override;
+  void P_values(double t, ProblemWorkspace* scratch, Eigen::SparseMatrix<double>& out) const override;
+  void P_dot_values(double t, ProblemWorkspace* scratch,
+                    Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   bool has_exact_solution() const override { return true; }
@@ -181,9 +195,12 @@ class LyapunovProblem final : public SparseLinearProblem {
   Eigen::VectorXd pack(const Eigen::MatrixXd& X) const;
 
  private:
+  struct Scratch;
   void fill(const Eigen::MatrixXd& A, Eigen::SparseMatrix<double>& out) const;
+  void pack_into(const Eigen::MatrixXd& X, Eigen::Ref<Eigen::VectorXd> x) const;
   LyapunovOptions options_;
   int n_;
+  std::vector<long> row_i_, row_j_;  // the (i, j) of each unknown of the lower triangle
   std::unique_ptr<matrix_equations::SmoothRotation> rot_a_, rot_x_;
   Eigen::MatrixXd A0_, X0_;  // in the rotated bases
 };

@@ -49,8 +49,8 @@ class GridLinearSystem final : public SparseLinearProblem {
 
   std::string name() const override;
   Eigen::SparseMatrix<double> jacobian_pattern() const override;
-  void P_values(double t, Eigen::SparseMatrix<double>& out) const override;
-  void P_dot_values(double t, Eigen::SparseMatrix<double>& out) const override;
+  void P_values(double t, ProblemWorkspace*, Eigen::SparseMatrix<double>& out) const override;
+  void P_dot_values(double t, ProblemWorkspace*, Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   bool has_exact_solution() const override { return true; }
