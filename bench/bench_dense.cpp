@@ -27,6 +27,7 @@
 #include "tvsolve/report/report.hpp"
 
 #include <benchmark/benchmark.h>
+#include "bench_report_common.hpp"
 
 #ifdef TVSOLVE_BENCH_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -398,66 +399,10 @@ void register_benchmarks(const Options& o) {
         ->Unit(benchmark::kMillisecond);
 }
 
-// Collects, per benchmark, the median of its repetitions (or its one run),
-// in nanoseconds: CPU time, but real time for the batches.
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      if (run.error_occurred) continue;
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
-      if (!median && !single) continue;
-      const std::string name = run.run_name.function_name;
-      const double unit = benchmark::GetTimeUnitMultiplier(run.time_unit);  // per second
-      const bool real = name.rfind("batch/", 0) == 0;
-      ns[name] = (real ? run.GetAdjustedRealTime() : run.GetAdjustedCPUTime()) / unit * 1e9;
-    }
-  }
-  std::map<std::string, double> ns;
-};
-
-// Processes runnable now besides this one (/proc/stat's procs_running): unlike the load
-// average, which remembers the last minute, it says whether anything competes at this moment.
-int others_running() {
-  std::ifstream in("/proc/stat");
-  std::string key;
-  long value = 0;
-  while (in >> key) {
-    if (key == "procs_running" && in >> value) return static_cast<int>(value) - 1;
-    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  }
-  return -1;
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
-}
-
-std::string time_text(double ns) {
-  char text[32];
-  if (!(ns > 0)) return "—";
-  if (ns < 1e3)
-    std::snprintf(text, sizeof text, "%.0f ns", ns);
-  else if (ns < 1e6)
-    std::snprintf(text, sizeof text, "%.3g µs", ns / 1e3);
-  else if (ns < 1e9)
-    std::snprintf(text, sizeof text, "%.3g ms", ns / 1e6);
-  else
-    std::snprintf(text, sizeof text, "%.3g s", ns / 1e9);
-  return text;
-}
-
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "—";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
+using tvsolve::bench::fixed;
+using tvsolve::bench::load_average;
+using tvsolve::bench::others_running;
+using tvsolve::bench::time_text;
 
 // "met" or "missed by 23 %", for a value that must stay at or below a target.
 std::string verdict(double value, double target) {
@@ -644,7 +589,9 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(count, rest.data())) return 1;
   const std::string load_before = load_average();
   const int others_before = others_running();
-  MedianCollector collector;
+  // CPU time, but real time for the batches (they run on several threads).
+  tvsolve::bench::MedianCollector collector(
+      [](const std::string& name) { return name.rfind("batch/", 0) == 0; });
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::Shutdown();
   if (!options.report.empty()) {

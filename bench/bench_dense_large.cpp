@@ -23,6 +23,7 @@
 #include "tvsolve/version.hpp"
 
 #include <benchmark/benchmark.h>
+#include "bench_report_common.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -153,62 +154,10 @@ void register_benchmarks(const Options& o) {
   }
 }
 
-// Per benchmark, the median of its repetitions (or its one run), real time in nanoseconds.
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      if (run.error_occurred) continue;
-      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      const bool single = run.run_type == Run::RT_Iteration && run.repetitions <= 1;
-      if (!median && !single) continue;
-      const double unit = benchmark::GetTimeUnitMultiplier(run.time_unit);
-      ns[run.run_name.function_name] = run.GetAdjustedRealTime() / unit * 1e9;
-    }
-  }
-  std::map<std::string, double> ns;
-};
-
-// Processes runnable besides this one (/proc/stat's procs_running), and the load average.
-int others_running() {
-  std::ifstream in("/proc/stat");
-  std::string key;
-  long value = 0;
-  while (in >> key) {
-    if (key == "procs_running" && in >> value) return static_cast<int>(value) - 1;
-    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  }
-  return -1;
-}
-
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return one.empty() ? "unknown" : one + " " + five + " " + fifteen;
-}
-
-std::string time_text(double ns) {
-  char text[32];
-  if (!(ns > 0)) return "—";
-  if (ns < 1e3)
-    std::snprintf(text, sizeof text, "%.0f ns", ns);
-  else if (ns < 1e6)
-    std::snprintf(text, sizeof text, "%.3g µs", ns / 1e3);
-  else if (ns < 1e9)
-    std::snprintf(text, sizeof text, "%.3g ms", ns / 1e6);
-  else
-    std::snprintf(text, sizeof text, "%.3g s", ns / 1e9);
-  return text;
-}
-
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "—";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
+using tvsolve::bench::fixed;
+using tvsolve::bench::load_average;
+using tvsolve::bench::others_running;
+using tvsolve::bench::time_text;
 
 void write_report(const Options& o, const std::map<std::string, double>& ns,
                   const std::string& load_before, int others_before) {
@@ -288,7 +237,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(count, rest.data())) return 1;
   const std::string load_before = load_average();
   const int others_before = others_running();
-  MedianCollector collector;
+  tvsolve::bench::MedianCollector collector;  // real time: the 2-thread runs
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::Shutdown();
   if (!options.report.empty()) {
