@@ -21,17 +21,20 @@ BratuProblem::Manufactured BratuProblem::manufactured(double t) const {
   return {1.0 + 0.5 * s, 0.5 * c, 0.25 * c, -0.25 * s, l * (1.0 + 0.5 * s), 0.5 * l * c};
 }
 
-BratuProblem::BratuProblem(const BratuOptions& options) : options_(options) {
+namespace {
+
+const BratuOptions& checked(const BratuOptions& options) {
   if (options.n < 4)
     throw std::invalid_argument("bratu: n = " + std::to_string(options.n) + " must be at least 4");
   if (!(options.lambda >= 0.0 && std::isfinite(options.lambda)))
     throw std::invalid_argument("bratu: lambda must be finite and >= 0");
-  const double side = std::max(2.0, std::round(std::sqrt(static_cast<double>(options.n))));
-  const double nodes = side * side;
-  sparse_problems::check_size("bratu", "n = " + std::to_string(options.n), nodes, nodes, 5 * nodes);
-  side_ = static_cast<int>(side);
-  nodes_ = static_cast<long>(nodes);
-  h_ = 1.0 / (side + 1.0);
+  return options;
+}
+
+}  // namespace
+
+BratuProblem::BratuProblem(const BratuOptions& options)
+    : FivePointGridProblem("bratu", checked(options).n), options_(options) {
   const double pi = 3.14159265358979323846;
   sin1_.resize(side_);
   sin2_.resize(side_);
@@ -44,29 +47,6 @@ BratuProblem::BratuProblem(const BratuOptions& options) : options_(options) {
 std::string BratuProblem::name() const {
   return "bratu (" + std::to_string(side_) + "^2 interior points, lambda " +
          format_number(options_.lambda) + ")";
-}
-
-Eigen::SparseMatrix<double> BratuProblem::jacobian_pattern() const {
-  const long n = nodes_, s = side_;
-  Eigen::SparseMatrix<double> J(n, n);
-  long count = 0;
-  for (long j = 0; j < n; ++j) count += 1 + (j % s > 0) + (j % s < s - 1) + (j / s > 0) + (j / s < s - 1);
-  J.resizeNonZeros(static_cast<Eigen::Index>(count));
-  int* outer = J.outerIndexPtr();
-  int* inner = J.innerIndexPtr();
-  int k = 0;
-  for (long j = 0; j < n; ++j) {
-    outer[j] = k;
-    const long a = j % s, b = j / s;
-    if (b > 0) inner[k++] = static_cast<int>(j - s);
-    if (a > 0) inner[k++] = static_cast<int>(j - 1);
-    inner[k++] = static_cast<int>(j);
-    if (a < s - 1) inner[k++] = static_cast<int>(j + 1);
-    if (b < s - 1) inner[k++] = static_cast<int>(j + s);
-  }
-  outer[n] = k;
-  std::fill(J.valuePtr(), J.valuePtr() + k, 0.0);
-  return J;
 }
 
 void BratuProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,

@@ -33,17 +33,18 @@ const OptionsSchema<BratuClassicOptions>& BratuClassicOptions::settings() {
   return schema;
 }
 
-BratuClassicProblem::BratuClassicProblem(const BratuClassicOptions& options) : options_(options) {
+namespace {
+
+const BratuClassicOptions& checked(const BratuClassicOptions& options) {
   std::string why;
   if (!BratuClassicOptions::settings().valid(options, &why)) throw std::invalid_argument(why);
-  const double side = std::max(2.0, std::round(std::sqrt(static_cast<double>(options.n))));
-  const double nodes = side * side;
-  sparse_problems::check_size("bratu-classic", "n = " + std::to_string(options.n), nodes, nodes,
-                              5 * nodes);
-  side_ = static_cast<int>(side);
-  nodes_ = static_cast<long>(nodes);
-  h_ = 1.0 / (side + 1.0);
+  return options;
 }
+
+}  // namespace
+
+BratuClassicProblem::BratuClassicProblem(const BratuClassicOptions& options)
+    : FivePointGridProblem("bratu-classic", checked(options).n), options_(options) {}
 
 std::string BratuClassicProblem::name() const {
   return "bratu-classic (" + std::to_string(side_) + "^2 interior points, lambda " +
@@ -68,23 +69,6 @@ std::string BratuClassicProblem::parameters_at(double t) const {
   TextStream text;  // six digits: 1 % is what the fold's value is asked to
   text << std::setprecision(6) << "lambda = " << lambda(t);
   return text.str();
-}
-
-Eigen::SparseMatrix<double> BratuClassicProblem::jacobian_pattern() const {
-  const long n = nodes_, s = side_;
-  Eigen::SparseMatrix<double> J(n, n);
-  J.reserve(Eigen::VectorXi::Constant(n, 5));
-  for (long j = 0; j < n; ++j) {  // column j: its neighbours and itself, rows in order
-    const long a = j % s, b = j / s;
-    const auto put = [&](long i) { J.insert(i, j) = 0.0; };
-    if (b > 0) put(j - s);
-    if (a > 0) put(j - 1);
-    put(j);
-    if (a < s - 1) put(j + 1);
-    if (b < s - 1) put(j + s);
-  }
-  J.makeCompressed();
-  return J;
 }
 
 void BratuClassicProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,

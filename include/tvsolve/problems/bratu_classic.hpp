@@ -14,7 +14,7 @@
 #pragma once
 
 #include "tvsolve/plugins.hpp"
-#include "tvsolve/problem.hpp"
+#include "tvsolve/problems/five_point_grid.hpp"
 #include "tvsolve/schema.hpp"
 
 #include <string>
@@ -32,16 +32,12 @@ struct BratuClassicOptions {
   static const OptionsSchema<BratuClassicOptions>& settings();
 };
 
-class BratuClassicProblem final : public Problem {
+class BratuClassicProblem final : public FivePointGridProblem {
  public:
   // Throws std::invalid_argument on a bad option or a size beyond the memory limit.
   explicit BratuClassicProblem(const BratuClassicOptions& options);
 
   std::string name() const override;
-  int rows() const override { return static_cast<int>(nodes_); }
-  int cols() const override { return static_cast<int>(nodes_); }
-  JacobianStorage storage() const override { return JacobianStorage::Sparse; }
-  Eigen::SparseMatrix<double> jacobian_pattern() const override;
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
                 Evaluation& out) const override;
   FoldWatch fold_watch() const override;
@@ -53,8 +49,6 @@ class BratuClassicProblem final : public Problem {
   double lambda_dot() const { return (options_.lambda1 - options_.lambda0) / options_.ramp; }
   // σ_min(L), the smallest eigenvalue of the 5-point −Δ: J's smallest singular value at λ = 0.
   double laplacian_sigma_min() const;
-  int side() const { return side_; }
-  double spacing() const { return h_; }
   // The solution on the lower branch at λ(t), by Newton's method continued from u = 0 in λ
   // (sparse LDLᵀ of J), converged to rounding: what a tracker follows. Throws
   // std::invalid_argument where Newton does not converge (beyond the fold there is none).
@@ -66,9 +60,6 @@ class BratuClassicProblem final : public Problem {
             const EvalRequest& request, Evaluation& out) const;
 
   BratuClassicOptions options_;
-  int side_ = 0;
-  long nodes_ = 0;
-  double h_ = 0.0;
 };
 
 // bratu-classic in the registry with its settings (problems/sparse/register.cpp).

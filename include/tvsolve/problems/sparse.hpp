@@ -18,6 +18,7 @@
 #pragma once
 
 #include "tvsolve/plugins.hpp"
+#include "tvsolve/problems/five_point_grid.hpp"
 #include "tvsolve/sparse_linear_problem.hpp"
 
 #include <cmath>
@@ -98,21 +99,15 @@ struct BratuOptions {
   double lambda = 1.0;  // λ(t) = lambda · (1 + sin(t) / 2), ≥ 0 (a monotone problem)
 };
 
-class BratuProblem final : public Problem {
+class BratuProblem final : public FivePointGridProblem {
  public:
   explicit BratuProblem(const BratuOptions& options);
 
   std::string name() const override;
-  int rows() const override { return static_cast<int>(nodes_); }
-  int cols() const override { return static_cast<int>(nodes_); }
-  JacobianStorage storage() const override { return JacobianStorage::Sparse; }
-  Eigen::SparseMatrix<double> jacobian_pattern() const override;
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
                 Evaluation& out) const override;
   bool has_exact_solution() const override { return true; }
   Eigen::VectorXd exact_solution(double t) const override;
-
-  int side() const { return side_; }
 
   // The time functions of one t: u* = A φ1 + B φ2 with their derivatives, and λ.
   struct Manufactured {
@@ -136,9 +131,6 @@ class BratuProblem final : public Problem {
 
  private:
   BratuOptions options_;
-  int side_ = 0;
-  long nodes_ = 0;
-  double h_ = 0.0;
   Eigen::VectorXd sin1_, sin2_;  // sin(πx), sin(2πx) at the grid coordinates
 };
 
