@@ -41,12 +41,9 @@ Eigen::MatrixXd dense_J(const Problem& problem, double t) {
   return Eigen::MatrixXd(evaluated(problem, Eigen::VectorXd::Zero(problem.cols()), t).J_f_x_sparse);
 }
 
-// The problem's own exact_solution_rate, whichever class it is.
+// The problem's own exact_solution_rate.
 Eigen::VectorXd rate(const Problem& problem, double t) {
-  if (auto* p = dynamic_cast<const MatrixInverseProblem*>(&problem)) return p->exact_solution_rate(t);
-  if (auto* p = dynamic_cast<const PseudoInverseProblem*>(&problem)) return p->exact_solution_rate(t);
-  if (auto* p = dynamic_cast<const SylvesterProblem*>(&problem)) return p->exact_solution_rate(t);
-  if (auto* p = dynamic_cast<const LyapunovProblem*>(&problem)) return p->exact_solution_rate(t);
+  if (auto* p = dynamic_cast<const MatrixEquationProblem*>(&problem)) return p->exact_solution_rate(t);
   FAIL("not a matrix equation: " << problem.name());
   return {};
 }

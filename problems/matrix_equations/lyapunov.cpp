@@ -71,7 +71,7 @@ const OptionsSchema<LyapunovOptions>& LyapunovOptions::settings() {
 }
 
 LyapunovProblem::LyapunovProblem(const LyapunovOptions& options)
-    : SparseLinearProblem(triangle(checked(options).n), triangle(options.n)),
+    : MatrixEquationProblem(triangle(checked(options).n), triangle(options.n)),
       options_(options),
       n_(static_cast<int>(options.n)) {
   const std::uint64_t seed = options_.seed;

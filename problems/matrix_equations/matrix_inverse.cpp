@@ -51,7 +51,7 @@ const OptionsSchema<MatrixInverseOptions>& MatrixInverseOptions::settings() {
 }
 
 MatrixInverseProblem::MatrixInverseProblem(const MatrixInverseOptions& options)
-    : SparseLinearProblem(order_of(options) * order_of(options), order_of(options) * order_of(options)),
+    : MatrixEquationProblem(order_of(options) * order_of(options), order_of(options) * order_of(options)),
       options_(options),
       n_(order_of(options)) {
   if (options_.family == InverseFamily::Zhang) return;

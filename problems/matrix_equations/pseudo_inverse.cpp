@@ -47,7 +47,7 @@ const OptionsSchema<PseudoInverseProblemOptions>& PseudoInverseProblemOptions::s
 }
 
 PseudoInverseProblem::PseudoInverseProblem(const PseudoInverseProblemOptions& options)
-    : SparseLinearProblem(static_cast<int>(checked(options).m * options.n),
+    : MatrixEquationProblem(static_cast<int>(checked(options).m * options.n),
                           static_cast<int>(options.m * options.n)),
       options_(options),
       m_(static_cast<int>(options.m)),

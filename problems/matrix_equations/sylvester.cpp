@@ -53,7 +53,7 @@ const OptionsSchema<SylvesterOptions>& SylvesterOptions::settings() {
 }
 
 SylvesterProblem::SylvesterProblem(const SylvesterOptions& options)
-    : SparseLinearProblem(static_cast<int>(checked(options).m * options.n),
+    : MatrixEquationProblem(static_cast<int>(checked(options).m * options.n),
                           static_cast<int>(options.m * options.n)),
       options_(options),
       m_(static_cast<int>(options.m)),

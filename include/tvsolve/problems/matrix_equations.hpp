@@ -29,6 +29,15 @@ namespace matrix_equations {
 class SmoothRotation;
 }
 
+// What the four share beyond the sparse linear form: an exact solution x*(t) and its rate
+// ẋ*(t), in closed form at every t (the property tests check f(x*, t) = 0 and f_t against both).
+class MatrixEquationProblem : public SparseLinearProblem {
+ public:
+  using SparseLinearProblem::SparseLinearProblem;
+  bool has_exact_solution() const final { return true; }
+  virtual Eigen::VectorXd exact_solution_rate(double t) const = 0;
+};
+
 // ---------------------------------------------------------------- matrix-inverse
 enum class InverseFamily { Zhang, Random };
 
@@ -45,7 +54,7 @@ struct MatrixInverseOptions {
 // smooth rotations, so σ(A(t)) = S and cond(A(t)) = cond exactly, at every t. Two
 // rotations, not one: with A = Q(t) M0 alone, Ȧ Ẋ* + A Ẍ* = 0 and MNI's O(Δ²) term
 // vanishes (as it does on zhang's, docs/zoo.md).
-class MatrixInverseProblem final : public SparseLinearProblem {
+class MatrixInverseProblem final : public MatrixEquationProblem {
  public:
   // Throws std::invalid_argument on settings outside their ranges.
   explicit MatrixInverseProblem(const MatrixInverseOptions& options);
@@ -59,9 +68,8 @@ class MatrixInverseProblem final : public SparseLinearProblem {
                     Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
-  bool has_exact_solution() const override { return true; }
   Eigen::VectorXd exact_solution(double t) const override;  // vec(A(t)⁻¹)
-  Eigen::VectorXd exact_solution_rate(double t) const;      // vec(−A⁻¹ Ȧ A⁻¹)
+  Eigen::VectorXd exact_solution_rate(double t) const override;      // vec(−A⁻¹ Ȧ A⁻¹)
 
   int order() const { return n_; }
   Eigen::MatrixXd A(double t) const;
@@ -87,7 +95,7 @@ struct PseudoInverseProblemOptions {
 
 // A(t) = Q_m(t) U S Vᵀ Q_n(t)ᵀ, S the min(m, n) singular values cond^(i/(k−1)):
 // full rank at every t, A⁺ = Q_n V S⁻¹ Uᵀ Q_mᵀ. X is n x m.
-class PseudoInverseProblem final : public SparseLinearProblem {
+class PseudoInverseProblem final : public MatrixEquationProblem {
  public:
   explicit PseudoInverseProblem(const PseudoInverseProblemOptions& options);
   ~PseudoInverseProblem() override;
@@ -100,9 +108,8 @@ class PseudoInverseProblem final : public SparseLinearProblem {
                     Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
-  bool has_exact_solution() const override { return true; }
   Eigen::VectorXd exact_solution(double t) const override;  // vec(A(t)⁺)
-  Eigen::VectorXd exact_solution_rate(double t) const;
+  Eigen::VectorXd exact_solution_rate(double t) const override;
 
   bool row_form() const { return m_ <= n_; }  // X A Aᵀ = Aᵀ; else Aᵀ A X = Aᵀ
   Eigen::MatrixXd A(double t) const;
@@ -130,7 +137,7 @@ struct SylvesterOptions {
 // [1, 2], and K skew, ‖K‖₂ ≤ 1: the symmetric parts of A and B are ≥ I, so that
 // of P is ≥ 2 I and σ_min(P) ≥ 2, ‖P‖₂ ≤ 6. X*(t) = X0 + X1 sin ω1 t + X2 cos ω2 t,
 // C = A X* + X* B.
-class SylvesterProblem final : public SparseLinearProblem {
+class SylvesterProblem final : public MatrixEquationProblem {
  public:
   explicit SylvesterProblem(const SylvesterOptions& options);
   ~SylvesterProblem() override;
@@ -143,9 +150,8 @@ class SylvesterProblem final : public SparseLinearProblem {
                     Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
-  bool has_exact_solution() const override { return true; }
   Eigen::VectorXd exact_solution(double t) const override;
-  Eigen::VectorXd exact_solution_rate(double t) const;
+  Eigen::VectorXd exact_solution_rate(double t) const override;
 
  private:
   struct Scratch;
@@ -171,7 +177,7 @@ struct LyapunovOptions {
 // with X0 symmetric, eigenvalues in [1, 2]; Q = −(Aᵀ X* + X* A), which those
 // bounds make positive definite (Q ≥ I). Unknowns and equations: the lower
 // triangles of X and of the residual, n(n+1)/2 each.
-class LyapunovProblem final : public SparseLinearProblem {
+class LyapunovProblem final : public MatrixEquationProblem {
  public:
   explicit LyapunovProblem(const LyapunovOptions& options);
   ~LyapunovProblem() override;
@@ -184,9 +190,8 @@ class LyapunovProblem final : public SparseLinearProblem {
                     Eigen::SparseMatrix<double>& out) const override;
   void q(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
   void q_dot(double t, const SparseLinearTerms& terms, Eigen::Ref<Eigen::VectorXd> out) const override;
-  bool has_exact_solution() const override { return true; }
   Eigen::VectorXd exact_solution(double t) const override;  // X*'s lower triangle
-  Eigen::VectorXd exact_solution_rate(double t) const;
+  Eigen::VectorXd exact_solution_rate(double t) const override;
 
   Eigen::MatrixXd A(double t) const;
   Eigen::MatrixXd Q(double t) const;  // −(Aᵀ X* + X* A)
