@@ -286,6 +286,9 @@ if(TVSOLVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 add_subdirectory(python)  # the Python module `tvsolve` (optional: TVSOLVE_PYTHON), its tests
+if(TVSOLVE_BUILD_TESTS)
+  add_subdirectory(tests/docs)  # every code block of README.md and docs/*.md (ctest -L docs)
+endif()
 
 
 # ---- Install and package (cmake/install.cmake): after every layer, so that the package
