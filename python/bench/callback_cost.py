@@ -5,7 +5,7 @@
 Each pair runs the same stepper on the same equation, once as a built-in C++ problem and once
 as a tvsolve.FunctionProblem whose f, J and f_t are numpy code; it prints the median wall time
 per sample and ACTPU (the update alone, callbacks included) over the repeats, and their ratio.
-The numbers in docs/python.md come from this script.
+The numbers in docs/python.md come from this script (--csv docs/results/python-callback-cost.csv).
 """
 import argparse
 import platform
@@ -31,7 +31,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=5000)
     parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--csv", help="also write the table to this file (docs/results/python-callback-cost.csv)")
     args = parser.parse_args()
+    rows = []
     cpu = next(
         (
             line.split(":", 1)[1].strip()
@@ -60,6 +62,15 @@ def main():
                 f"| {shown} | {stepper} | {cpp_sample:.2e} | {py_sample:.2e} | "
                 f"{py_sample / cpp_sample:.0f}x | {cpp_actpu:.2e} | {py_actpu:.2e} |"
             )
+            rows.append([name, stepper, f"{cpp_sample:.3e}", f"{py_sample:.3e}",
+                         f"{py_sample / cpp_sample:.1f}", f"{cpp_actpu:.3e}", f"{py_actpu:.3e}"])
+    if args.csv:
+        import csv
+        with open(args.csv, "w", newline="") as f:
+            out = csv.writer(f, lineterminator="\n")
+            out.writerow(["problem", "stepper", "cpp_s_per_sample", "python_s_per_sample", "ratio",
+                          "cpp_actpu", "python_actpu"])
+            out.writerows(rows)
 
 
 if __name__ == "__main__":

@@ -324,7 +324,7 @@ def check_values(page, root, errors):
         line = re.sub(r"`[^`]*`", "", line)  # a marker shown as code is an example, not a claim
         for m in VALUE.finditer(line):
             where = f"{page}:{n}"
-            quoted = NUMBER.findall(strip_markers(line[:m.start()]).replace("−", "-"))
+            quoted = NUMBER.findall(plain_number(strip_markers(line[:m.start()])))
             if not quoted:
                 errors.append(f"{where}: value: no number before the marker")
                 continue
@@ -337,6 +337,16 @@ def check_values(page, root, errors):
                 continue
             if not same_to_digits(quoted[-1], actual, options.get("scale")):
                 errors.append(f"{where}: the prose says {quoted[-1]}, {path} says {actual}")
+
+
+SUPERSCRIPT = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
+
+
+def plain_number(text):
+    """The prose's 3.750·10⁻³ and 2·10⁴ as 3.750e-3 and 2e4; a typographic minus as '-'."""
+    text = re.sub(r"\s?[·×]\s?10([⁻⁰¹²³⁴⁵⁶⁷⁸⁹]+)",
+                  lambda m: "e" + m.group(1).translate(SUPERSCRIPT), text)
+    return text.replace("−", "-").replace("**", "")
 
 
 def strip_markers(text):
