@@ -42,10 +42,11 @@ def main():
         ),
         platform.processor(),
     )
-    print(
+    machine = (
         f"machine: {cpu}; Python {platform.python_version()}, numpy {np.__version__}, "
         f"tvsolve {tvsolve.__version__}; {args.samples} samples, median of {args.repeats}"
     )
+    print(machine)
     print(
         "| problem | stepper | C++ s/sample | Python s/sample | ratio | C++ ACTPU | Python ACTPU |"
     )
@@ -66,6 +67,9 @@ def main():
                          f"{py_sample / cpp_sample:.1f}", f"{cpp_actpu:.3e}", f"{py_actpu:.3e}"])
     if args.csv:
         import csv
+        import os
+        with open(os.path.splitext(args.csv)[0] + "-machine.txt", "w") as f:
+            f.write(machine + "\n" + "load average: " + " ".join(open("/proc/loadavg").read().split()[:3]) + "\n")
         with open(args.csv, "w", newline="") as f:
             out = csv.writer(f, lineterminator="\n")
             out.writerow(["problem", "stepper", "cpp_s_per_sample", "python_s_per_sample", "ratio",
