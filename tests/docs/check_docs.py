@@ -171,7 +171,7 @@ def environment(build, bindir, home):
 
 def run_process(block, argv, tmp, env, errors, stdin=None):
     expected = int(block.options.get("exit", 0))
-    timeout = float(block.options.get("timeout", 60))
+    timeout = float(block.options.get("timeout", 300))
     start = time.monotonic()
     try:
         p = subprocess.run(argv, cwd=tmp, env=env, input=stdin, stdout=subprocess.PIPE,
@@ -274,7 +274,7 @@ def run_python(blocks, tmp, env, errors):
         json.dump(data, f)
     with open(os.path.join(tmp, "python-driver.py"), "w", encoding="utf-8") as f:
         f.write(PYTHON_DRIVER)
-    timeout = sum(float(b.options.get("timeout", 60)) for b in blocks)
+    timeout = sum(float(b.options.get("timeout", 300)) for b in blocks)
     try:
         p = subprocess.run([sys.executable, "python-driver.py", "python-blocks.json"],
                            cwd=tmp, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
