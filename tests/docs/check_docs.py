@@ -379,6 +379,23 @@ def same_to_digits(quoted, actual, scale=None):
     return abs(value - q) <= half_ulp * (1 + 1e-9)
 
 
+MEASURED = re.compile(r"\d ?(ns|µs|ms|s)\b|\d ?×|\d times\b|\d\.\d+e[-+]?\d+|\d ?%|\d+ tests\b")
+
+
+def list_numbers(page, root):
+    """Prose lines (outside code blocks) that look like they quote a measurement and carry no
+    value marker: the candidates for a marker, or for rewording."""
+    with open(os.path.join(root, page), encoding="utf-8") as f:
+        inside = False
+        for n, line in enumerate(f, 1):
+            if FENCE.match(line.rstrip("\n")):
+                inside = not inside
+                continue
+            text = re.sub(r"`[^`]*`", "", strip_markers(line))
+            if not inside and MEASURED.search(text) and "value:" not in line:
+                print(f"{page}:{n}: {line.strip()[:150]}")
+
+
 def check_page(page, root, build):
     errors = []
     blocks = read_blocks(page, root)
@@ -468,9 +485,22 @@ def main():
     parser.add_argument("--root", required=True)
     parser.add_argument("--build", required=True)
     parser.add_argument("--self-test", action="store_true")
+    parser.add_argument("--list", action="store_true",
+                        help="only list each block's place, language and marker; run nothing")
+    parser.add_argument("--numbers", action="store_true",
+                        help="only list prose lines with a measurement-like number and no value marker")
     parser.add_argument("pages", nargs="*")
     args = parser.parse_args()
     root, build = os.path.abspath(args.root), os.path.abspath(args.build)
+    if args.list or args.numbers:
+        for page in args.pages:
+            if args.list:
+                for b in read_blocks(page, root):
+                    print(f"{b.where()}: {b.lang or '(unlabelled)'}: "
+                          f"{'<!-- ' + b.marker + ' -->' if b.marker else '(no marker)'}")
+            else:
+                list_numbers(page, root)
+        return
     errors = self_test(root, build) if args.self_test else []
     for page in args.pages:
         errors += check_page(page, root, build)
