@@ -26,6 +26,8 @@ endif()
 
 # bench_dense_large sets the thread count of tvsolve's OpenMP loops (1 and 2 threads).
 tvsolve_use_openmp(bench_dense_large)
+# bench_sparse's triad streams on the threads the backends' loops use.
+tvsolve_use_openmp(bench_sparse)
 
 # CI runs bench_dense at a reduced size, report included, so that the benchmarks and the report
 # writer keep working; its figures mean nothing on a busy test machine.
@@ -41,7 +43,13 @@ endif()
 if(TVSOLVE_BUILD_TESTS)
   add_test(NAME bench_sparse_small
            COMMAND bench_sparse --max-n=1000 --report=${CMAKE_BINARY_DIR}/bench-sparse-small)
-  set_tests_properties(bench_sparse_small PROPERTIES TIMEOUT 600)
+  set_tests_properties(bench_sparse_small PROPERTIES TIMEOUT 600 FIXTURES_SETUP sparse_small_report)
+  # Its report has the bandwidth floor and the first-sample study (issue 22), and a warm run
+  # (the analysis taken from the cache) gave the cold run's x bit for bit.
+  add_test(NAME bench_sparse_small_report
+           COMMAND ${CMAKE_COMMAND} -DREPORT=${CMAKE_BINARY_DIR}/bench-sparse-small/sparse-scaling.md
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sparse_report.cmake)
+  set_tests_properties(bench_sparse_small_report PROPERTIES FIXTURES_REQUIRED sparse_small_report)
 endif()
 
 # Strong scaling across MPI ranks (scripts/bench-distributed.sh): a program started by mpirun.

@@ -26,6 +26,9 @@
 #include "tvsolve/sparse_products.hpp"
 #include "tvsolve/steppers/rules.hpp"
 
+#include "stream_triad.hpp"
+#include "timed_backend.hpp"
+
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
@@ -36,6 +39,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
@@ -210,27 +214,55 @@ double peak_memory_mb() {
   return 0.0;
 }
 
+// A sample's seconds, and of them the backend's factorization and solve.
+struct Phases {
+  double sample = 0, factorize = 0, solve = 0;
+  Phases per(double count) const { return {sample / count, factorize / count, solve / count}; }
+  void count(benchmark::State& state, const std::string& prefix) const {
+    state.counters[prefix + "sample_s"] = sample;
+    state.counters[prefix + "factorize_s"] = factorize;
+    state.counters[prefix + "solve_s"] = solve;
+  }
+};
+
 void sample_cost(benchmark::State& state, const Solver& solver, const std::string& kind, long n) {
   reset_peak_memory();
   const auto problem =
       builtin_plugins().problem("grid-linear", Config().set("n", n).set("kind", kind));
-  Mni stepper(make_backend(solver));
-  const auto setup_start = std::chrono::steady_clock::now();
+  auto timed_backend = std::make_unique<tvsolve_bench::TimedBackend>(make_backend(solver));
+  const tvsolve_bench::TimedBackend& timed = *timed_backend;
+  const auto* cg = dynamic_cast<const CgBackend*>(&timed.inner());
+  Mni stepper(std::move(timed_backend));
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  const auto setup_start = Clock::now();
   stepper.reset(*problem, problem->default_initial_state());
-  const double setup =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
+  const double setup = since(setup_start);
   const VectorXd d = VectorXd::Constant(problem->rows(), kDt * 1.0);  // Δ·ω, ω = constant:1
   long k = 0, iterations = 0;
+  // The first sample apart from the later ones, each split into the backend's
+  // factorization, its solve and the rest (evaluation and update).
+  Phases first, later;
+  const long products_before = cg ? cg->operator_products() : 0;
   for (auto _ : state) {
+    const double factorized = timed.factorize_seconds, solved = timed.solve_seconds;
+    const auto start = Clock::now();
     const StepReport report = stepper.step(static_cast<double>(k) * kDt, kDt, d);
+    const double seconds = since(start);
     if (!report.updated) {
       state.SkipWithError(report.message.c_str());
       break;
     }
+    Phases& into = k == 0 ? first : later;
+    into.sample += seconds;
+    into.factorize += timed.factorize_seconds - factorized;
+    into.solve += timed.solve_seconds - solved;
     iterations += report.solve.iterations;
     ++k;
   }
-  const auto* cg = dynamic_cast<const CgBackend*>(&stepper.backend());
+  if (k > 1) later = later.per(static_cast<double>(k - 1));
   state.counters["n"] = problem->cols();
   state.counters["m"] = problem->rows();
   state.counters["nnz"] = static_cast<double>(
@@ -238,8 +270,134 @@ void sample_cost(benchmark::State& state, const Solver& solver, const std::strin
   state.counters["iterations"] = k > 0 ? static_cast<double>(iterations) / k : 0.0;
   state.counters["factorizations"] = cg ? static_cast<double>(cg->preconditioner_factorizations()) : 0;
   state.counters["setup_s"] = setup;
+  state.counters["analyze_s"] = timed.analyze_seconds;
+  state.counters["products"] =
+      cg && k > 0 ? static_cast<double>(cg->operator_products() - products_before) / k : 0.0;
+  first.count(state, "first_");
+  later.count(state, "later_");
   state.counters["peak_mb"] = peak_memory_mb();
   state.counters["final_residual"] = stepper.residual_norm(static_cast<double>(k) * kDt);
+}
+
+// ------------------------------------------------------- what a sample must move
+
+struct Measured;
+// The bytes one sample must move through memory, by phase (the backend's
+// factorization, its solve, the rest of the sample), counted from the case's
+// own iteration and product counts. `whole` is true where the model covers
+// everything the backend reads and writes (cg without a lagged factor); the
+// others are lower bounds: J, Jᵀ and the vectors alone, not the factor, J Jᵀ
+// or the AMG hierarchy, which the bench does not see.
+struct Traffic {
+  double factorize = 0, solve = 0, rest = 0;
+  bool whole = false;
+  double total() const { return factorize + solve + rest; }
+};
+
+// ------------------------------------------------------- the setup, and its reuse
+
+// One backend's set-up, run twice over one pattern with one AnalysisCache:
+// cold (the cache empty, as a first run) and warm (as the next run of a batch,
+// a tuning or a resumed run on the same problem).
+struct SetupRun {
+  double reset = 0, analyze = 0;  // reset: the stepper's, analysis included
+  Phases first, later;            // later: the mean of the samples after the first
+  long analyses = -1;             // analyses the backend made (-1: not a SparseBackend)
+};
+struct SetupReuse {
+  std::string solver;
+  double n = 0, nnz = 0, build = 0;  // build: the problem's construction
+  SetupRun cold, warm;
+  bool identical = false;  // the warm run's x, bit for bit the cold run's
+  std::string error;
+};
+
+SetupRun setup_run(const Solver& solver, const Problem& problem,
+                   const std::shared_ptr<AnalysisCache>& cache, int samples, VectorXd& x) {
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  std::unique_ptr<PseudoInverse> backend = make_backend(solver);
+  backend->share_analyses(cache);
+  auto timed_backend = std::make_unique<tvsolve_bench::TimedBackend>(std::move(backend));
+  const tvsolve_bench::TimedBackend& timed = *timed_backend;
+  const auto* sparse = dynamic_cast<const SparseBackend*>(&timed.inner());
+  Mni stepper(std::move(timed_backend));
+  SetupRun run;
+  const auto start = Clock::now();
+  stepper.reset(problem, problem.default_initial_state());
+  run.reset = since(start);
+  run.analyze = timed.analyze_seconds;
+  const VectorXd d = VectorXd::Constant(problem.rows(), kDt * 1.0);
+  for (int k = 0; k < samples; ++k) {
+    const double factorized = timed.factorize_seconds, solved = timed.solve_seconds;
+    const auto step_start = Clock::now();
+    const StepReport report = stepper.step(static_cast<double>(k) * kDt, kDt, d);
+    const double seconds = since(step_start);
+    if (!report.updated) throw std::runtime_error(report.message);
+    Phases& into = k == 0 ? run.first : run.later;
+    into.sample += seconds;
+    into.factorize += timed.factorize_seconds - factorized;
+    into.solve += timed.solve_seconds - solved;
+  }
+  if (samples > 1) run.later = run.later.per(samples - 1);
+  run.analyses = sparse ? sparse->analyses() : -1;
+  x = stepper.x();
+  return run;
+}
+
+SetupReuse setup_reuse(const Solver& solver, long n, int samples) {
+  SetupReuse out;
+  out.solver = solver.name;
+  try {
+    const auto built = std::chrono::steady_clock::now();
+    const auto problem =
+        builtin_plugins().problem("grid-linear", Config().set("n", n).set("kind", "well"));
+    out.build = std::chrono::duration<double>(std::chrono::steady_clock::now() - built).count();
+    out.n = problem->cols();
+    out.nnz = static_cast<double>(static_cast<const GridLinearSystem&>(*problem).nonzeros());
+    const auto cache = std::make_shared<AnalysisCache>();
+    VectorXd cold_x, warm_x;
+    out.cold = setup_run(solver, *problem, cache, samples, cold_x);
+    out.warm = setup_run(solver, *problem, cache, samples, warm_x);
+    out.identical = cold_x.size() == warm_x.size() &&
+                    std::memcmp(cold_x.data(), warm_x.data(),
+                                sizeof(double) * static_cast<std::size_t>(cold_x.size())) == 0;
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+// The first sample of a run across 2 ranks (petsc_scaling ... breakdown, run by
+// scripts/bench-sparse.sh under mpirun): its line, as petsc_scaling wrote it.
+struct TwoRanks {
+  bool found = false;
+  std::string line;
+  double unknowns = 0;
+  std::map<std::string, double> value;  // breakdown key=value pairs
+};
+
+TwoRanks read_two_ranks(const std::string& path) {
+  TwoRanks out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("2,", 0) == 0) {  // petsc_scaling's CSV line: ranks, unknowns, ...
+      out.unknowns = std::atof(line.substr(2).c_str());
+      continue;
+    }
+    if (line.rfind("breakdown,", 0) != 0) continue;
+    out.found = true;
+    out.line = line;
+    std::istringstream fields(line.substr(10));
+    for (std::string field; std::getline(fields, field, ',');) {
+      const auto eq = field.find('=');
+      if (eq != std::string::npos)
+        out.value[field.substr(0, eq)] = std::atof(field.substr(eq + 1).c_str());
+    }
+  }
+  return out;
 }
 
 // ------------------------------------------------------------- the report
@@ -247,7 +405,8 @@ void sample_cost(benchmark::State& state, const Solver& solver, const std::strin
 struct Measured {
   std::string kind, solver;
   double n = 0, m = 0, nnz = 0, seconds = 0, cpu_seconds = 0, iterations = 0, factorizations = 0,
-         setup = 0, peak_mb = 0;
+         setup = 0, peak_mb = 0, analyze = 0, products = 0;
+  Phases first, later;  // later: the mean of the samples after the first
   long samples = 0;
   std::string error;
 };
@@ -280,6 +439,14 @@ class Collector final : public benchmark::ConsoleReporter {
       m.factorizations = counter("factorizations");
       m.setup = counter("setup_s");
       m.peak_mb = counter("peak_mb");
+      m.analyze = counter("analyze_s");
+      m.products = counter("products");
+      for (auto [phases, prefix] : {std::pair<Phases*, std::string>{&m.first, "first_"},
+                                    std::pair<Phases*, std::string>{&m.later, "later_"}}) {
+        phases->sample = counter((prefix + "sample_s").c_str());
+        phases->factorize = counter((prefix + "factorize_s").c_str());
+        phases->solve = counter((prefix + "solve_s").c_str());
+      }
       measured.push_back(m);
     }
   }
@@ -356,16 +523,202 @@ std::string environment(const char* name) {
   return value ? value : "unset";
 }
 
+// The largest n of a kind's cases up to about 10^6: where the floor is stated.
+double floor_size(const std::vector<Measured>& all, const std::string& kind) {
+  double n = 0;
+  for (const Measured& m : all)
+    if (m.kind == kind && m.error.empty() && m.n <= 1.1e6) n = std::max(n, m.n);
+  return n;
+}
+
+std::string ratio(double measured, double floor) {
+  return floor > 0 ? fixed(measured / floor, 2) + "x" : "n/a";
+}
+
+std::string megabytes(double bytes) { return fixed(bytes / 1e6, bytes >= 1e8 ? 0 : 1) + " MB"; }
+
+Traffic traffic(const Measured& c);
+
+// Issue 22, item 3: each backend's sample against the time the machine's bandwidth allows.
+void write_floor(std::ostream& md, const std::vector<Measured>& all,
+                 const tvsolve_bench::Bandwidth& bw) {
+  if (bw.bytes_per_second <= 0) return;
+  const double B = bw.bytes_per_second;
+  md << "## The bandwidth floor (issue 22)\n\n"
+     << "Streaming bandwidth, measured in this run: STREAM's triad a = b + s c over three arrays of "
+     << megabytes(bw.array_bytes) << " each (each the size of J's values and row indices, 12 "
+     << "bytes an entry, at the largest case below), on " << bw.threads
+     << " OpenMP threads with the static schedule of the backends' loops, the best of "
+     << bw.repetitions << ": **" << fixed(B / 1e9, 2) << " GB/s** (2 arrays read, 1 written, "
+     << "as STREAM counts).\n\n"
+     << "The floor of a sample is the bytes it must move over that bandwidth. The bytes are "
+        "counted from the case's own counts (CG iterations and products with G = J Jᵀ per "
+        "sample, as the backend reported them): each product reads J and Jᵀ (values and "
+        "indices) and its vectors; Eigen's CG recurrence makes 18 passes over m entries an "
+        "iteration; once a sample J is read and copied, its values are gathered into row order "
+        "(cg), the Jacobi diagonal is formed and dx = Jᵀ y; the rest of the sample writes J "
+        "and f (the evaluation) and updates x. For `cg` and `cg-none` that is everything the "
+        "sample touches; for the others it counts J, Jᵀ and the vectors alone (not the "
+        "factor, J Jᵀ or the AMG hierarchy), a lower bound, so their ratios say how much "
+        "more than streaming J the method costs. Phases are the mean of the samples after "
+        "the first, timed from outside the backend (factorize, solve; the rest is the "
+        "evaluation and the update). On a machine shared with other work the wall-clock "
+        "ratios grow with the load; the CPU columns do not: alone on the machine, a sample's "
+        "wall time would lie between its CPU time per thread (every part on all threads) and "
+        "its CPU time (every part on one).\n\n";
+  for (const std::string kind : {"well", "laplacian"}) {
+    const double n = floor_size(all, kind);
+    if (n <= 0) continue;
+    md << "kind=" << kind << ", n = " << fixed(n, 0) << ":\n\n"
+       << "| solver | per sample | products / iterations | bytes a sample moves | floor | "
+          "per sample / floor | CPU / floor: per thread, all | factorize / floor | solve / floor | "
+          "rest / floor |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Solver& s : solvers()) {
+      const Measured* m = find(all, kind, s.name, n);
+      if (!m) continue;
+      const Traffic t = traffic(*m);
+      md << "| " << m->solver << (t.whole ? "" : " (lower bound)") << " | " << duration(m->seconds)
+         << " | "
+         << (m->products > 0 ? fixed(m->products, 1) + " / " : std::string())
+         << (m->iterations > 0 ? fixed(m->iterations, 1) : "") << " | "
+         << megabytes(t.total()) << " | " << duration(t.total() / B) << " | "
+         << ratio(m->seconds, t.total() / B) << " | "
+         << ratio(m->cpu_seconds / bw.threads, t.total() / B) << ", "
+         << ratio(m->cpu_seconds, t.total() / B) << " | ";
+      if (m->samples > 1)
+        md << ratio(m->later.factorize, t.factorize / B) << " | "
+           << ratio(m->later.solve, t.solve / B) << " | "
+           << ratio(m->later.sample - m->later.factorize - m->later.solve, t.rest / B) << " |\n";
+      else
+        md << " | | |\n";
+    }
+    md << "\n";
+  }
+  const double n = floor_size(all, "well");
+  if (const Measured* cg = find(all, "well", "cg", n)) {
+    const double floor = traffic(*cg).total() / B;
+    md << "| target | measured | verdict |\n|---|---|---|\n"
+       << "| kind=well, n = " << fixed(n, 0) << ": cg within 1.5x of the bandwidth floor | "
+       << duration(cg->seconds) << " against " << duration(floor) << ": "
+       << ratio(cg->seconds, floor) << " (CPU per thread " << ratio(cg->cpu_seconds / bw.threads, floor)
+       << ", all " << ratio(cg->cpu_seconds, floor) << ") | " << verdict(cg->seconds <= 1.5 * floor)
+       << " |\n\n";
+  }
+}
+
+// Issue 22, item 4: the first sample against the later ones, and what a second run over the
+// same pattern saves.
+void write_setup(std::ostream& md, const std::vector<SetupReuse>& setups, const TwoRanks& two) {
+  if (setups.empty() && !two.found) return;
+  md << "## The first sample, and reuse across runs (issue 22)\n\n"
+     << "Each backend run twice on kind=well over one pattern with one `AnalysisCache` (what "
+        "`Plugins::backend` gives the runs of a batch, a tuning or a study, and a resumed run "
+        "in the same process): cold, the cache empty; warm, the next run. Reset is the "
+        "stepper's (the first evaluation of f and J, the work vectors, the backend's "
+        "analysis); analysis is the backend's `analyze` alone. For `cg` the analysis is the "
+        "row structure of J (a counting sort); for `cholmod`, the fill-reducing ordering "
+        "and symbolic factorization of J Jᵀ; for `petsc`, J's pattern converted to PETSc's "
+        "rows. `petsc`'s first factorize creates J, Jᵀ (MatTranspose) and J Jᵀ (the "
+        "product's symbolic and numeric phases) and the KSP; its first solve builds "
+        "BoomerAMG's hierarchy, kept for the later samples. Later: the mean of the samples "
+        "after the first.\n\n"
+     << "| solver | n | problem built | reset (analysis) | first sample: factorize / solve / rest | "
+        "later sample: factorize / solve | (reset + first) / later | warm reset (analysis) | "
+        "warm first sample | cold / warm, reset + first | analyses cold, warm | warm x = cold x |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const SetupReuse& r : setups) {
+    if (!r.error.empty()) {
+      md << "| " << r.solver << " | failed: " << r.error << " |||||||||||\n";
+      continue;
+    }
+    const SetupRun& c = r.cold;
+    const SetupRun& w = r.warm;
+    const double cold_start = c.reset + c.first.sample, warm_start = w.reset + w.first.sample;
+    md << "| " << r.solver << " | " << fixed(r.n, 0) << " | " << duration(r.build) << " | "
+       << duration(c.reset) << " (" << duration(c.analyze) << ") | " << duration(c.first.factorize)
+       << " / " << duration(c.first.solve) << " / "
+       << duration(c.first.sample - c.first.factorize - c.first.solve) << " | "
+       << duration(c.later.factorize) << " / " << duration(c.later.solve) << " | "
+       << ratio(cold_start, c.later.sample) << " | " << duration(w.reset) << " ("
+       << duration(w.analyze) << ") | " << duration(w.first.sample) << " | "
+       << ratio(cold_start, warm_start) << " | "
+       << (c.analyses >= 0 ? std::to_string(c.analyses) + ", " + std::to_string(w.analyses) : "—")
+       << " | " << (r.identical ? "yes" : "**no**") << " |\n";
+  }
+  md << "\n";
+  if (two.found) {
+    const auto get = [&two](const char* key) {
+      const auto it = two.value.find(key);
+      return it == two.value.end() ? 0.0 : it->second;
+    };
+    const double first = get("first_sample"), later = get("later_sample");
+    md << "Across 2 ranks (`mpirun -n 2 petsc_scaling " << fixed(two.unknowns, 0)
+       << " well hypre 8 breakdown`, run "
+          "by the script just before this binary; rank 0's clocks, the backend timed from "
+          "outside as above): analysis "
+       << duration(get("analyze")) << ", first sample " << duration(first) << " (factorize "
+       << duration(get("first_factorize")) << ", solve " << duration(get("first_solve"))
+       << "), later samples " << duration(later) << " (factorize "
+       << duration(get("later_factorize")) << ", solve " << duration(get("later_solve"))
+       << ").\n\n"
+       << "| target | measured | verdict |\n|---|---|---|\n"
+       << "| petsc/hypre, n = " << fixed(two.unknowns, 0)
+       << ", 2 ranks: first sample under 5x a later one | "
+       << duration(first) << " against " << duration(later) << ": " << ratio(first, later)
+       << " | " << verdict(later > 0 && first < 5 * later) << " |\n\n";
+  }
+}
+
+Traffic traffic(const Measured& c) {
+  const double nnz = c.nnz, rows = c.m, cols = c.n;
+  const double J = 12 * nnz + 4 * (cols + 1);   // values, row indices, column starts
+  const double Jt = 12 * nnz + 4 * (rows + 1);  // Jᵀ: the same, by rows
+  Traffic t;
+  // The problem writes J's values and f; the update reads x and dx and writes x.
+  t.rest = 8 * nnz + 8 * rows + 3 * 8 * cols;
+  if (c.solver == "cg" || c.solver == "cg-none") {
+    t.whole = true;
+    // One product G v = J (Jᵀ v): J and Jᵀ read, v read, Jᵀ v written and read,
+    // G v read and written. Eigen's recurrence, per iteration: its dot products
+    // and the updates of x, r, z and p, and the zeroing of G p: 18 passes over m entries.
+    const double product = J + Jt + 8 * rows + 2 * 8 * cols + 2 * 8 * rows;
+    const double recurrence = 18 * 8 * rows;
+    // Then dx = Jᵀ y once.
+    t.solve = c.products * product + c.iterations * recurrence + J + 8 * rows + 8 * cols;
+    // J read and its copy written (its check fused with the copy, at the least),
+    // Jᵀ's values gathered into row order, and (jacobi) the diagonal of J Jᵀ.
+    t.factorize = 16 * nnz + (8 + 4 + 8) * nnz;
+    if (c.solver == "cg") t.factorize += Jt + 3 * 8 * rows;
+  } else if (c.solver.rfind("petsc", 0) == 0) {
+    // J and Jᵀ read at least once a KSP iteration (A = J Jᵀ is read, at least as large),
+    // and to form Jᵀ and J Jᵀ; dx = Jᵀ y.
+    t.factorize = 2 * (J + Jt);
+    t.solve = c.iterations * (J + Jt + 5 * 8 * rows) + Jt + 8 * rows + 8 * cols;
+  } else {
+    t.factorize = J + Jt;  // a factorization reads J (and forms Jᵀ or J Jᵀ from it)
+    t.solve = 2 * 8 * rows + 8 * cols;
+  }
+  return t;
+}
+
 void write_report(const std::vector<Measured>& all, const std::string& out,
-                  const std::string& load_before) {
+                  const std::string& load_before, const tvsolve_bench::Bandwidth& bandwidth,
+                  const std::vector<SetupReuse>& setups, const TwoRanks& two_ranks,
+                  const std::string& name, const std::string& filter) {
   std::ostringstream csv, md;
   csv << "kind,solver,n,m,nnz,seconds_per_sample,cpu_seconds_per_sample,iterations_per_sample,"
-         "lagged_factorizations,setup_seconds,peak_rss_mb,samples,error\n";
+         "lagged_factorizations,setup_seconds,peak_rss_mb,samples,analyze_seconds,"
+         "products_per_sample,first_sample_seconds,first_factorize_seconds,first_solve_seconds,"
+         "later_sample_seconds,later_factorize_seconds,later_solve_seconds,error\n";
   csv.precision(6);
   for (const Measured& m : all)
     csv << m.kind << ',' << m.solver << ',' << m.n << ',' << m.m << ',' << m.nnz << ','
         << m.seconds << ',' << m.cpu_seconds << ',' << m.iterations << ',' << m.factorizations << ',' << m.setup << ','
-        << m.peak_mb << ',' << m.samples << ",\"" << m.error << "\"\n";
+        << m.peak_mb << ',' << m.samples << ',' << m.analyze << ',' << m.products << ','
+        << m.first.sample << ',' << m.first.factorize << ',' << m.first.solve << ','
+        << m.later.sample << ',' << m.later.factorize << ',' << m.later.solve << ",\""
+        << m.error << "\"\n";
 
   std::time_t now = std::time(nullptr);
   char date[32];
@@ -389,6 +742,9 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
         "Iterations are CG "
         "iterations per sample; lagged factorizations, those of cg's lagged CHOLMOD factor "
         "over the case's samples.\n\n";
+  if (!filter.empty())
+    md << "**A part of the sweep**: only the cases matching `--benchmark_filter=" << filter
+       << "` were run (the targets below are of those cases alone).\n\n";
 
   // Targets, from the measurements.
   const Measured* well = best_at(all, "well", 1e6);
@@ -470,10 +826,12 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
     }
     md << "\n\n";
   }
-  md << "![per-sample time against nnz](sparse-scaling.png)\n";
+  write_floor(md, all, bandwidth);
+  write_setup(md, setups, two_ranks);
+  md << "![per-sample time against nnz](" << name << ".png)\n";
 
   // The figure holds its own data: one table per series.
-  report::Figure figure = report::make_figure("sparse-scaling.png", "Sparse scaling (bench_sparse)",
+  report::Figure figure = report::make_figure(name + ".png", "Sparse scaling (bench_sparse)",
                                               "per-sample time against nnz", 2, 640, 480);
   for (const std::string kind : {"well", "laplacian"}) {
     report::Plot plot;
@@ -494,7 +852,7 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
     }
     figure.plots.push_back(plot);
   }
-  report::Report result{"sparse-scaling", md.str(), csv.str(), {figure}, ""};
+  report::Report result{name, md.str(), csv.str(), {figure}, ""};
   const bool figures = report::gnuplot_available();
   if (!figures) std::cout << "gnuplot not found: no figure\n";
   report::write_report(result, out, figures);
@@ -504,18 +862,26 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Google Benchmark takes its own flags out of argv; a filter is said in the report.
+  std::string filter;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]).rfind("--benchmark_filter=", 0) == 0) filter = argv[i] + 19;
   benchmark::Initialize(&argc, argv);
   long max_n = 10000000;
-  std::string report_dir;
+  std::string report_dir, two_ranks_file, name = "sparse-scaling";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.rfind("--max-n=", 0) == 0) {
       max_n = std::stol(arg.substr(8));
     } else if (arg.rfind("--report=", 0) == 0) {
       report_dir = arg.substr(9);
+    } else if (arg.rfind("--two-ranks=", 0) == 0) {
+      two_ranks_file = arg.substr(12);
+    } else if (arg.rfind("--name=", 0) == 0) {
+      name = arg.substr(7);
     } else {
       std::cerr << "bench_sparse: unknown argument '" << arg
-                << "' (known: --max-n=N, --report=DIR, and Google Benchmark's)\n";
+                << "' (known: --max-n=N, --report=DIR, --two-ranks=FILE, --name=NAME, and Google Benchmark's)\n";
       return 2;
     }
   }
@@ -542,6 +908,30 @@ int main(int argc, char** argv) {
   const std::string load_before = load_average();
   benchmark::RunSpecifiedBenchmarks(&collector);
   benchmark::Shutdown();
-  if (!report_dir.empty()) write_report(collector.measured, report_dir, load_before);
+  if (report_dir.empty()) return 0;
+  // The bandwidth, over arrays the size of the largest case's J (values and indices) up to 10^6.
+  double nnz = 0;
+  for (const Measured& m : collector.measured)
+    if (m.error.empty() && m.n <= 1.1e6) nnz = std::max(nnz, m.nnz);
+  const tvsolve_bench::Bandwidth bandwidth =
+      tvsolve_bench::stream_triad(static_cast<std::size_t>(std::max(12.0 * nnz, 1e6)));
+  std::cout << "triad bandwidth " << bandwidth.bytes_per_second / 1e9 << " GB/s on "
+            << bandwidth.threads << " threads\n";
+  // The set-up and its reuse, at the largest size up to 10^6.
+  std::vector<SetupReuse> setups;
+  const long setup_n = std::min(max_n, 1000000L);
+  for (const Solver& s : solvers())
+    if ((s.name == "cg" || s.name == "cholmod" || s.name == "petsc-hypre") &&
+        backends.contains(s.backend)) {
+      const int samples = s.name == "cholmod" && setup_n >= 1000000 ? 2 : 4;
+      setups.push_back(setup_reuse(s, setup_n, samples));
+      std::cout << "setup of " << s.name << " at n = " << setup_n << ": "
+                << (setups.back().error.empty() ? "done" : setups.back().error) << "\n";
+    }
+  const TwoRanks two_ranks = two_ranks_file.empty() ? TwoRanks{} : read_two_ranks(two_ranks_file);
+  if (!two_ranks_file.empty() && !two_ranks.found)
+    std::cout << "no breakdown line in " << two_ranks_file << ": the 2-rank row is left out\n";
+  write_report(collector.measured, report_dir, load_before, bandwidth, setups, two_ranks, name,
+               filter);
   return 0;
 }

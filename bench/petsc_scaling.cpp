@@ -11,6 +11,11 @@
 //   mpirun -n 2 petsc_scaling N laplacian|well gamg|hypre|direct SAMPLES [noise=SPEC]
 //   petsc_scaling N laplacian cg-lagged SAMPLES whole   (the one-process problem and backend)
 //
+// With `breakdown`, a second line on rank 0 splits the first sample and the later
+// ones into the backend's factorization and solve, timed from outside it
+// (bench/timed_backend.hpp; bench_sparse --two-ranks reads it, issue 22):
+//   breakdown,analyze=S,first_sample=S,first_factorize=S,first_solve=S,later_sample=S,...
+//
 // The noise is bench_sparse's, constant:1, unless noise=SPEC says otherwise (a noise
 // drawn afresh at each sample, uniform:0,2, changes the right-hand side more from one
 // sample to the next, so the warm start saves fewer CG iterations).
@@ -18,6 +23,9 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/problems/sparse.hpp"
 #include "tvsolve/simulate.hpp"
+#include "tvsolve/steppers/rules.hpp"
+
+#include "timed_backend.hpp"
 
 #include <mpi.h>
 #include <sys/resource.h>
@@ -67,10 +75,17 @@ class SampleClock final : public Observer {
     seconds.push_back(std::chrono::duration<double>(now - last_).count());
     cpu.push_back(cpu_seconds());
     iterations.push_back(s.iterations);
+    if (timed) {
+      factorize.push_back(timed->factorize_seconds);
+      solve.push_back(timed->solve_seconds);
+    }
     last_ = now;
   }
   std::vector<double> seconds, cpu;  // cpu: this rank's CPU seconds at each sample's end
   std::vector<int> iterations;
+  // With a timed backend: its seconds in factorize and solve so far, at each sample's end.
+  const tvsolve_bench::TimedBackend* timed = nullptr;
+  std::vector<double> factorize, solve;
 
  private:
   Clock::time_point last_;
@@ -90,10 +105,12 @@ int main(int argc, char** argv) {
   const std::string solver = argv[3];
   const int samples = std::stoi(argv[4]);
   bool whole = false;  // the one-process problem
+  bool breakdown = false;
   std::string noise_spec = "constant:1";
   for (int a = 5; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "whole") whole = true;
+    else if (arg == "breakdown") breakdown = true;
     else if (arg.rfind("noise=", 0) == 0) noise_spec = arg.substr(6);
     else {
       std::cerr << "petsc_scaling: unknown argument '" << arg << "'\n";
@@ -117,13 +134,23 @@ int main(int argc, char** argv) {
                                            : make_distributed_grid_linear(o);
   const double build_seconds = std::chrono::duration<double>(Clock::now() - built).count();
   const double rss_built = peak_rss_mb();
-  auto stepper = builtin_plugins().stepper("mni", {}, backend, settings);
+  std::unique_ptr<Stepper> stepper;
+  const tvsolve_bench::TimedBackend* timed = nullptr;
+  if (breakdown) {  // MNI with its default gains, as builtin_plugins().stepper("mni") makes it
+    auto wrapped = std::make_unique<tvsolve_bench::TimedBackend>(
+        builtin_plugins().backends.create(backend, settings));
+    timed = wrapped.get();
+    stepper = std::make_unique<Mni>(std::move(wrapped));
+  } else {
+    stepper = builtin_plugins().stepper("mni", {}, backend, settings);
+  }
   const auto noise = builtin_plugins().disturbance(noise_spec, 1);
   SimulateOptions options;
   options.dt = 0.01;
   options.tf = options.dt * (samples + 1);  // the last sample is measured, not updated
   options.keep_trace = false;
   SampleClock clock;
+  clock.timed = timed;
   const Result r = simulate(*problem, *stepper, *noise, problem->default_initial_state(), options,
                             {&clock});
   // Per rank: peak memory after the problem was built and at the end, CPU seconds of the
@@ -162,5 +189,17 @@ int main(int argc, char** argv) {
               argv[2], noise_spec.c_str(), name.c_str(), to_string(r.summary.status), build_seconds, clock.seconds[0],
               per_sample, cpu.c_str(), iterations / static_cast<double>(updates - 1),
               clock.iterations[0], built_mb.c_str(), peaks.c_str());
+  if (timed && clock.factorize.size() >= 2 && updates >= 2) {
+    // From the running totals at each sample's end. The analysis is the reset's, before
+    // the first sample's clock starts (on_start): reported apart, not inside first_sample.
+    const double later_factorize =
+        (clock.factorize[updates - 1] - clock.factorize[0]) / static_cast<double>(updates - 1);
+    const double later_solve =
+        (clock.solve[updates - 1] - clock.solve[0]) / static_cast<double>(updates - 1);
+    std::printf("breakdown,analyze=%.4f,first_sample=%.4f,first_factorize=%.4f,first_solve=%.4f,"
+                "later_sample=%.4f,later_factorize=%.4f,later_solve=%.4f\n",
+                timed->analyze_seconds, clock.seconds[0], clock.factorize[0], clock.solve[0],
+                per_sample, later_factorize, later_solve);
+  }
   return r.summary.status == RunStatus::Completed ? 0 : 1;
 }

@@ -1,7 +1,9 @@
 // `cg`: Eigen's ConjugateGradient on the normal equations, matrix-free.
 //   m ≤ n: J Jᵀ y = r, dx = Jᵀ y   (dx ∈ range(Jᵀ): the minimum-norm correction)
 //   m > n: Jᵀ J dx = Jᵀ r          (the least-squares solution)
-// G = J Jᵀ or Jᵀ J is applied as two products with J, never formed. The last
+// G = J Jᵀ or Jᵀ J is applied as two products with J, never formed (for m ≤ n,
+// J's values are copied into row order once a sample, so that the product by
+// rows, made once an iteration, reads them in sequence). The last
 // samples' solutions give the next one's initial guess (tvsolve/solve_history.hpp).
 #include "tvsolve/backends/sparse.hpp"
 
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <vector>
 
 namespace tvsolve {
 namespace {
@@ -53,7 +56,10 @@ class NormalOperator : public Eigen::EigenBase<NormalOperator> {
     wide_ = J.rows() <= J.cols();
     size_ = wide_ ? J.rows() : J.cols();
     between_.setZero(wide_ ? J.cols() : J.rows());
+    row_values_ = nullptr;
   }
+  // J's values in row order (SparseRowView::transpose_values), this sample's; wide only.
+  void use_row_values(const double* row_values) { row_values_ = row_values; }
 
   // dst += alpha G v.
   void apply_add(const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> dst,
@@ -61,7 +67,10 @@ class NormalOperator : public Eigen::EigenBase<NormalOperator> {
     ++products_;
     if (wide_) {
       multiply_transpose(*J_, v, between_);
-      rows_->multiply_add(*J_, between_, dst, alpha);
+      if (row_values_)
+        rows_->multiply_add_row_values(row_values_, between_, dst, alpha);
+      else
+        rows_->multiply_add(*J_, between_, dst, alpha);
     } else {
       rows_->multiply(*J_, v, between_);
       multiply_transpose_add(*J_, between_, dst, alpha);
@@ -73,6 +82,7 @@ class NormalOperator : public Eigen::EigenBase<NormalOperator> {
  private:
   const Eigen::SparseMatrix<double>* J_ = nullptr;
   const SparseRowView* rows_ = nullptr;
+  const double* row_values_ = nullptr;
   bool wide_ = true;
   Eigen::Index size_ = 0;
   mutable Eigen::VectorXd between_;  // Jᵀ v (wide) or J v (tall)
@@ -212,6 +222,7 @@ class Cg final : public CgBackend {
   bool iterative() const override { return true; }
   const CgOptions& options() const override { return options_; }
   long preconditioner_factorizations() const override { return factorizations_; }
+  long operator_products() const override { return op_.products(); }
 
  private:
   std::shared_ptr<const PatternAnalysis> make_analysis(const SparsityPattern& pattern) override {
@@ -257,9 +268,14 @@ class Cg final : public CgBackend {
   FactorStatus factorize_values(const Eigen::SparseMatrix<double>& J) override {
     rank_ = -1;  // an iteration does not reveal it
     preconditioning().use(nullptr, nullptr);
+    if (wide_) {
+      row_values_.resize(J.nonZeros());
+      rows_->rows.transpose_values(J, row_values_.data());
+      op_.use_row_values(row_values_.data());
+    }
     // Tall J: no Jacobi scaling (see solve_factorized).
     if (options_.preconditioner == CgPreconditioner::Jacobi && wide_) {
-      rows_->rows.row_squared_norms(J, inverse_diagonal_);
+      rows_->rows.row_squared_norms_row_values(row_values_.data(), inverse_diagonal_);
       // A zero row (column) leaves G singular; its entry stays 1 and the
       // iteration, not the preconditioner, reports the failure.
       inverse_diagonal_ = inverse_diagonal_.unaryExpr([](double d) { return d > 0 ? 1.0 / d : 1.0; });
@@ -370,6 +386,7 @@ class Cg final : public CgBackend {
   NormalOperator op_;
   Eigen::ConjugateGradient<NormalOperator, Eigen::Lower | Eigen::Upper, Preconditioning> cg_;
   Eigen::VectorXd y_, rhs_, inverse_diagonal_;
+  std::vector<double> row_values_;  // J's values in row order (m ≤ n), this sample's
   Eigen::VectorXd guess_;  // the initial guess, kept for a retry with a fresh factor
   Eigen::VectorXd G_y_;
   // The true residual may exceed the recurrence's by rounding; beyond this

@@ -61,16 +61,18 @@ FactorStatus SparseBackend::factorize(const Eigen::SparseMatrix<double>& J) {
   }
   const double* values = a->valuePtr();
   const Eigen::Index nnz = a->nonZeros();
-  bool any_nonzero = false;
+  // One pass over the values for all three questions: finite, all zero, how large
+  // (J is streamed from memory at large sizes; docs/results/sparse-scaling.md).
+  double largest = 0.0;
   for (Eigen::Index k = 0; k < nnz; ++k) {
     if (!std::isfinite(values[k])) {
       status_ = FactorStatus::NonFinite;
       message_ = name() + ": J has a non-finite entry, " + entry_text(*a, k);
       return status_;
     }
-    any_nonzero = any_nonzero || values[k] != 0.0;
+    largest = std::max(largest, std::abs(values[k]));
   }
-  if (!any_nonzero || a->rows() == 0 || a->cols() == 0) {
+  if (largest == 0.0 || a->rows() == 0 || a->cols() == 0) {
     // J⁺ = 0: no factorization needed, and solve answers dx = 0.
     zero_ = true;
     status_ = FactorStatus::Singular;
@@ -87,8 +89,6 @@ FactorStatus SparseBackend::factorize(const Eigen::SparseMatrix<double>& J) {
   // Entries whose squares would overflow or underflow (in J Jᵀ, in Householder
   // norms) are first brought near 1 by a power of two, exact both ways, as the
   // dense backends do: J = Ĵ / scale_, so J⁺ r = scale_ · Ĵ⁺ r.
-  double largest = 0.0;
-  for (Eigen::Index k = 0; k < nnz; ++k) largest = std::max(largest, std::abs(values[k]));
   scale_ = 1.0;
   if (largest > 0x1p400 || largest < 0x1p-400)
     scale_ = std::ldexp(1.0, std::min(-std::ilogb(largest), 1000));

@@ -57,12 +57,27 @@ class SparseRowView {
   // Position in A's value array of the k-th entry in row order.
   const std::vector<int>& source() const { return source_; }
 
+  // The same products from A's values already in row order (transpose_values,
+  // nonzeros() of them): read in sequence rather than through source(), which
+  // saves a gather and an index array per product when A is applied many
+  // times a sample (cg). The same terms in the same order: the same bits.
+  // y += alpha A x.
+  void multiply_add_row_values(const double* row_values, const Eigen::Ref<const Eigen::VectorXd>& x,
+                               Eigen::Ref<Eigen::VectorXd> y, double alpha = 1.0) const;
+  // out_i = Σ_j A_ij².
+  void row_squared_norms_row_values(const double* row_values, Eigen::Ref<Eigen::VectorXd> out) const;
+
  private:
   void build(Eigen::Index rows, Eigen::Index cols, const int* outer, const int* inner,
              std::size_t nnz);
+  template <class Value, class Combine>
+  void by_rows(Value value, const Eigen::Ref<const Eigen::VectorXd>& x,
+               Eigen::Ref<Eigen::VectorXd> y, Combine combine) const;
   template <class Combine>
   void by_rows(const Eigen::SparseMatrix<double>& A, const Eigen::Ref<const Eigen::VectorXd>& x,
                Eigen::Ref<Eigen::VectorXd> y, Combine combine) const;
+  template <class Value>
+  void squared_norms(Value value, Eigen::Ref<Eigen::VectorXd> out) const;
 
   Eigen::Index rows_ = 0, cols_ = 0;
   std::vector<int> start_, column_, source_;

@@ -36,26 +36,60 @@ void SparseRowView::build(Eigen::Index rows, Eigen::Index cols, const int* outer
     }
 }
 
-template <class Combine>
-void SparseRowView::by_rows(const Eigen::SparseMatrix<double>& A,
-                            const Eigen::Ref<const Eigen::VectorXd>& x,
+// value(k): the k-th entry of A in row order.
+template <class Value, class Combine>
+void SparseRowView::by_rows(Value value, const Eigen::Ref<const Eigen::VectorXd>& x,
                             Eigen::Ref<Eigen::VectorXd> y, Combine combine) const {
-  if (A.rows() != rows_ || A.cols() != cols_ || A.nonZeros() != nonzeros() || x.size() != cols_ ||
-      y.size() != rows_)
+  if (x.size() != cols_ || y.size() != rows_)
     throw std::invalid_argument("SparseRowView: sizes do not match the view's pattern");
-  const double* values = A.valuePtr();
   const int* start = start_.data();
   const int* column = column_.data();
-  const int* source = source_.data();
   const double* in = x.data();
   double* out = y.data();
   const auto rows = static_cast<long>(rows_);
 #pragma omp parallel for schedule(static) if(rows >= kParallelFrom)
   for (long i = 0; i < rows; ++i) {
     double sum = 0.0;
-    for (int k = start[i]; k < start[i + 1]; ++k) sum += values[source[k]] * in[column[k]];
+    for (int k = start[i]; k < start[i + 1]; ++k) sum += value(k) * in[column[k]];
     out[i] = combine(sum, out[i]);
   }
+}
+
+template <class Combine>
+void SparseRowView::by_rows(const Eigen::SparseMatrix<double>& A,
+                            const Eigen::Ref<const Eigen::VectorXd>& x,
+                            Eigen::Ref<Eigen::VectorXd> y, Combine combine) const {
+  if (A.rows() != rows_ || A.cols() != cols_ || A.nonZeros() != nonzeros())
+    throw std::invalid_argument("SparseRowView: sizes do not match the view's pattern");
+  const double* values = A.valuePtr();
+  const int* source = source_.data();
+  by_rows([values, source](int k) { return values[source[k]]; }, x, y, combine);
+}
+
+template <class Value>
+void SparseRowView::squared_norms(Value value, Eigen::Ref<Eigen::VectorXd> out) const {
+  if (out.size() != rows_)
+    throw std::invalid_argument("SparseRowView: sizes do not match the view's pattern");
+  const int* start = start_.data();
+  const auto rows = static_cast<long>(rows_);
+#pragma omp parallel for schedule(static) if(rows >= kParallelFrom)
+  for (long i = 0; i < rows; ++i) {
+    double sum = 0.0;
+    for (int k = start[i]; k < start[i + 1]; ++k) sum += value(k) * value(k);
+    out[i] = sum;
+  }
+}
+
+void SparseRowView::multiply_add_row_values(const double* row_values,
+                                            const Eigen::Ref<const Eigen::VectorXd>& x,
+                                            Eigen::Ref<Eigen::VectorXd> y, double alpha) const {
+  by_rows([row_values](int k) { return row_values[k]; }, x, y,
+          [alpha](double sum, double old) { return old + alpha * sum; });
+}
+
+void SparseRowView::row_squared_norms_row_values(const double* row_values,
+                                                 Eigen::Ref<Eigen::VectorXd> out) const {
+  squared_norms([row_values](int k) { return row_values[k]; }, out);
 }
 
 void SparseRowView::multiply(const Eigen::SparseMatrix<double>& A,
@@ -78,16 +112,11 @@ void SparseRowView::multiply_minus(const Eigen::SparseMatrix<double>& A,
 
 void SparseRowView::row_squared_norms(const Eigen::SparseMatrix<double>& A,
                                       Eigen::Ref<Eigen::VectorXd> out) const {
-  if (A.nonZeros() != nonzeros() || out.size() != rows_)
+  if (A.nonZeros() != nonzeros())
     throw std::invalid_argument("SparseRowView: sizes do not match the view's pattern");
   const double* values = A.valuePtr();
-  const auto rows = static_cast<long>(rows_);
-#pragma omp parallel for schedule(static) if(rows >= kParallelFrom)
-  for (long i = 0; i < rows; ++i) {
-    double sum = 0.0;
-    for (int k = start_[i]; k < start_[i + 1]; ++k) sum += values[source_[k]] * values[source_[k]];
-    out[i] = sum;
-  }
+  const int* source = source_.data();
+  squared_norms([values, source](int k) { return values[source[k]]; }, out);
 }
 
 void SparseRowView::transpose_values(const Eigen::SparseMatrix<double>& A, double* out) const {

@@ -92,6 +92,9 @@ class CgBackend : public SparseBackend {
   virtual const CgOptions& options() const = 0;
   // Factorizations of the lagged preconditioner so far (0 for none, jacobi).
   virtual long preconditioner_factorizations() const = 0;
+  // Products with G so far (each a pass over J and one over its rows): one per
+  // iteration, and per solve one for the initial and one for the true residual.
+  virtual long operator_products() const = 0;
 };
 
 // Throws std::invalid_argument on invalid options, or for `lagged` without a
