@@ -846,9 +846,9 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
         if (m.kind == kind && m.solver == s.name && m.error.empty())
           table.add_row({m.nnz, m.seconds});
       if (table.rows.empty()) continue;
-      const std::string name = kind + "-" + s.name;
-      figure.data[name] = table;
-      plot.series.push_back({name, s.name, "1", "2", "", "linespoints lw 2 pt 7"});
+      const std::string series = kind + "-" + s.name;
+      figure.data[series] = table;
+      plot.series.push_back({series, s.name, "1", "2", "", "linespoints lw 2 pt 7"});
     }
     figure.plots.push_back(plot);
   }
