@@ -3,13 +3,13 @@
 # gain tuning beside them.
 tvsolve_layer(tvsolve_experiments experiments)
 target_link_libraries(tvsolve_experiments PUBLIC tvsolve_report tvsolve_robots)
-foreach(experiment table1 puma560 panda_clover serial_butterfly stewart study)
+foreach(experiment table1 puma560 panda_clover serial_butterfly stewart study zoo)
   target_sources(tvsolve_experiments PRIVATE
     ${experiment}/compute.cpp ${experiment}/assess.cpp ${experiment}/render.cpp)
 endforeach()
 target_sources(tvsolve_experiments PRIVATE
   common/baseline.cpp common/claims.cpp common/conventions.cpp common/method.cpp common/reporting.cpp common/tracking.cpp
-  table1/baseline.cpp puma560/baseline.cpp study/settings.cpp study/sweeps.cpp tune.cpp tune_objective.cpp tune_region.cpp tune_settings.cpp
+  table1/baseline.cpp puma560/baseline.cpp zoo/table.cpp study/settings.cpp study/sweeps.cpp tune.cpp tune_objective.cpp tune_region.cpp tune_settings.cpp
   batch.cpp batch_job.cpp batch_ranks.cpp batch_shards.cpp reproductions.cpp reproduction_data.cpp tune_report.cpp)
 # Gain tuning runs NLopt; without it tune() says it is not compiled in.
 if(TVSOLVE_WITH_NLOPT)

@@ -176,4 +176,32 @@ ReproductionData data_of(StewartResults&& results) {
   return data;
 }
 
+ReproductionData data_of(ZooResults&& results) {
+  const ZooOptions& o = results.options;
+  ReproductionData data;
+  const auto record = [&](ZooCell& c, std::size_t p, std::size_t s, double dt,
+                          const std::string& noise, const char* part) {
+    RunRecord r;
+    r.texts = {{"part", part},
+               {"problem", o.problems[p].key},
+               {"label", o.methods[s].label},
+               {"stepper", o.methods[s].stepper},
+               {"noise", noise}};
+    r.numbers = {{"dt", dt}, {"mssre", c.summary.mssre}, {"end_t", c.end_t},
+                 {"end_lambda", c.end_lambda}};
+    r.summary = c.summary;
+    r.trace = std::move(c.trace);
+    data.runs.push_back(std::move(r));
+  };
+  for (std::size_t p = 0; p < o.problems.size(); ++p)
+    for (std::size_t s = 0; s < o.methods.size(); ++s) {
+      for (std::size_t d = 0; d < o.dts.size(); ++d)
+        for (std::size_t w = 0; w < o.noises.size(); ++w)
+          record(results.cells[p][d][s][w], p, s, o.dts[d], o.noises[w].key, "cell");
+      for (std::size_t l = 0; l < o.ladder.size(); ++l)
+        record(results.ladder[p][s][l], p, s, o.ladder[l], "zero", "ladder");
+    }
+  return data;
+}
+
 }  // namespace tvsolve::experiments

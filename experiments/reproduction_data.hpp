@@ -8,6 +8,7 @@
 #include "tvsolve/experiments/serial_butterfly.hpp"
 #include "tvsolve/experiments/stewart.hpp"
 #include "tvsolve/experiments/table1.hpp"
+#include "tvsolve/experiments/zoo.hpp"
 
 namespace tvsolve::experiments {
 
@@ -16,5 +17,6 @@ ReproductionData data_of(Puma560Results&& results);
 ReproductionData data_of(PandaCloverResults&& results);
 ReproductionData data_of(SerialButterflyResults&& results);
 ReproductionData data_of(StewartResults&& results);
+ReproductionData data_of(ZooResults&& results);
 
 }  // namespace tvsolve::experiments

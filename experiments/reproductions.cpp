@@ -110,6 +110,14 @@ std::vector<ConventionVariant<Table1Options>> table1_variants() {
   return all;
 }
 
+// The zoo's: the common ones, without the Δ ladder (zero noise: no injection changes it).
+std::vector<ConventionVariant<ZooOptions>> zoo_variants() {
+  auto all = common_variants<ZooOptions>();
+  for (ConventionVariant<ZooOptions>& v : all)
+    v.apply = [apply = v.apply](ZooOptions& o) { return o.ladder.clear(), apply(o); };
+  return all;
+}
+
 // How many of `variants` apply to `options`.
 template <class Options>
 long applicable(const std::vector<ConventionVariant<Options>>& variants, const Options& options) {
@@ -206,6 +214,29 @@ std::vector<Reproduction> make_reproductions() {
   all.push_back(entry<StewartOptions>(
       "stewart", "seed 001 Figs. 3-5: Gough-Stewart platform, cylindrical path, three noises",
       "out/results", common_settings(), compute_stewart, assess_stewart, render_stewart));
+  all.push_back(entry<ZooOptions>(
+      "zoo", "issue 20: every rule on every zoo problem, two dt, four noises, orders and the fold",
+      "out/results",
+      common_settings()
+          .text("problems", "",
+                "the zoo problems to run, by the report's names, comma-separated (empty: all)")
+          .real("tf", ZooOptions{}.tf, "t in [0, tf); bratu-classic's ramp is set to it",
+                Range::open(0.0, 1e4))
+          .rule("problems are the zoo's", [](const Settings& s) -> std::string {
+            if (s.text("problems").empty()) return "";
+            try {
+              select_zoo_problems(s.text("problems"));
+            } catch (const std::invalid_argument& e) {
+              return e.what();
+            }
+            return "";
+          }),
+      compute_zoo, assess_zoo, render_zoo,
+      [](const Settings& s, ZooOptions& o) {
+        if (!s.text("problems").empty()) o.problems = select_zoo_problems(s.text("problems"));
+        o.tf = s.real("tf");
+      },
+      FailuresAreResults{}, zoo_variants()));
   return all;
 }
 

@@ -11,5 +11,6 @@ bash scripts/build.sh
 ./build/tvsolve reproduce panda-clover --out "$out"
 ./build/tvsolve reproduce serial-butterfly --out "$out"
 ./build/tvsolve reproduce stewart --out "$out"
+./build/tvsolve reproduce zoo --out "$out"
 bash scripts/studies.sh "$out"
 echo "reproductions written to $out/"

@@ -206,6 +206,37 @@ void golden_stewart(const ReproductionOutcome& o) {
             .summary.status == tvsolve::RunStatus::EvaluationFailed);
 }
 
+// The zoo on its two matrix-inverse families (docs/results/zoo.md's numbers: the same runs): the
+// integral rules' order vanishes on zhang's and is 2 on the random family's; MNI and NSN reject
+// the constant noise. Its fold is tests/test_zoo_report.cpp's.
+void golden_zoo(const ReproductionOutcome& o) {
+  const std::vector<Claim>& c = o.claims;
+  REQUIRE(c.size() == 6);
+  for (const char* key : {"order-nri", "order-znn", "order-zdt", "constant-noise"})
+    check_verdict(c, key, Verdict::Confirmed);
+  for (const char* key : {"order-mni", "order-nsn"}) {
+    check_verdict(c, key, Verdict::Partly);
+    CHECK(std::abs(find_claim(c, key).number("slope.matrix-inverse-zhang")) < 0.1);
+    CHECK(find_claim(c, key).number("slope.matrix-inverse-random") == Approx(2.0).margin(0.02));
+  }
+  CHECK(find_claim(c, "order-zdt").number("slope.matrix-inverse-random") ==
+        Approx(3.0).margin(0.02));
+  CHECK(find_claim(c, "constant-noise").number("of") == 20);
+  // MNI tracks zhang's inverse to round-off (docs/results/zoo.md, "What surprised").
+  CHECK(o.data.run({{"part", "cell"}, {"problem", "matrix-inverse-zhang"}, {"label", "MNI"},
+                    {"noise", "zero"}},
+                   {{"dt", 0.001}})
+            .number("mssre") < 1e-13);
+}
+
+// The settings each reproduction runs with here: its defaults, but for the zoo a part of it
+// (its whole run, a minute and a half, is scripts/reproduce.sh's).
+tvsolve::Config golden_settings(const std::string& name) {
+  if (name == "zoo")
+    return tvsolve::Config().set("problems", "matrix-inverse-zhang,matrix-inverse-random");
+  return {};
+}
+
 // Each reproduction's golden check, by its name in the registry.
 const std::map<std::string, std::function<void(const ReproductionOutcome&)>>& golden_checks() {
   static const std::map<std::string, std::function<void(const ReproductionOutcome&)>> checks = {
@@ -213,7 +244,8 @@ const std::map<std::string, std::function<void(const ReproductionOutcome&)>>& go
       {"puma560", golden_puma560},
       {"panda-clover", golden_panda_clover},
       {"serial-butterfly", golden_serial_butterfly},
-      {"stewart", golden_stewart}};
+      {"stewart", golden_stewart},
+      {"zoo", golden_zoo}};
   return checks;
 }
 
@@ -263,7 +295,15 @@ const std::map<std::string, std::vector<PinnedConvention>>& golden_conventions()
         {"dtnsnp-bias", "raw", Verdict::NotConfirmed},
         {"dtnsnp-bias", "squared", Verdict::Confirmed},
         {"dtnsnp-linear-hundredfold", "squared", Verdict::Confirmed},
-        {"dtnsnp-linear-order", "squared", Verdict::NotConfirmed}}}};
+        {"dtnsnp-linear-order", "squared", Verdict::NotConfirmed}}},
+      // Raw injection leaves the rejection as it is; squared makes the disturbance so small
+      // that NRI's, ZNN's and ZDT's offset hides under their own error; no reading gives MNI
+      // an order on zhang's family.
+      {"zoo",
+       {{"constant-noise", "raw", Verdict::Confirmed},
+        {"constant-noise", "squared", Verdict::Partly},
+        {"order-mni", "raw", Verdict::Partly},
+        {"order-mni", "squared", Verdict::Partly}}}};
   return pinned;
 }
 
@@ -276,7 +316,8 @@ TEST_CASE("every reproduction of the registry: its claims, their verdicts and nu
     INFO("reproduction " << r.name);
     const auto check = golden_checks().find(r.name);
     REQUIRE(check != golden_checks().end());  // a new reproduction comes with its golden check
-    const ReproductionOutcome outcome = reproduce(builtin_plugins(), r.name);
+    const ReproductionOutcome outcome =
+        reproduce(builtin_plugins(), r.name, golden_settings(r.name));
     check->second(outcome);
     // Its conventions table: every paper claim, under the defaults as in the claims table and
     // under each convention that applies; the report carries it.
@@ -346,7 +387,7 @@ TEST_CASE("the registry of reproductions: names, settings checked, nearest name"
   std::vector<std::string> names;
   for (const Reproduction& r : reproductions()) names.push_back(r.name);
   CHECK(names == std::vector<std::string>{"table1", "puma560", "panda-clover",
-                                          "serial-butterfly", "stewart"});
+                                          "serial-butterfly", "stewart", "zoo"});
   CHECK_THROWS_WITH(reproduce(builtin_plugins(), "puma56"),
                     Catch::Contains("unknown reproduction 'puma56' (did you mean 'puma560'?)"));
   CHECK_THROWS_WITH(reproduce(builtin_plugins(), "puma560", tvsolve::Config().set("gain", "1")),

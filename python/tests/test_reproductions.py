@@ -199,6 +199,23 @@ def test_a_reproduction_tells_its_progress_and_raises_what_the_callback_raised()
         tvsolve.reproduce_panda_clover(progress=stop)
 
 
+def test_zoo_sylvester_matches_the_committed_report():
+    # One problem of the zoo, without the conventions: its runs are the committed report's.
+    r = tvsolve.reproduce("zoo", problems="sylvester", conventions=False)
+    rows = {(c["part"], float(c["dt"]), c["label"], c["noise"]): c
+            for c in committed_csv("zoo") if c["problem"] == "sylvester"}
+    assert len(r["runs"]) == len(rows) > 0
+    for run in r["runs"]:
+        assert run["problem"] == "sylvester"
+        row = rows[(run["part"], run["dt"], run["label"], run["noise"])]
+        assert run["summary"].status == row["status"]
+        assert close(run["mssre"], row["mssre"])
+    verdicts = {c["key"]: c["verdict"] for c in r["claims"]}
+    assert verdicts["order-mni"] == "confirmed" and verdicts["constant-noise"] == "confirmed"
+    with pytest.raises(ValueError, match="no zoo problem 'sylvestre'"):
+        tvsolve.reproduce_zoo(problems="sylvestre")
+
+
 def test_reproduce_by_name_runs_the_registry_entry():
     r = tvsolve.reproduce("serial-butterfly", seed=1)
     named = tvsolve.reproduce_serial_butterfly(seed=1)
@@ -215,7 +232,7 @@ def test_reproduce_by_name_runs_the_registry_entry():
 
 def test_each_entry_of_the_registry_has_its_reproduce_alias():
     names = [r["name"] for r in tvsolve.reproductions()]
-    assert names == ["table1", "puma560", "panda-clover", "serial-butterfly", "stewart"]
+    assert names == ["table1", "puma560", "panda-clover", "serial-butterfly", "stewart", "zoo"]
     for entry in tvsolve.reproductions():
         alias = getattr(tvsolve, "reproduce_" + entry["name"].replace("-", "_"))
         assert f"`tvsolve reproduce {entry['name']}`" in alias.__doc__
