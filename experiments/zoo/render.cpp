@@ -96,6 +96,10 @@ std::string constant_table(const ZooOptions& o, const Table& t) {
   for (const ZooProblem& p : o.problems) {
     md << "| `" << p.key << "` |";
     for (const Method& m : o.methods) {
+      if (p.key == kZooFoldProblem && m.label == kBaselineLabel) {
+        md << " — (past the fold) |";  // its MSSRE is the residual where no solution exists
+        continue;
+      }
       std::string cell;
       for (double dt : o.dts) {
         const double ratio = t.cell(p.key, dt, m.label, "constant").mssre /
@@ -174,7 +178,11 @@ std::string surprises(const ZooOptions& o, const Table& t) {
           worst = std::abs(s - q), slope = s, where = p.key, who = m.label;
       }
     if (worst >= 0)
-      x << ++item << ". **The orders elsewhere are the theory's, nonlinear problems included.** "
+      x << ++item << ". **Away from zhang, the orders are the theory's"
+        << (worst <= kOrder               ? std::string()
+            : where == kZooFoldProblem    ? std::string(", but near the fold")
+                                          : ", but on `" + where + "`")
+        << ".** "
         << "Leaving zhang out, the largest departure of a fitted slope from the theory's order "
         << "is " << fixed2(worst) << ": " << who << " on `" << where << "`, " << fixed2(slope)
         << " against " << number_text(theory_order(who)) << "."
@@ -184,6 +192,31 @@ std::string surprises(const ZooOptions& o, const Table& t) {
                   "the orders needs Δ small against the time left to the fold."
                 : "")
         << "\n";
+  }
+  // Runs that noise threw off a nonlinear problem's solution (the fold's stops aside).
+  for (const ZooProblem& p : o.problems) {
+    if (p.linear || p.key == kZooFoldProblem) continue;
+    std::vector<std::string> failed;
+    bool integral_complete = true;
+    for (const Row& r : t.rows)
+      if (r.problem == p.key && r.part == "cell" && r.status != "completed") {
+        if (theory_rejects(r.label)) integral_complete = false;
+        TextStream f;
+        f << std::setprecision(3) << r.label << " at Δ = " << dt_text(r.dt) << " under " << r.noise
+          << " noise (`" << r.status << "` at t = " << r.end_t << ")";
+        failed.push_back(f.str());
+      }
+    if (failed.empty()) continue;
+    const Row& fine_znn = t.cell(p.key, fine, "ZNN", "constant");
+    x << ++item << ". **Noise throws the rules that carry an offset off `" << p.key << "`.** "
+      << list_text(failed) << ". A rule without the integral sum carries the disturbance as an "
+      << "offset (ZNN's MSSRE under the constant noise is " << sci(fine_znn.mssre) << " at Δ = "
+      << dt_text(fine) << ", growing with Δ); on a nonlinear f an offset of the solution's own "
+      << "size leaves the region where Newton's step points to the root tracked."
+      << (integral_complete ? " MNI and NSN, which carry none for the constant part, complete "
+                              "every cell here."
+                            : "")
+      << "\n";
   }
   // Constant noise on the nonlinear problems, beyond the theorem's hypotheses.
   for (const ZooProblem& p : o.problems) {
@@ -202,8 +235,9 @@ std::string surprises(const ZooOptions& o, const Table& t) {
                         t.cell(p.key, coarse, "MNI", "zero").mssre;
       x << " (MNI's MSSRE ×" << significant(ra, 3) << " at Δ = " << dt_text(coarse) << ")";
     }
-    x << ": the sum's −Δc/ϑ cancels the disturbance in f's linearization, and the remainder is "
-      << "of the size of the curvature times the offset a rule without the sum would carry.\n";
+    x << ". The mechanism of §5 — the sum settling where it cancels a constant disturbance "
+      << "inside the bracket — asks that the disturbance be constant, not that f be linear; "
+      << "the proof is for linear f, the measurement goes further.\n";
   }
   if (has(kZooFoldProblem)) {
     for (const Method& m : o.methods) {
@@ -216,7 +250,7 @@ std::string surprises(const ZooOptions& o, const Table& t) {
         << sci(z.mssre) << " — the least-squares residual of an equation that has no solution "
         << "there. Solving each sample to convergence hides, rather than reports, that the "
         << "branch has ended. Its MSSRE on bratu-classic is that residual, no tracking error "
-        << "(the constant-noise table's ratio for it there is the residual's, too).\n";
+        << "(the constant-noise table leaves it out there).\n";
     }
     const Row& a = t.cell(kZooFoldProblem, coarse, "NRI", "zero");
     const Row& b = t.cell(kZooFoldProblem, fine, "NRI", "zero");
@@ -276,7 +310,10 @@ std::vector<report::Figure> figures(const ZooResults& r, const Table& t) {
       for (std::size_t s = 0; s < o.methods.size(); ++s) {
         const std::string name = std::string(noise) + "-" + o.methods[s].label;
         f.data[name] = trace_table(r.cells[p][0][s][w]);
-        panel.series.push_back({name, o.methods[s].label, "2", "3", "", "lines lw 2"});
+        // The baseline dashed: without noise it is NRI's curve (both solve the last sample).
+        panel.series.push_back({name, o.methods[s].label, "2", "3", "",
+                                o.methods[s].label == kBaselineLabel ? "lines lw 2 dt 2"
+                                                                     : "lines lw 2"});
       }
       f.plots.push_back(panel);
     }
@@ -290,7 +327,9 @@ std::vector<report::Figure> figures(const ZooResults& r, const Table& t) {
       report::DataTable d{{"dt", "mssre"}, {}};
       for (const Row& row : t.zero_noise(zp.key, m.label)) d.add_row({row.dt, row.mssre});
       f.data["order-" + m.label] = d;
-      ladder.series.push_back({"order-" + m.label, m.label, "1", "2", "", "linespoints lw 2"});
+      ladder.series.push_back({"order-" + m.label, m.label, "1", "2", "",
+                               m.label == kBaselineLabel ? "linespoints lw 2 dt 2"
+                                                         : "linespoints lw 2"});
     }
     f.plots.push_back(ladder);
     out.push_back(f);
