@@ -63,6 +63,21 @@ Options options_of(const Settings& s) {
   return o;
 }
 
+// The arms' reproductions may run through a URDF file of the same arm instead of the DH plugin
+// (models/puma560.urdf, models/panda.urdf: the same numbers to 1e-10, docs/robots.md).
+Schema arm_settings(const std::string& shipped) {
+  return common_settings().text(
+      "urdf", "",
+      "run the arm through this URDF file (urdf-tracking, e.g. " + shipped +
+          ") instead of its DH plugin; empty: the DH plugin");
+}
+struct ArmSettings {
+  template <class Options>
+  void operator()(const Settings& s, Options& o) const {
+    o.urdf = s.text("urdf");
+  }
+};
+
 // The tracking tasks' failed runs are results of the experiment, not errors.
 struct FailuresAreResults {
   template <class Results>
@@ -194,11 +209,12 @@ std::vector<Reproduction> make_reproductions() {
       [](const Table1Results& r) { return r.first_failure(); }, table1_variants()));
   all.push_back(entry<Puma560Options>(
       "puma560", "seed 000 Figs. 7-10 and Table II: PUMA 560 on the tricuspid path",
-      "out/results", common_settings(), compute_puma560, assess_puma560, render_puma560));
+      "out/results", arm_settings("models/puma560.urdf"), compute_puma560, assess_puma560,
+      render_puma560, ArmSettings{}));
   all.push_back(entry<PandaCloverOptions>(
       "panda-clover", "seed 000 Fig. 11 in simulation: Franka Panda, four-leaf clover, w = k*dt/T",
-      "out/results", common_settings(), compute_panda_clover, assess_panda_clover,
-      render_panda_clover));
+      "out/results", arm_settings("models/panda.urdf"), compute_panda_clover,
+      assess_panda_clover, render_panda_clover, ArmSettings{}));
   all.push_back(entry<SerialButterflyOptions>(
       "serial-butterfly", "seed 001 Figs. 1-2: redundant arm, butterfly path, constant bias 2",
       "out/results", common_settings(), compute_serial_butterfly, assess_serial_butterfly,

@@ -1,6 +1,8 @@
 #include "tvsolve/experiments/tracking.hpp"
 #include "tvsolve/c_locale.hpp"
 
+#include "tvsolve/problems/joint_chain.hpp"
+#include "tvsolve/problems/pose_tracking.hpp"
 #include "tvsolve/problems/serial_chain.hpp"
 #include "tvsolve/problems/tracking.hpp"
 #include "tvsolve/problems/velocity_tracking.hpp"
@@ -28,11 +30,8 @@ class TrajectoryRecorder final : public Observer {
  public:
   TrajectoryRecorder(const Problem& problem, const Path& path, TrackingRun& run)
       : problem_(problem), path_(path), run_(run) {
-    if (auto* arm = dynamic_cast<const PositionTrackingProblem*>(&problem)) {
-      lower_ = arm->chain().lower_limits();
-      upper_ = arm->chain().upper_limits();
+    if (arm_limits(problem, lower_, upper_))
       run_.limit_margin = std::numeric_limits<double>::infinity();
-    }
     prepare_evaluation(problem_, eval_);
   }
 
@@ -124,10 +123,10 @@ TrackingRun run_tracking_case(const Plugins& plugins, const Problem& problem, co
   const Eigen::VectorXd x0 = problem.default_initial_state();
   Result result;
   if (c.level == Level::Velocity) {
-    const auto* arm = dynamic_cast<const PositionTrackingProblem*>(&problem);
-    if (arm == nullptr)
+    Eigen::VectorXd lower, upper;
+    if (!arm_limits(problem, lower, upper))
       throw std::invalid_argument(problem.name() + ": the velocity level needs a serial arm");
-    VelocityLevel formulation(*arm);
+    VelocityLevel formulation(problem);
     result = simulate(formulation, *stepper, *disturbance, x0, simulate_options, {&recorder});
   } else {
     result = simulate(problem, *stepper, *disturbance, x0, simulate_options, {&recorder});
@@ -216,6 +215,69 @@ double reach_bound(const SerialChain& chain) {
   double reach = chain.tool().translation().norm();
   for (const DHJoint& j : chain.joints()) reach += std::hypot(j.a, j.d);
   return reach;
+}
+
+double reach_bound(const JointChain& chain) {
+  double reach = chain.tool().translation().norm();
+  for (const ChainJoint& j : chain.joints()) reach += j.origin.translation().norm();
+  return reach;
+}
+
+std::string urdf_note(const std::string& urdf) {
+  if (urdf.empty()) return "";
+  return " The arm is read from `" + urdf +
+         "` (problem `urdf-tracking`, task = position) instead of its DH plugin: the same task "
+         "from the same joint values (docs/robots.md, \"Reproductions through URDF\").";
+}
+
+bool arm_limits(const Problem& problem, Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
+  if (auto* dh = dynamic_cast<const PositionTrackingProblem*>(&problem)) {
+    lower = dh->chain().lower_limits();
+    upper = dh->chain().upper_limits();
+    return true;
+  }
+  if (auto* urdf = dynamic_cast<const ChainTrackingProblem*>(&problem);
+      urdf != nullptr && urdf->task() == TrackingTask::Position) {
+    lower = urdf->chain().lower_limits();
+    upper = urdf->chain().upper_limits();
+    return true;
+  }
+  return false;
+}
+
+double arm_reach(const Problem& problem) {
+  if (auto* dh = dynamic_cast<const PositionTrackingProblem*>(&problem))
+    return reach_bound(dh->chain());
+  if (auto* urdf = dynamic_cast<const ChainTrackingProblem*>(&problem))
+    return reach_bound(urdf->chain());
+  throw std::invalid_argument(problem.name() + ": not a serial arm's problem");
+}
+
+std::unique_ptr<Problem> arm_problem(const Plugins& plugins, const std::string& name,
+                                     const std::string& curve, double duration,
+                                     const std::string& urdf) {
+  auto dh = plugins.problem(name, Config().set("T", duration));
+  if (urdf.empty()) return dh;
+  const auto* path = dynamic_cast<const CurvePath*>(dh->tracked_path());
+  if (path == nullptr) throw std::logic_error(name + ": its path is not a curve");
+  if (!plugins.problems.contains("urdf-tracking"))
+    throw std::invalid_argument(name + ": urdf is set, but this build has no URDF support "
+                                "(liburdfdom-dev was not found)");
+  const Eigen::VectorXd home = dh->default_initial_state();
+  TextStream list;
+  list.precision(17);
+  for (Eigen::Index i = 0; i < home.size(); ++i) list << (i ? "," : "") << home[i];
+  const Timing& timing = path->timing();
+  Config settings;
+  settings.set("urdf", urdf)
+      .set("task", "position")
+      .set("path", curve)
+      .set("T", timing.duration)
+      .set("scale", path->placement().scale)
+      .set("phi_max", timing.phi_max)
+      .set("timing", timing.profile == Timing::Profile::Smooth ? "smooth" : "linear")
+      .set("home", list.str());
+  return plugins.problem("urdf-tracking", settings);
 }
 
 }  // namespace tvsolve::experiments

@@ -18,19 +18,18 @@ const TrackingRun& PandaCloverResults::run(Level level, const std::string& metho
 PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaCloverOptions& o,
                                         const Progress& progress) {
   for (const char* label : {"MNI", "NRI"}) method_index(o.methods, label, "panda-clover");
-  const auto problem = plugins.problem("panda-clover", Config().set("T", o.duration));
-  const auto& arm = dynamic_cast<const PositionTrackingProblem&>(*problem);
+  const auto problem = arm_problem(plugins, "panda-clover", "four-leaf-clover", o.duration, o.urdf);
+  const Path& path = *problem->tracked_path();
   PandaCloverResults r;
   r.options = o;
   TextStream ramp;  // ω = kΔ/T = t_k/T: λ = 1/T, v = 0
   ramp.precision(12);
   ramp << "linear:" << 1.0 / o.duration << ",0";
   r.ramp = ramp.str();
-  r.path = measure_path(arm.path(), o.dt, o.duration);
-  r.path_scale = dynamic_cast<const CurvePath&>(arm.path()).placement().scale;
+  r.path = measure_path(path, o.dt, o.duration);
+  r.path_scale = dynamic_cast<const CurvePath&>(path).placement().scale;
   r.rows = problem->rows();
-  r.lower = arm.chain().lower_limits();
-  r.upper = arm.chain().upper_limits();
+  arm_limits(*problem, r.lower, r.upper);
   r.runs.assign(
       2, std::vector<std::vector<TrackingRun>>(o.methods.size(), std::vector<TrackingRun>(2)));
   const Level levels[] = {Level::Position, Level::Velocity};
@@ -46,7 +45,7 @@ PandaCloverResults compute_panda_clover(const Plugins& plugins, const PandaClove
         c.tf = o.duration;
         c.level = levels[f];
         c.injection = o.injection;
-        r.runs[f][m][n] = run_tracking_case(plugins, *problem, arm.path(), c, o);
+        r.runs[f][m][n] = run_tracking_case(plugins, *problem, path, c, o);
         ran();
       }
   return r;

@@ -161,7 +161,8 @@ report::Report render_panda_clover(const PandaCloverResults& r, const std::vecto
      << r.ramp << "`). Injected as Δ·ω (docs/noise.md) that is at most " << o.dt
      << " m per step and row. Both formulations run (docs/robots.md, \"The reproductions: which "
         "formulation, and why\"); the seed's experiment used its velocity-level (30). Regenerate "
-        "with `tvsolve reproduce panda-clover --out docs/results`.\n\n"
+        "with `tvsolve reproduce panda-clover --out docs/results`."
+     << urdf_note(o.urdf) << "\n\n"
      << "## The paper's claims\n\n"
      << claims_table(claims) << "\n"
      << limits_text(labelled) << " Franka's limits: q_min = [" << r.lower.transpose().format(kList)

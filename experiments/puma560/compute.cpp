@@ -67,7 +67,6 @@ double Puma560Results::paper_seconds(const std::string& method, const std::strin
 TrackingRun run_puma560_case(const Plugins& plugins, const Problem& problem,
                              const Puma560Options& options, const Method& method,
                              const PumaNoise& noise, Level level, double scale) {
-  const auto& arm = dynamic_cast<const PositionTrackingProblem&>(problem);
   TrackingCase c;
   c.method = method;
   c.gains.set("theta", options.gain).set("eta", options.gain);
@@ -76,7 +75,7 @@ TrackingRun run_puma560_case(const Plugins& plugins, const Problem& problem,
   c.tf = options.duration;
   c.level = level;
   c.injection = options.injection;
-  return run_tracking_case(plugins, problem, arm.path(), c, options);
+  return run_tracking_case(plugins, problem, *problem.tracked_path(), c, options);
 }
 
 Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& o,
@@ -84,13 +83,13 @@ Puma560Results compute_puma560(const Plugins& plugins, const Puma560Options& o,
   for (const char* label : kPaperMethods) method_index(o.methods, label, "puma560");
   for (const char* key : kNoiseKeys) noise_index(o, key);
   if (o.scales.empty()) throw std::invalid_argument("puma560: the sweep needs at least one scale");
-  const auto problem = plugins.problem("puma560-tricuspid", Config().set("T", o.duration));
-  const auto& arm = dynamic_cast<const PositionTrackingProblem&>(*problem);
+  const auto problem = arm_problem(plugins, "puma560-tricuspid", "tricuspid", o.duration, o.urdf);
+  const Path& path = *problem->tracked_path();
   Puma560Results r;
   r.options = o;
-  r.path = measure_path(arm.path(), o.dt, o.duration);
-  r.path_scale = dynamic_cast<const CurvePath&>(arm.path()).placement().scale;
-  r.reach = reach_bound(arm.chain());
+  r.path = measure_path(path, o.dt, o.duration);
+  r.path_scale = dynamic_cast<const CurvePath&>(path).placement().scale;
+  r.reach = arm_reach(*problem);
   r.rows = problem->rows();
   r.joints = problem->cols();
   const std::size_t M = o.methods.size(), N = o.noises.size();

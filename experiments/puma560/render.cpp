@@ -400,7 +400,8 @@ report::Report render_puma560(const Puma560Results& r, const std::vector<Claim>&
      << " rows of the update's bracket (docs/noise.md): the seed's ω = " << omega << " is "
      << o.dt * omega << " m per step, " << o.dt * omega << "·√" << r.rows << " = "
      << number_text(o.dt * omega * std::sqrt(static_cast<double>(r.rows)), 3)
-     << " m in norm. Regenerate with `tvsolve reproduce puma560 --out docs/results`.\n\n"
+     << " m in norm. Regenerate with `tvsolve reproduce puma560 --out docs/results`."
+     << urdf_note(o.urdf) << "\n\n"
      << "Two formulations run every case (docs/robots.md, \"The reproductions: which formulation, "
         "and why\"):\n\n"
      << "- **position level**: f(θ, t) = p(θ) − r_d(t), J = ∂p/∂θ, f_t = −ṙ_d; the rules of "

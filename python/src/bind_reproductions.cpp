@@ -230,7 +230,7 @@ void bind_reproductions(py::module_& m) {
   m.def("reproduce", &reproduce_entry, py::arg("name"), py::arg("progress") = py::none(),
         py::arg("plugins") = nullptr,
         ("a reproduction of the registry (`tvsolve reproduce NAME`: " + names +
-         ") with its settings as keywords (backend, seed, methods; table1: gain): {'name', "
+         ") with its settings as keywords (backend, seed, methods; table1: gain; puma560, panda-clover: urdf): {'name', "
          "'status', 'claims', 'report'} and its runs ('runs', Table I's 'cells') with its "
          "further results; methods: [(label, stepper), ...] replaces its rows; progress: "
          "called (done, total) after each run")

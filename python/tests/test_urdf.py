@@ -50,3 +50,16 @@ def test_bad_urdf_is_a_value_error(tmp_path):
     bad.write_text("<robot name='r'><link name='a'>")
     with pytest.raises(ValueError, match="not a valid URDF"):
         tvsolve.UrdfChain(str(bad))
+
+
+def test_reproduce_panda_clover_through_the_urdf_gives_the_dh_numbers():
+    # docs/robots.md, "Reproductions through URDF": the `urdf` setting, from Python.
+    rows = {"methods": [("MNI", "mni"), ("NRI", "nri")], "conventions": False}
+    dh = tvsolve.reproduce("panda-clover", **rows)
+    urdf = tvsolve.reproduce("panda-clover", urdf=model("panda"), **rows)
+    assert "The arm is read from" in urdf["report"]["markdown"]
+    assert "The arm is read from" not in dh["report"]["markdown"]
+    assert len(dh["runs"]) == len(urdf["runs"]) == 8
+    for a, b in zip(dh["runs"], urdf["runs"]):
+        assert (a["level"], a["stepper"], a["noise"]) == (b["level"], b["stepper"], b["noise"])
+        assert abs(a["max_error"] - b["max_error"]) <= 1e-10

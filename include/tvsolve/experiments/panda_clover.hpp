@@ -21,6 +21,7 @@ struct PandaCloverOptions : ReproductionOptions {
   double gain = 0.25;      // ϑ
   double tolerated = 1.5;  // MNI "tolerates" the noise: its error at most this × the noise-free one
   double pressed = 5.0;    // NRI's error "too large": at least this × MNI's
+  std::string urdf;        // empty: the DH plugin; a file: the same task through it (arm_problem)
   std::vector<Method> methods = {{"MNI", "mni"}, {"NRI", "nri"}};
 };
 

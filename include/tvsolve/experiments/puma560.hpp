@@ -39,6 +39,7 @@ struct Puma560Options : ReproductionOptions {
   double gain = 0.25;     // ϑ = η
   double bound = 3.0e-3;  // m: the seed's bound on MNI's error under noise
   double settled = 1.0;   // s: errors after this leave out the start-up
+  std::string urdf;       // empty: the DH plugin; a file: the same task through it (arm_problem)
   std::vector<Method> methods = seed000_methods();  // MNI, ZNN, NRI (and Ceres)
   std::vector<PumaNoise> noises = {
       {"zero", "zero ω = 0", "zero", 0.0, -1.0, "Fig. 7"},

@@ -12,12 +12,14 @@
 #include "tvsolve/report/figure.hpp"
 #include "tvsolve/simulate.hpp"
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace tvsolve {
 class SerialChain;
+class JointChain;
 }
 
 namespace tvsolve::experiments {
@@ -68,8 +70,8 @@ struct TrackingRun {
   Eigen::Vector3d final_offset = Eigen::Vector3d::Zero();  // p(x) − r_d(t) at the last sample
 };
 
-// Runs `c` on `problem` (an arm's PositionTrackingProblem, or the platform's
-// problem at position level), whose desired path is `path`, from its default
+// Runs `c` on `problem` (an arm's PositionTrackingProblem, a URDF chain's
+// ChainTrackingProblem at task = position, or the platform's problem at position level), whose desired path is `path`, from its default
 // initial state, with a stepper of its own. Throws std::invalid_argument on a
 // bad case (unknown stepper, velocity level for a problem that is no arm).
 TrackingRun run_tracking_case(const Plugins& plugins, const Problem& problem, const Path& path,
@@ -95,7 +97,29 @@ struct PathMeasures {
   Eigen::Vector3d extent = Eigen::Vector3d::Zero();  // max − min of r_d per axis, m
 };
 PathMeasures measure_path(const Path& path, double dt, double duration);
-// An upper bound of a serial arm's reach: the lengths of its links, Σ √(a² + d²), and its tool.
+// An upper bound of a serial arm's reach: the lengths of its links, Σ √(a² + d²), and its tool;
+// of a URDF chain, the lengths of its joints' origins and its tool (the same sum for a URDF
+// written from the DH table, as models/ are).
 double reach_bound(const SerialChain& chain);
+double reach_bound(const JointChain& chain);
+
+// For a report: "" when `urdf` is empty; else a sentence saying the arm was read from that file.
+std::string urdf_note(const std::string& urdf);
+
+// The joint limits of a serial arm's problem (a PositionTrackingProblem or a
+// ChainTrackingProblem) into lower and upper; false for any other problem.
+bool arm_limits(const Problem& problem, Eigen::VectorXd& lower, Eigen::VectorXd& upper);
+// The reach_bound of an arm's problem; throws std::invalid_argument for another.
+double arm_reach(const Problem& problem);
+
+// The problem of an arm's reproduction: the DH plugin `name` with T = duration
+// when `urdf` is empty; otherwise the same task through `urdf-tracking` on that
+// file (task = position): the same curve `curve`, scale, timing and starting
+// joint values as the plugin's, its path placed at the URDF tip's position
+// there. Throws std::invalid_argument (one line) when the URDF layer is not
+// built in or the file is refused.
+std::unique_ptr<Problem> arm_problem(const Plugins& plugins, const std::string& name,
+                                     const std::string& curve, double duration,
+                                     const std::string& urdf);
 
 }  // namespace tvsolve::experiments

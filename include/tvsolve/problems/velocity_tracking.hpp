@@ -23,10 +23,15 @@ namespace tvsolve {
 // itself is immutable and shared). J̇ (along the θ̇ it is
 // evaluated at) and r̈_d come from central differences of step h, since the
 // library's chains and paths have analytic first derivatives only.
+//
+// `problem` is a position-tracking problem: 3 rows f = p(θ) − r_d(t), r_d its
+// tracked_path() (Problem's contract), J(θ) its J_f_x — a DH arm's
+// PositionTrackingProblem or a URDF chain's ChainTrackingProblem at task = position.
 class VelocityEquation final : public Problem {
  public:
-  // Throws std::invalid_argument unless h > 0. Keeps a reference to `problem`.
-  explicit VelocityEquation(const PositionTrackingProblem& problem, double difference_step = 1e-6);
+  // Throws std::invalid_argument unless h > 0 and `problem` has 3 rows and a
+  // tracked path. Keeps a reference to `problem`.
+  explicit VelocityEquation(const Problem& problem, double difference_step = 1e-6);
 
   std::string name() const override { return problem_.name() + "-velocity"; }
   int rows() const override { return 3; }
@@ -39,7 +44,7 @@ class VelocityEquation final : public Problem {
   void set_joint_angles(ProblemWorkspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& theta) const;
 
  private:
-  const PositionTrackingProblem& problem_;
+  const Problem& problem_;
   double h_;
 };
 
@@ -52,7 +57,8 @@ class VelocityEquation final : public Problem {
 // the formulation alive, and in place, while the stepper runs.
 class VelocityLevel final : public Formulation {
  public:
-  explicit VelocityLevel(const PositionTrackingProblem& problem, double difference_step = 1e-6);
+  // `problem`: as VelocityEquation's.
+  explicit VelocityLevel(const Problem& problem, double difference_step = 1e-6);
   VelocityLevel(const VelocityLevel&) = delete;
   VelocityLevel& operator=(const VelocityLevel&) = delete;
 
@@ -65,7 +71,7 @@ class VelocityLevel final : public Formulation {
   const Eigen::VectorXd& state() const override { return state_; }
 
  private:
-  const PositionTrackingProblem& problem_;
+  const Problem& problem_;
   VelocityEquation equation_;
   std::shared_ptr<ProblemWorkspace> workspace_;  // the run's, of equation_; holds θ_k
   Evaluation position_;  // for the measured position error
