@@ -143,9 +143,9 @@ TEST_CASE("urdf-tracking: the UR5 tracks a circle in pose with MNI under constan
 }
 
 TEST_CASE("urdf-tracking: the default home is zero; a wrong home or tip is refused", "[urdf]") {
-  Config config;
-  config.set("urdf", model_file("iiwa7"));
-  CHECK(urdf_problem(config)->default_initial_state() == Eigen::VectorXd::Zero(7));
+  Config config;  // zero where it is regular (test_urdf_home.cpp: where it is singular)
+  config.set("urdf", model_file("puma560"));
+  CHECK(urdf_problem(config)->default_initial_state() == Eigen::VectorXd::Zero(6));
   config.set("home", "1,2");
   CHECK_THROWS_WITH(urdf_problem(config), Catch::Contains("home has 2 entries"));
   Config tip;
