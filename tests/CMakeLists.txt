@@ -93,6 +93,10 @@ if(NOT TVSOLVE_SANITIZE)
   add_executable(tvsolve_allocation_tests test_allocations.cpp test_allocations_counter.cpp)
   target_link_libraries(tvsolve_allocation_tests PRIVATE tvsolve tvsolve_test_main
                                                          tvsolve_warnings)
+  # The real-time example's tick (examples/realtime_tick.hpp) is counted here too.
+  target_include_directories(tvsolve_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_compile_definitions(tvsolve_allocation_tests PRIVATE
+                             TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(tvsolve_allocation_tests TEST_PREFIX "alloc: ")
 endif()
 

@@ -12,6 +12,10 @@
 #include "tvsolve/problems/velocity_tracking.hpp"
 #include "tvsolve/steppers/common_form.hpp"
 
+#ifdef TVSOLVE_HAVE_URDF
+#include "realtime_tick.hpp"  // examples/
+#endif
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -175,6 +179,24 @@ TEST_CASE("allocations: a dense step allocates nothing after the first, at any s
     }
   }
 }
+
+#ifdef TVSOLVE_HAVE_URDF
+// The real-time example's own tick (examples/realtime_tick.hpp): after the
+// first, 2000 ticks of MNI on the UR5's pose task under noise, at 1 kHz.
+TEST_CASE("allocations: the real-time loop's tick allocates nothing (examples/realtime_loop)") {
+  realtime::TrackerSetup setup;
+  setup.urdf = std::string(TVSOLVE_SOURCE_DIR) + "/models/ur5.urdf";
+  realtime::Tracker tracker(builtin_plugins(), setup);
+  double error = tracker.tick(0);
+  allocation_counter::start();
+  for (long k = 1; k <= 2000; ++k) error = tracker.tick(k);
+  const allocation_counter::Counts counts = allocation_counter::stop();
+  CHECK(counts.allocations == 0);
+  CHECK(counts.deallocations == 0);
+  // It tracked: the pose error stays at the noise's Δ·ω scale (the circle is 5 cm).
+  CHECK(error < 1e-2);
+}
+#endif
 
 TEST_CASE("allocations: the five rules of the seeds are all checked") {
   const std::vector<std::string> rules = common_form_rules(builtin_plugins());
