@@ -12,6 +12,10 @@ reaps its ranks after the second before SIGKILL, which it sleeps, but a rank slo
 second to leave (a loaded machine) may be reaped before a poll sees it: such a rank is 'not seen'.
 At least one rank must be seen, and every rank seen must have exited 130 (a rank killed by the
 SIGKILL reads as 'signal 9').
+
+The second before SIGKILL is Open MPI's odls_base_sigkill_timeout; the test gives it 5 s: on a
+machine loaded tenfold a rank's last sample, its trace and its summary took more than one second
+(killed, 'signal 9'), and a rank that waits in MPI_Finalize is killed at 5 s as surely as at 1.
 """
 
 import os
@@ -45,6 +49,7 @@ def start(folder):
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,
+        env={**os.environ, "OMPI_MCA_odls_base_sigkill_timeout": "5"},
     )
     ranks = []
     for _ in range(600):  # both ranks started and past their first samples
