@@ -24,6 +24,22 @@ if(orocos_kdl_FOUND)
   target_compile_definitions(bench_dense PRIVATE TVSOLVE_BENCH_HAVE_KDL)
 endif()
 
+# tvsolve's joint-limited IK against KDL's ChainIkSolverPos_NR_JL on the shipped URDF models
+# (scripts/bench-ik-limits.sh writes docs/results/ik-limits.md): needs KDL and the URDF layer.
+if(orocos_kdl_FOUND AND TARGET tvsolve_urdf)
+  add_executable(ik_limits ik_limits.cpp)
+  target_link_libraries(ik_limits PRIVATE tvsolve ${orocos_kdl_LIBRARIES} ${urdfdom_LIBRARIES}
+                        tvsolve_warnings)
+  target_include_directories(ik_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(ik_limits SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS}
+                             ${urdfdom_INCLUDE_DIRS})
+  target_compile_definitions(ik_limits PRIVATE TVSOLVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TVSOLVE_BUILD_TESTS)
+    add_test(NAME "bench: ik_limits --quick" COMMAND ik_limits --quick --out
+             ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endif()
+
 # bench_dense_large sets the thread count of tvsolve's OpenMP loops (1 and 2 threads).
 tvsolve_use_openmp(bench_dense_large)
 

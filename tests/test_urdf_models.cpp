@@ -1,10 +1,12 @@
 // The URDF layer against two oracles: the shipped models' forward kinematics
 // and Jacobians equal Orocos KDL's, its Chain built by hand from the same
-// urdfdom model (kdl_parser is not used), and for PUMA 560, Panda and UR5 the
+// urdfdom model (kdl_urdf_chain.hpp; kdl_parser is not used), and for PUMA 560, Panda and UR5 the
 // DH chains' (problems/robots), at 1000 random configurations each, to 1e-12.
 #include "tvsolve/problems/joint_chain.hpp"
 #include "tvsolve/problems/serial_chain.hpp"
 #include "tvsolve/problems/urdf.hpp"
+
+#include "kdl_urdf_chain.hpp"
 
 #include <catch2/catch.hpp>
 #include <kdl/chain.hpp>
@@ -25,36 +27,7 @@ std::string model_file(const std::string& name) {
   return std::string(TVSOLVE_SOURCE_DIR) + "/models/" + name + ".urdf";
 }
 
-KDL::Frame kdl_frame(const urdf::Pose& pose) {
-  const urdf::Rotation& r = pose.rotation;
-  return KDL::Frame(KDL::Rotation::Quaternion(r.x, r.y, r.z, r.w),
-                    KDL::Vector(pose.position.x, pose.position.y, pose.position.z));
-}
-
-// KDL's segment is a joint at its start, then the tip frame; a URDF joint is
-// its origin, then the motion. So each URDF joint becomes a segment whose
-// joint sits at the origin frame (KDL::Joint's origin and axis in the
-// segment's start frame) and whose tip is the origin.
-KDL::Chain kdl_chain(const std::string& file, const std::string& base, const std::string& tip) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
-  REQUIRE(model);
-  std::vector<urdf::JointConstSharedPtr> joints;
-  for (urdf::LinkConstSharedPtr link = model->getLink(tip); link->name != base;
-       link = model->getLink(link->parent_joint->parent_link_name))
-    joints.insert(joints.begin(), link->parent_joint);
-  KDL::Chain chain;
-  for (const auto& j : joints) {
-    const KDL::Frame origin = kdl_frame(j->parent_to_joint_origin_transform);
-    const KDL::Vector axis = origin.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z);
-    KDL::Joint joint(j->name, KDL::Joint::None);
-    if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
-      joint = KDL::Joint(j->name, origin.p, axis, KDL::Joint::RotAxis);
-    else if (j->type == urdf::Joint::PRISMATIC)
-      joint = KDL::Joint(j->name, origin.p, axis, KDL::Joint::TransAxis);
-    chain.addSegment(KDL::Segment(j->child_link_name, joint, origin));
-  }
-  return chain;
-}
+using tvsolve_test::kdl_chain;
 
 Eigen::VectorXd random_within_limits(std::mt19937_64& rng, const JointChain& chain) {
   Eigen::VectorXd q(chain.dof());

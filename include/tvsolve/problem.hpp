@@ -135,6 +135,19 @@ class Problem {
   // ("lambda = 6.782"); empty by default.
   virtual std::string parameters_at(double /*t*/) const { return {}; }
 
+  // Bounds on the unknowns that every update must keep (a robot's joint limits;
+  // docs/robots.md, "Joint limits"). A problem that has them answers true, and the stepper
+  // hands each update x_{k+1} it made from x_k to limit_step() before it takes it:
+  // `eval` is the evaluation at (x_k, t_k) the update came from (f, J_f_x, the run's
+  // workspace), dt the sample's Δ. limit_step makes x_next feasible in place and returns
+  // true, or returns false with `why` (one line naming the unknown and its bound) when the
+  // bounds block the update: the stepper then makes none and the run ends with
+  // RunStatus::JointLimit. Why a hook after the update: docs/architecture.md.
+  virtual bool limits_steps() const { return false; }
+  virtual bool limit_step(const Eigen::Ref<const Eigen::VectorXd>& x_k, double dt,
+                          const Evaluation& eval, Eigen::Ref<Eigen::VectorXd> x_next,
+                          std::string& why) const;
+
   // A starting point when the user gives none (default: the zero vector).
   virtual Eigen::VectorXd default_initial_state() const;
 

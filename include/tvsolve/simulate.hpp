@@ -104,11 +104,12 @@ enum class RunStatus {
   Interrupted,       // SimulateOptions::interrupt was raised
   OutOfMemory,       // memory could not be had (a std::bad_alloc, a backend's status)
   Fold,              // the estimate of σ_min(J) reached the problem's fold tolerance (FoldWatch)
+  JointLimit,        // the problem's bounds blocked the update (Problem::limit_step)
 };
 const char* to_string(RunStatus status);
 // The exit status of a program whose run ended so: 0 completed, 3 diverged, 4 non-finite,
-// 5 singular, 6 evaluation failed, 7 not converged, 8 out of memory, 9 fold, 130 interrupted
-// (as by SIGINT).
+// 5 singular, 6 evaluation failed, 7 not converged, 8 out of memory, 9 fold, 10 joint limit,
+// 130 interrupted (as by SIGINT).
 int process_exit_code(RunStatus status);
 
 struct Sample {

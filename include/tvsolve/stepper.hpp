@@ -27,6 +27,7 @@ struct StepReport {
   // Unsupported, NotConverged), or Ok with `evaluation_failed`.
   FactorStatus status = FactorStatus::Ok;
   bool evaluation_failed = false;  // the problem could not be evaluated at (x_k, t_k)
+  bool limit_blocked = false;      // the problem's bounds block the update (Problem::limit_step)
   int rank = -1;                   // numerical rank of J_k; -1 where the solver does not know it
   SolveReport solve;               // the linear solve (iterations for iterative backends)
   // σ_min(J_k) as estimated for the problem's fold watch (Problem::fold_watch); −1 where
@@ -61,6 +62,9 @@ class Stepper {
   // (StepReport::smallest_singular_value). The driver refuses such a problem with a
   // stepper that does not.
   virtual bool estimates_smallest_singular_value() const { return false; }
+  // True when step() hands each update to the problem's limit_step (Problem::limits_steps)
+  // before it takes it. The driver refuses a problem with bounds and a stepper that does not.
+  virtual bool applies_step_limits() const { return false; }
   // True when the stepper can run a problem spread over several processes
   // (distribution.hpp): every rank then makes the same collective calls in the
   // same order. The default is no: a solver that iterates on its own (Ceres)

@@ -76,7 +76,7 @@ std::unique_ptr<Problem> make_urdf_tracking(const Settings& s, const BackendMake
     path = std::make_shared<const CurvePath>(curve->make(), timing, placement);
   }
   return std::make_unique<ChainTrackingProblem>("urdf-tracking", chain, task, path, orientation,
-                                                home);
+                                                home, JointLimitOptions::settings().read(s));
 }
 
 }  // namespace
@@ -101,7 +101,8 @@ void register_urdf_problems(ProblemRegistry& registry) {
           .choice("timing", "smooth", {"smooth", "linear"},
                   "smooth: starts and ends at rest; linear: constant rate")
           .real_list("origin", "where a built-in curve starts (x,y,z, m); default: the tip at home")
-          .real_list("home", "joint values the path starts from (the default x0); default: zero"),
+          .real_list("home", "joint values the path starts from (the default x0); default: zero")
+          .include(JointLimitOptions::settings().schema()),
       make_urdf_tracking);
 }
 

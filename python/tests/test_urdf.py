@@ -50,3 +50,32 @@ def test_bad_urdf_is_a_value_error(tmp_path):
     bad.write_text("<robot name='r'><link name='a'>")
     with pytest.raises(ValueError, match="not a valid URDF"):
         tvsolve.UrdfChain(str(bad))
+
+
+def square_arm(path):
+    """Three revolute joints (yaw, two pitches) and a tip: j3 may move in [0.85, 0.95] only."""
+    def joint(name, parent, child, axis, z, lower, upper):
+        return (f'<joint name="{name}" type="revolute"><parent link="{parent}"/>'
+                f'<child link="{child}"/><origin xyz="0 0 {z}"/><axis xyz="{axis}"/>'
+                f'<limit lower="{lower}" upper="{upper}" velocity="2" effort="1"/></joint>')
+    path.write_text(
+        '<robot name="arm"><link name="base"/><link name="l1"/><link name="l2"/>'
+        '<link name="l3"/><link name="tip"/>'
+        + joint("j1", "base", "l1", "0 0 1", 0.1, -3, 3)
+        + joint("j2", "l1", "l2", "0 1 0", 0.2, -3, 3)
+        + joint("j3", "l2", "l3", "0 1 0", 0.25, 0.85, 0.95)
+        + '<joint name="e" type="fixed"><parent link="l3"/><child link="tip"/>'
+          '<origin xyz="0 0 0.25"/></joint></robot>')
+    return str(path)
+
+
+def test_a_blocking_joint_limit_is_its_own_status(tmp_path):
+    settings = {"urdf": square_arm(tmp_path / "arm.urdf"), "home": "0,0.5,0.9",
+                "scale": "0.08", "limits": "clamp"}
+    r = tvsolve.run(problem="urdf-tracking", settings=settings, stepper="nri", dt=0.01, tf=5.0)
+    assert r.summary.status == "joint-limit"
+    assert "joint 'j3' at its" in r.summary.message
+    assert len(r.trace) == r.summary.samples < 500
+    with pytest.raises(ValueError, match="centring"):
+        tvsolve.run(problem="urdf-tracking", settings={**settings, "centring": "0.1"},
+                    stepper="nri", dt=0.01, tf=1.0)

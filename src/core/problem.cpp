@@ -23,6 +23,11 @@ void Problem::restore_workspace(ProblemWorkspace&,
 
 Eigen::VectorXd Problem::default_initial_state() const { return Eigen::VectorXd::Zero(cols()); }
 
+bool Problem::limit_step(const Eigen::Ref<const Eigen::VectorXd>&, double, const Evaluation&,
+                         Eigen::Ref<Eigen::VectorXd>, std::string&) const {
+  return true;  // no bounds: every update is feasible
+}
+
 Eigen::VectorXd Problem::exact_solution(double /*t*/) const {
   throw std::logic_error("problem '" + name() + "' does not know its exact solution");
 }

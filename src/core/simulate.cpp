@@ -59,6 +59,7 @@ const char* to_string(RunStatus status) {
     case RunStatus::Interrupted: return "interrupted";
     case RunStatus::OutOfMemory: return "out-of-memory";
     case RunStatus::Fold: return "fold";
+    case RunStatus::JointLimit: return "joint-limit";
   }
   return "?";
 }
@@ -74,6 +75,7 @@ int process_exit_code(RunStatus status) {
     case RunStatus::Interrupted: return 130;
     case RunStatus::OutOfMemory: return 8;
     case RunStatus::Fold: return 9;
+    case RunStatus::JointLimit: return 10;
   }
   return 1;
 }
@@ -203,6 +205,7 @@ using Clock = std::chrono::steady_clock;
 
 RunStatus status_of_failed_step(const StepReport& report) {
   if (report.evaluation_failed) return RunStatus::EvaluationFailed;
+  if (report.limit_blocked) return RunStatus::JointLimit;
   switch (report.status) {
     case FactorStatus::NonFinite: return RunStatus::NonFinite;
     case FactorStatus::NotConverged: return RunStatus::NotConverged;
@@ -427,6 +430,11 @@ Result drive(Formulation& formulation, Stepper& stepper, const Disturbance& dist
                                 stepper.problem().name() +
                                 "' for its fold: it estimates no smallest singular value of J; "
                                 "set the problem's fold tolerance to 0 to run without the watch");
+  if (stepper.problem().limits_steps() && !stepper.applies_step_limits())
+    throw std::invalid_argument("stepper '" + stepper.name() + "' cannot keep problem '" +
+                                stepper.problem().name() +
+                                "' within its bounds: it takes no update through the problem's "
+                                "limit_step; set the problem's limits to off to run without them");
   Result result;
   Summary& s = result.summary;
   s.problem = formulation.describe();

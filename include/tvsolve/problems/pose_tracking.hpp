@@ -11,6 +11,7 @@
 
 #include "tvsolve/problem.hpp"
 #include "tvsolve/problems/joint_chain.hpp"
+#include "tvsolve/problems/joint_limits.hpp"
 #include "tvsolve/problems/path.hpp"
 
 #include <cstdint>
@@ -81,12 +82,15 @@ TrackingTask parse_tracking_task(const std::string& text);
 class ChainTrackingProblem final : public Problem {
  public:
   // `orientation` is needed for TrackingTask::Pose (ignored otherwise); `q0`
-  // empty: the chain's home. Throws std::invalid_argument on null parts or a
-  // q0 of the wrong size.
+  // empty: the chain's home. `limits`: how the joint limits are kept
+  // (joint_limits.hpp; off by default). Throws std::invalid_argument on null
+  // parts, a q0 of the wrong size, invalid limit options, or, with limits on, a
+  // q0 outside the limits.
   ChainTrackingProblem(std::string name, std::shared_ptr<const JointChain> chain,
                        TrackingTask task, std::shared_ptr<const Path> path,
                        std::shared_ptr<const OrientationPath> orientation,
-                       Eigen::VectorXd q0 = Eigen::VectorXd());
+                       Eigen::VectorXd q0 = Eigen::VectorXd(),
+                       const JointLimitOptions& limits = {});
 
   std::string name() const override { return name_; }
   int rows() const override { return task_ == TrackingTask::Pose ? 6 : 3; }
@@ -98,6 +102,11 @@ class ChainTrackingProblem final : public Problem {
   const Path* tracked_path() const override { return path_.get(); }
   // position_error (rows 0–2) and, for the pose task, orientation_error (rows 3–5).
   std::vector<ResidualPart> residual_parts() const override;
+  // With limits on: every update kept inside the joint limits (JointLimiter).
+  bool limits_steps() const override { return limiter_.active(); }
+  bool limit_step(const Eigen::Ref<const Eigen::VectorXd>& x_k, double dt, const Evaluation& eval,
+                  Eigen::Ref<Eigen::VectorXd> x_next, std::string& why) const override;
+  const JointLimiter& limiter() const { return limiter_; }
 
   const JointChain& chain() const { return *chain_; }
   TrackingTask task() const { return task_; }
@@ -109,6 +118,7 @@ class ChainTrackingProblem final : public Problem {
   std::shared_ptr<const Path> path_;
   std::shared_ptr<const OrientationPath> orientation_;
   Eigen::VectorXd q0_;
+  JointLimiter limiter_;
 };
 
 }  // namespace tvsolve

@@ -23,6 +23,8 @@ class CommonFormStepper : public Stepper {
   bool serves_distributed(std::string* why) const override;
   // By inverse iteration with the backend's factorization (fold_watch.hpp).
   bool estimates_smallest_singular_value() const override { return true; }
+  // x_{k+1} = base_k − J_k⁺ u_k, then the problem's limit_step (its bounds).
+  bool applies_step_limits() const override { return true; }
   StepReport step(double t_k, double dt,
                   const Eigen::Ref<const Eigen::VectorXd>& disturbance_term) override;
   double residual_norm(double t) override;
@@ -65,6 +67,7 @@ class CommonFormStepper : public Stepper {
   FoldWatch watch_;               // the bound problem's
   Eigen::VectorXd fold_v_, fold_w_;  // the inverse iteration's vectors (fold watch only)
   long steps_ = 0;
+  bool limits_ = false;  // the bound problem's limits_steps()
 };
 
 // Gains are checked against the stability region of the rule (docs/theory.md)

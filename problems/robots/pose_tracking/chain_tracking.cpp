@@ -6,10 +6,11 @@ namespace tvsolve {
 namespace {
 
 struct ChainTrackingWorkspace final : ProblemWorkspace {
-  explicit ChainTrackingWorkspace(const JointChain& model)
-      : chain(model), jacobian(6, model.dof()) {}
+  ChainTrackingWorkspace(const JointChain& model, int rows)
+      : chain(model), jacobian(6, model.dof()), limits(rows, model.dof()) {}
   JointChainWorkspace chain;
   Eigen::MatrixXd jacobian;  // 6 x n geometric Jacobian, for the pose task
+  JointLimitWorkspace limits;
 };
 
 class ConstantOrientation final : public OrientationPath {
@@ -32,13 +33,15 @@ std::shared_ptr<const OrientationPath> constant_orientation(const Eigen::Matrix3
 ChainTrackingProblem::ChainTrackingProblem(std::string name, std::shared_ptr<const JointChain> chain,
                                            TrackingTask task, std::shared_ptr<const Path> path,
                                            std::shared_ptr<const OrientationPath> orientation,
-                                           Eigen::VectorXd q0)
+                                           Eigen::VectorXd q0, const JointLimitOptions& limits)
     : name_(std::move(name)),
-      chain_(std::move(chain)),
+      chain_(chain ? std::move(chain)
+                   : throw std::invalid_argument(name_ + ": chain and path must be given")),
       task_(task),
       path_(std::move(path)),
       orientation_(std::move(orientation)),
-      q0_(std::move(q0)) {
+      q0_(std::move(q0)),
+      limiter_(*chain_, task == TrackingTask::Pose ? 6 : 3, limits) {
   if (!chain_ || !path_) throw std::invalid_argument(name_ + ": chain and path must be given");
   if (task_ == TrackingTask::Pose && !orientation_)
     throw std::invalid_argument(name_ + ": the pose task needs a desired orientation");
@@ -47,10 +50,11 @@ ChainTrackingProblem::ChainTrackingProblem(std::string name, std::shared_ptr<con
     throw std::invalid_argument(name_ + ": the initial configuration has " +
                                 std::to_string(q0_.size()) + " entries, " + chain_->name() +
                                 " has " + std::to_string(chain_->dof()) + " movable joints");
+  if (limiter_.active()) limiter_.check_inside(q0_, name_ + ": the initial configuration");
 }
 
 std::unique_ptr<ProblemWorkspace> ChainTrackingProblem::make_workspace() const {
-  return std::make_unique<ChainTrackingWorkspace>(*chain_);
+  return std::make_unique<ChainTrackingWorkspace>(*chain_, rows());
 }
 
 void ChainTrackingProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t,
@@ -78,6 +82,14 @@ void ChainTrackingProblem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, 
   }
   if (request.time_derivative)
     out.f_t.tail<3>() = -(Jinv * (R_e * orientation_->angular_velocity(t)));
+}
+
+bool ChainTrackingProblem::limit_step(const Eigen::Ref<const Eigen::VectorXd>& x_k, double dt,
+                                      const Evaluation& eval, Eigen::Ref<Eigen::VectorXd> x_next,
+                                      std::string& why) const {
+  auto* ws = workspace_as<ChainTrackingWorkspace>(eval.workspace.get());
+  if (ws == nullptr) throw std::logic_error(name_ + ": evaluation was not prepared for it");
+  return limiter_.apply(x_k, dt, eval.J_f_x, x_next, ws->limits, why);
 }
 
 std::vector<ResidualPart> ChainTrackingProblem::residual_parts() const {

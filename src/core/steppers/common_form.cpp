@@ -48,6 +48,10 @@ void CommonFormStepper::bind(const Problem& problem, const Eigen::VectorXd& x0,
     fold_v_.setZero(n);
     fold_w_.setZero(n);
   }
+  limits_ = problem.limits_steps();
+  if (limits_ && problem.distribution() && problem.distribution()->ranks() > 1)
+    throw std::invalid_argument("problem '" + problem.name() +
+                                "' has bounds on its unknowns, which are kept in one process only");
   backend_->set_distribution(problem.distribution());
   prepare_evaluation(problem, eval_, std::move(workspace));
   if (storage_ == JacobianStorage::Sparse) backend_->analyze(eval_.J_f_x_sparse);
@@ -117,8 +121,13 @@ StepReport CommonFormStepper::step(double t_k, double dt,
   if (watch_.tolerance > 0)  // J_k's factorization serves a few more solves
     report.smallest_singular_value =
         estimate_smallest_singular_value(*backend_, watch_.iterations, fold_v_, fold_w_);
+  base_ -= dx_;  // x_{k+1}
+  if (limits_ && !problem.limit_step(x_, dt, eval_, base_, report.message)) {
+    report.limit_blocked = true;  // x stays x_k; the message names the bound
+    return report;
+  }
   remember(x_);
-  x_ = base_ - dx_;
+  x_ = base_;
   ++steps_;
   report.updated = true;
   return report;
