@@ -301,6 +301,22 @@ TEST_CASE("joint limits: bad settings are refused with one line", "[urdf][limits
                                     dir / "out.txt");
   CHECK(done.code == 2);
   CHECK(std::count(done.text.begin(), done.text.end(), '\n') <= 1);
+  SECTION("an x0 outside the limits ends the first sample, naming the joint") {
+    Config config;
+    config.set("urdf", model_file("iiwa7"));
+    config.set("limits", "damp");
+    const auto problem = urdf_problem(config);
+    Eigen::VectorXd x0 = problem->default_initial_state();
+    x0[3] = 2.5;  // iiwa_joint_4: ±120°
+    const auto stepper = builtin_plugins().stepper("mni", {}, "cod");
+    const auto noise = make_zero_disturbance();
+    SimulateOptions options;
+    options.tf = 0.1;
+    const Result r = simulate(*problem, *stepper, *noise, x0, options);
+    CHECK(r.summary.status == RunStatus::JointLimit);
+    CHECK(r.summary.samples == 1);
+    CHECK_THAT(r.summary.message, Catch::Contains("joint 'iiwa_joint_4' is at 2.5, outside"));
+  }
 #ifdef TVSOLVE_HAVE_CERES
   SECTION("a stepper that cannot keep the limits refuses them") {
     Config config;
