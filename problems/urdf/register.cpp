@@ -117,7 +117,7 @@ std::unique_ptr<Problem> make_urdf_tracking(const Settings& s, const BackendMake
     path = std::make_shared<const CurvePath>(curve->make(), timing, placement);
   }
   return std::make_unique<ChainTrackingProblem>("urdf-tracking", chain, task, path, orientation,
-                                                home);
+                                                home, JointLimitOptions::settings().read(s));
 }
 
 }  // namespace
@@ -145,7 +145,8 @@ void register_urdf_problems(ProblemRegistry& registry) {
           .real_list("home",
                      "joint values the path starts from (the default x0); default: zero, or "
                      "where zero is singular for the task the most regular of {0, pi/4, "
-                     "-pi/4}^n (docs/robots.md)"),
+                     "-pi/4}^n (docs/robots.md)")
+          .include(JointLimitOptions::settings().schema()),
       make_urdf_tracking);
 }
 
