@@ -2,6 +2,7 @@
 // sets `exit_code` when it runs.
 #pragma once
 
+#include "tvsolve/exit_codes.hpp"
 #include "tvsolve/plugins.hpp"
 #include "tvsolve/simulate.hpp"
 
@@ -9,12 +10,8 @@
 
 namespace tvsolve::cli {
 
-// Exit codes: 0 completed, 1 an output could not be written (a full disk, a
-// closed stdout), 2 bad input, 3 diverged, 4 non-finite, 5 singular,
-// 6 evaluation failed, 7 not converged, 130 interrupted (SIGINT or SIGTERM).
-constexpr int kExitOutputError = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitInterrupted = 130;
+// The exit codes: tvsolve::exit_codes() (exit_codes.hpp), shown by --help.
+using tvsolve::kExitBadInput, tvsolve::kExitOutputError;
 
 // This process's plugin set: built in, TVSOLVE_PLUGIN_PATH's, --plugin's, experiment files'.
 Plugins& plugin_set();

@@ -4,6 +4,7 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/plugin_loader.hpp"
 #include "tvsolve/printable.hpp"
+#include "tvsolve/report/cli_help.hpp"
 #include "tvsolve/report/interrupts.hpp"
 #include "tvsolve/report/output_file.hpp"
 #include "tvsolve/run_checks.hpp"
@@ -24,8 +25,9 @@ int main(int argc, char** argv) {
   CLI::App app{"tvsolve: Newton-type solvers for time-varying equations under noise"};
   std::vector<std::string> plugin_files;  // loaded before the parse (below): here for --help
   app.add_option("--plugin", plugin_files, "load the plugin file PATH (repeatable; before the "
-                 "command)")->type_name("PATH")->allow_extra_args(false);
+                 "command, or after run, batch, tune, study)")->type_name("PATH")->allow_extra_args(false);
   app.require_subcommand(1);
+  app.formatter(std::make_shared<tvsolve::report::HelpFormatter>());  // the commands copy it
   // One line, as every other bad input (set before the subcommands, which copy it); every
   // error line goes through error_line, which escapes control bytes and caps the length.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {

@@ -8,6 +8,7 @@ target_sources(tvsolve_core PRIVATE
   c_locale.cpp
   checkpoint.cpp
   config.cpp
+  exit_codes.cpp
   disturbance.cpp
   fold_watch.cpp
   input_file.cpp
