@@ -116,6 +116,40 @@ TEST_CASE("plugins: batch, tune and study see a plugin's entries", "[plugins][cl
 #endif
 }
 
+// The plugins are a field of the run (run_description.hpp): its JSON summary and its checkpoint
+// record them, a resume loads them again, a study's Regenerate line gives them, and --plugin
+// after the command loads them as before it.
+TEST_CASE("plugins: a run's plugins reach its JSON, its checkpoint's resume and a study's "
+          "Regenerate line", "[plugins][cli][run-description]") {
+  tvsolve_test::ScratchFolder dir;
+  const std::string canonical = std::filesystem::canonical(kKinds).string();
+  const auto run = run_cli("run --plugin " + kKinds + " --problem plugin-sqrt --tf 2 --json " +
+                           dir / "run.json --checkpoint " + dir / "run.ckpt --checkpoint-every 50");
+  INFO(run.text);
+  REQUIRE(run.code == 0);
+  CHECK_THAT(file_text(dir / "run.json"), Catch::Contains("\"plugins\": [\"" + canonical + "\"]"));
+  // The resume names no plugin: the checkpoint's are loaded (before: "unknown problem").
+  const auto resumed = run_cli("run --resume " + dir / "run.ckpt --json " + dir / "resumed.json");
+  INFO(resumed.text);
+  CHECK(resumed.code == 0);
+  CHECK_THAT(file_text(dir / "resumed.json"), Catch::Contains("plugin-sqrt"));
+  // Without the field, the built-ins alone: no key in the JSON.
+  REQUIRE(run_cli("run --tf 1 --json " + dir / "plain.json").code == 0);
+  CHECK_THAT(file_text(dir / "plain.json"), !Catch::Contains("\"plugins\""));
+  const auto study = run_cli("--plugin " + kKinds + " study order --problem plugin-sqrt "
+                             "--stepper plugin-mni --tf 2 --count 5 --no-plots --out " + dir / "s");
+  INFO(study.text);
+  REQUIRE(study.code == 0);
+  const std::string md = file_text(dir / "s/study-order-plugin-sqrt.md");
+  const std::size_t at = md.find("- Regenerate: `tvsolve ");
+  REQUIRE(at != std::string::npos);
+  const std::string line = md.substr(at + 23, md.find('`', at + 23) - at - 23);
+  CHECK_THAT(line, Catch::Contains("--plugin=" + canonical));
+  const auto again = run_cli(line);  // writes the same report again
+  INFO(again.text);
+  CHECK(again.code == 0);
+}
+
 TEST_CASE("plugins: an experiment file's plugins, relative to the file, and --dump keeps them",
           "[plugins][cli][toml]") {
 #ifdef TVSOLVE_HAVE_TOML

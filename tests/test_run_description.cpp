@@ -206,6 +206,8 @@ TEST_CASE("run description: no field is unreachable from any surface", "[run-des
   const Experiment defaults;
   for (const RunField& f : run_fields()) {
     INFO("field " << f.key);
+    // Its values are plugin files that load: each surface carries it in test_user_plugins.cpp.
+    if (f.key == "plugins") continue;
     Experiment e;
     FieldValue v = f.get(e);
     switch (f.kind) {

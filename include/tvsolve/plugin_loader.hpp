@@ -34,6 +34,10 @@ std::vector<std::string> environment_plugin_files();
 // The values of `--plugin PATH` and `--plugin=PATH` among the program's
 // arguments before its subcommand (the first argument that is not an option):
 // a program loads them before it makes the flags of the plugins' settings.
+// Before the command or after it (`tvsolve run --plugin PATH`, as command_line_of writes them).
 std::vector<std::string> plugin_arguments(int argc, const char* const* argv);
+// Loads each file of `files` (a run's RunSpec::plugins: a checkpoint's, a summary's) that
+// `plugins` has not loaded yet; load_plugin's errors.
+void load_missing_plugins(Plugins& plugins, const std::vector<std::string>& files);
 
 }  // namespace tvsolve

@@ -25,6 +25,10 @@ struct RunSpec {
   std::uint64_t seed = 1;          // of the random noise
   SimulateOptions options;         // Δ, span, window, injection
   std::vector<double> x0;          // empty: the problem's default initial state
+  // The plugin files (plugin_loader.hpp) the set that made the run had loaded, by canonical
+  // path: what a checkpoint's resume, a JSON summary's reader or a regenerating command line
+  // loads again. Front ends fill it from their set (Plugins::files); none: the built-ins alone.
+  std::vector<std::string> plugins;
 };
 
 // Where each key of a flat settings map belongs: `problem.n`, `stepper.theta` and

@@ -298,7 +298,8 @@ void bind_run(py::module_& m) {
       "run",
       [](const py::object& problem, bool states, const Plugins* plugins, const py::kwargs& kw) {
         Plugins lent = plugins ? *plugins : builtin_plugins();
-        const Experiment e = experiment_of(problem, kw, lent);
+        Experiment e = experiment_of(problem, kw, lent);
+        e.spec.plugins = lent.files;  // the set's plugin files, as the tool records them
         if (!e.outputs.plot.empty()) report::check_figure_path(e.outputs.plot, "plot");
         report::OutputPlan()
             .output("trace", e.outputs.trace)

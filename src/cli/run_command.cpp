@@ -8,6 +8,7 @@
 #include "tvsolve/builtin.hpp"
 #include "tvsolve/report/interrupts.hpp"
 #include "tvsolve/experiment_file.hpp"
+#include "tvsolve/plugin_loader.hpp"
 #include "tvsolve/run_checks.hpp"
 #include "tvsolve/run_description.hpp"
 #include "tvsolve/report/files.hpp"
@@ -73,6 +74,7 @@ RunJob describe(const RunArgs& a, const Plugins& plugins) {
   if (!a.resume.empty()) {
     refuse_description_flags(cmd);
     job.saved = read_checkpoint_file(a.resume);
+    load_missing_plugins(plugin_set(), job.saved.spec.plugins);  // its run needs them again
     resume_job(job, cmd.count("--checkpoint-every") > 0);
     job.experiment = a.run.resolve(plugins, cmd, std::move(job.experiment));  // its outputs
   } else {

@@ -16,7 +16,8 @@ void RunFlags::add_to(CLI::App& cmd, bool outputs, const std::set<std::string>& 
       continue;
     }
     for (const std::string& name : {f.key, f.long_flag}) {
-      if (name.empty()) continue;
+      // `--plugin PATH`, the tool's, is loaded before the flags are made; here it is accepted.
+      if (name.empty() || name == "plugins") continue;
       // Both names fill the same texts: given twice across them is "given twice".
       CLI::Option* option = cmd.add_option("--" + name, values_[f.key], f.help);
       if (f.kind != FieldKind::Texts) option->expected(1);
@@ -31,6 +32,7 @@ void RunFlags::add_to(CLI::App& cmd, bool outputs, const std::set<std::string>& 
 
 Experiment RunFlags::resolve(const Plugins& plugins, const CLI::App& cmd, Experiment e) const {
   e = resolve_fields(cmd, std::move(e));
+  e.spec.plugins = plugins.files;  // wherever they came from: --plugin, the environment, a file
   settings.check_clashes(cmd, plugins, e.spec);
   assign_settings(plugins, e.spec, settings.collect());
   return e;
@@ -41,7 +43,8 @@ Experiment RunFlags::resolve_fields(const CLI::App& cmd, Experiment e) const {
     const std::string flag = "--" + f.key;
     const std::string other = "--" + (f.long_flag.empty() ? f.key : f.long_flag);
     const bool ours = values_.count(f.key) || flags_.count(f.key);  // not a skipped field
-    if (!ours || cmd.count(flag) + cmd.count(other) == 0) continue;
+    // The plugins come from the set they were loaded into (resolve), not from these texts.
+    if (!ours || f.key == "plugins" || cmd.count(flag) + cmd.count(other) == 0) continue;
     const FieldValue v = f.kind == FieldKind::Flag ? parse_field_text(f, {"true"})
                                                    : parse_field_text(f, values_.at(f.key), flag);
     try {

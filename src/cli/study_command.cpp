@@ -46,6 +46,7 @@ Options resolve(const Plugins& plugins, const Study<Options>& s) {
   e.spec = o.run;
   e = s.run.resolve_fields(*s.cmd, std::move(e));
   o.run = e.spec;
+  o.run.plugins = plugins.files;
   if (!s.steppers.empty()) o.steppers = s.steppers;
   o.name = s.name;
   s.run.settings.check_clashes(*s.cmd, plugins, o.run);

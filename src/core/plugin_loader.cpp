@@ -121,7 +121,7 @@ std::vector<std::string> environment_plugin_files() {
 std::vector<std::string> plugin_arguments(int argc, const char* const* argv) {
   std::vector<std::string> files;
   const std::string option = "--plugin", joined = "--plugin=";
-  for (int i = 1; i < argc && argv[i][0] == '-'; ++i) {
+  for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == option && i + 1 < argc)
       files.push_back(argv[++i]);
@@ -129,6 +129,16 @@ std::vector<std::string> plugin_arguments(int argc, const char* const* argv) {
       files.push_back(arg.substr(joined.size()));
   }
   return files;
+}
+
+void load_missing_plugins(Plugins& plugins, const std::vector<std::string>& files) {
+  for (const std::string& file : files) {
+    std::error_code error;
+    const std::string canonical = std::filesystem::weakly_canonical(file, error).string();
+    if (std::find(plugins.files.begin(), plugins.files.end(), error ? file : canonical) ==
+        plugins.files.end())
+      load_plugin(plugins, file);
+  }
 }
 
 }  // namespace tvsolve

@@ -106,6 +106,17 @@ std::function<void(E&, const V&)> utf8_only(std::function<void(E&, const V&)> se
 std::vector<RunField> make_fields() {
   const auto D = FieldRole::Description;
   std::vector<RunField> f;
+  // First: the plugins are loaded before any name is looked up. Its flag is the tool's
+  // `--plugin PATH`, read before the flags are made (plugin_arguments).
+  f.push_back({"plugins", FieldKind::Texts, D, PluginKind::None,
+               "load the plugin file PATH (repeatable; before or after the command)",
+               [](const E& e) { return !e.spec.plugins.empty(); },
+               [](const E& e) {
+                 V v;
+                 v.texts = e.spec.plugins;
+                 return v;
+               },
+               [](E& e, const V& v) { e.spec.plugins = v.texts; }, "plugin"});
   f.push_back(name_field("problem", PluginKind::Problem, "problem name (see `tvsolve list`)", &RunSpec::problem));
   f.push_back(name_field("stepper", PluginKind::Stepper, "stepper name (see `tvsolve list`)", &RunSpec::stepper));
   f.push_back(name_field("backend", PluginKind::Backend,

@@ -324,6 +324,10 @@ class Reader {
         }
       }
     }
+    // The field's paths as loaded (canonical), not as written (relative to the file's folder).
+    if (root.get("plugins")) e.spec.plugins.clear();
+    for (const auto& [file, node] : plugin_files(root))
+      e.spec.plugins.push_back(std::filesystem::canonical(file).string());
     check_noise(root, e);
     return e;
   }
@@ -345,7 +349,7 @@ class Reader {
   void check_keys(const toml::table& root, const Experiment& e) const {
     for (const auto& [key, node] : root) {
       const std::string k(key.str());
-      if (!find_run_field(k) && k != "plugins") fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, e));
+      if (!find_run_field(k)) fail_at(key.source(), "unknown key '" + k + "'" + unknown_key(k, e));
     }
   }
 

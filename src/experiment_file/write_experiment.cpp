@@ -103,16 +103,12 @@ std::string toml_value(const RunField& field, const FieldValue& v) {
 }  // namespace
 
 // Every field of the run's field list (run_description.hpp): the keys, then the tables.
-std::string experiment_to_toml(const Experiment& experiment, const Plugins& plugins) {
+std::string experiment_to_toml(const Experiment& described, const Plugins& plugins) {
+  Experiment experiment = described;  // without plugins of its own: those of the set it was made with
+  if (experiment.spec.plugins.empty()) experiment.spec.plugins = plugins.files;
   TextStream out;
   out << "# A tvsolve " << kVersion
       << " experiment (docs/toml.md); run it with `tvsolve run FILE`.\n";
-  if (!plugins.files.empty()) {  // the plugin files of the set it was made with
-    out << "plugins = [";
-    for (std::size_t i = 0; i < plugins.files.size(); ++i)
-      out << (i ? ", " : "") << quoted(plugins.files[i]);
-    out << "]\n";
-  }
   for (const RunField& f : run_fields()) {
     if (f.kind == FieldKind::Settings) continue;
     if (f.given(experiment))
