@@ -59,12 +59,25 @@ endforeach()
 set(TVSOLVE_PYTHON_INSTALL_DIR
     "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
     CACHE STRING "Where `tvsolve` is installed for Python, under the prefix")
+message(STATUS "tvsolve: the Python module installs into PREFIX/${TVSOLVE_PYTHON_INSTALL_DIR}")
 # With shared layers, the module finds them in the prefix's library folder.
 file(RELATIVE_PATH to_libdir "/${TVSOLVE_PYTHON_INSTALL_DIR}/tvsolve" "/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(tvsolve_python PROPERTIES INSTALL_RPATH "$ORIGIN/${to_libdir}")
 install(TARGETS tvsolve_python LIBRARY DESTINATION ${TVSOLVE_PYTHON_INSTALL_DIR}/tvsolve)
 install(FILES tvsolve/__init__.py tvsolve/numpy_problems.py tvsolve/one_line_errors.py
         DESTINATION ${TVSOLVE_PYTHON_INSTALL_DIR}/tvsolve)
+
+# `tvsolve-python`: the interpreter the module is built for, with the module on its path — the
+# build tree's in build/, the install's in PREFIX/bin (the folder found from the script's own
+# place), so that no document names a Python version or a site-packages folder.
+set(TVSOLVE_PYTHON_MODULE_DIR "${PROJECT_BINARY_DIR}/python")
+configure_file(launcher/tvsolve-python.in ${PROJECT_BINARY_DIR}/tvsolve-python @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+file(RELATIVE_PATH bin_to_module "/${CMAKE_INSTALL_BINDIR}" "/${TVSOLVE_PYTHON_INSTALL_DIR}")
+set(TVSOLVE_PYTHON_MODULE_DIR "$here/${bin_to_module}")
+configure_file(launcher/tvsolve-python.in ${PROJECT_BINARY_DIR}/python/install/tvsolve-python @ONLY)
+install(PROGRAMS ${PROJECT_BINARY_DIR}/python/install/tvsolve-python DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The pytest suite and the Python examples, run by CTest (so by scripts/test.sh and CI).
 if(TVSOLVE_BUILD_TESTS)
@@ -84,8 +97,8 @@ if(TVSOLVE_BUILD_TESTS)
                   "TVSOLVE_TEST_NOT_A_PLUGIN=$<TARGET_FILE:tvsolve_test_not_a_plugin>")
   add_test(NAME "python: pytest"
            COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  add_test(NAME "example: first_run.py"
-           COMMAND "${Python3_EXECUTABLE}" ${PROJECT_SOURCE_DIR}/examples/first_run.py)
+  add_test(NAME "example: first_run.py"  # through the launcher, as README.md shows it
+           COMMAND ${PROJECT_BINARY_DIR}/tvsolve-python ${PROJECT_SOURCE_DIR}/examples/first_run.py)
   add_test(NAME "example: table1_row.py"
            COMMAND "${Python3_EXECUTABLE}" ${PROJECT_SOURCE_DIR}/examples/table1_row.py
                    --out ${PROJECT_BINARY_DIR}/python/table1_row.png)
