@@ -49,3 +49,13 @@ if(TARGET tvsolve_petsc)
   add_executable(petsc_scaling petsc_scaling.cpp)
   target_link_libraries(petsc_scaling PRIVATE tvsolve MPI::MPI_CXX tvsolve_warnings)
 endif()
+
+# The figure of docs/results/distributed-scaling.md, drawn from its CSV (no PETSc, no MPI:
+# scripts/bench-distributed.sh --report-only); the test draws it from the committed CSV.
+add_executable(distributed_scaling_figure distributed_scaling_figure.cpp)
+target_link_libraries(distributed_scaling_figure PRIVATE tvsolve tvsolve_warnings)
+if(TVSOLVE_BUILD_TESTS)
+  add_test(NAME distributed_scaling_figure
+           COMMAND distributed_scaling_figure ${PROJECT_SOURCE_DIR}/docs/results/distributed-scaling.csv
+                   ${CMAKE_CURRENT_BINARY_DIR})
+endif()

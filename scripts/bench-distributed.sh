@@ -7,12 +7,24 @@
 # The noise is bench_sparse's, constant:1 (the same input as docs/results/sparse-scaling.md);
 # the hypre rows are run again under a noise drawn afresh at every sample (uniform:0,2),
 # whose right-hand sides no history of solves predicts.
+#
+# Then it draws the figure distributed-scaling.png beside the CSV (bench/distributed_scaling_figure.cpp:
+# time per sample and memory per rank against the ranks). `--report-only` draws it alone from
+# the CSV there is, without measuring.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N="${N:-1000000}"
 SAMPLES="${SAMPLES:-24}"
 OUT="${OUT:-docs/results/distributed-scaling.csv}"
+report() {
+  cmake --build build -j2 --target distributed_scaling_figure
+  build/bench/distributed_scaling_figure "$OUT" "$(dirname "$OUT")"
+}
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+if [ "${1:-}" = --report-only ]; then
+  report
+  exit 0
+fi
 cmake --build build -j2 --target petsc_scaling
 bin=build/bench/petsc_scaling
 # Open MPI as root in a container: its two variables; shared memory and loopback only.
@@ -37,3 +49,4 @@ export OMPI_MCA_mpi_yield_when_idle=1
   "$bin" "$N" laplacian cg-lagged "$SAMPLES" whole
   echo "# load average $(cut -d' ' -f1-3 /proc/loadavg) after"
 } | tee "$OUT"
+report

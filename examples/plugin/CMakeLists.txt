@@ -7,14 +7,6 @@
 cmake_minimum_required(VERSION 3.20)
 project(tvsolve_example_plugin LANGUAGES CXX)
 
-# A build type of its own where none is given (built alone, not inside the tvsolve tree):
-# without one CMake compiles with no optimization, and tvsolve's header-only parts (Eigen's
-# products) run several times slower.
-if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT CMAKE_BUILD_TYPE
-   AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release, RelWithDebInfo or MinSizeRel" FORCE)
-endif()
-
 # Inside the tvsolve tree (its test suite builds this example too) the targets already exist.
 if(NOT TARGET tvsolve::tvsolve)
   find_package(tvsolve 0.1 REQUIRED)
