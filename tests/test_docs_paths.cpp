@@ -3,6 +3,7 @@
 // a placeholder (`<arm>`, `NAME`) or a glob (`*`) is checked up to where it starts.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -27,9 +28,10 @@ TEST_CASE("docs: every repository path the docs quote exists", "[docs]") {
       ++number;
       for (std::sregex_iterator m(line.begin(), line.end(), quoted), end; m != end; ++m) {
         std::string path = (*m)[1].str();
-        path = path.substr(0, path.find_first_of("<*{:"));
-        const std::size_t name = path.find("NAME");
-        if (name != std::string::npos) path = path.substr(0, name);
+        path = path.substr(0, path.find(':'));  // `file.cpp:12`
+        // A placeholder or a glob: its folder.
+        const std::size_t open = std::min(path.find_first_of("<*{"), path.find("NAME"));
+        if (open != std::string::npos) path = path.substr(0, path.rfind('/', open) + 1);
         INFO(page.filename().string() << ":" << number << ": `" << (*m)[1].str() << "`");
         CHECK((fs::exists(root / path) || fs::exists(root / (path + ".cpp"))));
         ++checked;

@@ -133,9 +133,9 @@ TEST_CASE("plugins: a run's plugins reach its JSON, its checkpoint's resume and 
   INFO(resumed.text);
   CHECK(resumed.code == 0);
   CHECK_THAT(file_text(dir / "resumed.json"), Catch::Contains("plugin-sqrt"));
-  // Without the field, the built-ins alone: no key in the JSON.
+  // The built-ins alone: the field unset.
   REQUIRE(run_cli("run --tf 1 --json " + dir / "plain.json").code == 0);
-  CHECK_THAT(file_text(dir / "plain.json"), !Catch::Contains("\"plugins\""));
+  CHECK_THAT(file_text(dir / "plain.json"), Catch::Contains("\"plugins\": null"));
   const auto study = run_cli("--plugin " + kKinds + " study order --problem plugin-sqrt "
                              "--stepper plugin-mni --tf 2 --count 5 --no-plots --out " + dir / "s");
   INFO(study.text);
@@ -233,7 +233,8 @@ TEST_CASE("plugins: the variable's and the command line's plugin files", "[plugi
   CHECK(tvsolve::plugin_path_files("") == V{});
   CHECK(tvsolve::plugin_path_files("a.so::b/c.so:") == V{"a.so", "b/c.so"});
   const char* argv[] = {"tvsolve", "--plugin", "a.so", "--plugin=b.so", "run", "--plugin", "c.so"};
-  CHECK(tvsolve::plugin_arguments(7, argv) == V{"a.so", "b.so"});
+  // Before the command and after it (`run --plugin`, as a Regenerate line gives them).
+  CHECK(tvsolve::plugin_arguments(7, argv) == V{"a.so", "b.so", "c.so"});
   const char* dangling[] = {"tvsolve", "--plugin"};
   CHECK(tvsolve::plugin_arguments(2, dangling) == V{});
 }
