@@ -25,8 +25,10 @@ class LinearProblem : public Problem {
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, double t, const EvalRequest& request,
                 Evaluation& out) const override;
 
-  // P(t)⁺ q(t), the minimum-norm least-squares solution: the exact solution
-  // x*(t) of a system whose P(t) has full row rank (not for hot loops).
+  // P(t)⁺ q(t), the minimum-norm least-squares solution (not for hot loops). With P(t) of
+  // full row rank it solves the system; when m < n it is one point of an affine set of
+  // solutions, the one nearest the origin, and a stepper may track another point of that set
+  // (which one depends on x0): there the residual, not |x - x*|, measures a run.
   Eigen::VectorXd minimum_norm_solution(double t) const;
 
  private:

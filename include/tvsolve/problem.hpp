@@ -135,10 +135,12 @@ class Problem {
   // ("lambda = 6.782"); empty by default.
   virtual std::string parameters_at(double /*t*/) const { return {}; }
 
-  // A starting point when the user gives none (default: the zero vector).
+  // A starting point when the user gives none (default: the zero vector). Override it for a
+  // nonlinear problem: at zero J may be singular or the iteration leave for another root.
   virtual Eigen::VectorXd default_initial_state() const;
 
-  // The exact solution x*(t), for tests; only when has_exact_solution().
+  // The exact solution x*(t), for tests; only when has_exact_solution(). For an
+  // underdetermined system, one point of the solution set (LinearProblem::minimum_norm_solution).
   virtual bool has_exact_solution() const { return false; }
   virtual Eigen::VectorXd exact_solution(double t) const;
 };
