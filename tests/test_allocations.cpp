@@ -58,6 +58,22 @@ std::vector<Case> dense_cases() {
       {"sylvester", {}, false, 1.0},
       {"lyapunov", {}, false, 1.0},
       {"matrix-sqrt", Config().set("n", 3.0), false, 1.0},
+#ifdef TVSOLVE_HAVE_URDF
+      // The joint-limit policies' own solves (docs/robots.md, "Joint limits"), on a chain
+      // with no redundancy (the noise below asks for more than the UR5's velocity limits
+      // give: the clamp works at every sample, and limit_tolerance lets the runs go on) and on
+      // a redundant one, whose weighting and null-space task solve at every sample.
+      {"urdf-tracking", Config()
+                            .set("urdf", std::string(TVSOLVE_SOURCE_DIR) + "/models/ur5.urdf")
+                            .set("task", "pose")
+                            .set("limits", "clamp")
+                            .set("limit_tolerance", 0.5), false, 1.0},
+      {"urdf-tracking", Config()
+                            .set("urdf", std::string(TVSOLVE_SOURCE_DIR) + "/models/iiwa7.urdf")
+                            .set("limits", "damp")
+                            .set("centring", "0.1")
+                            .set("velocity_limits", "false"), false, 1.0},
+#endif
       {"stewart-cylinder", Config().set("orientation", "held"), false},
       {"stewart-cylinder", Config().set("orientation", "free"), false},
   };
@@ -156,7 +172,11 @@ TEST_CASE("allocations: no simulate() sample after the first allocates, for ever
         INFO("first allocating sample " << probe.first_allocating_sample << ": "
                                         << probe.counts.allocations << " allocations, "
                                         << probe.counts.deallocations << " frees");
-        CHECK(probe.first_allocating_sample == -1);
+        // A run that stops early (a joint limit blocks the path) writes its message in its
+        // last interval; no other may allocate.
+        const bool stop_message = result.summary.status != RunStatus::Completed &&
+                                  probe.first_allocating_sample == result.summary.samples - 1;
+        CHECK((probe.first_allocating_sample == -1 || stop_message));
       }
     }
   }

@@ -26,10 +26,12 @@
 #pragma once
 
 #include "tvsolve/problems/joint_chain.hpp"
+#include "tvsolve/pseudo_inverse.hpp"
 #include "tvsolve/schema.hpp"
 
 #include <Eigen/Dense>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,7 +61,9 @@ struct JointLimitWorkspace {
   JointLimitWorkspace(int m, int n);
   Eigen::VectorXd step, target, lower, upper, bound, scale, rhs, y, z;
   Eigen::MatrixXd scaled;  // J S
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
+  // The minimum-norm solves with J S: the `cod` backend, whose factorize and solve allocate
+  // nothing once sized (Eigen's own cod.solve() allocates at every call); sized here.
+  std::unique_ptr<PseudoInverse> pinv;
   Eigen::Array<bool, Eigen::Dynamic, 1> fixed;
 };
 

@@ -3,6 +3,8 @@
 // zeroed column of J S, so every solve has the one size the workspace was made for.
 #include "tvsolve/problems/joint_limits.hpp"
 
+#include "tvsolve/backends/dense.hpp"
+
 #include "tvsolve/c_locale.hpp"
 #include "tvsolve/config.hpp"
 
@@ -90,7 +92,12 @@ Eigen::VectorXd joint_limit_gradient(const JointChain& chain,
 
 JointLimitWorkspace::JointLimitWorkspace(int m, int n)
     : step(n), target(m), lower(n), upper(n), bound(n), scale(n), rhs(m), y(n), z(n), scaled(m, n),
-      cod(m, n), fixed(n) {}
+      pinv(make_cod_pseudo_inverse()), fixed(n) {
+  // One solve at this shape sizes the backend's buffers, so that the first clamp in the middle
+  // of a run allocates nothing.
+  pinv->factorize(Eigen::MatrixXd::Identity(m, n));
+  pinv->solve(Eigen::VectorXd::Zero(m), y);
+}
 
 JointLimiter::JointLimiter(const JointChain& chain, int rows, const JointLimitOptions& options)
     : options_(options),
@@ -163,13 +170,13 @@ bool JointLimiter::apply(const Eigen::Ref<const Eigen::VectorXd>& x_k, double dt
   }
   if (reshaped || options_.centring > 0) {
     ws.scaled = J * ws.scale.asDiagonal();
-    ws.cod.compute(ws.scaled);
-    ws.y = ws.cod.solve(ws.target);
+    ws.pinv->factorize(ws.scaled);  // finite (the step was): cod factorizes any rank
+    ws.pinv->solve(ws.target, ws.y);
     ws.step = ws.scale.cwiseProduct(ws.y);
     if (options_.centring > 0) {  // + (I − S (J S)⁺ J) z
       ws.z = -options_.centring * (x_k - centre_);
       ws.rhs.noalias() = J * ws.z;
-      ws.y = ws.cod.solve(ws.rhs);
+      ws.pinv->solve(ws.rhs, ws.y);
       ws.step += ws.z - ws.scale.cwiseProduct(ws.y);
     }
     reshaped = true;
@@ -206,8 +213,8 @@ bool JointLimiter::apply(const Eigen::Ref<const Eigen::VectorXd>& x_k, double dt
       }
     }
     ws.scaled = J * ws.scale.asDiagonal();
-    ws.cod.compute(ws.scaled);
-    ws.y = ws.cod.solve(ws.rhs);
+    ws.pinv->factorize(ws.scaled);
+    ws.pinv->solve(ws.rhs, ws.y);
     for (Eigen::Index i = 0; i < n; ++i)
       if (!ws.fixed[i]) ws.step[i] = ws.scale[i] * ws.y[i];
   }
