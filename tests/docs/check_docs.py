@@ -489,6 +489,8 @@ def main():
                         help="only list each block's place, language and marker; run nothing")
     parser.add_argument("--numbers", action="store_true",
                         help="only list prose lines with a measurement-like number and no value marker")
+    parser.add_argument("--values-only", action="store_true",
+                        help="only check the pages' value markers; run no block")
     parser.add_argument("pages", nargs="*")
     args = parser.parse_args()
     root, build = os.path.abspath(args.root), os.path.abspath(args.build)
@@ -503,7 +505,10 @@ def main():
         return
     errors = self_test(root, build) if args.self_test else []
     for page in args.pages:
-        errors += check_page(page, root, build)
+        if args.values_only:
+            check_values(page, root, errors)
+        else:
+            errors += check_page(page, root, build)
     for e in errors:
         print(e)
     sys.exit(1 if errors else 0)
