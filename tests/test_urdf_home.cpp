@@ -9,6 +9,8 @@
 
 #include "cli_process.hpp"
 
+#include "urdf_model_file.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <Eigen/SVD>
@@ -24,9 +26,7 @@ using namespace tvsolve;
 using tvsolve_test::run_cli_process;
 using tvsolve_test::ScratchFolder;
 
-std::string model_file(const std::string& name) {
-  return std::string(TVSOLVE_SOURCE_DIR) + "/models/" + name + ".urdf";
-}
+using tvsolve_test::model_file;
 
 std::unique_ptr<Problem> urdf_problem(const std::string& model, const std::string& task) {
   Config config;

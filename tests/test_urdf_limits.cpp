@@ -13,6 +13,8 @@
 
 #include "cli_process.hpp"
 
+#include "urdf_model_file.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -28,9 +30,7 @@ using namespace tvsolve;
 using tvsolve_test::run_cli_process;
 using tvsolve_test::ScratchFolder;
 
-std::string model_file(const std::string& name) {
-  return std::string(TVSOLVE_SOURCE_DIR) + "/models/" + name + ".urdf";
-}
+using tvsolve_test::model_file;
 
 // A four-joint arm (yaw, then three pitches; 0.25 m links) with a short branch after
 // the third joint: tip "tool" gives a redundant chain for the position task (4 joints,

@@ -8,6 +8,8 @@
 
 #include "kdl_urdf_chain.hpp"
 
+#include "urdf_model_file.hpp"
+
 #include <catch2/catch.hpp>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -23,9 +25,7 @@ namespace {
 
 using namespace tvsolve;
 
-std::string model_file(const std::string& name) {
-  return std::string(TVSOLVE_SOURCE_DIR) + "/models/" + name + ".urdf";
-}
+using tvsolve_test::model_file;
 
 using tvsolve_test::kdl_chain;
 

@@ -8,6 +8,8 @@
 #include "cli_process.hpp"
 #include "fd_check.hpp"
 
+#include "urdf_model_file.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -20,9 +22,7 @@ using namespace tvsolve;
 using tvsolve_test::run_cli_process;
 using tvsolve_test::ScratchFolder;
 
-std::string model_file(const std::string& name) {
-  return std::string(TVSOLVE_SOURCE_DIR) + "/models/" + name + ".urdf";
-}
+using tvsolve_test::model_file;
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

@@ -35,13 +35,20 @@ std::string settings_text(const Config& c) {
   return out;
 }
 
+// A table's header row and separator: `lead` (its first columns, "| problem |") and a
+// column per item's label.
+template <class Items>
+void header(TextStream& md, const char* lead, std::size_t lead_columns, const Items& items) {
+  md << lead;
+  for (const auto& item : items) md << ' ' << item.label << " |";
+  md << "\n|";
+  for (std::size_t c = 0; c < lead_columns + items.size(); ++c) md << "---|";
+}
+
 // MSSRE (ACTPU) per cell of one problem.
 std::string cell_table(const ZooOptions& o, const Table& t, const ZooProblem& p) {
   TextStream md;
-  md << "| Δ (s) | rule |";
-  for (const ZooNoise& n : o.noises) md << ' ' << n.label << " |";
-  md << "\n|---|---|";
-  for (std::size_t w = 0; w < o.noises.size(); ++w) md << "---|";
+  header(md, "| Δ (s) | rule |", 2, o.noises);
   md << "\n";
   for (double dt : o.dts)
     for (const Method& m : o.methods) {
@@ -59,10 +66,7 @@ std::string cell_table(const ZooOptions& o, const Table& t, const ZooProblem& p)
 
 std::string order_table(const ZooOptions& o, const Table& t) {
   TextStream md;
-  md << "| problem |";
-  for (const Method& m : o.methods) md << ' ' << m.label << " |";
-  md << "\n|---|";
-  for (std::size_t s = 0; s < o.methods.size(); ++s) md << "---|";
+  header(md, "| problem |", 1, o.methods);
   md << "\n| theory (linear f) |";
   for (const Method& m : o.methods) {
     const double q = theory_order(m.label);
@@ -81,10 +85,7 @@ std::string order_table(const ZooOptions& o, const Table& t) {
 
 std::string constant_table(const ZooOptions& o, const Table& t) {
   TextStream md;
-  md << "| problem |";
-  for (const Method& m : o.methods) md << ' ' << m.label << " |";
-  md << "\n|---|";
-  for (std::size_t s = 0; s < o.methods.size(); ++s) md << "---|";
+  header(md, "| problem |", 1, o.methods);
   md << "\n| theory (linear f) |";
   for (const Method& m : o.methods)
     md << ' '
@@ -118,10 +119,7 @@ std::string constant_table(const ZooOptions& o, const Table& t) {
 std::string fold_table(const ZooOptions& o, const Table& t) {
   TextStream md;
   md << std::setprecision(4);
-  md << "| Δ (s) | rule |";
-  for (const ZooNoise& n : o.noises) md << ' ' << n.label << " |";
-  md << "\n|---|---|";
-  for (std::size_t w = 0; w < o.noises.size(); ++w) md << "---|";
+  header(md, "| Δ (s) | rule |", 2, o.noises);
   md << "\n";
   for (double dt : o.dts)
     for (const Method& m : o.methods) {
