@@ -61,8 +61,10 @@ struct Finished {
 class CliProcess {
  public:
   // Starts `tvsolve ARGS…` with stdout and stderr into `output`. With
-  // `file_size_limit` > 0 the child runs under RLIMIT_FSIZE (a full disk, in effect).
-  CliProcess(const std::vector<std::string>& args, std::string output, long file_size_limit = 0)
+  // `file_size_limit` > 0 the child runs under RLIMIT_FSIZE (a full disk, in effect); with a
+  // `folder`, in that folder.
+  CliProcess(const std::vector<std::string>& args, std::string output, long file_size_limit = 0,
+             const std::string& folder = {})
       : output_(std::move(output)) {
     std::vector<std::string> argv_text = {TVSOLVE_CLI_PATH};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
@@ -81,6 +83,7 @@ class CliProcess {
                            static_cast<rlim_t>(file_size_limit)};
         ::setrlimit(RLIMIT_FSIZE, &limit);
       }
+      if (!folder.empty() && ::chdir(folder.c_str()) != 0) ::_exit(122);
       ::execv(argv[0], argv.data());
       ::_exit(121);
     }
@@ -120,8 +123,8 @@ class CliProcess {
 
 // Runs `tvsolve ARGS…` to its end.
 inline Finished run_cli_process(const std::vector<std::string>& args, const std::string& output,
-                                long file_size_limit = 0) {
-  CliProcess p(args, output, file_size_limit);
+                                long file_size_limit = 0, const std::string& folder = {}) {
+  CliProcess p(args, output, file_size_limit, folder);
   return p.wait();
 }
 
