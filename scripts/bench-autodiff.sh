@@ -5,18 +5,13 @@
 # Needs the benchmarks built: cmake --build build --target bench_autodiff.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/machine-info.sh
 csv="${1:-docs/results/autodiff-cost.csv}"
 json="$(mktemp)"
 trap 'rm -f "$json"' EXIT
 ./build/bench/bench_autodiff --benchmark_min_time=0.3 --benchmark_repetitions=3 \
     --benchmark_report_aggregates_only=true --benchmark_out="$json" --benchmark_out_format=json
-{
-  echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
-  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
-  echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "compiler: $(c++ --version | head -1)"
-  echo "flags: $(grep -E '^CMAKE_CXX_FLAGS_RELEASE:' build/CMakeCache.txt | cut -d= -f2)"
-} > "${csv%.csv}-machine.txt"
+machine_info > "${csv%.csv}-machine.txt"
 # One row per benchmark: its median CPU time and its ratio to the hand-written problem's.
 python3 - "$json" "$csv" <<'PY'
 import csv, json, sys

@@ -5,19 +5,14 @@
 # Needs the benchmarks built: cmake --build build --target bench_backends.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/machine-info.sh
 csv="${1:-docs/results/backend-cost.csv}"
 json="$(mktemp)"
 trap 'rm -f "$json"' EXIT
 ./build/bench/bench_backends --benchmark_min_time=0.1 --benchmark_repetitions=9 \
     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
     --benchmark_out="$json" --benchmark_out_format=json
-{
-  echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
-  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
-  echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "compiler: $(c++ --version | head -1)"
-  echo "flags: $(grep -E '^CMAKE_CXX_FLAGS_RELEASE:' build/CMakeCache.txt | cut -d= -f2)"
-} > "${csv%.csv}-machine.txt"
+machine_info > "${csv%.csv}-machine.txt"
 # One row per backend and size: its median CPU time and its ratio to pinv_baseline's.
 python3 - "$json" "$csv" <<'PY'
 import csv, json, sys

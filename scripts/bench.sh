@@ -3,15 +3,11 @@
 # machine, compiler and flags, to out/bench/ (or the folder given as $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/machine-info.sh
 out="${1:-out/bench}"
 mkdir -p "$out"
 bash scripts/build.sh -DTVSOLVE_BUILD_BENCHMARKS=ON
-{
-  echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
-  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
-  echo "compiler: $(c++ --version | head -1)"
-  echo "flags: $(grep -E '^CMAKE_CXX_FLAGS_RELEASE:' build/CMakeCache.txt | cut -d= -f2)"
-} > "$out/machine.txt"
+machine_info > "$out/machine.txt"
 for b in build/bench/bench_*; do
   [ -x "$b" ] || continue
   "$b" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
