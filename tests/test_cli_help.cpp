@@ -78,6 +78,8 @@ TEST_CASE("help: every command shows its examples and the exit codes, without CL
     CHECK_THAT(help, Catch::Contains(tvsolve::report::help_footer(path)));
     CHECK_THAT(help, Catch::Contains("Exit codes:") && Catch::Contains("130  interrupted"));
     CHECK_THAT(help, Catch::Contains("Examples:\n  tvsolve "));
+    // Every command takes the plugin files after it too (`tvsolve list --plugin PATH`).
+    CHECK_THAT(help, Catch::Contains("--plugin PATH"));
   }
   // The table: one row per code, each status of a run among them with its code.
   for (const tvsolve::RunStatus status :
@@ -117,8 +119,10 @@ TEST_CASE("help: the examples of run, batch, batch-merge, list, tune and plot ru
     run_examples(path);
 }
 
+// [unsanitized]: not in the sanitizer builds, where it would run every reproduction a second
+// time at full size (most of the ASan suite's time); the golden test runs each one there.
 TEST_CASE("help: the examples of the studies and the reproductions run as shown",
-          "[cli][help][examples][long]") {
+          "[cli][help][examples][long][unsanitized]") {
   for (const std::string& path : commands())
     if (path.rfind("study", 0) == 0 || path.rfind("reproduce", 0) == 0) run_examples(path);
 }

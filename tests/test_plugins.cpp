@@ -59,8 +59,10 @@ TEST_CASE("plugins: --plugin adds a problem, a stepper, a backend and a noise mo
   const auto twice = run_cli("--plugin " + kKinds + " --plugin=" + kKinds + " list",
                              "TVSOLVE_PLUGIN_PATH=" + kKinds);
   CHECK(twice.code == 0);
-  // After the subcommand, --plugin is no option of it.
-  CHECK(run_cli("list --plugin " + kKinds).code == 2);
+  // After the command, as before it (every command's help lists it: tests/test_cli_help.cpp).
+  const auto after = run_cli("list --plugin " + kKinds);
+  CHECK(after.code == 0);
+  CHECK(after.text == with.text);
 }
 
 TEST_CASE("plugins: a plugin's stepper and backend, mni and cod renamed, give their runs bit for "

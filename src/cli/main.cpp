@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
   using namespace tvsolve::cli;
   CLI::App app{"tvsolve: Newton-type solvers for time-varying equations under noise"};
   std::vector<std::string> plugin_files;  // loaded before the parse (below): here for --help
-  app.add_option("--plugin", plugin_files, "load the plugin file PATH (repeatable; before the "
-                 "command, or after run, batch, tune, study)")->type_name("PATH")->allow_extra_args(false);
+  const std::string plugin_help = "load the plugin file PATH (repeatable; before or after the command)";
+  app.add_option("--plugin", plugin_files, plugin_help)->type_name("PATH")->allow_extra_args(false);
   app.require_subcommand(1);
   app.formatter(std::make_shared<tvsolve::report::HelpFormatter>());  // the commands copy it
   // One line, as every other bad input (set before the subcommands, which copy it); every
@@ -52,6 +52,15 @@ int main(int argc, char** argv) {
     add_plot_command(app, exit_code);
     add_reproduce_commands(app, exit_code);
     add_study_commands(app, exit_code);
+    // Every command takes --plugin too (run's family declares its own, a run field): the files
+    // were loaded above from wherever they stand on the line.
+    std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      CLI::App* cmd = commands[i];
+      for (CLI::App* sub : cmd->get_subcommands([](CLI::App*) { return true; })) commands.push_back(sub);
+      if (!cmd->get_option_no_throw("--plugin"))
+        cmd->add_option("--plugin", plugin_files, plugin_help)->type_name("PATH")->allow_extra_args(false);
+    }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     exit_code = app.exit(e, &err == &std::cerr ? std::cout : discarded, err) == 0 ? 0

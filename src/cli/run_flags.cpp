@@ -21,6 +21,7 @@ void RunFlags::add_to(CLI::App& cmd, bool outputs, const std::set<std::string>& 
       // Both names fill the same texts: given twice across them is "given twice".
       CLI::Option* option = cmd.add_option("--" + name, values_[f.key], f.help);
       if (f.kind != FieldKind::Texts) option->expected(1);
+      if (f.key == "plugins") option->type_name("PATH");  // as the tool's own --plugin shows it
       if (f.given(defaults) && f.kind != FieldKind::Texts)
         option->default_str(field_text(f, f.get(defaults)).front());
       // The numbers are judged by the library's strict parsers before CLI11 sees them.
