@@ -1,4 +1,4 @@
-// `cg`: Eigen's ConjugateGradient on the normal equations, matrix-free.
+// `cg`: conjugate gradients on the normal equations, matrix-free (Eigen's recurrence, below).
 //   m ≤ n: J Jᵀ y = r, dx = Jᵀ y   (dx ∈ range(Jᵀ): the minimum-norm correction)
 //   m > n: Jᵀ J dx = Jᵀ r          (the least-squares solution)
 // G = J Jᵀ or Jᵀ J is applied as two products with J, never formed (for m ≤ n,
@@ -11,9 +11,9 @@
 #include "tvsolve/solve_history.hpp"
 #include "tvsolve/sparse_products.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -89,8 +89,8 @@ class NormalOperator : public Eigen::EigenBase<NormalOperator> {
   mutable long products_ = 0;
 };
 
-// What Eigen's ConjugateGradient calls as its preconditioner: none, the
-// inverse diagonal of G, or a factor of an earlier G.
+// The preconditioner of the recurrence (conjugate_gradient, below), as an Eigen solver: none,
+// the inverse diagonal of G, or a factor of an earlier G.
 class Preconditioning {
  public:
   using Scalar = double;
@@ -98,17 +98,12 @@ class Preconditioning {
   enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
 
   template <typename M>
-  Preconditioning& analyzePattern(const M&) { return *this; }
-  template <typename M>
-  Preconditioning& factorize(const M&) { return *this; }
-  template <typename M>
   Preconditioning& compute(const M& m) {
     size_ = m.rows();
     return *this;
   }
   Eigen::Index rows() const { return size_; }
   Eigen::Index cols() const { return size_; }
-  Eigen::ComputationInfo info() { return Eigen::Success; }
 
   template <typename Rhs>
   const Eigen::Solve<Preconditioning, Rhs> solve(const Eigen::MatrixBase<Rhs>& b) const {
@@ -155,6 +150,66 @@ struct generic_product_impl<tvsolve::NormalOperator, Rhs, SparseShape, DenseShap
 }  // namespace Eigen::internal
 
 namespace tvsolve {
+namespace {
+
+// The vectors of a solve, kept from one solve to the next.
+struct CgVectors {
+  Eigen::VectorXd residual, p, z, tmp;
+};
+
+struct CgOutcome {
+  int iterations = 0;
+  double error = 0.0;  // the recurrence's ||b - G y|| / ||b||
+};
+
+// Eigen's conjugate_gradient (Eigen/src/IterativeLinearSolvers/ConjugateGradient.h, 3.4) step for
+// step: the same operations in the same order, hence the same bits, but on vectors kept from one
+// solve to the next. Eigen's makes its four vectors of G's size at every solve, which for a large
+// J are fresh pages at every sample (their faults and zeroing showed in a profile at 10^6).
+// A product `tmp = G v` is Eigen's: tmp zeroed, then tmp += 1 · G v.
+CgOutcome conjugate_gradient(const NormalOperator& G, const Preconditioning& precond,
+                             const Eigen::VectorXd& rhs, Eigen::VectorXd& x, int max_iterations,
+                             double tolerance, CgVectors& v) {
+  CgOutcome out;
+  v.tmp.setZero(rhs.size());
+  G.apply_add(x, v.tmp, 1.0);
+  v.residual = rhs - v.tmp;  // the initial residual
+  const double rhs_norm2 = rhs.squaredNorm();
+  if (rhs_norm2 == 0) {
+    x.setZero();
+    return out;
+  }
+  const double threshold =
+      std::max(tolerance * tolerance * rhs_norm2, std::numeric_limits<double>::min());
+  double residual_norm2 = v.residual.squaredNorm();
+  if (residual_norm2 < threshold) {
+    out.error = std::sqrt(residual_norm2 / rhs_norm2);
+    return out;
+  }
+  v.p = precond.solve(v.residual);  // the first search direction
+  double abs_new = v.residual.dot(v.p);
+  int i = 0;
+  while (i < max_iterations) {
+    v.tmp.setZero();
+    G.apply_add(v.p, v.tmp, 1.0);
+    const double alpha = abs_new / v.p.dot(v.tmp);
+    x += alpha * v.p;
+    v.residual -= alpha * v.tmp;
+    residual_norm2 = v.residual.squaredNorm();
+    if (residual_norm2 < threshold) break;
+    v.z = precond.solve(v.residual);
+    const double abs_old = abs_new;
+    abs_new = v.residual.dot(v.z);
+    const double beta = abs_new / abs_old;
+    v.p = v.z + beta * v.p;
+    ++i;
+  }
+  out.error = std::sqrt(residual_norm2 / rhs_norm2);
+  out.iterations = i;
+  return out;
+}
+
+}  // namespace
 
 const OptionsSchema<CgOptions>& CgOptions::settings() {
   static const auto schema =
@@ -214,8 +269,6 @@ class Cg final : public CgBackend {
             "built without SuiteSparse); use jacobi or none");
       factor_ = lagged_factor();
     }
-    cg_.setTolerance(options.tolerance);
-    cg_.setMaxIterations(options.max_iterations);
   }
 
   std::string name() const override { return "cg"; }
@@ -238,7 +291,7 @@ class Cg final : public CgBackend {
     rhs_.setZero(size);
     inverse_diagonal_.setZero(size);
     op_.set(jacobian(), rows_->rows);  // jacobian() keeps its address; its values change
-    cg_.compute(op_);
+    preconditioning_.compute(op_);
     if (factor_) factor_->analyze(jacobian(), analysis_cache());
     start_over();
   }
@@ -328,7 +381,7 @@ class Cg final : public CgBackend {
     else history_.form(rhs_, y_);  // history = 0 (or empty): y_ as it is
     const bool may_retry = factor_ && !factored_now_;
     if (may_retry) guess_ = y_;
-    SolveReport report = iterate();
+    SolveReport report = iterate(options_.max_iterations);
     // A stale factor may be what failed: refresh it and try again, within what is left of
     // the solve's max_iterations (the retry is part of the solve, not a second budget).
     const int left = options_.max_iterations - report.iterations;
@@ -336,9 +389,7 @@ class Cg final : public CgBackend {
       if (refresh(J) == FactorStatus::Ok) {
         preconditioning().use(nullptr, factor_.get());
         y_ = guess_;
-        cg_.setMaxIterations(left);
-        const SolveReport again = iterate();
-        cg_.setMaxIterations(options_.max_iterations);
+        const SolveReport again = iterate(left);
         report.iterations += again.iterations;
         report.relative_residual = again.relative_residual;
         report.converged = again.converged;
@@ -355,9 +406,10 @@ class Cg final : public CgBackend {
     return report;
   }
 
-  SolveReport iterate() {
+  SolveReport iterate(int max_iterations) {
     const long before = op_.products();
-    y_ = cg_.solveWithGuess(rhs_, y_);
+    const CgOutcome outcome = conjugate_gradient(op_, preconditioning_, rhs_, y_, max_iterations,
+                                                 options_.tolerance, vectors_);
     SolveReport report;
     // One product makes the initial residual; each iteration makes one more.
     report.iterations = static_cast<int>(std::max(0L, op_.products() - before - 1));
@@ -368,7 +420,7 @@ class Cg final : public CgBackend {
     op_.apply_add(y_, G_y_, 1.0);
     const double rhs_norm = rhs_.norm();
     report.relative_residual = rhs_norm > 0 ? (rhs_ - G_y_).norm() / rhs_norm : 0.0;
-    report.converged = cg_.info() == Eigen::Success &&
+    report.converged = outcome.error <= options_.tolerance &&
                        report.relative_residual <= kTrueResidualSlack * options_.tolerance;
     if (!report.converged)
       message_ = "cg: " + std::to_string(report.iterations) + " iterations reached a relative " +
@@ -378,13 +430,14 @@ class Cg final : public CgBackend {
     return report;
   }
 
-  Preconditioning& preconditioning() { return cg_.preconditioner(); }
+  Preconditioning& preconditioning() { return preconditioning_; }
 
   const CgOptions options_;
   std::unique_ptr<NormalFactor> factor_;
   std::shared_ptr<const RowsAnalysis> rows_;
   NormalOperator op_;
-  Eigen::ConjugateGradient<NormalOperator, Eigen::Lower | Eigen::Upper, Preconditioning> cg_;
+  Preconditioning preconditioning_;
+  CgVectors vectors_;
   Eigen::VectorXd y_, rhs_, inverse_diagonal_;
   std::vector<double> row_values_;  // J's values in row order (m ≤ n), this sample's
   Eigen::VectorXd guess_;  // the initial guess, kept for a retry with a fresh factor
