@@ -541,16 +541,22 @@ Traffic traffic(const Measured& c);
 
 // Issue 22, item 3: each backend's sample against the time the machine's bandwidth allows.
 void write_floor(std::ostream& md, const std::vector<Measured>& all,
-                 const tvsolve_bench::Bandwidth& bw) {
+                 const tvsolve_bench::Bandwidth& bw, const tvsolve_bench::Bandwidth& past) {
   if (bw.bytes_per_second <= 0) return;
   const double B = bw.bytes_per_second;
+  const double P = past.bytes_per_second > 0 ? past.bytes_per_second : B;
   md << "## The bandwidth floor (issue 22)\n\n"
      << "Streaming bandwidth, measured in this run: STREAM's triad a = b + s c over three arrays of "
      << megabytes(bw.array_bytes) << " each (each the size of J's values and row indices, 12 "
      << "bytes an entry, at the largest case below), on " << bw.threads
      << " OpenMP threads with the static schedule of the backends' loops, the best of "
      << bw.repetitions << ": **" << fixed(B / 1e9, 2) << " GB/s** (2 arrays read, 1 written, "
-     << "as STREAM counts).\n\n"
+     << "as STREAM counts). Over arrays past the caches, " << megabytes(past.array_bytes)
+     << " each (at least twice the L3 cache this machine reports, "
+     << megabytes(tvsolve_bench::level3_cache_bytes()) << "), the same triad gives **"
+     << fixed(P / 1e9, 2) << " GB/s**: the floor below uses the first figure (what issue 22 "
+        "asks); the column *past the cache* uses the second, the floor of a sample whose data "
+        "the caches do not hold.\n\n"
      << "The floor of a sample is the bytes it must move over that bandwidth. The bytes are "
         "counted from the case's own counts (CG iterations and products with G = J Jᵀ per "
         "sample, as the backend reported them): each product reads J and Jᵀ (values and "
@@ -572,8 +578,8 @@ void write_floor(std::ostream& md, const std::vector<Measured>& all,
     md << "kind=" << kind << ", n = " << fixed(n, 0) << ":\n\n"
        << "| solver | per sample | products / iterations | bytes a sample moves | floor | "
           "per sample / floor | CPU / floor: per thread, all | factorize / floor | solve / floor | "
-          "rest / floor |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|\n";
+          "rest / floor | per sample / floor past the cache |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Solver& s : solvers()) {
       const Measured* m = find(all, kind, s.name, n);
       if (!m) continue;
@@ -589,9 +595,10 @@ void write_floor(std::ostream& md, const std::vector<Measured>& all,
       if (m->samples > 1)
         md << ratio(m->later.factorize, t.factorize / B) << " | "
            << ratio(m->later.solve, t.solve / B) << " | "
-           << ratio(m->later.sample - m->later.factorize - m->later.solve, t.rest / B) << " |\n";
+           << ratio(m->later.sample - m->later.factorize - m->later.solve, t.rest / B) << " | ";
       else
-        md << " | | |\n";
+        md << " | | | ";
+      md << ratio(m->seconds, t.total() / P) << " |\n";
     }
     md << "\n";
   }
@@ -602,8 +609,9 @@ void write_floor(std::ostream& md, const std::vector<Measured>& all,
        << "| kind=well, n = " << fixed(n, 0) << ": cg within 1.5x of the bandwidth floor | "
        << duration(cg->seconds) << " against " << duration(floor) << ": "
        << ratio(cg->seconds, floor) << " (CPU per thread " << ratio(cg->cpu_seconds / bw.threads, floor)
-       << ", all " << ratio(cg->cpu_seconds, floor) << ") | " << verdict(cg->seconds <= 1.5 * floor)
-       << " |\n\n";
+       << ", all " << ratio(cg->cpu_seconds, floor) << "; past the cache "
+       << ratio(cg->seconds, traffic(*cg).total() / P) << ") | "
+       << verdict(cg->seconds <= 1.5 * floor) << " |\n\n";
   }
 }
 
@@ -704,7 +712,7 @@ Traffic traffic(const Measured& c) {
 
 void write_report(const std::vector<Measured>& all, const std::string& out,
                   const std::string& load_before, const tvsolve_bench::Bandwidth& bandwidth,
-                  const std::vector<SetupReuse>& setups, const TwoRanks& two_ranks,
+                  const tvsolve_bench::Bandwidth& past_cache, const std::vector<SetupReuse>& setups, const TwoRanks& two_ranks,
                   const std::string& name, const std::string& filter) {
   std::ostringstream csv, md;
   csv << "kind,solver,n,m,nnz,seconds_per_sample,cpu_seconds_per_sample,iterations_per_sample,"
@@ -826,7 +834,7 @@ void write_report(const std::vector<Measured>& all, const std::string& out,
     }
     md << "\n\n";
   }
-  write_floor(md, all, bandwidth);
+  write_floor(md, all, bandwidth, past_cache);
   write_setup(md, setups, two_ranks);
   md << "![per-sample time against nnz](" << name << ".png)\n";
 
@@ -915,8 +923,12 @@ int main(int argc, char** argv) {
     if (m.error.empty() && m.n <= 1.1e6) nnz = std::max(nnz, m.nnz);
   const tvsolve_bench::Bandwidth bandwidth =
       tvsolve_bench::stream_triad(static_cast<std::size_t>(std::max(12.0 * nnz, 1e6)));
+  // And over arrays no cache holds: twice the L3 the machine reports, 256 MB at least.
+  const tvsolve_bench::Bandwidth past_cache = tvsolve_bench::stream_triad(static_cast<std::size_t>(
+      std::max(2.0 * static_cast<double>(tvsolve_bench::level3_cache_bytes()), 2.56e8)));
   std::cout << "triad bandwidth " << bandwidth.bytes_per_second / 1e9 << " GB/s on "
-            << bandwidth.threads << " threads\n";
+            << bandwidth.threads << " threads; past the cache "
+            << past_cache.bytes_per_second / 1e9 << " GB/s\n";
   // The set-up and its reuse, at the largest size up to 10^6.
   std::vector<SetupReuse> setups;
   const long setup_n = std::min(max_n, 1000000L);
@@ -931,7 +943,7 @@ int main(int argc, char** argv) {
   const TwoRanks two_ranks = two_ranks_file.empty() ? TwoRanks{} : read_two_ranks(two_ranks_file);
   if (!two_ranks_file.empty() && !two_ranks.found)
     std::cout << "no breakdown line in " << two_ranks_file << ": the 2-rank row is left out\n";
-  write_report(collector.measured, report_dir, load_before, bandwidth, setups, two_ranks, name,
-               filter);
+  write_report(collector.measured, report_dir, load_before, bandwidth, past_cache, setups,
+               two_ranks, name, filter);
   return 0;
 }

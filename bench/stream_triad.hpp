@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <unistd.h>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -24,6 +26,12 @@ struct Bandwidth {
   int repetitions = 0;
   double best_seconds = 0.0;
 };
+
+// The L3 cache size the system reports (0 when it reports none).
+inline long level3_cache_bytes() {
+  const long bytes = sysconf(_SC_LEVEL3_CACHE_SIZE);
+  return bytes > 0 ? bytes : 0;
+}
 
 inline Bandwidth stream_triad(std::size_t bytes_each, int repetitions = 10) {
   const auto size = static_cast<long>(std::max<std::size_t>(bytes_each / sizeof(double), 1));

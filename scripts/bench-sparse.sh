@@ -35,6 +35,10 @@ else
   max_n="${2:---max-n=10000000}"
 fi
 mkdir -p "$out"
+# A run that fails leaves no half-written file behind.
+trap 'rm -f "$out/sparse-full-run.txt.tmp" "$out/sparse-full-run.time" "$out/sparse-scaling-2ranks.txt.tmp"' EXIT
+# mpirun as root (a container, CI) and on one machine: the shared-memory transport alone.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
 # Threads that wait for each other sleep instead of spinning: on a machine
 # shared with other work, spinning threads take the cores from the working
 # ones (docs/sparse.md, "Threads"). Set it yourself to measure otherwise.
