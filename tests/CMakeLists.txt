@@ -71,9 +71,14 @@ tvsolve_use_openmp(tvsolve_tests)
 # The test cases tagged [long] (the longest under the sanitizers: whole reproductions, runs
 # through the tool) get a high COST, so that `ctest -j` starts them first and the short ones
 # fill the other slots, instead of the longest running alone at the end.
-catch_discover_tests(tvsolve_tests TEST_SPEC "[long]" PROPERTIES COST 1000)
+# Under the sanitizers the cases tagged [unsanitized] stay out: they repeat, at full size, work
+# that another case runs there (docs/reliability.md, "Sanitizers").
+if(TVSOLVE_SANITIZE)
+  set(tvsolve_sanitizer_skip "~[unsanitized]")
+endif()
+catch_discover_tests(tvsolve_tests TEST_SPEC "[long]${tvsolve_sanitizer_skip}" PROPERTIES COST 1000)
 # Hidden cases ([.]) stay out: an exclusion alone would list them (Catch2 2.13).
-catch_discover_tests(tvsolve_tests TEST_SPEC "~[long]~[.]")
+catch_discover_tests(tvsolve_tests TEST_SPEC "~[long]~[.]${tvsolve_sanitizer_skip}")
 
 # The runs across MPI ranks (tests/mpi): their own program, run by ctest under mpirun.
 if(TARGET tvsolve_petsc)
