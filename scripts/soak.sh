@@ -77,10 +77,15 @@ print(sys.argv[3])
 print(f"total time of the report: {sys.argv[2]} s")
 print("```")
 print()
+print("Each run: `bash scripts/soak.sh SAMPLES DT NOISE [OPTION]...` as scripts/soak.sh lists them; "
+      "the divergence rule is the default (a residual above 10⁴ times the problem's scale, or 10¹⁰) "
+      "unless the row says otherwise.")
+print()
 print("| run | problem, stepper, noise, Δ | samples | result | wall / CPU | peak RSS after 10⁴ samples → end | sample times | ‖x‖ at the end | final MSSRE |")
 print("|---|---|---|---|---|---|---|---|---|")
 for r in rows:
-    what = f"{r['problem']} {r['settings']} {r['stepper']}, {r['noise']}, Δ = {r['dt']}, t < {r['tf']}"
+    rule = "" if r["divergence_growth"] != "0" else ", threshold alone (--divergence-growth=0)"
+    what = f"{r['problem']} {r['settings']} {r['stepper']}, {r['noise']}, Δ = {r['dt']}, t < {r['tf']}{rule}"
     result = r["status"] if r["status"] == "completed" else f"**{r['status']}** at t = {r['t_stop']} (exit {r['exit']})"
     rss = f"{r['peak_rss_1e4_kb']} kB → {r['peak_rss_end_kb']} kB: {r['memory']}"
     times = ("exact" if r["times_exact"] == "yes" else "NOT exact") + f", worst {r['worst_ulp']} ulp"

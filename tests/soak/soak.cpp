@@ -249,10 +249,10 @@ std::string field(const std::string& text) {
 }
 
 const char* const kHeader =
-    "run,problem,settings,stepper,noise,dt,tf,samples,status,exit,t_stop,reason,wall_s,cpu_s,"
-    "rss_before_kb,peak_rss_1e4_kb,peak_rss_end_kb,memory,times_exact,worst_ulp,summed_ulp,"
-    "mssre,residual_end,x_norm_end,sigma_min_end,sigma_min_all,sigma_min_all_t,"
-    "t_1,x_norm_1,t_2,x_norm_2,t_3,x_norm_3,checks";
+    "run,problem,settings,stepper,noise,dt,tf,divergence_growth,samples,status,exit,t_stop,"
+    "reason,wall_s,cpu_s,rss_before_kb,peak_rss_1e4_kb,peak_rss_end_kb,memory,times_exact,"
+    "worst_ulp,summed_ulp,mssre,residual_end,x_norm_end,sigma_min_end,sigma_min_all,"
+    "sigma_min_all_t,t_1,x_norm_1,t_2,x_norm_2,t_3,x_norm_3,checks";
 
 // Refuses, before the run, a CSV whose first line is another header.
 void check_csv(const std::string& path) {
@@ -355,7 +355,8 @@ int main(int argc, char** argv) {
     if (fresh) out << kHeader << "\n";
     std::vector<std::string> row = {
         field(args.label), spec.problem, field(settings), spec.stepper, field(noise_text(spec)),
-        num(spec.options.dt), num(spec.options.tf), std::to_string(r.summary.samples),
+        num(spec.options.dt), num(spec.options.tf), num(spec.options.divergence_growth),
+        std::to_string(r.summary.samples),
         to_string(r.summary.status), std::to_string(process_exit_code(r.summary.status)),
         num(watch.last_t_, 10), field(r.summary.message), num(wall, 4), num(cpu, 4),
         std::to_string(rss_before), std::to_string(watch.start_peak_), std::to_string(end_peak),
