@@ -16,6 +16,22 @@ foreach(src ${TVSOLVE_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE tvsolve benchmark::benchmark tvsolve_warnings)
 endforeach()
 
+# bench_dense's cases run a fixed number of times with callgrind's instrumentation around the
+# loop (scripts/count-instructions.sh writes docs/results/instruction-counts.md); it needs
+# valgrind's client-request header (the Debian package valgrind), and without it is left out.
+find_path(TVSOLVE_CALLGRIND_INCLUDE_DIR valgrind/callgrind.h)
+if(TVSOLVE_CALLGRIND_INCLUDE_DIR)
+  add_executable(instruction_counts instruction_counts.cpp)
+  target_include_directories(instruction_counts SYSTEM PRIVATE ${TVSOLVE_CALLGRIND_INCLUDE_DIR})
+  target_link_libraries(instruction_counts PRIVATE tvsolve tvsolve_warnings)
+  if(TVSOLVE_BUILD_TESTS)
+    # Outside valgrind the client requests do nothing: the cases run, briefly.
+    add_test(NAME "bench: instruction_counts, every case" COMMAND ${CMAKE_COMMAND}
+             -DPROGRAM=$<TARGET_FILE:instruction_counts>
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_instruction_counts.cmake)
+  endif()
+endif()
+
 # Orocos KDL is a peer in bench_dense; without it the KDL rows are left out.
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)

@@ -28,6 +28,7 @@
 
 #include <benchmark/benchmark.h>
 #include "bench_report_common.hpp"
+#include "dense_cases.hpp"
 
 #ifdef TVSOLVE_BENCH_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -57,26 +58,23 @@ namespace {
 using namespace tvsolve;
 using Eigen::Dynamic;
 
-constexpr double kTheta = 0.25;    // MNI's gain, the default
-constexpr double kNoise = 1e-3;    // the disturbance term d_k of every update
-constexpr double kPaperDt = 1e-3;  // the 10 × 11 updates sweep t over [0, 1)
-constexpr double kPumaDt = 0.01;   // seed 000's PUMA task: Δ = 0.01, T = 5 s
-constexpr long kPumaSamples = 500;
-
-double paper_time(long k) { return kPaperDt * static_cast<double>(k % 1000); }
-double puma_time(long k) { return kPumaDt * static_cast<double>(k % kPumaSamples); }
+// The cases, their constants and times: dense_cases.hpp (bench/instruction_counts.cpp counts
+// the same cases).
+using bench::kNoise;
+using bench::kPumaSamples;
+using bench::kPumaDt;
+using bench::kTheta;
+using bench::paper_time;
+using bench::puma_time;
+using bench::PumaTask;
 
 // ---------------------------------------------------------------------------
 // The m × (m + 1) system: tvsolve, and the floors written in plain Eigen.
 
 void tvsolve_update(benchmark::State& state, const std::string& backend, int m) {
-  const PaperLinearSystem problem(m, m + 1);
-  const auto stepper = builtin_plugins().stepper("mni", Config(), backend);
-  stepper->reset(problem, Eigen::VectorXd::Zero(m + 1));
-  const Eigen::VectorXd d = Eigen::VectorXd::Constant(m, kNoise);
-  long k = 0;
-  for (auto _ : state) stepper->step(paper_time(k++), kPaperDt, d);
-  benchmark::DoNotOptimize(stepper->x().data());
+  bench::PaperUpdates updates(backend, m);
+  for (auto _ : state) updates.step();
+  benchmark::DoNotOptimize(updates.x().data());
 }
 
 // MNI by hand: f = P x − q, Σ += f, u = f + ϑ Σ + d, x ← x − Pᵀ (P Pᵀ)⁻¹ u
@@ -140,24 +138,10 @@ void floor_update(benchmark::State& state, bool use_llt) {
 // ---------------------------------------------------------------------------
 // The PUMA 560 tracking its tricuspid at position level (seed 000 Sec. V).
 
-struct PumaTask {
-  PumaTask()
-      : owner(builtin_plugins().problem("puma560-tricuspid")),
-        problem(dynamic_cast<const PositionTrackingProblem&>(*owner)),
-        q0(problem.default_initial_state()) {}
-  std::unique_ptr<Problem> owner;
-  const PositionTrackingProblem& problem;
-  Eigen::VectorXd q0;
-};
-
 void tvsolve_puma_sample(benchmark::State& state, const std::string& backend) {
-  const PumaTask task;
-  const auto stepper = builtin_plugins().stepper("mni", Config(), backend);
-  stepper->reset(task.problem, task.q0);
-  const Eigen::VectorXd d = Eigen::VectorXd::Constant(3, kNoise);
-  long k = 0;
-  for (auto _ : state) stepper->step(puma_time(k++), kPumaDt, d);
-  benchmark::DoNotOptimize(stepper->x().data());
+  bench::PumaSamples samples(backend);
+  for (auto _ : state) samples.step();
+  benchmark::DoNotOptimize(samples.x().data());
 }
 
 // The MNI bracket of the position task, shared by the floors and the peers.
@@ -300,31 +284,13 @@ void kdl_puma_sample(benchmark::State& state, KdlSolve solve) {
 
 // The whole 500-sample run, and the same stepper calls in a bare loop.
 void puma_run(benchmark::State& state, const std::string& backend) {
-  const PumaTask task;
-  const auto stepper = builtin_plugins().stepper("mni", Config(), backend);
-  const auto zero = make_zero_disturbance();
-  SimulateOptions options;
-  options.dt = kPumaDt;
-  options.tf = kPumaDt * kPumaSamples;
-  options.keep_trace = false;
-  for (auto _ : state) {
-    const Result result = simulate(task.problem, *stepper, *zero, task.q0, options);
-    benchmark::DoNotOptimize(result.summary.mssre);
-  }
+  bench::PumaSimulateRuns runs(backend);
+  for (auto _ : state) benchmark::DoNotOptimize(runs.run());
 }
 
 void puma_step_loop(benchmark::State& state, const std::string& backend) {
-  const PumaTask task;
-  const auto stepper = builtin_plugins().stepper("mni", Config(), backend);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(3);
-  for (auto _ : state) {
-    stepper->reset(task.problem, task.q0);
-    double worst = 0.0;
-    for (long k = 0; k + 1 < kPumaSamples; ++k)
-      worst = std::max(worst, stepper->step(puma_time(k), kPumaDt, zero).residual_norm);
-    worst = std::max(worst, stepper->residual_norm(puma_time(kPumaSamples - 1)));
-    benchmark::DoNotOptimize(worst);
-  }
+  bench::PumaStepLoops loops(backend);
+  for (auto _ : state) benchmark::DoNotOptimize(loops.run());
 }
 
 // ---------------------------------------------------------------------------

@@ -11,6 +11,7 @@ packages=(
   # whose libomp and Archer tool let ThreadSanitizer see OpenMP)
   clang-15 libfuzzer-15-dev clang-14 libclang-rt-14-dev libomp-14-dev
   time  # /usr/bin/time -v, the peak memory of scripts/bench-sparse.sh
+  valgrind  # callgrind and valgrind/callgrind.h, for scripts/count-instructions.sh
   # The PETSc layer (petsc backend, distributed runs under mpirun; docs/distributed.md):
   # Debian's PETSc 3.18 is built with OpenMPI, hypre, MUMPS and SuiteSparse.
   libpetsc-real-dev libopenmpi-dev openmpi-bin
