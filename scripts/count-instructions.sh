@@ -69,6 +69,10 @@ FUNCTIONS = {
          "CommonFormStepper::step"),
         ("forward_kinematics", "tvsolve::forward_kinematics(", "PositionTrackingProblem::evaluate"),
         ("position_jacobian", "tvsolve::position_jacobian(", "PositionTrackingProblem::evaluate"),
+        # Eigen's 4 × 4 isometry products (inside forward_kinematics) and the desired path.
+        ("Transform * Transform", "Eigen::internal::transform_transform_product_impl<",
+         "CommonFormStepper::step"),
+        ("CurvePath::position", "tvsolve::CurvePath::position(", "CommonFormStepper::step"),
         FACTORIZE,
         SOLVE,
     ],
