@@ -62,7 +62,8 @@ fuzz_one() {
 # What the scratch corpora hold before the runs (nothing in a clean clone).
 declare -A before
 for target in "${targets[@]}"; do
-  before[$target]=$(ls "build-fuzz/corpus/$target" 2>/dev/null | wc -l)
+  before[$target]=0
+  [ -d "build-fuzz/corpus/$target" ] && before[$target]=$(ls "build-fuzz/corpus/$target" | wc -l)
 done
 # As many targets at once as there are jobs: each fuzzer is one process on one core.
 running=()
